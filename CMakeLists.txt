@@ -70,7 +70,9 @@ add_library(apogee_core
   src/flight_model.cpp
   src/adaptive_flight.cpp
   src/general_optimum.cpp
-  src/report_general.cpp
+  src/case_solver.cpp
+  src/paper_case.cpp
+  src/general_case.cpp
 )
 target_include_directories(apogee_core PUBLIC include ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(apogee_core PUBLIC Eigen3::Eigen ${APOGEE_NLOPT} nlohmann_json::nlohmann_json
@@ -80,7 +82,6 @@ add_executable(apogee
   src/cli/main.cpp
   src/cli/common.cpp
   src/cli/simulate.cpp
-  src/cli/simulate_optimal.cpp
   src/cli/optimize.cpp
   src/cli/curve.cpp
   src/cli/compare.cpp

@@ -18,7 +18,7 @@ apogee::CaseSpec paper_case(double mass_ratio) {
 void BM_OptimizeCase(benchmark::State& state) {
   const apogee::CaseSpec spec = paper_case(static_cast<double>(state.range(0)));
   for (auto _ : state) {
-    benchmark::DoNotOptimize(apogee::optimize_case(spec));
+    benchmark::DoNotOptimize(apogee::solve_case(spec));
   }
 }
 BENCHMARK(BM_OptimizeCase)->Arg(4)->Arg(6)->Arg(8)->Unit(benchmark::kMicrosecond);
@@ -46,7 +46,7 @@ void BM_OptimizeCaseIntervals(benchmark::State& state) {
   apogee::CaseSpec spec = paper_case(4);
   spec.solver.intervals = static_cast<int>(state.range(0));
   for (auto _ : state) {
-    benchmark::DoNotOptimize(apogee::optimize_case(spec));
+    benchmark::DoNotOptimize(apogee::solve_case(spec));
   }
   state.SetComplexityN(state.range(0));
 }
@@ -85,7 +85,7 @@ void BM_Sweep(benchmark::State& state) {
         {0, spec.case_count()}, settings,
         [&](std::size_t i) {
           const apogee::Case c = spec.at(i);
-          return apogee::optimum_csv_rows(c, apogee::optimize_case(c.spec));
+          return apogee::optimum_csv_rows(c, apogee::solve_case(c.spec));
         },
         [&](const std::string& text) { bytes += text.size(); });
   }

@@ -201,11 +201,17 @@ def burn_figure(ctx, strategy, model_key, model_name, title):
         every = markevery(len(idx))
         for ax, quantity, scale in ((ax_v, "v", 1.0), (ax_h, "h", 1e-3)):
             unit = "m_s" if quantity == "v" else "m"
-            model = [y * scale for y in pick(s, idx, f"{quantity}_{model_key}_{unit}")]
-            implicit = [y * scale for y in pick(s, idx, f"{quantity}_implicit_{unit}")]
-            ax.plot(t, model, color=c, label=label)
-            ax.plot(t, implicit, linestyle="none", marker="o", markerfacecolor="none",
-                    markeredgecolor=c, markeredgewidth=1.0, markevery=every)
+            # The common column (the implicit scheme in the paper's model, the adaptive integrator
+            # in the others) and, where the model has one, the closed-form or approximate
+            # solution beside it (an extra column).
+            extra = f"{quantity}_{model_key}_{unit}"
+            integrated = [y * scale for y in pick(s, idx, f"{quantity}_{unit}")]
+            if extra in s:
+                ax.plot(t, [y * scale for y in pick(s, idx, extra)], color=c, label=label)
+                ax.plot(t, integrated, linestyle="none", marker="o", markerfacecolor="none",
+                        markeredgecolor=c, markeredgewidth=1.0, markevery=every)
+            else:
+                ax.plot(t, integrated, color=c, label=label)
     ax_v.set_xlabel("Time t (s)")
     ax_v.set_ylabel("Velocity v (m/s)")
     ax_v.set_title("(a) velocity during the burn")
@@ -327,16 +333,6 @@ def strategy_supported(name):
     return probe
 
 
-def first_column(series, quantity, unit, prefer=("implicit", "exact", "closed_form", "approximate")):
-    names = [k for k in series if k.startswith(quantity + "_") and k.endswith("_" + unit)]
-    for p in prefer:
-        if f"{quantity}_{p}_{unit}" in series:
-            return f"{quantity}_{p}_{unit}"
-    if not names:
-        raise ApogeeError(f"simulate output has no {quantity}_*_{unit} column")
-    return names[0]
-
-
 def fig5_goddard_vs_simple(ctx):
     """The optimal (Goddard) program against the paper's two simple strategies, each at its own
     optimum, over the whole flight (burn and coast), one panel per quantity, first case only
@@ -351,8 +347,8 @@ def fig5_goddard_vs_simple(ctx):
         for i, case in enumerate(data["cases"]):
             s = case["series"]
             t = [num(x) for x in s["t_s"]]
-            v = [num(x) for x in s[first_column(s, "v", "m_s")]]
-            h = [num(x) * 1e-3 for x in s[first_column(s, "h", "m")]]
+            v = [num(x) for x in s["v_m_s"]]
+            h = [num(x) * 1e-3 for x in s["h_m"]]
             kw = dict(color=colour(i), linestyle=ls, linewidth=widths.get(strategy, 1.4),
                       alpha=1.0 if strategy == "optimal" else 0.8)
             ax_v.plot(t, v, **kw)

@@ -12,21 +12,65 @@ namespace apogee {
 
 using nlohmann::ordered_json;
 
-void check_model(const PaperModel& m) {
-  if (!(std::isfinite(m.m_o) && std::isfinite(m.m_r) && std::isfinite(m.v_j) &&
-        std::isfinite(m.K) && std::isfinite(m.g) && m.m_o > m.m_r && m.v_j > 0.0)) {
-    throw PhysicsError(fmt::format(
-        "the derived model is not finite (m_o = {} kg, m_r = {} kg, v_j = {} m/s, K = {} kg/m)",
-        m.m_o, m.m_r, m.v_j, m.K));
-  }
+namespace {
+
+ordered_json not_applicable() {
+  return {{"applicable", false}, {"message", kNotApplicable}};
 }
 
-CaseOptimum optimize_case(const CaseSpec& spec, const SearchBounds& bounds) {
-  const PaperModel model = spec.paper_model();
-  check_model(model);
-  return {optimize_constant_q(model, spec.solver, bounds),
-          optimize_constant_flow(model, spec.solver, bounds),
-          solve_goddard(model, spec.max_thrust_N())};
+ordered_json models_json(const std::vector<std::string>& lines) {
+  return {{"atmosphere", lines.at(0)},
+          {"gravity", lines.at(1)},
+          {"thrust", lines.at(2)},
+          {"drag_coefficient", lines.at(3)}};
+}
+
+ordered_json number_or_null(double x) {
+  return std::isnan(x) ? ordered_json(nullptr) : ordered_json(x);
+}
+
+std::string number_or_empty(double x) {
+  return std::isnan(x) ? std::string() : format_number(x);
+}
+
+ordered_json root_json(const ScalarRoot& r) {
+  ordered_json j;
+  j["found"] = r.found;
+  j["evaluations"] = r.evaluations;
+  if (!r.found) {
+    j["message"] = r.message;
+  }
+  return j;
+}
+
+// "I,P1,P2,...": the case number and its swept parameters, the start of every CSV row.
+std::string csv_prefix(const Case& c) {
+  std::string prefix = fmt::format("{}", c.index);
+  for (const auto& [path, value] : c.parameters)
+    prefix += "," + format_number(value);
+  return prefix;
+}
+
+std::string csv_parameter_names(const Spec& spec) {
+  std::string names;
+  for (const auto& p : spec.swept_paths())
+    names += "," + csv_field(p);
+  return names;
+}
+
+// The case, its parameters and derived values: the first keys of every case object.
+ordered_json case_head(const Case& c, const std::vector<std::string>& models) {
+  ordered_json j;
+  j["case"] = c.index;
+  j["parameters"] = parameters_json(c);
+  j["derived"] = derived_json(c.spec, models);
+  return j;
+}
+
+}  // namespace
+
+int schema_version(const std::string& schema) {
+  return schema == kSimulateSchema ? 2 : 1;
 }
 
 std::vector<std::string> model_assumptions() {
@@ -50,31 +94,28 @@ std::vector<std::string> model_assumptions() {
 }
 
 ordered_json meta_json(const Spec& spec, const std::string& schema) {
+  const SolverDescription d = describe_solvers(spec);
   ordered_json meta;
   meta["schema"] = schema;
-  meta["schema_version"] = kSchemaVersion;
+  meta["schema_version"] = schema_version(schema);
   meta["tool"] = "apogee";
   meta["tool_version"] = kToolVersion;
   meta["spec"] = spec.source();
   meta["case_count"] = spec.case_count();
   meta["swept"] = spec.swept_paths();
   meta["case_order"] = "cartesian product of meta.swept, the first varying slowest";
-  meta["solver"] = {
-      {"search", "NLopt LN_BOBYQA on ln(x), bounded"},
-      {"root_finder", "TOMS 748 (Boost.Math) on the Eq. 19 derivative"},
-      {"implicit_scheme", "Eq. 17, N = solver.intervals equal steps"},
-      {"quadrature", "composite Simpson, P = solver.simpson_panels panels"},
-      {"optimal",
-       "Goddard problem, semi-analytic (docs/goddard.md): impulse or full thrust onto the "
-       "singular arc m g = K v^2 (1 + v/v_j), the arc in closed form, coast Eqs. 14-16; thrust "
-       "bound engine.max_thrust_to_weight (unbounded when absent)"},
-  };
-  meta["assumptions"] = model_assumptions();
+  ordered_json solver = ordered_json::object();
+  for (const auto& [key, text] : d.methods)
+    solver[key] = text;
+  meta["solver"] = std::move(solver);
+  meta["assumptions"] = d.assumptions;
   meta["resolved_spec"] = spec.resolved();
+  if (!d.models.empty())
+    meta["models"] = models_json(d.models);
   return meta;
 }
 
-ordered_json derived_json(const CaseSpec& s) {
+ordered_json derived_json(const CaseSpec& s, const std::vector<std::string>& models) {
   const PaperModel m = s.paper_model();
   ordered_json d;
   d["jet_velocity_m_s"] = s.jet_velocity_m_s;
@@ -86,6 +127,8 @@ ordered_json derived_json(const CaseSpec& s) {
   d["mass_ratio"] = m.mass_ratio();
   d["ideal_delta_v_m_s"] = m.ideal_delta_v();
   d["liftoff_mass_flow_kg_s"] = m.m_o * m.g / m.v_j;
+  if (!models.empty())
+    d["models"] = models_json(models);
   return d;
 }
 
@@ -97,13 +140,14 @@ ordered_json parameters_json(const Case& c) {
   return p;
 }
 
-ordered_json search_json(const ScalarOptimum& s, double lo, double hi, const char* unit) {
+ordered_json search_json(const SearchSummary& summary, const char* unit) {
+  const ScalarOptimum& s = summary.result;
   ordered_json j;
   j["status"] = s.status;
   j["nlopt_code"] = s.nlopt_code;
   j["evaluations"] = s.evaluations;
-  j[fmt::format("lower_bound_{}", unit)] = lo;
-  j[fmt::format("upper_bound_{}", unit)] = hi;
+  j[fmt::format("lower_bound_{}", unit)] = summary.lo;
+  j[fmt::format("upper_bound_{}", unit)] = summary.hi;
   j["on_bound"] = s.on_bound();
   if (s.on_bound()) {
     j["message"] = fmt::format(
@@ -122,39 +166,6 @@ void put_trajectory(ordered_json& j, const Trajectory& t) {
   j["apogee_time_s"] = t.apogee_time_s();
 }
 
-namespace {
-
-ordered_json root_json(const ScalarRoot& r) {
-  ordered_json j;
-  j["found"] = r.found;
-  j["evaluations"] = r.evaluations;
-  if (!r.found) {
-    j["message"] = r.message;
-  }
-  return j;
-}
-
-}  // namespace
-
-ordered_json optimal_json(const PaperModel& model, const GoddardResult& g) {
-  ordered_json j;
-  j["structure"] = structure_id(g.structure);
-  j["max_thrust_N"] = g.max_thrust ? ordered_json(*g.max_thrust) : ordered_json(nullptr);
-  j["boost_end_time_s"] = g.boost_end.t;
-  j["boost_end_velocity_m_s"] = g.boost_end.v;
-  j["boost_end_mass_kg"] = g.boost_end.m;
-  j["boost_end_altitude_m"] = g.boost_end.h;
-  j["impulse_propellant_kg"] = g.impulse_mass;
-  put_trajectory(j, g.trajectory);
-  j["singular_arc"] = g.has_arc;
-  if (g.has_arc) {
-    j["arc_thrust_start_N"] = g.arc_thrust_start;
-    j["arc_thrust_end_N"] = g.arc_thrust_end;
-    j["arc_propellant_kg"] = g.boost_end.m - model.m_r;
-  }
-  return j;
-}
-
 const char* structure_id(GoddardStructure s) {
   switch (s) {
     case GoddardStructure::kImpulse:
@@ -169,67 +180,138 @@ const char* structure_id(GoddardStructure s) {
   return "?";
 }
 
-ordered_json optimum_json(const Case& c, const CaseOptimum& r) {
+namespace {
+
+ordered_json semi_analytic_json(const GoddardResult& g, double dry_mass_kg) {
   ordered_json j;
-  j["case"] = c.index;
-  j["parameters"] = parameters_json(c);
-  j["derived"] = derived_json(c.spec);
-  const PaperModel model = c.spec.paper_model();
-
-  const ConstantQOptimum& q = r.constant_q;
-  ordered_json cq;
-  cq["q_m_s"] = q.search.x;
-  put_trajectory(cq, q.trajectory);
-  cq["apogee_error_estimate_m"] = q.simpson_error.error;
-  cq["search"] = search_json(q.search, q.q_lo, q.q_hi, "m_s");
-  ordered_json root = root_json(q.root);
-  if (q.root.found) {
-    root["q_m_s"] = q.root.x;
-    put_trajectory(root, *q.root_trajectory);
-    root["relative_gap_q"] = (q.search.x - q.root.x) / q.root.x;
-    root["apogee_gap_m"] = q.trajectory.apogee_m - q.root_trajectory->apogee_m;
+  j["structure"] = structure_id(g.structure);
+  j["max_thrust_N"] = g.max_thrust ? ordered_json(*g.max_thrust) : ordered_json(nullptr);
+  j["boost_end_time_s"] = g.boost_end.t;
+  j["boost_end_velocity_m_s"] = g.boost_end.v;
+  j["boost_end_mass_kg"] = g.boost_end.m;
+  j["boost_end_altitude_m"] = g.boost_end.h;
+  j["impulse_propellant_kg"] = g.impulse_mass;
+  put_trajectory(j, g.trajectory);
+  j["singular_arc"] = g.has_arc;
+  if (g.has_arc) {
+    j["arc_thrust_start_N"] = g.arc_thrust_start;
+    j["arc_thrust_end_N"] = g.arc_thrust_end;
+    j["arc_propellant_kg"] = g.boost_end.m - dry_mass_kg;
   }
-  cq["stationarity_root"] = std::move(root);
-  ordered_json implicit;
-  put_trajectory(implicit, q.implicit);
-  implicit["apogee_error_estimate_m"] = q.implicit_error.error;
-  implicit["apogee_extrapolated_m"] = q.implicit_error.extrapolated;
-  cq["implicit_scheme"] = std::move(implicit);
-  const double h_opt = r.optimal.trajectory.apogee_m;
-  cq["apogee_fraction_of_optimal"] = q.trajectory.apogee_m / h_opt;
-  j["constant_q"] = std::move(cq);
-
-  const ConstantFlowOptimum& f = r.constant_mdot;
-  ordered_json cf;
-  cf["mass_flow_kg_s"] = f.search.x;
-  put_trajectory(cf, f.trajectory);
-  cf["apogee_error_estimate_m"] = f.implicit_error.error;
-  cf["apogee_extrapolated_m"] = f.implicit_error.extrapolated;
-  cf["thrust_to_weight_at_launch"] = f.search.x * model.v_j / (model.m_o * model.g);
-  cf["search"] = search_json(f.search, f.mass_flow_lo, f.mass_flow_hi, "kg_s");
-  ordered_json approx;
-  approx["available"] = !f.approximate_unavailable.has_value();
-  if (f.approximate_unavailable) {
-    approx["message"] = *f.approximate_unavailable;
-  } else {
-    approx["mass_flow_kg_s"] = f.approximate_mass_flow;
-    put_trajectory(approx, f.approximate);
-    ordered_json approx_root = root_json(f.approximate_root);
-    approx_root["burnout_velocity_m_s"] = f.approximate_root.x;
-    approx["stationarity_root"] = std::move(approx_root);
-    ordered_json flown;
-    put_trajectory(flown, f.flown_at_approximate);
-    flown["apogee_loss_m"] = f.trajectory.apogee_m - f.flown_at_approximate.apogee_m;
-    approx["flown_with_implicit_scheme"] = std::move(flown);
-  }
-  cf["approximate"] = std::move(approx);
-  cf["apogee_fraction_of_optimal"] = f.trajectory.apogee_m / h_opt;
-  j["constant_mdot"] = std::move(cf);
-  j["optimal"] = optimal_json(model, r.optimal);
   return j;
 }
 
+ordered_json direct_json(const GeneralDirectOptimum& o) {
+  const DirectResult& d = o.result;
+  ordered_json j;
+  j["structure"] = "direct_segments";
+  j["method"] = "direct";
+  j["segments"] = o.settings.segments;
+  j["max_thrust_N"] = o.max_thrust ? ordered_json(*o.max_thrust) : ordered_json(nullptr);
+  j["max_mass_flow_kg_s"] =
+      o.max_mass_flow ? ordered_json(*o.max_mass_flow) : ordered_json(nullptr);
+  put_trajectory(j, o.trajectory());
+  j["apogee_error_estimate_m"] = o.apogee_error_estimate_m;
+  j["warm_start_apogee_m"] = d.warm_start_apogee_m;
+  j["propellant_kg"] = d.flight.propellant_kg;
+  j["optimizer"] = {{"status", d.status},
+                    {"nlopt_code", d.nlopt_code},
+                    {"converged", d.converged()},
+                    {"evaluations", d.evaluations}};
+  std::vector<double> durations, flows;
+  for (const DirectSegment& s : d.program) {
+    durations.push_back(s.duration_s);
+    flows.push_back(s.mass_flow_kg_s);
+  }
+  j["program"] = {{"duration_s", durations}, {"mass_flow_kg_s", flows}};
+  return j;
+}
+
+ordered_json constant_q_json(const StrategyOptimum& q, double optimal_apogee_m) {
+  ordered_json cq;
+  cq["q_m_s"] = q.decision;
+  put_trajectory(cq, q.trajectory);
+  cq["apogee_error_estimate_m"] = q.apogee_error_estimate_m;
+  cq["search"] = search_json(q.search, "m_s");
+  if (const auto& k = q.constant_q_checks) {
+    ordered_json root = root_json(k->root);
+    if (k->root.found) {
+      root["q_m_s"] = k->root.x;
+      put_trajectory(root, *k->root_trajectory);
+      root["relative_gap_q"] = (q.decision - k->root.x) / k->root.x;
+      root["apogee_gap_m"] = q.trajectory.apogee_m - k->root_trajectory->apogee_m;
+    }
+    cq["stationarity_root"] = std::move(root);
+    ordered_json implicit;
+    put_trajectory(implicit, k->implicit);
+    implicit["apogee_error_estimate_m"] = k->implicit_error.error;
+    implicit["apogee_extrapolated_m"] = k->implicit_error.extrapolated;
+    cq["implicit_scheme"] = std::move(implicit);
+  } else {
+    cq["stationarity_root"] = not_applicable();
+    cq["implicit_scheme"] = not_applicable();
+  }
+  cq["apogee_fraction_of_optimal"] = q.trajectory.apogee_m / optimal_apogee_m;
+  return cq;
+}
+
+ordered_json approximate_json(const std::optional<ApproximateFlowCheck>& a,
+                              double real_apogee_m) {
+  if (!a) {
+    return {{"available", false}, {"message", kNotApplicable}};
+  }
+  ordered_json j;
+  j["available"] = !a->unavailable.has_value();
+  if (a->unavailable) {
+    j["message"] = *a->unavailable;
+    return j;
+  }
+  j["mass_flow_kg_s"] = a->mass_flow_kg_s;
+  put_trajectory(j, a->trajectory);
+  ordered_json root = root_json(a->root);
+  root["burnout_velocity_m_s"] = a->root.x;
+  j["stationarity_root"] = std::move(root);
+  ordered_json flown;
+  put_trajectory(flown, a->flown);
+  flown["apogee_loss_m"] = real_apogee_m - a->flown.apogee_m;
+  j["flown_with_implicit_scheme"] = std::move(flown);
+  return j;
+}
+
+ordered_json constant_mdot_json(const StrategyOptimum& f, double thrust_to_weight,
+                                double optimal_apogee_m) {
+  ordered_json cf;
+  cf["mass_flow_kg_s"] = f.decision;
+  put_trajectory(cf, f.trajectory);
+  cf["apogee_error_estimate_m"] = f.apogee_error_estimate_m;
+  if (f.apogee_extrapolated_m)
+    cf["apogee_extrapolated_m"] = *f.apogee_extrapolated_m;
+  cf["thrust_to_weight_at_launch"] = thrust_to_weight;
+  cf["search"] = search_json(f.search, "kg_s");
+  cf["approximate"] = approximate_json(f.approximate, f.trajectory.apogee_m);
+  cf["apogee_fraction_of_optimal"] = f.trajectory.apogee_m / optimal_apogee_m;
+  return cf;
+}
+
+}  // namespace
+
+ordered_json optimal_json(const OptimalProgram& o) {
+  return o.semi_analytic ? semi_analytic_json(*o.semi_analytic, o.dry_mass_kg)
+                         : direct_json(*o.direct);
+}
+
+ordered_json optimum_json(const Case& c, const CaseResult& r) {
+  ordered_json j = case_head(c, r.models);
+  const double h_opt = r.optimal.trajectory.apogee_m;
+  j["constant_q"] = constant_q_json(r.constant_q, h_opt);
+  j["constant_mdot"] = constant_mdot_json(r.constant_mdot, r.thrust_to_weight_at_launch, h_opt);
+  j["optimal"] = optimal_json(r.optimal);
+  return j;
+}
+
+// ---- CSV of `apogee optimize` ----------------------------------------------------------------
 namespace {
+
 const char* const kCsvColumns[] = {"strategy",
                                    "q_m_s",
                                    "mass_flow_kg_s",
@@ -249,59 +331,248 @@ const char* const kCsvColumns[] = {"strategy",
                                    "root_mass_flow_kg_s",
                                    "root_apogee_m",
                                    "apogee_flown_at_root_m"};
+
+// The fields of one row after the trajectory, as text (empty: not given).
+struct CsvTail {
+  std::string error, evaluations, on_bound, status;
+  std::string root_found, root_evaluations, root_v, root_mdot, root_apogee, flown;
+};
+
+CsvTail search_tail(const StrategyOptimum& s) {
+  const ScalarOptimum& o = s.search.result;
+  CsvTail t;
+  t.error = format_number(s.apogee_error_estimate_m);
+  t.evaluations = fmt::format("{}", o.evaluations);
+  t.on_bound = o.on_bound() ? "true" : "false";
+  t.status = csv_field(o.status);
+  t.root_found = "not applicable";
+  return t;
 }
 
+void put_root(CsvTail& t, const ScalarRoot& root) {
+  t.root_found = root.found ? "true" : "false";
+  t.root_evaluations = fmt::format("{}", root.evaluations);
+}
+
+CsvTail constant_q_tail(const StrategyOptimum& q) {
+  CsvTail t = search_tail(q);
+  if (const auto& k = q.constant_q_checks) {
+    put_root(t, k->root);
+    if (k->root.found) {
+      t.root_v = format_number(k->root_trajectory->burnout_velocity_m_s);
+      t.root_apogee = t.flown = format_number(k->root_trajectory->apogee_m);
+    }
+  }
+  return t;
+}
+
+CsvTail constant_mdot_tail(const StrategyOptimum& f) {
+  CsvTail t = search_tail(f);
+  if (const auto& a = f.approximate) {
+    put_root(t, a->root);
+    if (!a->unavailable) {
+      t.root_v = format_number(a->trajectory.burnout_velocity_m_s);
+      t.root_mdot = format_number(a->mass_flow_kg_s);
+      t.root_apogee = format_number(a->trajectory.apogee_m);
+      t.flown = format_number(a->flown.apogee_m);
+    }
+  }
+  return t;
+}
+
+// The optimal program: no search bound and no Eq. 19 root; the direct method's error estimate,
+// evaluations and status where it gives them.
+CsvTail optimal_tail(const OptimalProgram& o) {
+  CsvTail t;
+  if (o.apogee_error_estimate_m)
+    t.error = format_number(*o.apogee_error_estimate_m);
+  if (o.direct) {
+    t.evaluations = fmt::format("{}", o.direct->result.evaluations);
+    t.status = csv_field(o.direct->result.status);
+  }
+  return t;
+}
+
+std::string csv_row(const std::string& prefix, const char* strategy, const std::string& q,
+                    const std::string& mdot, const Trajectory& tr, const CsvTail& t) {
+  auto num = [](double x) { return format_number(x); };
+  return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", prefix,
+                     strategy, q, mdot, num(tr.burnout_velocity_m_s), num(tr.burn_time_s),
+                     num(tr.burnout_altitude_m), num(tr.coast_altitude_m), num(tr.apogee_m),
+                     num(tr.apogee_time_s()), t.error, t.evaluations, t.on_bound, t.status,
+                     t.root_found, t.root_evaluations, t.root_v, t.root_mdot, t.root_apogee,
+                     t.flown);
+}
+
+}  // namespace
+
 std::string optimum_csv_header(const Spec& spec) {
-  std::string h = "case";
-  for (const auto& p : spec.swept_paths())
-    h += "," + csv_field(p);
+  std::string h = "case" + csv_parameter_names(spec);
   for (const char* c : kCsvColumns)
     h += fmt::format(",{}", c);
   return h + "\n";
 }
 
-std::string optimum_csv_rows(const Case& c, const CaseOptimum& r) {
-  std::string prefix = fmt::format("{}", c.index);
-  for (const auto& [path, value] : c.parameters)
-    prefix += "," + format_number(value);
-  auto num = [](double x) { return format_number(x); };
-  auto row = [&](const char* strategy, const std::string& q, const std::string& mdot,
-                 const Trajectory& t, double err, const ScalarOptimum& s, const ScalarRoot& root,
-                 const std::string& root_v, const std::string& root_mdot,
-                 const std::string& root_apogee, const std::string& flown) {
-    return fmt::format(
-        "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", prefix, strategy, q, mdot,
-        num(t.burnout_velocity_m_s), num(t.burn_time_s), num(t.burnout_altitude_m),
-        num(t.coast_altitude_m), num(t.apogee_m), num(t.apogee_time_s()), num(err), s.evaluations,
-        s.on_bound() ? "true" : "false", csv_field(s.status), root.found ? "true" : "false",
-        root.evaluations, root_v, root_mdot, root_apogee, flown);
+std::string optimum_csv_rows(const Case& c, const CaseResult& r) {
+  const std::string prefix = csv_prefix(c);
+  return csv_row(prefix, "constant_q", format_number(r.constant_q.decision), "",
+                 r.constant_q.trajectory, constant_q_tail(r.constant_q)) +
+         csv_row(prefix, "constant_mdot", "", format_number(r.constant_mdot.decision),
+                 r.constant_mdot.trajectory, constant_mdot_tail(r.constant_mdot)) +
+         csv_row(prefix, "optimal", "", "", r.optimal.trajectory, optimal_tail(r.optimal));
+}
+
+// ---- `apogee simulate` -----------------------------------------------------------------------
+namespace {
+
+const char* const kSeriesColumns[] = {"t_s",      "mass_kg", "mass_flow_kg_s", "thrust_N",
+                                      "v_m_s",    "h_m",     "a_m_s2",         "mach",
+                                      "dynamic_pressure_Pa", "drag_N"};
+
+}  // namespace
+
+std::string simulation_csv_header(const Spec& spec, const Simulation& first, bool summary) {
+  std::string h = "case" + csv_parameter_names(spec) + ",strategy";
+  if (summary) {
+    return h +
+           ",solution,q_m_s,mass_flow_kg_s,burn_time_s,burnout_velocity_m_s,burnout_altitude_m,"
+           "coast_altitude_m,apogee_m,apogee_time_s\n";
+  }
+  for (const char* c : kSeriesColumns)
+    h += fmt::format(",{}", c);
+  h += ",phase";
+  for (const auto& e : first.series.extras)
+    h += "," + csv_field(e.name);
+  return h + "\n";
+}
+
+std::string simulation_csv_rows(const Case& c, Strategy strategy, const Simulation& sim,
+                                bool summary) {
+  const std::string prefix = fmt::format("{},{}", csv_prefix(c), strategy_id(strategy));
+  std::string rows;
+  if (summary) {
+    const std::string q = sim.q_m_s ? format_number(*sim.q_m_s) : "";
+    const std::string mdot = sim.mass_flow_kg_s ? format_number(*sim.mass_flow_kg_s) : "";
+    for (const auto& [solution, t] : sim.summaries) {
+      rows += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", prefix, solution, q, mdot,
+                          format_number(t.burn_time_s), format_number(t.burnout_velocity_m_s),
+                          format_number(t.burnout_altitude_m), format_number(t.coast_altitude_m),
+                          format_number(t.apogee_m), format_number(t.apogee_time_s()));
+    }
+    return rows;
+  }
+  const TimeSeries& s = sim.series;
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    rows += prefix;
+    rows += fmt::format(",{},{},{},{},{},{}", format_number(s.t_s[k]), format_number(s.mass_kg[k]),
+                        format_number(s.mass_flow_kg_s[k]), format_number(s.thrust_N[k]),
+                        format_number(s.v_m_s[k]), format_number(s.h_m[k]));
+    rows += fmt::format(",{},{},{},{},{}", format_number(s.a_m_s2[k]), number_or_empty(s.mach[k]),
+                        format_number(s.dynamic_pressure_Pa[k]), format_number(s.drag_N[k]),
+                        s.phase[k]);
+    for (const auto& e : s.extras)
+      rows += "," + number_or_empty(e.values[k]);
+    rows += "\n";
+  }
+  return rows;
+}
+
+ordered_json simulation_json(const Case& c, Strategy strategy, const Simulation& sim,
+                             bool summary) {
+  ordered_json j = case_head(c, sim.models);
+  j["strategy"] = strategy_id(strategy);
+  if (sim.q_m_s)
+    j["q_m_s"] = *sim.q_m_s;
+  if (sim.mass_flow_kg_s)
+    j["mass_flow_kg_s"] = *sim.mass_flow_kg_s;
+  if (sim.optimal)
+    j["optimal"] = optimal_json(*sim.optimal);
+  ordered_json summaries = ordered_json::object();
+  for (const auto& [solution, t] : sim.summaries)
+    put_trajectory(summaries[solution], t);
+  j["summary"] = std::move(summaries);
+  if (summary)
+    return j;
+  const TimeSeries& s = sim.series;
+  ordered_json series;
+  series["t_s"] = s.t_s;
+  series["mass_kg"] = s.mass_kg;
+  series["mass_flow_kg_s"] = s.mass_flow_kg_s;
+  series["thrust_N"] = s.thrust_N;
+  series["v_m_s"] = s.v_m_s;
+  series["h_m"] = s.h_m;
+  series["a_m_s2"] = s.a_m_s2;
+  auto with_nulls = [](const std::vector<double>& v) {
+    ordered_json a = ordered_json::array();
+    for (double x : v)
+      a.push_back(number_or_null(x));
+    return a;
   };
-  const ConstantQOptimum& q = r.constant_q;
-  std::string out;
-  if (q.root.found) {
-    out += row("constant_q", num(q.search.x), "", q.trajectory, q.simpson_error.error, q.search,
-               q.root, num(q.root_trajectory->burnout_velocity_m_s), "",
-               num(q.root_trajectory->apogee_m), num(q.root_trajectory->apogee_m));
-  } else {
-    out += row("constant_q", num(q.search.x), "", q.trajectory, q.simpson_error.error, q.search,
-               q.root, "", "", "", "");
+  series["mach"] = with_nulls(s.mach);
+  series["dynamic_pressure_Pa"] = s.dynamic_pressure_Pa;
+  series["drag_N"] = s.drag_N;
+  series["phase"] = s.phase;
+  for (const auto& e : s.extras)
+    series[e.name] = with_nulls(e.values);
+  j["series"] = std::move(series);
+  return j;
+}
+
+// ---- `apogee curve` --------------------------------------------------------------------------
+namespace {
+const char* decision_key(Strategy s) {
+  return s == Strategy::kConstantQ ? "q_m_s" : "mass_flow_kg_s";
+}
+}  // namespace
+
+std::string curve_csv_header(const Spec& spec, Strategy strategy) {
+  const bool cq = strategy == Strategy::kConstantQ;
+  return fmt::format("case{},strategy,phi_percent,{},burnout_velocity_m_s,apogee_m{}\n",
+                     csv_parameter_names(spec), decision_key(strategy),
+                     cq ? "" : ",approximate_apogee_m");
+}
+
+std::string curve_csv_rows(const Case& c, Strategy strategy, const Curve& curve) {
+  const bool cq = strategy == Strategy::kConstantQ;
+  const std::string prefix = csv_prefix(c);
+  auto field = [](const std::optional<double>& x) {
+    return x ? format_number(*x) : std::string();
+  };
+  std::string rows;
+  for (const auto& p : curve.points) {
+    rows += fmt::format("{},{},{},{},{},{}", prefix, strategy_id(strategy),
+                        format_number(p.phi_percent), field(p.decision),
+                        field(p.burnout_velocity_m_s), field(p.apogee_m));
+    if (!cq)
+      rows += "," + field(p.approximate_apogee_m);
+    rows += "\n";
   }
-  const ConstantFlowOptimum& f = r.constant_mdot;
-  if (!f.approximate_unavailable) {
-    out += row("constant_mdot", "", num(f.search.x), f.trajectory, f.implicit_error.error, f.search,
-               f.approximate_root, num(f.approximate.burnout_velocity_m_s),
-               num(f.approximate_mass_flow), num(f.approximate.apogee_m),
-               num(f.flown_at_approximate.apogee_m));
-  } else {
-    out += row("constant_mdot", "", num(f.search.x), f.trajectory, f.implicit_error.error, f.search,
-               f.approximate_root, "", "", "", "");
+  return rows;
+}
+
+ordered_json curve_json(const Case& c, Strategy strategy, const Curve& curve) {
+  const bool cq = strategy == Strategy::kConstantQ;
+  auto or_null = [](const std::optional<double>& x) {
+    return x ? ordered_json(*x) : ordered_json(nullptr);
+  };
+  ordered_json j;
+  j["case"] = c.index;
+  j["parameters"] = parameters_json(c);
+  j["strategy"] = strategy_id(strategy);
+  j[cq ? "optimum_q_m_s" : "optimum_burnout_velocity_m_s"] = curve.optimum;
+  ordered_json rows = ordered_json::array();
+  for (const auto& p : curve.points) {
+    ordered_json r;
+    r["phi_percent"] = p.phi_percent;
+    r[decision_key(strategy)] = or_null(p.decision);
+    r["burnout_velocity_m_s"] = or_null(p.burnout_velocity_m_s);
+    r["apogee_m"] = or_null(p.apogee_m);
+    if (!cq)
+      r["approximate_apogee_m"] = or_null(p.approximate_apogee_m);
+    rows.push_back(std::move(r));
   }
-  // The optimal program: no search, no error estimate, no Eq. 19 root (empty fields).
-  const Trajectory& t = r.optimal.trajectory;
-  out += fmt::format("{},optimal,,,{},{},{},{},{},{},,,,,,,,,,\n", prefix,
-                     num(t.burnout_velocity_m_s), num(t.burn_time_s), num(t.burnout_altitude_m),
-                     num(t.coast_altitude_m), num(t.apogee_m), num(t.apogee_time_s()));
-  return out;
+  j["points"] = std::move(rows);
+  return j;
 }
 
 }  // namespace apogee

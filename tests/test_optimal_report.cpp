@@ -16,7 +16,7 @@ TEST(OptimalReport, PaperCasesCarryTheOptimumAndFractions) {
   for (std::size_t i = 0; i < spec.case_count(); ++i) {
     const Case c = spec.at(i);
     EXPECT_FALSE(c.spec.max_thrust_N().has_value());
-    const CaseOptimum r = optimize_case(c.spec);
+    const CaseResult r = solve_case(c.spec);
     const auto j = optimum_json(c, r);
     const double h_opt = j["optimal"]["apogee_m"].get<double>();
     EXPECT_EQ(j["optimal"]["structure"], "impulse_arc_coast");
@@ -41,8 +41,8 @@ TEST(OptimalReport, ThrustBoundFromTheSpec) {
   const Case c = spec.at(0);
   ASSERT_TRUE(c.spec.max_thrust_N().has_value());
   EXPECT_DOUBLE_EQ(*c.spec.max_thrust_N(), 5.0 * 1200.0 * 9.80665);
-  const CaseOptimum r = optimize_case(c.spec);
-  EXPECT_EQ(r.optimal.structure, GoddardStructure::kFullThrustArc);
+  const CaseResult r = solve_case(c.spec);
+  EXPECT_EQ(r.optimal.semi_analytic->structure, GoddardStructure::kFullThrustArc);
   EXPECT_NEAR(r.optimal.trajectory.apogee_m, 57654.5, 0.1);  // docs/goddard.md, bounded table
   EXPECT_LT(r.constant_q.trajectory.apogee_m, r.optimal.trajectory.apogee_m);
   EXPECT_THROW(Spec::paper_default({"engine.max_thrust_to_weight=1"}), SpecError);

@@ -15,8 +15,8 @@ TEST(Smoke, PaperDefaultReproducesDerivationTable) {
   const double q_opt[] = {368.545, 407.787, 442.292};
   const double h_max[] = {35447.4, 49829.7, 61111.5};
   for (std::size_t i = 0; i < 3; ++i) {
-    const CaseOptimum r = optimize_case(spec.at(i).spec);
-    EXPECT_NEAR(r.constant_q.search.x, q_opt[i], 0.5e-3);
+    const CaseResult r = solve_case(spec.at(i).spec);
+    EXPECT_NEAR(r.constant_q.decision, q_opt[i], 0.5e-3);
     EXPECT_NEAR(r.constant_q.trajectory.apogee_m, h_max[i], 0.05);
   }
 }

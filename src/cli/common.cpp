@@ -36,12 +36,27 @@ void add_format_option(CLI::App& app, Format& format, bool allow_jsonl) {
   if (allow_jsonl) {
     names["jsonl"] = Format::kJsonl;
   }
-  app.add_option("--format", format,
-                 allow_jsonl
-                     ? "Output format: json, jsonl (one case per line) or csv (default json)"
-                     : "Output format: json or csv (default json)")
+  std::string listed;
+  for (const auto& [name, value] : names) {
+    listed += listed.empty() ? "" : ", ";
+    listed += name + (value == format ? " (default)" : "");
+  }
+  app.add_option("--format", format, fmt::format("Output format: {}", listed))
       ->transform(CLI::CheckedTransformer(names, CLI::ignore_case))
       ->type_name("FORMAT");
+}
+
+void add_strategy_option(CLI::App& app, Strategy& strategy, bool allow_optimal) {
+  std::map<std::string, Strategy> names{{"constant-q", Strategy::kConstantQ},
+                                        {"constant-mdot", Strategy::kConstantMdot}};
+  std::string help = "constant-q (default; Eq. 30 for curve) or constant-mdot (Eq. 31)";
+  if (allow_optimal) {
+    names["optimal"] = Strategy::kOptimal;
+    help = "constant-q (default), constant-mdot or optimal (the Goddard program)";
+  }
+  app.add_option("--strategy", strategy, help)
+      ->transform(CLI::CheckedTransformer(names, CLI::ignore_case))
+      ->type_name("STRATEGY");
 }
 
 namespace {
@@ -90,20 +105,6 @@ std::vector<double> parse_range(const std::string& text, const std::string& opti
     values.push_back(from + static_cast<double>(i) * step);
   }
   return values;
-}
-
-void rethrow_for_case(std::size_t index) {
-  try {
-    throw;
-  } catch (const SpecError&) {
-    throw;
-  } catch (const UsageError&) {
-    throw;
-  } catch (const std::bad_alloc&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw PhysicsError(fmt::format("case {}: {}", index, e.what()));
-  }
 }
 
 }  // namespace apogee::cli

@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "apogee/case_solver.hpp"
 #include "apogee/spec.hpp"
 
 namespace apogee::cli {
@@ -22,15 +23,14 @@ void add_spec_options(CLI::App& app, SpecOptions& options);
 Spec load_spec(const SpecOptions& options);
 
 enum class Format { kJson, kCsv, kJsonl };
+//! --format: json, csv and, with allow_jsonl, jsonl; `format` holds the default.
 void add_format_option(CLI::App& app, Format& format, bool allow_jsonl);
+//! --strategy: constant-q (the default) or constant-mdot, and optimal with allow_optimal.
+void add_strategy_option(CLI::App& app, Strategy& strategy, bool allow_optimal);
 
 //! Parses "LO:HI" (two numbers). @throw UsageError naming `option`.
 std::pair<double, double> parse_bounds(const std::string& text, const std::string& option);
 //! Parses "FROM:TO:STEP" into its values. @throw UsageError naming `option`.
 std::vector<double> parse_range(const std::string& text, const std::string& option);
-
-//! Rethrows the exception being handled with "case I: " in front of its message: PhysicsError
-//! and any other std::exception as PhysicsError (exit 3); SpecError and UsageError unchanged.
-[[noreturn]] void rethrow_for_case(std::size_t index);
 
 }  // namespace apogee::cli

@@ -116,10 +116,10 @@ int run_optimize(const OptimizeOptions& o) {
     out.write(optimum_csv_header(spec));
   } else if (o.format == Format::kJsonl && first_shard) {
     nlohmann::ordered_json meta;
-    meta["meta"] = any_meta_json(spec, "apogee.optimize");
+    meta["meta"] = meta_json(spec, kOptimizeSchema);
     out.write(to_json_text(meta, -1) + "\n");
   } else if (o.format == Format::kJson) {
-    nlohmann::ordered_json meta = any_meta_json(spec, "apogee.optimize");
+    nlohmann::ordered_json meta = meta_json(spec, kOptimizeSchema);
     out.write("{\n  \"meta\": ");
     std::string text = to_json_text(meta);
     // Indent the meta block by one level inside the document.
@@ -134,26 +134,9 @@ int run_optimize(const OptimizeOptions& o) {
   const Format format = o.format;
   auto compute = [&](std::size_t i) {
     const Case c = spec.at(i);
-    if (!c.spec.is_paper_model()) {  // README "Beyond constant air"
-      GeneralCaseOptimum g;
-      try {
-        g = optimize_general_case(c.spec, bounds);
-      } catch (...) {
-        rethrow_for_case(i);
-      }
-      if (format == Format::kCsv)
-        return general_optimum_csv_rows(c, g);
-      std::string text = to_json_text(general_optimum_json(c, g), format == Format::kJson ? 2 : -1);
-      if (format == Format::kJsonl)
-        return text + "\n";
-      std::string indented = (i == 0 ? "\n    " : ",\n    ");
-      for (char ch : text)
-        indented += ch == '\n' ? std::string("\n    ") : std::string(1, ch);
-      return indented;
-    }
-    CaseOptimum r;
+    CaseResult r;
     try {
-      r = optimize_case(c.spec, bounds);
+      r = solve_case(c.spec, bounds);
     } catch (...) {
       rethrow_for_case(i);
     }

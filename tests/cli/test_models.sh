@@ -40,9 +40,9 @@ run curve-q 0 'constant_q,0,' curve "$spec" --phi -10:10:10 --set vehicle.mass_r
 run curve-mdot 0 'constant_mdot,0,' curve "$spec" --strategy constant-mdot --phi -10:10:10 \
   --set vehicle.mass_ratio=4
 run simulate-summary 0 'adaptive' simulate "$spec" --summary --set vehicle.mass_ratio=4
-run simulate-series 0 'v_adaptive_m_s' simulate "$spec" --strategy constant-mdot --mass-flow 12 \
+run simulate-series 0 'v_m_s,h_m,a_m_s2,mach,dynamic_pressure_Pa,drag_N,phase' simulate "$spec" --strategy constant-mdot --mass-flow 12 \
   --set vehicle.mass_ratio=4
-run simulate-json 0 '"h_adaptive_m"' simulate "$spec" --format json --q 1200 \
+run simulate-json 0 '"dynamic_pressure_Pa"' simulate "$spec" --format json --q 1200 \
   --set vehicle.mass_ratio=4
 run above-1000-km 3 '1000 km' optimize "$spec" --set vehicle.mass_ratio=40 \
   --set vehicle.drag_coefficient=0.01

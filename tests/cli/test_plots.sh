@@ -72,6 +72,18 @@ else
   bad "a second run gives different bytes for fig2_constant_q_phi.png"
 fi
 
+# Any spec's output draws: the burn and optimal-program figures on U.S. 1976 air, whose series
+# have only the common columns (no closed-form or approximate extras).
+if "$python" "$root/scripts/plot_figures.py" --apogee "$apogee" --out "$tmp/us1976" \
+     --spec "$root/configs/us1976.json" --set vehicle.mass_ratio=4 --only fig1_constant_q_burn \
+     --only fig3_constant_mdot_burn --only fig5_goddard_vs_simple >"$tmp/log" 2>&1 &&
+   [ -s "$tmp/us1976/fig1_constant_q_burn.png" ] && [ -s "$tmp/us1976/fig3_constant_mdot_burn.png" ] &&
+   [ -s "$tmp/us1976/fig5_goddard_vs_simple.png" ]; then
+  ok "figures 1, 3 and 5 draw from a U.S. 1976 spec"
+else
+  bad "figures from a U.S. 1976 spec:"; cat "$tmp/log"
+fi
+
 # A missing binary is a clear error, not a traceback.
 if "$python" "$root/scripts/plot_figures.py" --apogee "$tmp/no-such-apogee" --out "$tmp/none" \
      >"$tmp/log" 2>&1; then
