@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Regression cases: for each tests/regression/CASE/ run `apogee optimize` on spec.json and
-# compare the output with expected.json and expected.csv through `apogee compare --rtol 1e-9`
+# compare the output with expected.json, expected.jsonl and expected.csv (each present one) through
+# `apogee compare --rtol 1e-9`
 # (tests/regression/README.md says why that tolerance and how to regenerate the files).
 # Usage: bash test_regression.sh /path/to/apogee /path/to/source_root
 # Exit 0: pass; non-zero: fail; 77: skipped.
@@ -24,7 +25,7 @@ for dir in tests/regression/*/; do
   dir=${dir%/}
   [ -f "$dir/spec.json" ] || continue
   cases=$((cases + 1))
-  for format in json csv; do
+  for format in json jsonl csv; do
     expected=$dir/expected.$format
     [ -f "$expected" ] || continue
     actual=$WORK/$(basename "$dir").$format
