@@ -418,12 +418,8 @@ FieldValue csv_leaf(const std::string& cell) {
   return f;
 }
 
-OutputRecords parse_csv_output(std::string_view text, const std::string& source) {
-  const std::vector<CsvRow> rows = parse_csv(text, source);
-  if (rows.empty()) {
-    throw SpecError(source, "", "", kNotAnOutput);
-  }
-  const std::vector<std::string>& header = rows.front().fields;
+// The CSV header of an output: no column twice. @throw SpecError.
+void check_csv_header(const std::vector<std::string>& header, const std::string& source) {
   for (std::size_t j = 0; j < header.size(); ++j) {
     if (std::find(header.begin(), header.begin() + static_cast<std::ptrdiff_t>(j), header[j]) !=
         header.begin() + static_cast<std::ptrdiff_t>(j)) {
@@ -431,6 +427,45 @@ OutputRecords parse_csv_output(std::string_view text, const std::string& source)
                       fmt::format("CSV header: column \"{}\" appears twice", header[j]));
     }
   }
+}
+
+void check_csv_rows(const std::vector<CsvRow>& rows, const std::string& source) {
+  const std::size_t width = rows.front().fields.size();
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    if (rows[r].fields.size() != width) {
+      throw SpecError(source, "", "",
+                      fmt::format("malformed CSV at line {}: ragged row of {} fields, the header "
+                                  "has {}",
+                                  rows[r].line, rows[r].fields.size(), width));
+    }
+  }
+}
+
+// How the rows of a CSV output map to records: the case column, the columns that tell the rows
+// of one case apart (strategy, solution, phase, in key order), and whether rows are indexed
+// within their group ([k]), as they are as soon as any group holds several rows.
+struct CsvLayout {
+  std::size_t case_column = 0;
+  std::vector<std::size_t> key_columns;
+  bool indexed = false;
+
+  std::string group_of(const CsvRow& row) const {
+    std::string prefix;
+    for (std::size_t c : key_columns) {
+      if (!row.fields[c].empty()) {
+        prefix += (prefix.empty() ? "" : ".") + row.fields[c];
+      }
+    }
+    return prefix;
+  }
+  bool is_key(std::size_t c) const {
+    return c == case_column ||
+           std::find(key_columns.begin(), key_columns.end(), c) != key_columns.end();
+  }
+};
+
+CsvLayout csv_layout(const std::vector<CsvRow>& rows, const std::string& source) {
+  const std::vector<std::string>& header = rows.front().fields;
   auto column = [&](const char* name) -> std::optional<std::size_t> {
     const auto it = std::find(header.begin(), header.end(), name);
     if (it == header.end()) {
@@ -442,36 +477,36 @@ OutputRecords parse_csv_output(std::string_view text, const std::string& source)
   if (!case_column) {
     throw SpecError(source, "", "", kNotAnOutput);
   }
-  // The columns that tell the rows of one case apart, in key order.
-  std::vector<std::size_t> key_columns;
+  CsvLayout layout;
+  layout.case_column = *case_column;
   for (const char* name : {"strategy", "solution", "phase"}) {
     if (const auto c = column(name)) {
-      key_columns.push_back(*c);
+      layout.key_columns.push_back(*c);
     }
   }
-  for (std::size_t r = 1; r < rows.size(); ++r) {
-    if (rows[r].fields.size() != header.size()) {
-      throw SpecError(source, "", "",
-                      fmt::format("malformed CSV at line {}: ragged row of {} fields, the header "
-                                  "has {}",
-                                  rows[r].line, rows[r].fields.size(), header.size()));
-    }
-  }
-  auto group_of = [&](const CsvRow& row) {
-    std::string prefix;
-    for (std::size_t c : key_columns) {
-      if (!row.fields[c].empty()) {
-        prefix += (prefix.empty() ? "" : ".") + row.fields[c];
-      }
-    }
-    return prefix;
-  };
-  // Rows are indexed within their group ([k]) as soon as any group holds several rows.
+  return layout;
+}
+
+// Whether any group of rows of one case holds several rows (rows already checked for width).
+bool rows_indexed(const std::vector<CsvRow>& rows, const CsvLayout& layout) {
   std::map<std::pair<std::string, std::string>, std::size_t> group_size;
   bool indexed = false;
   for (std::size_t r = 1; r < rows.size(); ++r) {
-    indexed |= ++group_size[{rows[r].fields[*case_column], group_of(rows[r])}] > 1;
+    indexed |= ++group_size[{rows[r].fields[layout.case_column], layout.group_of(rows[r])}] > 1;
   }
+  return indexed;
+}
+
+OutputRecords parse_csv_output(std::string_view text, const std::string& source) {
+  const std::vector<CsvRow> rows = parse_csv(text, source);
+  if (rows.empty()) {
+    throw SpecError(source, "", "", kNotAnOutput);
+  }
+  const std::vector<std::string>& header = rows.front().fields;
+  check_csv_header(header, source);
+  CsvLayout layout = csv_layout(rows, source);
+  check_csv_rows(rows, source);
+  layout.indexed = rows_indexed(rows, layout);
   OutputRecords out;
   out.format = OutputFormat::kCsv;
   out.source = source;
@@ -480,23 +515,21 @@ OutputRecords parse_csv_output(std::string_view text, const std::string& source)
   std::map<std::pair<std::string, std::string>, std::size_t> next_index;
   for (std::size_t r = 1; r < rows.size(); ++r) {
     const CsvRow& row = rows[r];
-    const std::string& label = row.fields[*case_column];
+    const std::string& label = row.fields[layout.case_column];
     auto [it, inserted] = record_of.try_emplace(label, out.records.size());
     if (inserted) {
       out.records.push_back({label, {}});
       seen.emplace_back();
     }
-    std::string base = group_of(row);
-    if (indexed) {
+    std::string base = layout.group_of(row);
+    if (layout.indexed) {
       base = fmt::format("{}[{}]", base.empty() ? "row" : base, next_index[{label, base}]++);
     }
     for (std::size_t c = 0; c < header.size(); ++c) {
-      if (c == *case_column ||
-          std::find(key_columns.begin(), key_columns.end(), c) != key_columns.end()) {
-        continue;
+      if (!layout.is_key(c)) {
+        add_field(out.records[it->second].fields, seen[it->second],
+                  base.empty() ? header[c] : base + "." + header[c], csv_leaf(row.fields[c]));
       }
-      add_field(out.records[it->second].fields, seen[it->second],
-                base.empty() ? header[c] : base + "." + header[c], csv_leaf(row.fields[c]));
     }
   }
   return out;
@@ -567,6 +600,50 @@ bool is_ignored(const std::string& key, const CompareOptions& options) {
          std::any_of(options.ignore.begin(), options.ignore.end(), matches);
 }
 
+namespace {
+
+// Compares the fields of one record present in both outputs.
+void compare_record(const OutputRecord& e, const OutputRecord& a, const CompareOptions& options,
+                    CompareResult& result) {
+  std::unordered_map<std::string, const FieldValue*> actual_fields;
+  for (const auto& [key, value] : a.fields) {
+    actual_fields.emplace(key, &value);
+  }
+  std::unordered_map<std::string, bool> expected_keys;
+  for (const auto& [key, ev] : e.fields) {
+    expected_keys.emplace(key, true);
+    if (is_ignored(key, options)) {
+      continue;
+    }
+    const auto af = actual_fields.find(key);
+    if (af == actual_fields.end()) {
+      result.differences.push_back({e.label, key, display(ev), "(missing)", {}});
+      continue;
+    }
+    ++result.fields_compared;
+    const FieldValue& av = *af->second;
+    using K = FieldValue::Kind;
+    if (ev.kind == K::kNumber && av.kind == K::kNumber) {
+      const double diff = std::fabs(av.number - ev.number);
+      if (ev.number == av.number || diff <= options.atol + options.rtol * std::fabs(ev.number)) {
+        continue;
+      }
+      const double rel = ev.number != 0.0 ? diff / std::fabs(ev.number)
+                                          : std::numeric_limits<double>::infinity();
+      result.differences.push_back({e.label, key, display(ev), display(av), rel});
+    } else if (ev.kind != av.kind || ev.text != av.text) {
+      result.differences.push_back({e.label, key, display(ev), display(av), {}});
+    }
+  }
+  for (const auto& [key, av] : a.fields) {
+    if (!expected_keys.count(key) && !is_ignored(key, options)) {
+      result.differences.push_back({e.label, key, "(missing)", display(av), {}});
+    }
+  }
+}
+
+}  // namespace
+
 CompareResult compare_outputs(const OutputRecords& expected, const OutputRecords& actual,
                               const CompareOptions& options) {
   const bool expected_csv = expected.format == OutputFormat::kCsv;
@@ -591,45 +668,10 @@ CompareResult compare_outputs(const OutputRecords& expected, const OutputRecords
       result.differences.push_back({e.label, whole(e.label), "(present)", "(missing)", {}});
       continue;
     }
-    const OutputRecord& a = *found->second;
     if (e.label != "meta") {
       ++result.cases_compared;
     }
-    std::unordered_map<std::string, const FieldValue*> actual_fields;
-    for (const auto& [key, value] : a.fields) {
-      actual_fields.emplace(key, &value);
-    }
-    std::unordered_map<std::string, bool> expected_keys;
-    for (const auto& [key, ev] : e.fields) {
-      expected_keys.emplace(key, true);
-      if (is_ignored(key, options)) {
-        continue;
-      }
-      const auto af = actual_fields.find(key);
-      if (af == actual_fields.end()) {
-        result.differences.push_back({e.label, key, display(ev), "(missing)", {}});
-        continue;
-      }
-      ++result.fields_compared;
-      const FieldValue& av = *af->second;
-      using K = FieldValue::Kind;
-      if (ev.kind == K::kNumber && av.kind == K::kNumber) {
-        const double diff = std::fabs(av.number - ev.number);
-        if (ev.number == av.number || diff <= options.atol + options.rtol * std::fabs(ev.number)) {
-          continue;
-        }
-        const double rel = ev.number != 0.0 ? diff / std::fabs(ev.number)
-                                            : std::numeric_limits<double>::infinity();
-        result.differences.push_back({e.label, key, display(ev), display(av), rel});
-      } else if (ev.kind != av.kind || ev.text != av.text) {
-        result.differences.push_back({e.label, key, display(ev), display(av), {}});
-      }
-    }
-    for (const auto& [key, av] : a.fields) {
-      if (!expected_keys.count(key) && !is_ignored(key, options)) {
-        result.differences.push_back({e.label, key, "(missing)", display(av), {}});
-      }
-    }
+    compare_record(e, *found->second, options, result);
   }
   for (const auto& a : actual.records) {
     if (!expected_labels.count(a.label)) {

@@ -86,6 +86,54 @@ class ProgressBar {
   Clock::time_point start_, last_;
 };
 
+// `text` with `spaces` more spaces after every line break (a JSON block nested one level).
+std::string indented(const std::string& text, int spaces) {
+  std::string out;
+  for (char ch : text) {
+    out += ch;
+    if (ch == '\n')
+      out.append(static_cast<std::size_t>(spaces), ' ');
+  }
+  return out;
+}
+
+// The text before the cases: the CSV header or the JSONL meta line, only in the first shard
+// (`cat` of the shards in order is then byte for byte the unsharded output), or the opening of
+// the JSON document with its meta block.
+void write_head(OutputSink& out, const Spec& spec, Format format, bool first_shard) {
+  if (format == Format::kCsv && first_shard) {
+    out.write(optimum_csv_header(spec));
+  } else if (format == Format::kJsonl && first_shard) {
+    nlohmann::ordered_json meta;
+    meta["meta"] = meta_json(spec, kOptimizeSchema);
+    out.write(to_json_text(meta, -1) + "\n");
+  } else if (format == Format::kJson) {
+    out.write("{\n  \"meta\": " + indented(to_json_text(meta_json(spec, kOptimizeSchema)), 2) +
+              ",\n  \"cases\": [");
+  }
+}
+
+// One case as text in the output's format (JSON: indented inside the cases array).
+std::string case_text(const Spec& spec, std::size_t i, const SearchBounds& bounds,
+                      Format format) {
+  const Case c = spec.at(i);
+  CaseResult r;
+  try {
+    r = solve_case(c.spec, bounds);
+  } catch (...) {
+    rethrow_for_case(i);
+  }
+  switch (format) {
+    case Format::kCsv:
+      return optimum_csv_rows(c, r);
+    case Format::kJsonl:
+      return to_json_text(optimum_json(c, r), -1) + "\n";
+    case Format::kJson:
+      break;
+  }
+  return (i == 0 ? "\n    " : ",\n    ") + indented(to_json_text(optimum_json(c, r)), 4);
+}
+
 int run_optimize(const OptimizeOptions& o) {
   const SearchBounds bounds = bounds_from(o);
   std::size_t shard_k = 1, shard_n = 1;
@@ -109,54 +157,9 @@ int run_optimize(const OptimizeOptions& o) {
   }
   const Shard shard = shard_of(n, shard_k, shard_n);
   OutputSink out(o.output);
-  const bool first_shard = shard_k == 1;
-  // Header (CSV) or meta line (JSONL) only in the first shard: `cat` of the shards in order is
-  // then byte for byte the unsharded output.
-  if (o.format == Format::kCsv && first_shard) {
-    out.write(optimum_csv_header(spec));
-  } else if (o.format == Format::kJsonl && first_shard) {
-    nlohmann::ordered_json meta;
-    meta["meta"] = meta_json(spec, kOptimizeSchema);
-    out.write(to_json_text(meta, -1) + "\n");
-  } else if (o.format == Format::kJson) {
-    nlohmann::ordered_json meta = meta_json(spec, kOptimizeSchema);
-    out.write("{\n  \"meta\": ");
-    std::string text = to_json_text(meta);
-    // Indent the meta block by one level inside the document.
-    std::string indented;
-    for (char ch : text) {
-      indented += ch;
-      if (ch == '\n')
-        indented += "  ";
-    }
-    out.write(indented + ",\n  \"cases\": [");
-  }
+  write_head(out, spec, o.format, shard_k == 1);
   const Format format = o.format;
-  auto compute = [&](std::size_t i) {
-    const Case c = spec.at(i);
-    CaseResult r;
-    try {
-      r = solve_case(c.spec, bounds);
-    } catch (...) {
-      rethrow_for_case(i);
-    }
-    switch (format) {
-      case Format::kCsv:
-        return optimum_csv_rows(c, r);
-      case Format::kJsonl:
-        return to_json_text(optimum_json(c, r), -1) + "\n";
-      case Format::kJson:
-        break;
-    }
-    std::string text = to_json_text(optimum_json(c, r));
-    std::string indented = (i == 0 ? "\n    " : ",\n    ");
-    for (char ch : text) {
-      indented += ch;
-      if (ch == '\n')
-        indented += "    ";
-    }
-    return indented;
-  };
+  auto compute = [&](std::size_t i) { return case_text(spec, i, bounds, format); };
   SweepSettings settings;
   settings.threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
   const bool show = !o.quiet && (o.progress || (::isatty(STDERR_FILENO) && n >= 2000));
