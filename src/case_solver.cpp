@@ -44,8 +44,9 @@ std::unique_ptr<CaseSolver> make_case_solver(const CaseSpec& spec) {
   return std::make_unique<GeneralCaseSolver>(spec);
 }
 
-CaseResult solve_case(const CaseSpec& spec, const SearchBounds& bounds) {
-  return make_case_solver(spec)->optimize(bounds);
+CaseResult solve_case(const CaseSpec& spec, const SearchBounds& bounds,
+                      const StrategySelection& selection) {
+  return make_case_solver(spec)->optimize(bounds, selection);
 }
 
 SolverDescription describe_solvers(const Spec& spec) {

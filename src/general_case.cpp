@@ -65,14 +65,21 @@ std::vector<std::string> general_model_assumptions(const FlightModel& model) {
 GeneralCaseSolver::GeneralCaseSolver(const CaseSpec& spec)
     : spec_(spec), model_(flight_model(spec)) {}
 
-CaseResult GeneralCaseSolver::optimize(const SearchBounds& bounds) const {
+CaseResult GeneralCaseSolver::optimize(const SearchBounds& bounds,
+                                       const StrategySelection& selection) const {
   CaseResult r;
-  r.constant_q = from_general(optimize_general(model_, BurnProgram::kConstantQ, spec_, bounds));
-  r.constant_mdot =
-      from_general(optimize_general(model_, BurnProgram::kConstantFlow, spec_, bounds));
-  const PaperModel launch = model_.at_launch();
-  r.thrust_to_weight_at_launch = r.constant_mdot.decision * launch.v_j / (launch.m_o * launch.g);
-  r.optimal = optimal_program();
+  if (selection.constant_q)
+    r.constant_q =
+        from_general(optimize_general(model_, BurnProgram::kConstantQ, spec_, bounds));
+  if (selection.constant_mdot) {
+    r.constant_mdot =
+        from_general(optimize_general(model_, BurnProgram::kConstantFlow, spec_, bounds));
+    const PaperModel launch = model_.at_launch();
+    r.thrust_to_weight_at_launch =
+        r.constant_mdot->decision * launch.v_j / (launch.m_o * launch.g);
+  }
+  if (selection.optimal)
+    r.optimal = optimal_program();
   r.models = model_.description();
   return r;
 }

@@ -77,13 +77,19 @@ PaperCaseSolver::PaperCaseSolver(const CaseSpec& spec)
   check_model(model_);
 }
 
-CaseResult PaperCaseSolver::optimize(const SearchBounds& bounds) const {
+CaseResult PaperCaseSolver::optimize(const SearchBounds& bounds,
+                                     const StrategySelection& selection) const {
   const SolverSettings& s = spec_.solver;
   CaseResult r;
-  r.constant_q = from_paper(optimize_constant_q(model_, s, bounds));
-  r.constant_mdot = from_paper(optimize_constant_flow(model_, s, bounds));
-  r.thrust_to_weight_at_launch = r.constant_mdot.decision * model_.v_j / (model_.m_o * model_.g);
-  r.optimal = optimal_program();
+  if (selection.constant_q)
+    r.constant_q = from_paper(optimize_constant_q(model_, s, bounds));
+  if (selection.constant_mdot) {
+    r.constant_mdot = from_paper(optimize_constant_flow(model_, s, bounds));
+    r.thrust_to_weight_at_launch =
+        r.constant_mdot->decision * model_.v_j / (model_.m_o * model_.g);
+  }
+  if (selection.optimal)
+    r.optimal = optimal_program();
   return r;
 }
 

@@ -12,7 +12,8 @@ class PaperCaseSolver final : public CaseSolver {
  public:
   //! @throw PhysicsError unless the derived model is finite (check_model).
   explicit PaperCaseSolver(const CaseSpec& spec);
-  CaseResult optimize(const SearchBounds& bounds) const override;
+  CaseResult optimize(const SearchBounds& bounds,
+                      const StrategySelection& selection) const override;
   Simulation simulate(Strategy strategy, std::optional<double> decision,
                       int coast_points) const override;
   Curve curve(Strategy strategy, const std::vector<double>& phis) const override;
@@ -33,7 +34,8 @@ class PaperCaseSolver final : public CaseSolver {
 class GeneralCaseSolver final : public CaseSolver {
  public:
   explicit GeneralCaseSolver(const CaseSpec& spec);
-  CaseResult optimize(const SearchBounds& bounds) const override;
+  CaseResult optimize(const SearchBounds& bounds,
+                      const StrategySelection& selection) const override;
   Simulation simulate(Strategy strategy, std::optional<double> decision,
                       int coast_points) const override;
   Curve curve(Strategy strategy, const std::vector<double>& phis) const override;

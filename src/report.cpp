@@ -1,6 +1,8 @@
 #include "apogee/report.hpp"
 
 #include <cmath>
+#include <iterator>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -251,7 +253,8 @@ ordered_json constant_q_json(const StrategyOptimum& q, double optimal_apogee_m) 
     cq["stationarity_root"] = not_applicable();
     cq["implicit_scheme"] = not_applicable();
   }
-  cq["apogee_fraction_of_optimal"] = q.trajectory.apogee_m / optimal_apogee_m;
+  if (!std::isnan(optimal_apogee_m))
+    cq["apogee_fraction_of_optimal"] = q.trajectory.apogee_m / optimal_apogee_m;
   return cq;
 }
 
@@ -289,7 +292,8 @@ ordered_json constant_mdot_json(const StrategyOptimum& f, double thrust_to_weigh
   cf["thrust_to_weight_at_launch"] = thrust_to_weight;
   cf["search"] = search_json(f.search, "kg_s");
   cf["approximate"] = approximate_json(f.approximate, f.trajectory.apogee_m);
-  cf["apogee_fraction_of_optimal"] = f.trajectory.apogee_m / optimal_apogee_m;
+  if (!std::isnan(optimal_apogee_m))
+    cf["apogee_fraction_of_optimal"] = f.trajectory.apogee_m / optimal_apogee_m;
   return cf;
 }
 
@@ -301,11 +305,29 @@ ordered_json optimal_json(const OptimalProgram& o) {
 }
 
 ordered_json optimum_json(const Case& c, const CaseResult& r) {
-  ordered_json j = case_head(c, r.models);
-  const double h_opt = r.optimal.trajectory.apogee_m;
-  j["constant_q"] = constant_q_json(r.constant_q, h_opt);
-  j["constant_mdot"] = constant_mdot_json(r.constant_mdot, r.thrust_to_weight_at_launch, h_opt);
-  j["optimal"] = optimal_json(r.optimal);
+  ordered_json j;
+  j["case"] = c.index;
+  j["parameters"] = parameters_json(c);
+  j["status"] = "ok";
+  j["derived"] = derived_json(c.spec, r.models);
+  // The fraction of the optimal apogee, when the optimal program was computed.
+  const double h_opt =
+      r.optimal ? r.optimal->trajectory.apogee_m : std::numeric_limits<double>::quiet_NaN();
+  if (r.constant_q)
+    j["constant_q"] = constant_q_json(*r.constant_q, h_opt);
+  if (r.constant_mdot)
+    j["constant_mdot"] = constant_mdot_json(*r.constant_mdot, r.thrust_to_weight_at_launch, h_opt);
+  if (r.optimal)
+    j["optimal"] = optimal_json(*r.optimal);
+  return j;
+}
+
+ordered_json failed_case_json(const Case& c, const std::string& error) {
+  ordered_json j;
+  j["case"] = c.index;
+  j["parameters"] = parameters_json(c);
+  j["status"] = "failed";
+  j["error"] = error;
   return j;
 }
 
@@ -330,7 +352,9 @@ const char* const kCsvColumns[] = {"strategy",
                                    "root_burnout_velocity_m_s",
                                    "root_mass_flow_kg_s",
                                    "root_apogee_m",
-                                   "apogee_flown_at_root_m"};
+                                   "apogee_flown_at_root_m",
+                                   "status",
+                                   "error"};
 
 // The fields of one row after the trajectory, as text (empty: not given).
 struct CsvTail {
@@ -396,7 +420,7 @@ CsvTail optimal_tail(const OptimalProgram& o) {
 std::string csv_row(const std::string& prefix, const char* strategy, const std::string& q,
                     const std::string& mdot, const Trajectory& tr, const CsvTail& t) {
   auto num = [](double x) { return format_number(x); };
-  return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", prefix,
+  return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},ok,\n", prefix,
                      strategy, q, mdot, num(tr.burnout_velocity_m_s), num(tr.burn_time_s),
                      num(tr.burnout_altitude_m), num(tr.coast_altitude_m), num(tr.apogee_m),
                      num(tr.apogee_time_s()), t.error, t.evaluations, t.on_bound, t.status,
@@ -415,11 +439,22 @@ std::string optimum_csv_header(const Spec& spec) {
 
 std::string optimum_csv_rows(const Case& c, const CaseResult& r) {
   const std::string prefix = csv_prefix(c);
-  return csv_row(prefix, "constant_q", format_number(r.constant_q.decision), "",
-                 r.constant_q.trajectory, constant_q_tail(r.constant_q)) +
-         csv_row(prefix, "constant_mdot", "", format_number(r.constant_mdot.decision),
-                 r.constant_mdot.trajectory, constant_mdot_tail(r.constant_mdot)) +
-         csv_row(prefix, "optimal", "", "", r.optimal.trajectory, optimal_tail(r.optimal));
+  std::string rows;
+  if (const auto& q = r.constant_q)
+    rows += csv_row(prefix, "constant_q", format_number(q->decision), "", q->trajectory,
+                    constant_q_tail(*q));
+  if (const auto& f = r.constant_mdot)
+    rows += csv_row(prefix, "constant_mdot", "", format_number(f->decision), f->trajectory,
+                    constant_mdot_tail(*f));
+  if (const auto& o = r.optimal)
+    rows += csv_row(prefix, "optimal", "", "", o->trajectory, optimal_tail(*o));
+  return rows;
+}
+
+std::string failed_case_csv_row(const Case& c, const std::string& error) {
+  // Every column empty but the case, its parameters, status and error.
+  const std::size_t empty = std::size(kCsvColumns) - 2;
+  return csv_prefix(c) + std::string(empty, ',') + ",failed," + csv_field(error) + "\n";
 }
 
 // ---- `apogee simulate` -----------------------------------------------------------------------

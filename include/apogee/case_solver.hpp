@@ -29,6 +29,15 @@ enum class Strategy { kConstantQ, kConstantMdot, kOptimal };
 //! Identifier in outputs: "constant_q", "constant_mdot", "optimal".
 const char* strategy_id(Strategy s);
 
+//! Which strategies a run computes (apogee optimize --strategy); default all.
+struct StrategySelection {
+  bool constant_q = true, constant_mdot = true, optimal = true;
+  bool has(Strategy s) const {
+    return s == Strategy::kConstantQ ? constant_q
+                                     : (s == Strategy::kConstantMdot ? constant_mdot : optimal);
+  }
+};
+
 //! A bounded one-dimensional search with its bounds (q in m/s or mass flow in kg/s).
 struct SearchSummary {
   ScalarOptimum result;
@@ -74,11 +83,11 @@ struct OptimalProgram {
   double dry_mass_kg = 0;                         //!< m_r, for the arc's propellant
 };
 
-//! Every strategy of one case at its optimum.
+//! The strategies of one case at their optimum (those selected; the others empty).
 struct CaseResult {
-  StrategyOptimum constant_q, constant_mdot;
-  OptimalProgram optimal;
-  double thrust_to_weight_at_launch = 0;  //!< of the optimal constant mass flow
+  std::optional<StrategyOptimum> constant_q, constant_mdot;
+  std::optional<OptimalProgram> optimal;
+  double thrust_to_weight_at_launch = 0;  //!< of the optimal constant mass flow, when computed
   std::vector<std::string> models;        //!< the case's models in words; empty: the paper's
 };
 
@@ -136,9 +145,10 @@ struct SolverDescription {
 class CaseSolver {
  public:
   virtual ~CaseSolver() = default;
-  //! Both simple strategies and the optimal program at their optimum.
+  //! The selected strategies at their optimum (the simple ones and the optimal program).
   //! @throw PhysicsError when the physics fails.
-  virtual CaseResult optimize(const SearchBounds& bounds) const = 0;
+  virtual CaseResult optimize(const SearchBounds& bounds,
+                              const StrategySelection& selection) const = 0;
   //! The flight of `strategy` at `decision` (q or mass flow; empty: the optimum), with the
   //! coast sampled at `coast_points` times where the solution is in closed form.
   virtual Simulation simulate(Strategy strategy, std::optional<double> decision,
@@ -151,8 +161,9 @@ class CaseSolver {
 //! The solver for a case: the paper's when every model is the paper's, the general one else.
 std::unique_ptr<CaseSolver> make_case_solver(const CaseSpec& spec);
 
-//! The optimum of one case: make_case_solver(spec)->optimize(bounds).
-CaseResult solve_case(const CaseSpec& spec, const SearchBounds& bounds = {});
+//! The optimum of one case: make_case_solver(spec)->optimize(bounds, selection).
+CaseResult solve_case(const CaseSpec& spec, const SearchBounds& bounds = {},
+                      const StrategySelection& selection = {});
 
 //! The solver description of a spec (of its first case).
 SolverDescription describe_solvers(const Spec& spec);

@@ -10,6 +10,7 @@ enum ExitCode : int {
   kExitDifferences = 1,  //!< `compare` found differences
   kExitBadInput = 2,     //!< bad usage, bad or unreadable spec
   kExitFailure = 3,      //!< valid input, but the physics or the numerics failed
+  kExitCasesFailed = 4,  //!< some cases of a sweep failed; each is in the output, marked failed
 };
 
 //! A spec (or a --set override) that breaks a rule. The message names where and why:

@@ -45,11 +45,16 @@ nlohmann::ordered_json search_json(const SearchSummary& s, const char* unit);
 //! Writes the burn and coast fields of a trajectory into `j` (keys with units).
 void put_trajectory(nlohmann::ordered_json& j, const Trajectory& t);
 
-//! One case of `apogee optimize` as JSON.
+//! One case of `apogee optimize` as JSON ("status": "ok"; only the strategies computed).
 nlohmann::ordered_json optimum_json(const Case& c, const CaseResult& r);
+//! A case that failed, in its place in the output: case, parameters, "status": "failed" and
+//! the error message.
+nlohmann::ordered_json failed_case_json(const Case& c, const std::string& error);
 //! CSV of `apogee optimize`: the header line and the rows of one case (one per strategy).
 std::string optimum_csv_header(const Spec& spec);
 std::string optimum_csv_rows(const Case& c, const CaseResult& r);
+//! The CSV row of a failed case: the case, its parameters, status "failed" and the error.
+std::string failed_case_csv_row(const Case& c, const std::string& error);
 
 //! `apogee simulate` as CSV: the header (from the first case's series: its extra columns) and
 //! the rows of one case; with `summary`, one row per solution instead of the series.

@@ -59,6 +59,18 @@ void add_strategy_option(CLI::App& app, Strategy& strategy, bool allow_optimal) 
       ->type_name("STRATEGY");
 }
 
+void add_strategies_option(CLI::App& app, std::vector<Strategy>& strategies) {
+  const std::map<std::string, Strategy> names{{"constant-q", Strategy::kConstantQ},
+                                              {"constant-mdot", Strategy::kConstantMdot},
+                                              {"optimal", Strategy::kOptimal}};
+  app.add_option("--strategy", strategies,
+                 "Strategies to compute, a comma list of constant-q, constant-mdot and optimal "
+                 "(default: all three); the output holds only those")
+      ->delimiter(',')
+      ->transform(CLI::CheckedTransformer(names, CLI::ignore_case))
+      ->type_name("LIST");
+}
+
 namespace {
 double parse_number(const std::string& s, const std::string& option, const std::string& text) {
   try {

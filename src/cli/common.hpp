@@ -27,6 +27,8 @@ enum class Format { kJson, kCsv, kJsonl };
 void add_format_option(CLI::App& app, Format& format, bool allow_jsonl);
 //! --strategy: constant-q (the default) or constant-mdot, and optimal with allow_optimal.
 void add_strategy_option(CLI::App& app, Strategy& strategy, bool allow_optimal);
+//! --strategy for `optimize`: a comma list of strategies; empty: all.
+void add_strategies_option(CLI::App& app, std::vector<Strategy>& strategies);
 
 //! Parses "LO:HI" (two numbers). @throw UsageError naming `option`.
 std::pair<double, double> parse_bounds(const std::string& text, const std::string& option);

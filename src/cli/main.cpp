@@ -17,7 +17,8 @@ namespace {
 
 constexpr const char* kExitCodes =
     "Exit codes: 0 success; 1 `compare` found differences; 2 bad usage or bad spec; "
-    "3 the physics or the numerics failed for a valid spec.";
+    "3 the physics or the numerics failed for a valid spec; 4 `optimize`: some cases failed "
+    "(every case is in the output, the failed ones with \"status\": \"failed\").";
 
 void report(const char* kind, const char* what) {
   std::fprintf(stderr, "apogee: %s: %s\n", kind, what);

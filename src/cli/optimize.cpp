@@ -3,6 +3,10 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
+#include <mutex>
+#include <new>
+#include <optional>
 #include <limits>
 #include <sstream>
 #include <thread>
@@ -31,7 +35,44 @@ struct OptimizeOptions {
   std::string shard;     // K/N
   std::size_t max_cases = kDefaultMaxCases;
   bool quiet = false, progress = false;
+  std::vector<Strategy> strategies;  // empty: all
+  bool fail_fast = false;
 };
+
+// The failed cases of a sweep, filled from the worker threads.
+class FailureLog {
+ public:
+  void add(std::size_t index, const std::string& message) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    ++count_;
+    if (!first_ || index < first_->first)
+      first_ = {index, message};
+  }
+  std::size_t count() const { return count_; }
+  //! "N of M cases failed (first: case I: message)".
+  std::string summary(std::size_t cases) const {
+    return fmt::format("{} of {} cases failed (first: case {}: {}); each is in the output with "
+                       "\"status\": \"failed\"",
+                       count_, cases, first_->first, first_->second);
+  }
+
+ private:
+  std::mutex mutex_;
+  std::size_t count_ = 0;
+  std::optional<std::pair<std::size_t, std::string>> first_;
+};
+
+StrategySelection selection_from(const std::vector<Strategy>& strategies) {
+  if (strategies.empty())
+    return {};
+  StrategySelection s{false, false, false};
+  for (Strategy x : strategies) {
+    (x == Strategy::kConstantQ ? s.constant_q
+                               : (x == Strategy::kConstantMdot ? s.constant_mdot : s.optimal)) =
+        true;
+  }
+  return s;
+}
 
 SearchBounds bounds_from(const OptimizeOptions& o) {
   SearchBounds b;
@@ -113,25 +154,54 @@ void write_head(OutputSink& out, const Spec& spec, Format format, bool first_sha
   }
 }
 
-// One case as text in the output's format (JSON: indented inside the cases array).
-std::string case_text(const Spec& spec, std::size_t i, const SearchBounds& bounds,
-                      Format format) {
-  const Case c = spec.at(i);
-  CaseResult r;
+// The message of the exception being handled when it fails only its case (the physics or the
+// numerics); anything else (a usage error, out of memory) is rethrown and ends the run.
+std::string case_failure_message() {
   try {
-    r = solve_case(c.spec, bounds);
-  } catch (...) {
-    rethrow_for_case(i);
+    throw;
+  } catch (const SpecError&) {
+    throw;
+  } catch (const UsageError&) {
+    throw;
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const std::exception& e) {
+    return e.what();
   }
-  switch (format) {
-    case Format::kCsv:
+}
+
+// What one run asks of each case.
+struct CaseRequest {
+  const Spec& spec;
+  SearchBounds bounds;
+  StrategySelection selection;
+  Format format;
+  bool fail_fast;
+};
+
+// One case as text in the output's format (JSON: indented inside the cases array). A case whose
+// physics fails is written in its place, marked failed, unless the run fails fast.
+std::string case_text(const CaseRequest& q, std::size_t i, FailureLog& failures) {
+  const Case c = q.spec.at(i);
+  nlohmann::ordered_json j;
+  std::string csv;
+  try {
+    const CaseResult r = solve_case(c.spec, q.bounds, q.selection);
+    if (q.format == Format::kCsv)
       return optimum_csv_rows(c, r);
-    case Format::kJsonl:
-      return to_json_text(optimum_json(c, r), -1) + "\n";
-    case Format::kJson:
-      break;
+    j = optimum_json(c, r);
+  } catch (...) {
+    if (q.fail_fast)
+      rethrow_for_case(i);
+    const std::string message = case_failure_message();
+    failures.add(i, message);
+    if (q.format == Format::kCsv)
+      return failed_case_csv_row(c, message);
+    j = failed_case_json(c, message);
   }
-  return (i == 0 ? "\n    " : ",\n    ") + indented(to_json_text(optimum_json(c, r)), 4);
+  if (q.format == Format::kJsonl)
+    return to_json_text(j, -1) + "\n";
+  return (i == 0 ? "\n    " : ",\n    ") + indented(to_json_text(j), 4);
 }
 
 int run_optimize(const OptimizeOptions& o) {
@@ -158,8 +228,9 @@ int run_optimize(const OptimizeOptions& o) {
   const Shard shard = shard_of(n, shard_k, shard_n);
   OutputSink out(o.output);
   write_head(out, spec, o.format, shard_k == 1);
-  const Format format = o.format;
-  auto compute = [&](std::size_t i) { return case_text(spec, i, bounds, format); };
+  const CaseRequest request{spec, bounds, selection_from(o.strategies), o.format, o.fail_fast};
+  FailureLog failures;
+  auto compute = [&](std::size_t i) { return case_text(request, i, failures); };
   SweepSettings settings;
   settings.threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
   const bool show = !o.quiet && (o.progress || (::isatty(STDERR_FILENO) && n >= 2000));
@@ -170,6 +241,10 @@ int run_optimize(const OptimizeOptions& o) {
     out.write(n ? "\n  ]\n}\n" : "]\n}\n");
   }
   out.commit();
+  if (failures.count()) {
+    std::fprintf(stderr, "apogee: %s\n", failures.summary(shard.last - shard.first).c_str());
+    return kExitCasesFailed;
+  }
   return kExitSuccess;
 }
 
@@ -204,6 +279,10 @@ std::function<int()> setup_optimize(CLI::App& app) {
          "--max-cases", o->max_cases,
          fmt::format("Refuse sweeps with more cases than this (default {})", kDefaultMaxCases))
       ->type_name("N");
+  add_strategies_option(app, o->strategies);
+  app.add_flag("--fail-fast", o->fail_fast,
+               "Stop at the first case that fails (exit 3, nothing written) instead of writing "
+               "it marked \"status\": \"failed\" and exiting 4 at the end");
   app.add_flag("--quiet", o->quiet, "No progress bar");
   app.add_flag("--progress", o->progress,
                "Progress bar on stderr even when stderr is not a terminal");

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Exit codes (README "Exit codes"): 0 ok, 1 compare differences, 2 bad usage or bad spec,
-# 3 physics or numerics failure. Errors go to stderr, never to stdout.
+# 3 physics or numerics failure, 4 some cases of an optimize sweep failed (each written in its
+# place, marked failed). Errors go to stderr, never to stdout.
 #
 #   bash test_exit_codes.sh /path/to/apogee /path/to/source_root
 set -u
@@ -85,7 +86,11 @@ expect "thrust below weight exits 3" 3 empty "" -- simulate --strategy constant-
 expect "thrust below weight is explained" 3 empty "thrust below weight" -- simulate --strategy constant-mdot --mass-flow 0.1
 expect "constant-q without drag exits 3" 3 empty "" -- simulate --strategy constant-q --set vehicle.drag_coefficient=0
 expect "constant-q without drag names the case" 3 empty "case 0" -- simulate --strategy constant-q --set vehicle.drag_coefficient=0
-expect "optimize without drag exits 3" 3 empty "" -- optimize --set vehicle.drag_coefficient=0
+expect "optimize --fail-fast without drag exits 3" 3 empty "" -- optimize --fail-fast --set vehicle.drag_coefficient=0
+
+# 4: some cases failed; every case is in the output, the failed ones marked.
+expect "optimize without drag exits 4" 4 nonempty '"status": "failed"' -- optimize --set vehicle.drag_coefficient=0
+expect "optimize without drag says how many failed" 4 nonempty "3 of 3 cases failed (first: case 0" -- optimize --set vehicle.drag_coefficient=0
 
 echo "$passed passed, $failed failed"
 if [[ $failed -ne 0 ]]; then

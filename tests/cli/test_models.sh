@@ -44,7 +44,7 @@ run simulate-series 0 'v_m_s,h_m,a_m_s2,mach,dynamic_pressure_Pa,drag_N,phase' s
   --set vehicle.mass_ratio=4
 run simulate-json 0 '"dynamic_pressure_Pa"' simulate "$spec" --format json --q 1200 \
   --set vehicle.mass_ratio=4
-run above-1000-km 3 '1000 km' optimize "$spec" --set vehicle.mass_ratio=40 \
+run above-1000-km 3 '1000 km' optimize --fail-fast "$spec" --set vehicle.mass_ratio=40 \
   --set vehicle.drag_coefficient=0.01
 run bad-model 2 'did you mean "us1976"?' optimize "$spec" --set atmosphere.model=us1977
 

@@ -104,7 +104,7 @@ no_temp_files "bad options"
 # 4. A failure after the output was opened and partly written (case 1 of 2 cannot be solved):
 #    exit 3, the previous file untouched, no temporary file left.
 cp reference.json partial.jsonl
-run optimize --format jsonl --set vehicle.drag_coefficient=0.9,0 -o partial.jsonl
+run optimize --fail-fast --format jsonl --set vehicle.drag_coefficient=0.9,0 -o partial.jsonl
 rc=$?
 if [[ $rc -eq 3 ]]; then pass "failure mid-run exits 3"; else fail "failure mid-run exits 3" "exit $rc; stderr: $(head -c 300 "$work/stderr")"; fi
 if cmp -s partial.jsonl reference.json; then
