@@ -5,10 +5,10 @@
 #include <vector>
 
 #include <fmt/format.h>
-#include <boost/math/tools/roots.hpp>
 #include <nlopt.hpp>
 
 #include "apogee/error.hpp"
+#include "apogee/roots.hpp"
 
 namespace apogee {
 
@@ -100,22 +100,16 @@ ScalarRoot solve_in_bracket(const std::function<double(double)>& f, double lo, d
                             double f_lo, double f_hi, int evaluations) {
   ScalarRoot out;
   out.evaluations = evaluations;
-  if (!(std::isfinite(f_lo) && std::isfinite(f_hi))) {
-    out.message = "the function is not finite at an end of the bracket";
+  if (const auto problem = bracket_problem(lo, hi, f_lo, f_hi)) {
+    out.message = std::isfinite(f_lo) && std::isfinite(f_hi)
+                      ? *problem + ": no stationary point inside the bounds"
+                      : *problem;
     return out;
   }
-  if ((f_lo > 0.0) == (f_hi > 0.0)) {
-    out.message = fmt::format(
-        "no sign change in [{}, {}] (f = {} and {}): no stationary point inside the bounds", lo, hi,
-        f_lo, f_hi);
-    return out;
-  }
-  boost::uintmax_t iterations = 100;
-  const auto [a, b] = boost::math::tools::toms748_solve(
-      f, lo, hi, f_lo, f_hi, boost::math::tools::eps_tolerance<double>(44), iterations);
-  out.evaluations += static_cast<int>(iterations);
+  const RootBracket r = solve_bracketed(f, lo, hi, f_lo, f_hi);
+  out.evaluations += r.evaluations;
   out.found = true;
-  out.x = 0.5 * (a + b);
+  out.x = r.root();
   return out;
 }
 

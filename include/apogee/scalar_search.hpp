@@ -42,14 +42,15 @@ struct ScalarRoot {
   std::string message;  //!< why no root was found, empty when found
 };
 
-//! Root of f in [lo, hi] by TOMS 748 (Boost.Math), to a relative tolerance of ~1e-13 in x.
-//! Needs f(lo) and f(hi) of opposite signs; otherwise reports found = false with a message.
+//! Root of f in [lo, hi] by solve_bracketed (roots.hpp: TOMS 748 to kRootBits, 1.8e-15 relative
+//! in x). Needs f(lo) and f(hi) of opposite signs (or one of them 0); otherwise reports
+//! found = false with bracket_problem()'s message.
 ScalarRoot find_root_bracketed(const std::function<double(double)>& f, double lo, double hi);
 
 //! Root of a derivative f where it falls through zero (a maximum of its integral) nearest to
 //! the guess x0 in [lo, hi]: the bracket is grown geometrically from x0 (first by the factor
 //! `growth`, then by its square, its fourth power...) until f changes sign from + to -, then
-//! refined by TOMS 748 as find_root_bracketed. A good x0 (an estimate of the root) and a small
+//! refined as find_root_bracketed. A good x0 (an estimate of the root) and a small
 //! growth make a tight bracket and few evaluations; a poor one still finds the root.
 ScalarRoot find_descending_root_near(const std::function<double(double)>& f, double lo, double hi,
                                      double x0, double growth = 1.25);
