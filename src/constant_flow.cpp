@@ -3,9 +3,10 @@
 #include <cmath>
 
 #include <fmt/format.h>
-#include <boost/math/tools/roots.hpp>
 
 #include "apogee/error.hpp"
+#include "apogee/liftoff.hpp"
+#include "apogee/roots.hpp"
 #include "apogee/simpson.hpp"
 
 namespace apogee {
@@ -18,11 +19,7 @@ ApproximateConstantFlowBurn::ApproximateConstantFlowBurn(const PaperModel& model
   }
   const double thrust = mass_flow * model.v_j;
   const double weight = model.m_o * model.g;
-  if (!(thrust > weight)) {
-    throw PhysicsError(fmt::format(
-        "constant mass flow {} kg/s gives thrust {} N, not above the lift-off weight {} N",
-        mass_flow, thrust, weight));
-  }
+  check_liftoff(thrust, weight, fmt::format("constant mass flow {} kg/s", mass_flow));
   q_o_ = std::sqrt((thrust - weight) / model.K);               // Eq. 10b at launch
   q_r_ = std::sqrt((thrust - model.m_r * model.g) / model.K);  // Eq. 10b at burnout
   A_ = std::sqrt((q_r_ - q_o_) / q_r_);
@@ -69,7 +66,7 @@ double ApproximateConstantFlowBurn::minimum_mass_flow(const PaperModel& model,
                                                       FlowCorrection corr) {
   // f(mdot) = phi_o(mdot) mdot v_j - m_o g is negative at the lift-off flow (phi_o = phi_r - C_a
   // < 1) and positive for large flows; phi_o is evaluated exactly as in phi().
-  const double liftoff = model.m_o * model.g / model.v_j;
+  const double liftoff = liftoff_mass_flow(model);
   auto f = [&](double mdot) {
     const double thrust = mdot * model.v_j;
     const double q_o = std::sqrt(std::max(0.0, thrust - model.m_o * model.g) / model.K);
@@ -84,10 +81,7 @@ double ApproximateConstantFlowBurn::minimum_mass_flow(const PaperModel& model,
   if (f(hi) <= 0.0) {
     throw PhysicsError("the approximate constant-flow model is not defined for any mass flow");
   }
-  boost::uintmax_t iterations = 200;
-  const auto [a, b] = boost::math::tools::toms748_solve(
-      f, liftoff, hi, boost::math::tools::eps_tolerance<double>(52), iterations);
-  return b;  // the upper end of the final bracket: f(b) >= 0
+  return solve_bracketed(f, liftoff, hi).upper;  // the upper end of the final bracket: f >= 0
 }
 
 }  // namespace apogee

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "apogee/error.hpp"
+#include "apogee/liftoff.hpp"
 
 namespace apogee {
 
@@ -23,8 +24,7 @@ std::pair<double, double> general_q_bounds(const FlightModel& model) {
 }
 
 std::pair<double, double> general_mass_flow_bounds(const FlightModel& model) {
-  const PaperModel p = model.at_launch();
-  const double liftoff = p.m_o * p.g / p.v_j;
+  const double liftoff = liftoff_mass_flow(model.at_launch());
   return {1.001 * liftoff, 1000.0 * liftoff};
 }
 

@@ -9,6 +9,7 @@
 #include "apogee/constant_q.hpp"
 #include "apogee/error.hpp"
 #include "apogee/implicit_scheme.hpp"
+#include "apogee/liftoff.hpp"
 #include "apogee/stationarity.hpp"
 
 namespace apogee {
@@ -35,11 +36,8 @@ Trajectory constant_q_implicit_trajectory(const PaperModel& model, double q, int
 
 Trajectory constant_flow_implicit_trajectory(const PaperModel& model, double mass_flow,
                                              int intervals) {
-  if (!(mass_flow * model.v_j > model.m_o * model.g)) {
-    throw PhysicsError(fmt::format(
-        "constant mass flow {} kg/s gives thrust {} N, not above the lift-off weight {} N",
-        mass_flow, mass_flow * model.v_j, model.m_o * model.g));
-  }
+  check_liftoff(mass_flow * model.v_j, model.m_o * model.g,
+                fmt::format("constant mass flow {} kg/s", mass_flow));
   return with_coast(model,
                     integrate_implicit(model, ConstantFlowProgram(model, mass_flow), intervals));
 }
@@ -86,7 +84,7 @@ std::pair<double, double> default_q_bounds(const PaperModel& model) {
 
 std::pair<double, double> default_mass_flow_bounds(const PaperModel& model,
                                                    const SolverSettings& s) {
-  const double liftoff = model.m_o * model.g / model.v_j;
+  const double liftoff = liftoff_mass_flow(model);
   const double fast = ApproximateConstantFlowBurn::mass_flow_for_burnout_velocity(
       model, 2.0 * model.ideal_delta_v(), s.correction.phi_r);
   return {liftoff * (1.0 + 1e-6), std::max(100.0 * liftoff, fast)};
@@ -148,7 +146,7 @@ ConstantFlowOptimum optimize_constant_flow(const PaperModel& model, const Solver
   out.mass_flow_lo = bounds.mass_flow_lo.value_or(lo);
   out.mass_flow_hi = bounds.mass_flow_hi.value_or(hi);
   check_bounds(out.mass_flow_lo, out.mass_flow_hi, "mass flow");
-  const double liftoff = model.m_o * model.g / model.v_j;
+  const double liftoff = liftoff_mass_flow(model);
   if (!(out.mass_flow_lo > liftoff)) {
     throw UsageError(fmt::format(
         "the lower mass-flow bound {} kg/s must exceed the lift-off flow m_o g / v_j = {} kg/s",
