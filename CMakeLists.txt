@@ -71,7 +71,12 @@ add_library(apogee_core
   src/adaptive_flight.cpp
   src/general_optimum.cpp
   src/report_general.cpp
+  src/liftoff.cpp
+  src/ascent_steppers.cpp
 )
+# odeint's stepper copies of uninitialised Eigen work vectors (src/ascent_steppers.cpp).
+set_source_files_properties(src/ascent_steppers.cpp PROPERTIES COMPILE_OPTIONS
+                            "-Wno-maybe-uninitialized;-Wno-uninitialized")
 target_include_directories(apogee_core PUBLIC include ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(apogee_core PUBLIC Eigen3::Eigen ${APOGEE_NLOPT} nlohmann_json::nlohmann_json
                                          fmt::fmt Boost::headers)

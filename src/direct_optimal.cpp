@@ -5,10 +5,13 @@
 #include <numeric>
 #include <stdexcept>
 
+#include <Eigen/Core>
 #include <fmt/format.h>
 #include <nlopt.hpp>
 
+#include "apogee/ascent_steppers.hpp"
 #include "apogee/error.hpp"
+#include "apogee/liftoff.hpp"
 #include "apogee/scalar_search.hpp"
 
 namespace apogee {
@@ -54,10 +57,6 @@ DirectProblem cops_goddard_problem() {
 
 namespace {
 
-struct State {
-  double h, v;
-};
-
 void validate(const DirectProblem& p) {
   if (!(p.m_o > p.m_r && p.m_r > 0.0 && std::isfinite(p.m_o) && std::isfinite(p.h_o))) {
     throw PhysicsError(
@@ -67,94 +66,113 @@ void validate(const DirectProblem& p) {
     throw std::invalid_argument("direct Goddard problem: every dynamics function must be set");
   }
   if (p.max_mass_flow) {
-    const double lift = *p.max_mass_flow * p.dynamics.exhaust_velocity(p.h_o);
-    const double weight = p.m_o * p.dynamics.gravity(p.h_o);
-    if (!(lift > weight)) {
-      throw PhysicsError(
-          fmt::format("maximum thrust {} is not above the lift-off weight {} (mass-flow bound {})",
-                      lift, weight, *p.max_mass_flow));
-    }
+    check_liftoff(*p.max_mass_flow * p.dynamics.exhaust_velocity(p.h_o),
+                  p.m_o * p.dynamics.gravity(p.h_o),
+                  fmt::format("the mass-flow bound {}", *p.max_mass_flow));
   }
 }
 
 }  // namespace
 
-DirectFlight fly_program(const DirectProblem& problem, const std::vector<DirectSegment>& program,
-                         const DirectSettings& settings, std::vector<GoddardSample>* samples) {
-  const AscentDynamics& d = problem.dynamics;
-  const int n_seg = std::max<int>(1, static_cast<int>(program.size()));
-  const int sub = std::max(settings.steps_per_segment,
-                           (settings.min_burn_steps + n_seg - 1) / std::max(1, n_seg));
-  DirectFlight f;
-  State s{problem.h_o, 0.0};
-  double m = problem.m_o;
-  double t = 0.0;
-  auto record = [&](GoddardPhase phase, double time, double mass, double mdot, const State& x) {
+namespace {
+
+namespace odeint = boost::numeric::odeint;
+
+// Appends the samples of a direct-method flight (nothing without a sample vector).
+struct DirectRecorder {
+  const AscentDynamics& d;
+  std::vector<GoddardSample>* samples;
+  void operator()(GoddardPhase phase, double t, const AscentState& x, double mdot) const {
     if (samples == nullptr)
       return;
     GoddardSample out;
-    out.t = time;
-    out.m = mass;
+    out.t = t;
+    out.m = x[kMass];
     out.mass_flow = mdot;
-    out.thrust = mdot * d.exhaust_velocity(x.h);
-    out.v = x.v;
-    out.h = x.h;
+    out.thrust = mdot * d.exhaust_velocity(x[kAltitude]);
+    out.v = x[kVelocity];
+    out.h = x[kAltitude];
     out.phase = phase;
     samples->push_back(out);
-  };
-  record(GoddardPhase::kBurn, 0.0, m, program.empty() ? 0.0 : program.front().mass_flow_kg_s, s);
+  }
+};
+
+// The burn: RK4 on the one equation of motion, `sub` equal steps per segment. The mass is
+// linear in t, so the integrated mass is replaced by its exact value at each segment's end.
+AscentState fly_burn(const DirectProblem& problem, const std::vector<DirectSegment>& program,
+                     int sub, const DirectRecorder& record, DirectFlight& f) {
+  AscentState x(problem.h_o, 0.0, problem.m_o);
+  double m = problem.m_o;
+  double t = 0.0;
+  record(GoddardPhase::kBurn, 0.0, x, program.empty() ? 0.0 : program.front().mass_flow_kg_s);
+  AscentRk4 rk4;
   for (const DirectSegment& seg : program) {
     const double mdot = seg.mass_flow_kg_s;
     const double dt = seg.duration_s / sub;
-    const auto rhs = [&](double mass, const State& x) -> State {
-      return {x.v, (mdot * d.exhaust_velocity(x.h) - d.drag(x.h, x.v)) / mass - d.gravity(x.h)};
-    };
+    const auto rhs = ascent_ode(problem.dynamics, [mdot](const AscentState&, const LocalConditions& c) {
+      return constant_mass_flow(mdot, c);
+    });
     for (int k = 0; k < sub; ++k) {
-      const double m1 = m - mdot * dt * k;
-      const double m2 = m1 - 0.5 * mdot * dt;
-      const double m3 = m1 - mdot * dt;
-      const State k1 = rhs(m1, s);
-      const State k2 = rhs(m2, {s.h + 0.5 * dt * k1.h, s.v + 0.5 * dt * k1.v});
-      const State k3 = rhs(m2, {s.h + 0.5 * dt * k2.h, s.v + 0.5 * dt * k2.v});
-      const State k4 = rhs(m3, {s.h + dt * k3.h, s.v + dt * k3.v});
-      s.h += dt / 6.0 * (k1.h + 2.0 * k2.h + 2.0 * k3.h + k4.h);
-      s.v += dt / 6.0 * (k1.v + 2.0 * k2.v + 2.0 * k3.v + k4.v);
-      record(GoddardPhase::kBurn, t + dt * (k + 1), m3, mdot, s);
+      rk4.do_step(rhs, x, t + dt * k, dt);
+      record(GoddardPhase::kBurn, t + dt * (k + 1), x, mdot);
     }
     m -= mdot * seg.duration_s;
+    x[kMass] = m;
     t += seg.duration_s;
     f.propellant_kg += mdot * seg.duration_s;
   }
   f.burn_time_s = t;
-  f.burnout_velocity_m_s = s.v;
-  f.burnout_altitude_m = s.h;
-  f.apogee_m = s.h;
-  if (!(s.v > 0.0)) {
-    return f;
-  }
-  // Coast in the velocity: dh/dv = v / a, dt/dv = 1 / a, a = -D/m_r - g < 0 for v >= 0, from
-  // v_r down to exactly 0, so that the apogee is a smooth function of the burnout state.
+  f.burnout_velocity_m_s = x[kVelocity];
+  f.burnout_altitude_m = x[kAltitude];
+  f.apogee_m = x[kAltitude];
+  return x;
+}
+
+// The coast in the velocity: d(h, t)/dv = (v, 1) / a with a = dv/dt of the one equation of
+// motion (no thrust, a < 0 for v >= 0), RK4 from v_r down to exactly 0 in `steps` steps, so
+// that the apogee is a smooth function of the burnout state.
+void fly_coast(const DirectProblem& problem, AscentState x, int steps,
+               const DirectRecorder& record, DirectFlight& f) {
   const double m_r = problem.m_o - f.propellant_kg;
-  const auto accel = [&](double h, double v) { return -d.drag(h, v) / m_r - d.gravity(h); };
-  const int M = std::max(2, settings.coast_steps);
-  const double dv = -s.v / M;
-  double h = s.h, tc = 0.0;
-  for (int k = 0; k < M; ++k) {
-    const double v = s.v + k * dv;
-    const double a1 = accel(h, v);
-    const double h2 = h + 0.5 * dv * v / a1;
-    const double a2 = accel(h2, v + 0.5 * dv);
-    const double h3 = h + 0.5 * dv * (v + 0.5 * dv) / a2;
-    const double a3 = accel(h3, v + 0.5 * dv);
-    const double h4 = h + dv * (v + 0.5 * dv) / a3;
-    const double a4 = accel(h4, v + dv);
-    h +=
-        dv / 6.0 * (v / a1 + 2.0 * (v + 0.5 * dv) / a2 + 2.0 * (v + 0.5 * dv) / a3 + (v + dv) / a4);
-    tc += dv / 6.0 * (1.0 / a1 + 2.0 / a2 + 2.0 / a3 + 1.0 / a4);
-    record(GoddardPhase::kCoast, t + tc, m_r, 0.0, {h, k + 1 == M ? 0.0 : v + dv});
+  x[kMass] = m_r;
+  const auto in_velocity = [&](const Eigen::Vector2d& y, Eigen::Vector2d& dydv, double v) {
+    const AscentState s(y[0], v, m_r);
+    const double a = ascent_rate(s, local_conditions(problem.dynamics, s), coasting())[kVelocity];
+    dydv = {v / a, 1.0 / a};
+  };
+  odeint::runge_kutta4<Eigen::Vector2d, double, Eigen::Vector2d, double,
+                       odeint::vector_space_algebra>
+      rk4;
+  const double v_r = x[kVelocity];
+  const double dv = -v_r / steps;
+  Eigen::Vector2d y(x[kAltitude], 0.0);  // (h, coast time)
+  for (int k = 0; k < steps; ++k) {
+    rk4.do_step(in_velocity, y, v_r + k * dv, dv);
+    x = {y[0], k + 1 == steps ? 0.0 : v_r + (k + 1) * dv, m_r};
+    record(GoddardPhase::kCoast, f.burn_time_s + y[1], x, 0.0);
   }
-  f.coast_time_s = tc;
-  f.apogee_m = h;
+  f.coast_time_s = y[1];
+  f.apogee_m = y[0];
+}
+
+}  // namespace
+
+LocalConditions local_conditions(const AscentDynamics& d, const AscentState& x) {
+  const double h = x[kAltitude];
+  return {d.exhaust_velocity(h), std::nan(""), d.drag(h, x[kVelocity]), d.gravity(h)};
+}
+
+DirectFlight fly_program(const DirectProblem& problem, const std::vector<DirectSegment>& program,
+                         const DirectSettings& settings, std::vector<GoddardSample>* samples) {
+  const int n_seg = std::max<int>(1, static_cast<int>(program.size()));
+  const int sub = std::max(settings.steps_per_segment,
+                           (settings.min_burn_steps + n_seg - 1) / std::max(1, n_seg));
+  const DirectRecorder record{problem.dynamics, samples};
+  DirectFlight f;
+  const AscentState burnout = fly_burn(problem, program, sub, record, f);
+  if (burnout[kVelocity] > 0.0) {
+    fly_coast(problem, burnout, std::max(2, settings.coast_steps), record, f);
+  }
   return f;
 }
 
@@ -175,7 +193,6 @@ std::vector<DirectSegment> goddard_warm_start(const PaperModel& model, const God
     }
     return out;
   }
-  const double c = model.v_j;
   const GoddardState& b = r.boost_end;
   // Boost: the impulse as a short segment, or the full-thrust burn.
   const double boost_time = r.max_thrust ? b.t : t_tiny;
@@ -190,7 +207,6 @@ std::vector<DirectSegment> goddard_warm_start(const PaperModel& model, const God
     out.push_back({dt, (m_prev - m_i) / dt});
     m_prev = m_i;
   }
-  (void)c;
   return out;
 }
 
@@ -227,22 +243,139 @@ struct Transcription {
     const DirectFlight f = fly_program(*problem, program(x), *settings);
     return (f.apogee_m - problem->h_o) / h_ref;
   }
+  // The objective and, with `grad`, its central finite-difference gradient.
+  double objective_and_gradient(unsigned dim, const double* xv, double* grad) {
+    const double f0 = objective(xv);
+    if (grad != nullptr) {
+      Eigen::Map<Eigen::VectorXd> g(grad, dim);
+      Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(xv, dim);
+      for (unsigned j = 0; j < dim; ++j) {
+        const double step = settings->fd_step * std::max(1.0, std::abs(xv[j]));
+        y[j] = xv[j] + step;
+        const double fp = objective(y.data());
+        y[j] = xv[j] - step;
+        const double fm = objective(y.data());
+        y[j] = xv[j];
+        g[j] = (fp - fm) / (2.0 * step);
+      }
+    }
+    return f0;
+  }
 };
+
+// m_p w_i <= mdot_max t_ref d_i, scaled by m_p: w_i - ratio d_i <= 0, ratio = mdot_max t_ref / m_p.
+struct FlowBound {
+  unsigned i, n;
+  double ratio;
+};
+
+// The warm start: the given one, or goddard_warm_start of the launch_paper_model.
+std::vector<DirectSegment> warm_program(const DirectProblem& problem,
+                                        const DirectSettings& settings,
+                                        const std::vector<DirectSegment>& warm_start) {
+  if (!warm_start.empty()) {
+    return warm_start;
+  }
+  const PaperModel local = launch_paper_model(problem);
+  std::optional<double> t_max;
+  if (problem.max_mass_flow) {
+    t_max = *problem.max_mass_flow * local.v_j;
+  }
+  return goddard_warm_start(local, solve_goddard(local, t_max), settings.segments);
+}
+
+// Start point and bounds of the scaled variables for the warm start.
+struct StartPoint {
+  std::vector<double> x, lo, hi;
+};
+StartPoint start_point(const DirectProblem& problem, const DirectSettings& settings,
+                       const std::vector<DirectSegment>& warm, double t_ref) {
+  const int n = static_cast<int>(warm.size());
+  const auto size = 2 * static_cast<std::size_t>(n);
+  StartPoint p{std::vector<double>(size), std::vector<double>(size), std::vector<double>(size)};
+  double burnt = 0.0;
+  for (const auto& s : warm)
+    burnt += s.mass_flow_kg_s * s.duration_s;
+  for (int i = 0; i < n; ++i) {
+    p.x[i] = std::max(0.0, warm[i].mass_flow_kg_s * warm[i].duration_s / burnt);
+    p.lo[i] = 0.0;
+    p.hi[i] = 1.0;
+    p.lo[n + i] = settings.min_duration;
+    p.hi[n + i] = 10.0;
+    p.x[n + i] = std::clamp(warm[i].duration_s / t_ref, p.lo[n + i], p.hi[n + i]);
+  }
+  if (problem.max_mass_flow) {
+    // Keep the start feasible: stretch a segment that exceeds the bound.
+    const double m_p = problem.m_o - problem.m_r;
+    for (int i = 0; i < n; ++i) {
+      const double need = m_p * p.x[i] / (*problem.max_mass_flow * t_ref);
+      p.x[n + i] = std::min(p.hi[n + i], std::max(p.x[n + i], need));
+    }
+  }
+  return p;
+}
+
+// The objective and the constraints of the transcription; `bounds` must outlive `opt`.
+void set_up(nlopt::opt& opt, Transcription& tr, std::vector<FlowBound>& bounds) {
+  opt.set_max_objective(
+      [](unsigned dim, const double* xv, double* grad, void* data) {
+        return static_cast<Transcription*>(data)->objective_and_gradient(dim, xv, grad);
+      },
+      &tr);
+  // sum(w) = 1 removes the scale invariance of the fractions; its Jacobian is (1..1, 0..0).
+  opt.add_equality_constraint(
+      [](unsigned dim, const double* xv, double* grad, void*) {
+        const unsigned n2 = dim / 2;
+        if (grad != nullptr) {
+          Eigen::Map<Eigen::VectorXd> g(grad, dim);
+          g.head(n2).setOnes();
+          g.tail(dim - n2).setZero();
+        }
+        double s = -1.0;
+        for (unsigned i = 0; i < n2; ++i) {
+          s += xv[i];
+        }
+        return s;
+      },
+      nullptr, 1e-14);
+  for (auto& b : bounds) {
+    opt.add_inequality_constraint(
+        [](unsigned dim, const double* xv, double* grad, void* data) {
+          const auto* bd = static_cast<const FlowBound*>(data);
+          if (grad != nullptr) {
+            Eigen::Map<Eigen::VectorXd> g(grad, dim);
+            g.setZero();
+            g[bd->i] = 1.0;
+            g[bd->n + bd->i] = -bd->ratio;
+          }
+          return xv[bd->i] - bd->ratio * xv[bd->n + bd->i];
+        },
+        &b, 1e-14);
+  }
+}
+
+// Runs the optimiser from x (updated in place); NLopt's result code, a PhysicsError passed on.
+nlopt::result run(nlopt::opt& opt, std::vector<double>& x) {
+  double best = 0.0;
+  try {
+    return opt.optimize(x, best);
+  } catch (const nlopt::roundoff_limited&) {
+    return nlopt::ROUNDOFF_LIMITED;
+  } catch (const nlopt::forced_stop&) {
+    return nlopt::FORCED_STOP;
+  } catch (const std::runtime_error& e) {
+    if (dynamic_cast<const PhysicsError*>(&e) != nullptr)
+      throw;
+    return nlopt::FAILURE;
+  }
+}
 
 }  // namespace
 
 DirectResult solve_direct(const DirectProblem& problem, const DirectSettings& settings,
                           const std::vector<DirectSegment>& warm_start) {
   validate(problem);
-  std::vector<DirectSegment> warm = warm_start;
-  if (warm.empty()) {
-    const PaperModel local = launch_paper_model(problem);
-    std::optional<double> t_max;
-    if (problem.max_mass_flow) {
-      t_max = *problem.max_mass_flow * local.v_j;
-    }
-    warm = goddard_warm_start(local, solve_goddard(local, t_max), settings.segments);
-  }
+  const std::vector<DirectSegment> warm = warm_program(problem, settings, warm_start);
   const int n = static_cast<int>(warm.size());
   const double m_p = problem.m_o - problem.m_r;
   double t_ref = 0.0;
@@ -251,109 +384,26 @@ DirectResult solve_direct(const DirectProblem& problem, const DirectSettings& se
   const DirectFlight warm_flight = fly_program(problem, warm, settings);
   Transcription tr{&problem, &settings, n,
                    m_p,      t_ref,     std::max(warm_flight.apogee_m - problem.h_o, 1e-300)};
-
-  const auto size = 2 * static_cast<std::size_t>(n);
-  std::vector<double> x(size), lo(size), hi(size);
-  double burnt = 0.0;
-  for (const auto& s : warm)
-    burnt += s.mass_flow_kg_s * s.duration_s;
-  for (int i = 0; i < n; ++i) {
-    x[i] = std::max(0.0, warm[i].mass_flow_kg_s * warm[i].duration_s / burnt);
-    lo[i] = 0.0;
-    hi[i] = 1.0;
-    lo[n + i] = settings.min_duration;
-    hi[n + i] = 10.0;
-    x[n + i] = std::clamp(warm[i].duration_s / t_ref, lo[n + i], hi[n + i]);
-  }
-  if (problem.max_mass_flow) {
-    // Keep the start feasible: stretch a segment that exceeds the bound.
-    for (int i = 0; i < n; ++i) {
-      const double need = m_p * x[i] / (*problem.max_mass_flow * t_ref);
-      x[n + i] = std::min(hi[n + i], std::max(x[n + i], need));
-    }
-  }
+  StartPoint start = start_point(problem, settings, warm, t_ref);
 
   nlopt::opt opt(nlopt::LD_SLSQP, static_cast<unsigned>(2 * n));
-  opt.set_lower_bounds(lo);
-  opt.set_upper_bounds(hi);
+  opt.set_lower_bounds(start.lo);
+  opt.set_upper_bounds(start.hi);
   opt.set_xtol_rel(settings.xtol_rel);
   opt.set_ftol_rel(settings.ftol_rel);
   opt.set_maxeval(settings.max_evaluations);
-  opt.set_max_objective(
-      [](unsigned dim, const double* xv, double* grad, void* data) {
-        auto* t = static_cast<Transcription*>(data);
-        const double f0 = t->objective(xv);
-        if (grad != nullptr) {
-          std::vector<double> y(xv, xv + dim);
-          for (unsigned j = 0; j < dim; ++j) {
-            const double step = t->settings->fd_step * std::max(1.0, std::abs(xv[j]));
-            y[j] = xv[j] + step;
-            const double fp = t->objective(y.data());
-            y[j] = xv[j] - step;
-            const double fm = t->objective(y.data());
-            y[j] = xv[j];
-            grad[j] = (fp - fm) / (2.0 * step);
-          }
-        }
-        return f0;
-      },
-      &tr);
-  // sum(w) = 1 removes the scale invariance of the fractions.
-  opt.add_equality_constraint(
-      [](unsigned dim, const double* xv, double* grad, void*) {
-        const unsigned n2 = dim / 2;
-        double s = -1.0;
-        for (unsigned i = 0; i < n2; ++i) {
-          s += xv[i];
-        }
-        if (grad != nullptr) {
-          for (unsigned j = 0; j < dim; ++j)
-            grad[j] = j < n2 ? 1.0 : 0.0;
-        }
-        return s;
-      },
-      nullptr, 1e-14);
-  struct BoundData {
-    unsigned i, n;
-    double ratio;  // mdot_max t_ref / m_p
-  };
-  std::vector<BoundData> bounds;
+  std::vector<FlowBound> bounds;
   if (problem.max_mass_flow) {
     const double ratio = *problem.max_mass_flow * t_ref / m_p;
     for (int i = 0; i < n; ++i)
       bounds.push_back({static_cast<unsigned>(i), static_cast<unsigned>(n), ratio});
-    for (auto& b : bounds) {
-      // m_p w_i <= mdot_max t_ref d_i (scaled by m_p).
-      opt.add_inequality_constraint(
-          [](unsigned dim, const double* xv, double* grad, void* data) {
-            const auto* bd = static_cast<const BoundData*>(data);
-            if (grad != nullptr) {
-              std::fill(grad, grad + dim, 0.0);
-              grad[bd->i] = 1.0;
-              grad[bd->n + bd->i] = -bd->ratio;
-            }
-            return xv[bd->i] - bd->ratio * xv[bd->n + bd->i];
-          },
-          &b, 1e-14);
-    }
   }
+  set_up(opt, tr, bounds);
+  const nlopt::result code = run(opt, start.x);
 
   DirectResult out;
   out.warm_start_apogee_m = warm_flight.apogee_m;
-  double best = 0.0;
-  nlopt::result code = nlopt::FAILURE;
-  try {
-    code = opt.optimize(x, best);
-  } catch (const nlopt::roundoff_limited&) {
-    code = nlopt::ROUNDOFF_LIMITED;
-  } catch (const nlopt::forced_stop&) {
-    code = nlopt::FORCED_STOP;
-  } catch (const std::runtime_error& e) {
-    if (dynamic_cast<const PhysicsError*>(&e) != nullptr)
-      throw;
-    code = nlopt::FAILURE;
-  }
-  out.program = tr.program(x.data());
+  out.program = tr.program(start.x.data());
   out.flight = fly_program(problem, out.program, settings);
   if (!(out.flight.apogee_m >= warm_flight.apogee_m)) {
     // Never report worse than the start (a failed or round-off-limited run).

@@ -1,5 +1,6 @@
 #include "apogee/flight_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "apogee/us1976.hpp"
@@ -15,6 +16,17 @@ double FlightModel::drag_constant(const AirState& air, double v_m_s) const {
 double FlightModel::exhaust_velocity(double h_m) const {
   return thrust->is_constant() ? thrust->exhaust_velocity(0.0)
                                : thrust->exhaust_velocity(atmosphere->at(h_m).pressure_Pa);
+}
+
+LocalConditions local_conditions(const FlightModel& f, const AscentState& x) {
+  const double h = std::clamp(x[kAltitude], f.atmosphere->min_altitude_m(),
+                              f.atmosphere->max_altitude_m());
+  const AirState air = f.atmosphere->at(h);
+  const double v = x[kVelocity];
+  const double K = f.drag_constant(air, v);
+  const double c = f.thrust->is_constant() ? f.thrust->exhaust_velocity(0.0)
+                                           : f.thrust->exhaust_velocity(air.pressure_Pa);
+  return {c, K, K * v * std::abs(v), f.gravity->at(x[kAltitude])};
 }
 
 PaperModel FlightModel::at_launch() const {

@@ -6,8 +6,10 @@
 
 #include <fmt/format.h>
 
+#include "apogee/ascent_steppers.hpp"
 #include "apogee/coast.hpp"
 #include "apogee/error.hpp"
+#include "apogee/liftoff.hpp"
 #include "apogee/scalar_search.hpp"
 
 namespace apogee {
@@ -123,27 +125,21 @@ const char* to_string(GoddardPhase p) {
 
 namespace {
 
-struct VH {
-  double v, h;
-};
-
-// Full-thrust boost: m(t) = m_o - (T/c) t exactly, RK4 on (v, h).
+// Full-thrust boost: RK4 (odeint) on the one equation of motion of the paper's model at the
+// constant thrust T. The mass is linear in t, m(t) = m_o - (T / c) t, and is set to that exact
+// value after each step.
 struct FullThrustBoost {
   const PaperModel& model;
   double T;
   double mass(double t) const { return model.m_o - T / model.v_j * t; }
-  double accel(double t, double v) const {
-    const double m = mass(t);
-    return (T - model.K * v * v - m * model.g) / m;
-  }
-  VH step(double t, VH s, double dt) const {
-    const double k1 = accel(t, s.v);
-    const double k2 = accel(t + 0.5 * dt, s.v + 0.5 * dt * k1);
-    const double k3 = accel(t + 0.5 * dt, s.v + 0.5 * dt * k2);
-    const double k4 = accel(t + dt, s.v + dt * k3);
-    const double l1 = s.v, l2 = s.v + 0.5 * dt * k1, l3 = s.v + 0.5 * dt * k2, l4 = s.v + dt * k3;
-    return {s.v + dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4),
-            s.h + dt / 6.0 * (l1 + 2.0 * l2 + 2.0 * l3 + l4)};
+  AscentState step(double t, const AscentState& s, double dt) const {
+    const auto rhs = ascent_ode(model, [thrust = T](const AscentState&, const LocalConditions& c) {
+      return constant_thrust(thrust, c);
+    });
+    AscentState out;
+    AscentRk4().do_step(rhs, s, t, out, dt);
+    out[kMass] = mass(t + dt);
+    return out;
   }
 };
 
@@ -155,10 +151,80 @@ void validate(const PaperModel& model, std::optional<double> max_thrust) {
         "{}, g {})",
         model.m_o, model.m_r, model.v_j, model.K, model.g));
   }
-  if (max_thrust && !(*max_thrust > model.m_o * model.g)) {
-    throw PhysicsError(fmt::format("maximum thrust {} N is not above the lift-off weight {} N",
-                                   *max_thrust, model.m_o * model.g));
+  if (max_thrust) {
+    check_liftoff(*max_thrust, model.m_o * model.g, "the maximum thrust");
   }
+}
+
+// Unbounded thrust: the impulse from rest. Returns false when it exhausts the propellant
+// before the surface (r is then complete), true when r.boost_end is the start of the arc.
+bool impulse_boost(const PaperModel& model, GoddardResult& r) {
+  // Impulse from rest to v_0 = c ln(m_o/m_1), landing on the surface:
+  // G(v_0) = m_o g e^{-v_0/c} - K v_0^2 (1 + v_0/c) = 0, G decreasing from m_o g > 0.
+  const double c = model.v_j;
+  const double v_ideal = c * std::log(model.m_o / model.m_r);
+  const auto G = [&](double v0) {
+    return goddard_surface_residual(model, v0, model.m_o * std::exp(-v0 / c));
+  };
+  if (model.K == 0.0 || G(v_ideal) >= 0.0) {
+    r.structure = GoddardStructure::kImpulse;
+    r.boost_end = {0.0, v_ideal, model.m_r, 0.0};
+    r.impulse_mass = model.m_o - model.m_r;
+    r.burnout = {0.0, v_ideal, 0.0};
+    r.trajectory = with_coast(model, r.burnout);
+    return false;
+  }
+  const ScalarRoot root = find_root_bracketed(G, 0.0, v_ideal);
+  if (!root.found) {
+    throw PhysicsError(fmt::format("Goddard impulse: {}", root.message));
+  }
+  // The arc starts exactly on the surface; m_1 is the surface mass at v_0, consistent with
+  // the impulse to within the root tolerance (~1e-15 relative).
+  const double v0 = root.x;
+  const double m1 = goddard_surface_mass(model, v0);
+  r.structure = GoddardStructure::kImpulseArc;
+  r.boost_end = {0.0, v0, m1, 0.0};
+  r.impulse_mass = model.m_o - m1;
+  return true;
+}
+
+// Thrust T_max from rest until the surface is met (true; r.boost_end is the start of the arc)
+// or the propellant runs out (false; r is then complete).
+bool full_thrust_boost(const PaperModel& model, double max_thrust, const GoddardSettings& settings,
+                       GoddardResult& r) {
+  const FullThrustBoost boost{model, max_thrust};
+  const double t_burn = (model.m_o - model.m_r) * model.v_j / max_thrust;
+  const int n = std::max(1, settings.boost_steps);
+  const double dt = t_burn / n;
+  AscentState s(0.0, 0.0, model.m_o);
+  double t = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double t_next = (i + 1 == n) ? t_burn : (i + 1) * dt;
+    const double h_step = t_next - t;
+    const AscentState next = boost.step(t, s, h_step);
+    if (goddard_surface_residual(model, next[kVelocity], next[kMass]) <= 0.0) {
+      const auto F = [&](double tau) {
+        const AscentState x = boost.step(t, s, tau);
+        return goddard_surface_residual(model, x[kVelocity], x[kMass]);
+      };
+      const ScalarRoot root = find_root_bracketed(F, 0.0, h_step);
+      const double tau = root.found ? root.x : h_step;
+      s = boost.step(t, s, tau);
+      t += tau;
+      const double m1 = boost.mass(t);
+      // Snap the velocity onto the surface (a ~1e-13 relative move) so the arc is exact.
+      r.structure = GoddardStructure::kFullThrustArc;
+      r.boost_end = {t, goddard_surface_velocity(model, m1), m1, s[kAltitude]};
+      return true;
+    }
+    s = next;
+    t = t_next;
+  }
+  r.structure = GoddardStructure::kFullThrust;
+  r.boost_end = {t_burn, s[kVelocity], model.m_r, s[kAltitude]};
+  r.burnout = {t_burn, s[kVelocity], s[kAltitude]};
+  r.trajectory = with_coast(model, r.burnout);
+  return false;
 }
 
 }  // namespace
@@ -166,81 +232,17 @@ void validate(const PaperModel& model, std::optional<double> max_thrust) {
 GoddardResult solve_goddard(const PaperModel& model, std::optional<double> max_thrust,
                             const GoddardSettings& settings) {
   validate(model, max_thrust);
-  const double c = model.v_j;
   GoddardResult r;
   r.max_thrust = max_thrust;
   r.settings = settings;
-  const double v_r_surface = goddard_surface_velocity(model, model.m_r);
-
-  if (!max_thrust) {
-    // Impulse from rest to v_0 = c ln(m_o/m_1), landing on the surface:
-    // G(v_0) = m_o g e^{-v_0/c} - K v_0^2 (1 + v_0/c) = 0, G decreasing from m_o g > 0.
-    const double v_ideal = c * std::log(model.m_o / model.m_r);
-    const auto G = [&](double v0) {
-      return goddard_surface_residual(model, v0, model.m_o * std::exp(-v0 / c));
-    };
-    if (model.K == 0.0 || G(v_ideal) >= 0.0) {
-      r.structure = GoddardStructure::kImpulse;
-      r.boost_end = {0.0, v_ideal, model.m_r, 0.0};
-      r.impulse_mass = model.m_o - model.m_r;
-      r.burnout = {0.0, v_ideal, 0.0};
-      r.trajectory = with_coast(model, r.burnout);
-      return r;
-    }
-    const ScalarRoot root = find_root_bracketed(G, 0.0, v_ideal);
-    if (!root.found) {
-      throw PhysicsError(fmt::format("Goddard impulse: {}", root.message));
-    }
-    // The arc starts exactly on the surface; m_1 is the surface mass at v_0, consistent with
-    // the impulse to within the root tolerance (~1e-13 relative).
-    const double v0 = root.x;
-    const double m1 = goddard_surface_mass(model, v0);
-    r.structure = GoddardStructure::kImpulseArc;
-    r.boost_end = {0.0, v0, m1, 0.0};
-    r.impulse_mass = model.m_o - m1;
-  } else {
-    const FullThrustBoost boost{model, *max_thrust};
-    const double t_burn = (model.m_o - model.m_r) * c / *max_thrust;
-    const int n = std::max(1, settings.boost_steps);
-    const double dt = t_burn / n;
-    VH s{0.0, 0.0};
-    double t = 0.0;
-    bool met = false;
-    for (int i = 0; i < n; ++i) {
-      const double t_next = (i + 1 == n) ? t_burn : (i + 1) * dt;
-      const double h_step = t_next - t;
-      const VH next = boost.step(t, s, h_step);
-      if (goddard_surface_residual(model, next.v, boost.mass(t_next)) <= 0.0) {
-        const auto F = [&](double tau) {
-          const VH x = boost.step(t, s, tau);
-          return goddard_surface_residual(model, x.v, boost.mass(t + tau));
-        };
-        const ScalarRoot root = find_root_bracketed(F, 0.0, h_step);
-        const double tau = root.found ? root.x : h_step;
-        s = boost.step(t, s, tau);
-        t += tau;
-        met = true;
-        break;
-      }
-      s = next;
-      t = t_next;
-    }
-    if (!met) {
-      r.structure = GoddardStructure::kFullThrust;
-      r.boost_end = {t_burn, s.v, model.m_r, s.h};
-      r.burnout = {t_burn, s.v, s.h};
-      r.trajectory = with_coast(model, r.burnout);
-      return r;
-    }
-    const double m1 = boost.mass(t);
-    // Snap the velocity onto the surface (a ~1e-13 relative move) so the arc is exact.
-    r.structure = GoddardStructure::kFullThrustArc;
-    r.boost_end = {t, goddard_surface_velocity(model, m1), m1, s.h};
+  const bool arc_follows = max_thrust ? full_thrust_boost(model, *max_thrust, settings, r)
+                                      : impulse_boost(model, r);
+  if (!arc_follows) {
+    return r;
   }
-
   // Singular arc from the boost end to m = m_r.
   const GoddardArc arc(model, r.boost_end.t, r.boost_end.v, r.boost_end.h);
-  const double v_r = std::min(v_r_surface, r.boost_end.v);
+  const double v_r = std::min(goddard_surface_velocity(model, model.m_r), r.boost_end.v);
   r.has_arc = true;
   r.arc_thrust_start = goddard_arc_thrust(model, r.boost_end.v);
   r.arc_thrust_end = goddard_arc_thrust(model, v_r);
@@ -254,16 +256,88 @@ GoddardResult solve_goddard(const PaperModel& model, std::optional<double> max_t
   return r;
 }
 
+namespace {
+
+// The full-thrust boost resampled at n + 1 equal times up to its end b (RK4 steps no longer
+// than the solver's).
+void sample_boost(const PaperModel& model, const GoddardResult& result, int n,
+                  std::vector<GoddardSample>& out) {
+  const double T = *result.max_thrust;
+  const double c = model.v_j;
+  const GoddardState& b = result.boost_end;
+  const FullThrustBoost boost{model, T};
+  const double t_burn = (model.m_o - model.m_r) * c / T;
+  const double dt_max = t_burn / std::max(1, result.settings.boost_steps);
+  AscentState st(0.0, 0.0, model.m_o);
+  for (int i = 0; i <= n; ++i) {
+    const double t_i = b.t * i / n;
+    if (i > 0) {
+      const double t_prev = b.t * (i - 1) / n;
+      const int sub = std::max(1, static_cast<int>(std::ceil((t_i - t_prev) / dt_max)));
+      const double h_sub = (t_i - t_prev) / sub;
+      for (int k = 0; k < sub; ++k) {
+        st = boost.step(t_prev + k * h_sub, st, h_sub);
+      }
+    }
+    GoddardSample s;
+    s.t = t_i;
+    s.m = i == n ? b.m : boost.mass(t_i);
+    s.thrust = T;
+    s.mass_flow = T / c;
+    s.v = i == n ? b.v : st[kVelocity];
+    s.h = i == n ? b.h : st[kAltitude];
+    s.phase = GoddardPhase::kBoost;
+    out.push_back(s);
+  }
+}
+
+// The singular arc at n + 1 equal times: v from t by inverting the closed form.
+void sample_arc(const PaperModel& model, const GoddardResult& result, int n,
+                std::vector<GoddardSample>& out) {
+  const GoddardState& b = result.boost_end;
+  const GoddardArc arc(model, b.t, b.v, b.h);
+  const double t_r = result.burnout.t_r;
+  for (int i = 0; i <= n; ++i) {
+    const double t_i = b.t + (t_r - b.t) * i / n;
+    const double v = i == 0 ? b.v : (i == n ? result.burnout.v_r : arc.velocity_at_time(t_i));
+    GoddardSample s;
+    s.t = t_i;
+    s.v = v;
+    s.m = i == n ? model.m_r : arc.mass_at_velocity(v);
+    s.h = i == n ? result.burnout.h_r : arc.altitude_at_velocity(v);
+    s.thrust = goddard_arc_thrust(model, v);
+    s.mass_flow = s.thrust / model.v_j;
+    s.phase = GoddardPhase::kArc;
+    out.push_back(s);
+  }
+}
+
+// The coast (Eqs. 14-16) at n equal times after burnout, the last at the apogee.
+void sample_coast(const PaperModel& model, const GoddardResult& result, int n,
+                  std::vector<GoddardSample>& out) {
+  const Coast coast(model.k_r(), model.g, result.burnout.v_r);
+  const double tau_a = coast.time_to_apogee();
+  for (int i = 1; i <= n; ++i) {
+    const double tau = tau_a * i / n;
+    GoddardSample s;
+    s.t = result.burnout.t_r + tau;
+    s.m = model.m_r;
+    s.v = i == n ? 0.0 : coast.velocity(tau);
+    s.h = result.burnout.h_r + (i == n ? coast.height() : coast.height_at(tau));
+    s.phase = GoddardPhase::kCoast;
+    out.push_back(s);
+  }
+}
+
+}  // namespace
+
 std::vector<GoddardSample> sample_goddard(const PaperModel& model, const GoddardResult& result,
                                           int points_per_phase, bool include_coast) {
   if (points_per_phase < 2) {
     throw std::invalid_argument("sample_goddard: points_per_phase must be >= 2");
   }
-  const double c = model.v_j;
   const int n = points_per_phase - 1;
   std::vector<GoddardSample> out;
-  const GoddardState& b = result.boost_end;
-
   if (!result.max_thrust) {
     GoddardSample s;
     s.t = 0.0;
@@ -272,50 +346,10 @@ std::vector<GoddardSample> sample_goddard(const PaperModel& model, const Goddard
     s.phase = GoddardPhase::kImpulse;
     out.push_back(s);
   } else {
-    const double T = *result.max_thrust;
-    const FullThrustBoost boost{model, T};
-    const double t_burn = (model.m_o - model.m_r) * c / T;
-    const double dt_max = t_burn / std::max(1, result.settings.boost_steps);
-    VH st{0.0, 0.0};
-    for (int i = 0; i <= n; ++i) {
-      const double t_i = b.t * i / n;
-      if (i > 0) {
-        const double t_prev = b.t * (i - 1) / n;
-        const int sub = std::max(1, static_cast<int>(std::ceil((t_i - t_prev) / dt_max)));
-        const double h_sub = (t_i - t_prev) / sub;
-        for (int k = 0; k < sub; ++k) {
-          st = boost.step(t_prev + k * h_sub, st, h_sub);
-        }
-      }
-      GoddardSample s;
-      s.t = t_i;
-      s.m = i == n ? b.m : boost.mass(t_i);
-      s.thrust = T;
-      s.mass_flow = T / c;
-      s.v = i == n ? b.v : st.v;
-      s.h = i == n ? b.h : st.h;
-      s.phase = GoddardPhase::kBoost;
-      out.push_back(s);
-    }
+    sample_boost(model, result, n, out);
   }
-
   if (result.has_arc) {
-    // Uniform in time along the arc: v from t by inverting the closed form.
-    const GoddardArc arc(model, b.t, b.v, b.h);
-    const double t_r = result.burnout.t_r;
-    for (int i = 0; i <= n; ++i) {
-      const double t_i = b.t + (t_r - b.t) * i / n;
-      const double v = i == 0 ? b.v : (i == n ? result.burnout.v_r : arc.velocity_at_time(t_i));
-      GoddardSample s;
-      s.t = t_i;
-      s.v = v;
-      s.m = i == n ? model.m_r : arc.mass_at_velocity(v);
-      s.h = i == n ? result.burnout.h_r : arc.altitude_at_velocity(v);
-      s.thrust = goddard_arc_thrust(model, v);
-      s.mass_flow = s.thrust / c;
-      s.phase = GoddardPhase::kArc;
-      out.push_back(s);
-    }
+    sample_arc(model, result, n, out);
   } else if (!result.max_thrust) {
     GoddardSample s;  // the state right after the pure impulse: the coast starts at t = 0
     s.t = 0.0;
@@ -324,20 +358,8 @@ std::vector<GoddardSample> sample_goddard(const PaperModel& model, const Goddard
     s.phase = GoddardPhase::kCoast;
     out.push_back(s);
   }
-
   if (include_coast) {
-    const Coast coast(model.k_r(), model.g, result.burnout.v_r);
-    const double tau_a = coast.time_to_apogee();
-    for (int i = 1; i <= n; ++i) {
-      const double tau = tau_a * i / n;
-      GoddardSample s;
-      s.t = result.burnout.t_r + tau;
-      s.m = model.m_r;
-      s.v = i == n ? 0.0 : coast.velocity(tau);
-      s.h = result.burnout.h_r + (i == n ? coast.height() : coast.height_at(tau));
-      s.phase = GoddardPhase::kCoast;
-      out.push_back(s);
-    }
+    sample_coast(model, result, n, out);
   }
   return out;
 }

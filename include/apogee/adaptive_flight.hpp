@@ -1,15 +1,16 @@
 #pragma once
 // Trajectories of a FlightModel by an adaptive integrator with error control and dense output:
 // Boost.Odeint's controlled Dormand-Prince 5(4) stepper (runge_kutta_dopri5), state (h, v, m).
-// Burnout (m = m_r) and apogee (v = 0) are located on the dense-output interpolant by TOMS 748
-// to 50 bits of the step's time interval (about 1e-15 relative), so the event error is that of
-// the interpolant, of the order of the step tolerance.
+// The right-hand side is the one equation of motion (equation_of_motion.hpp) with the
+// FlightModel's local conditions. Burnout (m = m_r) and apogee (v = 0) are located on the
+// dense-output interpolant by solve_bracketed (roots.hpp, 1.8e-15 relative in t), so the event
+// error is that of the interpolant, of the order of the step tolerance.
 
 #include <vector>
 
 #include "apogee/error.hpp"
-
 #include "apogee/flight_model.hpp"
+#include "apogee/liftoff.hpp"
 #include "apogee/optimum.hpp"
 
 namespace apogee {
@@ -33,12 +34,6 @@ struct FlightSample {
   double t_s, h_m, v_m_s, m_kg, mass_flow_kg_s, thrust_N;
 };
 
-//! The rocket cannot lift off: its thrust does not exceed its weight at launch.
-class LiftoffError : public PhysicsError {
- public:
-  using PhysicsError::PhysicsError;
-};
-
 //! Mass flow of `program` in the state (h, v, m) (kg/s).
 double program_mass_flow(const FlightModel& model, BurnProgram program, double parameter,
                          double h_m, double v_m_s, double m_kg);
@@ -46,9 +41,9 @@ double program_mass_flow(const FlightModel& model, BurnProgram program, double p
 //! Integrates the burn of `program` from rest at h = 0 until m = m_r, then the coast until
 //! v = 0. The models are evaluated at altitudes clamped into the atmosphere's range, so that the
 //! trial stages of a long step (a coast through near-vacuum) may leave it; an accepted state
-//! outside it is an error. @throw LiftoffError if the thrust does not exceed the weight at
-//! lift-off; PhysicsError if the thrust does not exceed the weight at lift-off, the rocket
-//! falls back during the burn, the state leaves the models' range, or max_steps is exceeded.
+//! outside it is an error. @throw LiftoffError (check_liftoff) if the thrust does not exceed
+//! the weight at lift-off; PhysicsError if the rocket falls back during the burn, the state
+//! leaves the models' range, or max_steps is exceeded.
 Trajectory fly_adaptive(const FlightModel& f, BurnProgram program, double parameter,
                         const AdaptiveSettings& s, std::vector<FlightSample>* samples = nullptr);
 

@@ -1,7 +1,8 @@
 #pragma once
 // A direct method for the Goddard problem with general dynamics (docs/goddard.md, "Direct
 // method"): the mass-flow program is transcribed on N segments (piecewise constant mass flow,
-// free segment durations), the flight is integrated by fixed-step RK4, and the apogee is
+// free segment durations), the flight (the one equation of motion, equation_of_motion.hpp) is
+// integrated by fixed-step RK4 (Boost.Odeint's runge_kutta4), and the apogee is
 // maximised with NLopt's LD_SLSQP (central finite-difference gradients), warm-started from the
 // bang-singular-coast structure of solve_goddard.
 //
@@ -12,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "apogee/equation_of_motion.hpp"
 #include "apogee/goddard.hpp"
 #include "apogee/paper_model.hpp"
 
@@ -27,6 +29,10 @@ struct AscentDynamics {
   //! Effective exhaust velocity c(h) (m/s), > 0: thrust = mdot c(h).
   std::function<double(double h)> exhaust_velocity;
 };
+
+//! The local conditions of the one equation of motion (equation_of_motion.hpp) at the state x:
+//! c(h), D(h, v), g(h); the drag constant is NaN (D need not be K v |v|).
+LocalConditions local_conditions(const AscentDynamics& d, const AscentState& x);
 
 //! The paper's model (Eq. 1a): D = K v |v|, constant g and c = v_j.
 AscentDynamics paper_dynamics(const PaperModel& model);

@@ -10,6 +10,7 @@
 
 #include "apogee/atmosphere.hpp"
 #include "apogee/drag.hpp"
+#include "apogee/equation_of_motion.hpp"
 #include "apogee/gravity.hpp"
 #include "apogee/paper_model.hpp"
 #include "apogee/spec.hpp"
@@ -36,6 +37,12 @@ struct FlightModel {
   //! One line per part, for the output.
   std::vector<std::string> description() const;
 };
+
+//! The local conditions of the one equation of motion (equation_of_motion.hpp) at the state x:
+//! air at the altitude clamped into the atmosphere's range (so that the trial stages of a long
+//! step may leave it; callers check accepted states), gravity at the altitude itself,
+//! D = K(h, v) v |v| with K at the local Mach number, c at the local pressure.
+LocalConditions local_conditions(const FlightModel& f, const AscentState& x);
 
 //! The models of a case, built from its spec. @throw std::invalid_argument on a bad parameter
 //! (the spec reader rejects those first, with the pointer).
