@@ -57,6 +57,8 @@ add_library(apogee_core
   src/goddard.cpp
   src/direct_optimal.cpp
   src/spec.cpp
+  src/spec_json.cpp
+  src/spec_rules.cpp
   src/json_writer.cpp
   src/input_file.cpp
   src/atomic_file.cpp

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <iterator>
 #include <limits>
 #include <sstream>
@@ -13,14 +11,21 @@
 #include "apogee/atmosphere.hpp"
 #include "apogee/drag.hpp"
 #include "apogee/error.hpp"
+#include "apogee/gravity.hpp"
 #include "apogee/input_file.hpp"
 #include "apogee/thrust.hpp"
 #include "apogee/units.hpp"
 #include "apogee/us1976.hpp"
+#include "spec_reader.hpp"
 
 namespace apogee {
 
 using nlohmann::ordered_json;
+using spec_reader::escape_token;
+using spec_reader::pointer_of;
+using spec_reader::Reader;
+using spec_reader::Shape;
+using spec_reader::show;
 
 SpecError::SpecError(std::string source, std::string pointer, std::string value, std::string rule)
     : std::runtime_error(pointer.empty()
@@ -63,46 +68,67 @@ enum class Rule {
   kLaunchAltitude,  // in [-5000, 1e6)
 };
 
+// A numeric leaf. Its default is read from the settings struct the leaf belongs to, and applies
+// when the leaf is absent and `defaulted` holds for the spec's shape.
 struct LeafDef {
   const char* section = "";  // "" for top-level keys
   const char* key = "";
   Rule rule = Rule::kPositive;
-  std::optional<double> default_value;
+  double (*default_value)() = nullptr;  // nullptr: no default (required or optional)
+  bool (*defaulted)(const Shape&) = nullptr;
 };
+
+bool always(const Shape& /*shape*/) { return true; }
+double int_default(int SolverSettings::*member) { return SolverSettings{}.*member; }
 
 // Schema order = sweep order (README "The rocket spec").
 const LeafDef kLeaves[] = {
-    {"vehicle", "dry_mass_kg", Rule::kPositive, {}},
-    {"vehicle", "mass_ratio", Rule::kGreaterThanOne, {}},
-    {"vehicle", "propellant_mass_kg", Rule::kPositive, {}},
-    {"vehicle", "diameter_m", Rule::kPositive, {}},
-    {"vehicle", "drag_coefficient", Rule::kNonNegative, {}},
-    {"engine", "jet_velocity_m_s", Rule::kPositive, {}},
-    {"engine", "chamber_temperature_K", Rule::kPositive, {}},
-    {"engine", "chamber_pressure_atm", Rule::kPositive, {}},
-    {"engine", "chamber_pressure_Pa", Rule::kPositive, {}},
-    {"engine", "gamma", Rule::kGreaterThanOne, {}},
-    {"engine", "gas_constant_J_kgK", Rule::kPositive, {}},
-    {"engine", "max_thrust_to_weight", Rule::kGreaterThanOne, {}},
-    {"atmosphere", "density_kg_m3", Rule::kPositive, {}},
-    {"atmosphere", "temperature_K", Rule::kPositive, {}},
-    {"atmosphere", "pressure_atm", Rule::kPositive, {}},
-    {"atmosphere", "pressure_Pa", Rule::kPositive, {}},
-    {"atmosphere", "gas_constant_J_kgK", Rule::kPositive, {}},
-    {"engine", "exit_pressure_atm", Rule::kPositive, {}},
-    {"engine", "exit_pressure_Pa", Rule::kPositive, {}},
-    {"atmosphere", "scale_height_m", Rule::kPositive, {}},
-    {"atmosphere", "launch_altitude_m", Rule::kLaunchAltitude, {}},
-    {"", "gravity_m_s2", Rule::kPositive, units::kStandardGravity},
-    {"gravity", "surface_m_s2", Rule::kPositive, {}},
-    {"gravity", "radius_m", Rule::kPositive, {}},
-    {"solver", "intervals", Rule::kIntervals, 100.0},
-    {"solver", "simpson_panels", Rule::kEvenPanels, 64.0},
-    {"solver", "phi_r", Rule::kFraction, 0.96},
-    {"solver", "c_a", Rule::kNonNegative, 0.25},
-    {"solver", "xtol_rel", Rule::kTolerance, 1e-9},
-    {"solver", "rtol", Rule::kOdeRtol, {}},
-    {"solver", "atol_m", Rule::kOdeAtol, {}},
+    {"vehicle", "dry_mass_kg", Rule::kPositive},
+    {"vehicle", "mass_ratio", Rule::kGreaterThanOne},
+    {"vehicle", "propellant_mass_kg", Rule::kPositive},
+    {"vehicle", "diameter_m", Rule::kPositive},
+    {"vehicle", "drag_coefficient", Rule::kNonNegative},
+    {"engine", "jet_velocity_m_s", Rule::kPositive},
+    {"engine", "chamber_temperature_K", Rule::kPositive},
+    {"engine", "chamber_pressure_atm", Rule::kPositive},
+    {"engine", "chamber_pressure_Pa", Rule::kPositive},
+    {"engine", "gamma", Rule::kGreaterThanOne, [] { return PaperDefaults{}.gamma; },
+     [](const Shape& s) { return !s.direct_jet; }},
+    {"engine", "gas_constant_J_kgK", Rule::kPositive,
+     [] { return PaperDefaults{}.jet_gas_constant_J_kgK; },
+     [](const Shape& s) { return !s.direct_jet; }},
+    {"engine", "max_thrust_to_weight", Rule::kGreaterThanOne},
+    {"atmosphere", "density_kg_m3", Rule::kPositive},
+    {"atmosphere", "temperature_K", Rule::kPositive},
+    {"atmosphere", "pressure_atm", Rule::kPositive},
+    {"atmosphere", "pressure_Pa", Rule::kPositive},
+    {"atmosphere", "gas_constant_J_kgK", Rule::kPositive,
+     [] { return PaperDefaults{}.air_gas_constant_J_kgK; },
+     [](const Shape& s) { return s.has_temperature; }},
+    {"engine", "exit_pressure_atm", Rule::kPositive},
+    {"engine", "exit_pressure_Pa", Rule::kPositive},
+    {"atmosphere", "scale_height_m", Rule::kPositive, [] { return ModelSpec{}.scale_height_m; },
+     [](const Shape& s) { return s.exponential; }},
+    {"atmosphere", "launch_altitude_m", Rule::kLaunchAltitude,
+     [] { return ModelSpec{}.launch_altitude_m; }, [](const Shape& s) { return s.us1976; }},
+    {"", "gravity_m_s2", Rule::kPositive, [] { return PaperDefaults{}.gravity_m_s2; },
+     [](const Shape& s) { return !s.gravity_section; }},
+    {"gravity", "surface_m_s2", Rule::kPositive, [] { return ModelSpec{}.surface_gravity_m_s2; },
+     [](const Shape& s) { return s.gravity_section; }},
+    {"gravity", "radius_m", Rule::kPositive, [] { return ModelSpec{}.planet_radius_m; },
+     [](const Shape& s) { return s.inverse_square; }},
+    {"solver", "intervals", Rule::kIntervals, [] { return int_default(&SolverSettings::intervals); },
+     always},
+    {"solver", "simpson_panels", Rule::kEvenPanels,
+     [] { return int_default(&SolverSettings::simpson_panels); }, always},
+    {"solver", "phi_r", Rule::kFraction, [] { return SolverSettings{}.correction.phi_r; }, always},
+    {"solver", "c_a", Rule::kNonNegative, [] { return SolverSettings{}.correction.c_a; }, always},
+    {"solver", "xtol_rel", Rule::kTolerance, [] { return SolverSettings{}.search.xtol_rel; },
+     always},
+    {"solver", "rtol", Rule::kOdeRtol, [] { return ModelSpec{}.rtol; },
+     [](const Shape& s) { return !s.paper; }},
+    {"solver", "atol_m", Rule::kOdeAtol, [] { return ModelSpec{}.atol; },
+     [](const Shape& s) { return !s.paper; }},
 };
 
 // String leaves: model names (README "Beyond constant air"); the first choice is the default.
@@ -111,42 +137,38 @@ struct TextLeafDef {
   const char* key;
   std::vector<std::string> choices;
 };
-const TextLeafDef kTextLeaves[] = {
-    {"atmosphere", "model", {"constant", "exponential", "us1976"}},
-    {"gravity", "model", {"constant", "inverse_square"}},
-};
-// Defaults of the model parameters, filled in only when their model is selected.
-constexpr double kDefaultScaleHeight_m = 7200.0;
-constexpr double kDefaultPlanetRadius_m = 6371000.0;  // mean Earth radius (IUGG)
-constexpr double kDefaultRtol = 1e-10;
-constexpr double kDefaultAtol = 1e-8;
+const TextLeafDef kAtmosphereModel{"atmosphere", "model", {"constant", "exponential", "us1976"}};
+const TextLeafDef kGravityModel{"gravity", "model", {"constant", "inverse_square"}};
+const TextLeafDef* const kTextLeaves[] = {&kAtmosphereModel, &kGravityModel};
 
 const char* const kSections[] = {"vehicle", "engine", "atmosphere", "gravity", "solver"};
 // Top-level keys that are not numeric leaves.
 const char* const kTopLevelText[] = {"description"};
 
-// A JSON-pointer reference token (RFC 6901): "~" -> "~0", "/" -> "~1".
-std::string escape_token(const std::string& key) {
-  std::string out;
-  for (char c : key) {
-    if (c == '~') {
-      out += "~0";
-    } else if (c == '/') {
-      out += "~1";
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
-
 std::string path_of(const LeafDef& d) {
   return *d.section ? fmt::format("{}.{}", d.section, d.key) : std::string(d.key);
 }
-std::string pointer_of(const std::string& path) {
-  std::string p = "/" + path;
-  std::replace(p.begin(), p.end(), '.', '/');
-  return p;
+
+bool is_section(const std::string& name) {
+  return std::find(std::begin(kSections), std::end(kSections), name) != std::end(kSections);
+}
+
+// A numeric or string leaf of the schema ("" section: a top-level key).
+bool is_leaf(const std::string& section, const std::string& key) {
+  const bool numeric = std::any_of(std::begin(kLeaves), std::end(kLeaves), [&](const LeafDef& d) {
+    return section == d.section && key == d.key;
+  });
+  return numeric || std::any_of(std::begin(kTextLeaves), std::end(kTextLeaves),
+                                [&](const TextLeafDef* d) {
+                                  return section == d->section && key == d->key;
+                                });
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string list;
+  for (const auto& n : names)
+    list += (list.empty() ? "" : ", ") + n;
+  return list;
 }
 
 const char* rule_text(Rule r) {
@@ -202,17 +224,6 @@ bool satisfies(Rule r, double x) {
   return false;
 }
 
-std::string show(const ordered_json& v) {
-  if (v.is_number_float() && !std::isfinite(v.get<double>())) {
-    return fmt::format("{}", v.get<double>());  // nlohmann would print null
-  }
-  std::string s = v.dump();
-  if (s.size() > 60) {
-    s = s.substr(0, 57) + "...";
-  }
-  return s;
-}
-
 std::string type_name(const ordered_json& v) {
   if (v.is_number())
     return "a number";
@@ -227,39 +238,10 @@ std::string type_name(const ordered_json& v) {
   return "an object";
 }
 
-std::vector<std::string> section_keys(const std::string& section) {
-  std::vector<std::string> keys;
-  for (const auto& d : kLeaves) {
-    if (section == d.section) {
-      keys.emplace_back(d.key);
-    }
-  }
-  for (const auto& d : kTextLeaves) {
-    if (section == d.section) {
-      keys.emplace_back(d.key);
-    }
-  }
-  if (section.empty()) {
-    keys.insert(keys.end(), std::begin(kSections), std::end(kSections));
-    keys.insert(keys.end(), std::begin(kTopLevelText), std::end(kTopLevelText));
-  }
-  return keys;
-}
+}  // namespace
 
-std::string unknown_key_rule(const std::string& key, const std::string& section) {
-  const auto keys = section_keys(section);
-  const std::string near = closest_name(key, keys);
-  std::string rule =
-      near.empty() ? "unknown key" : fmt::format("unknown key; did you mean \"{}\"?", near);
-  if (near.empty()) {
-    std::string list;
-    for (const auto& k : keys) {
-      list += (list.empty() ? "" : ", ") + k;
-    }
-    rule += fmt::format(" (valid keys{}: {})", section.empty() ? "" : " of " + section, list);
-  }
-  return rule;
-}
+// ---- leaf values: a number, a list or a range -------------------------------------------------
+namespace {
 
 double finite_number(const ordered_json& v, const std::string& source, const std::string& pointer) {
   if (!v.is_number()) {
@@ -273,93 +255,107 @@ double finite_number(const ordered_json& v, const std::string& source, const std
   return x;
 }
 
+std::vector<double> list_values(const ordered_json& v, const std::string& source,
+                                const std::string& pointer) {
+  if (v.empty()) {
+    throw SpecError(source, pointer, "[]", "a list of values must not be empty");
+  }
+  if (v.size() > kMaxValuesPerLeaf) {
+    throw SpecError(source, pointer, fmt::format("a list of {} values", v.size()),
+                    fmt::format("a leaf may have at most {} values", kMaxValuesPerLeaf));
+  }
+  std::vector<double> out;
+  out.reserve(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    out.push_back(finite_number(v[i], source, fmt::format("{}/{}", pointer, i)));
+  }
+  return out;
+}
+
+// Rejects keys of `object` other than `valid`, suggesting the closest ("in a range", ...).
+void check_object_keys(const ordered_json& object, const std::vector<std::string>& valid,
+                       const std::string& what, const std::string& source,
+                       const std::string& pointer) {
+  for (const auto& [k, _] : object.items()) {
+    if (std::find(valid.begin(), valid.end(), k) != valid.end())
+      continue;
+    const std::string near = closest_name(k, valid);
+    throw SpecError(source, pointer + "/" + escape_token(k), "",
+                    near.empty()
+                        ? fmt::format("unknown key {} (valid: {})", what, joined(valid))
+                        : fmt::format("unknown key {}; did you mean \"{}\"?", what, near));
+  }
+}
+
+std::vector<double> range_values(const ordered_json& v, const std::string& source,
+                                 const std::string& pointer) {
+  check_object_keys(v, {"from", "to", "step"}, "in a range", source, pointer);
+  for (const char* k : {"from", "to", "step"}) {
+    if (!v.contains(k)) {
+      throw SpecError(
+          source, pointer, show(v),
+          fmt::format("a range needs \"from\", \"to\" and \"step\"; \"{}\" is missing", k));
+    }
+  }
+  const double from = finite_number(v["from"], source, pointer + "/from");
+  const double to = finite_number(v["to"], source, pointer + "/to");
+  const double step = finite_number(v["step"], source, pointer + "/step");
+  if (const auto problem = range_problem(from, to, step)) {
+    switch (*problem) {
+      case RangeProblem::kStepNotPositive:
+        throw SpecError(source, pointer + "/step", show(v["step"]), "a range step must be > 0");
+      case RangeProblem::kToBelowFrom:
+        throw SpecError(source, pointer + "/to", show(v["to"]), "a range needs to >= from");
+      case RangeProblem::kTooManyValues:
+        throw SpecError(source, pointer, show(v),
+                        fmt::format("the range has {:.4g} values; a leaf may have at most {}",
+                                    std::floor((to - from) / step) + 1, kMaxValuesPerLeaf));
+    }
+  }
+  return expand_range(from, to, step);
+}
+
 // The values of a numeric leaf: a number, a non-empty list of numbers, or a range object.
 std::vector<double> leaf_values(const ordered_json& v, const std::string& source,
                                 const std::string& pointer) {
-  if (v.is_array()) {
-    if (v.empty()) {
-      throw SpecError(source, pointer, "[]", "a list of values must not be empty");
-    }
-    if (v.size() > kMaxValuesPerLeaf) {
-      throw SpecError(source, pointer, fmt::format("a list of {} values", v.size()),
-                      fmt::format("a leaf may have at most {} values", kMaxValuesPerLeaf));
-    }
-    std::vector<double> out;
-    out.reserve(v.size());
-    for (std::size_t i = 0; i < v.size(); ++i) {
-      out.push_back(finite_number(v[i], source, fmt::format("{}/{}", pointer, i)));
-    }
-    return out;
-  }
-  if (v.is_object()) {
-    for (const auto& [k, _] : v.items()) {
-      if (k != "from" && k != "to" && k != "step") {
-        const std::string near = closest_name(k, {"from", "to", "step"});
-        throw SpecError(source, pointer + "/" + escape_token(k), "",
-                        near.empty()
-                            ? "unknown key in a range (valid: from, to, step)"
-                            : fmt::format("unknown key in a range; did you mean \"{}\"?", near));
-      }
-    }
-    for (const char* k : {"from", "to", "step"}) {
-      if (!v.contains(k)) {
-        throw SpecError(
-            source, pointer, show(v),
-            fmt::format("a range needs \"from\", \"to\" and \"step\"; \"{}\" is missing", k));
-      }
-    }
-    const double from = finite_number(v["from"], source, pointer + "/from");
-    const double to = finite_number(v["to"], source, pointer + "/to");
-    const double step = finite_number(v["step"], source, pointer + "/step");
-    if (!(step > 0.0)) {
-      throw SpecError(source, pointer + "/step", show(v["step"]), "a range step must be > 0");
-    }
-    if (!(to >= from)) {
-      throw SpecError(source, pointer + "/to", show(v["to"]), "a range needs to >= from");
-    }
-    const double span = (to - from) / step;
-    if (!(span < static_cast<double>(kMaxValuesPerLeaf))) {
-      throw SpecError(source, pointer, show(v),
-                      fmt::format("the range has {:.4g} values; a leaf may have at most {}",
-                                  std::floor(span) + 1, kMaxValuesPerLeaf));
-    }
-    // Values from + i step (not accumulated); `to` is included when within 1e-9 steps.
-    const auto count = static_cast<std::size_t>(std::floor(span + 1e-9)) + 1;
-    std::vector<double> out(count);
-    for (std::size_t i = 0; i < count; ++i) {
-      out[i] = from + static_cast<double>(i) * step;
-    }
-    return out;
-  }
+  if (v.is_array())
+    return list_values(v, source, pointer);
+  if (v.is_object())
+    return range_values(v, source, pointer);
   return {finite_number(v, source, pointer)};
+}
+
+// ---- --set PATH=VALUE -------------------------------------------------------------------------
+
+ordered_json override_number(const std::string& s, const std::string& source,
+                             const std::string& pointer) {
+  try {
+    std::size_t used = 0;
+    const double x = std::stod(s, &used);
+    if (used == s.size()) {
+      return ordered_json(x);
+    }
+  } catch (const std::exception&) {
+  }
+  throw SpecError(source, pointer, fmt::format("\"{}\"", s), "expected a number");
+}
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> parts;
+  std::stringstream in(s);
+  std::string part;
+  while (std::getline(in, part, sep)) {
+    parts.push_back(part);
+  }
+  if (!s.empty() && s.back() == sep) {
+    parts.emplace_back();
+  }
+  return parts;
 }
 
 // A --set value: "a:b:c" is a range, "a,b,c" a list, anything else JSON (or a bare string).
 ordered_json override_value(const std::string& text, const std::string& source,
                             const std::string& pointer) {
-  auto number = [&](const std::string& s) {
-    try {
-      std::size_t used = 0;
-      const double x = std::stod(s, &used);
-      if (used == s.size()) {
-        return ordered_json(x);
-      }
-    } catch (const std::exception&) {
-    }
-    throw SpecError(source, pointer, fmt::format("\"{}\"", s), "expected a number");
-  };
-  auto split = [](const std::string& s, char sep) {
-    std::vector<std::string> parts;
-    std::stringstream in(s);
-    std::string part;
-    while (std::getline(in, part, sep)) {
-      parts.push_back(part);
-    }
-    if (!s.empty() && s.back() == sep) {
-      parts.emplace_back();
-    }
-    return parts;
-  };
   if (!text.empty() && (text.front() == '[' || text.front() == '{' || text.front() == '"')) {
     try {
       return ordered_json::parse(text);
@@ -373,14 +369,14 @@ ordered_json override_value(const std::string& text, const std::string& source,
       throw SpecError(source, pointer, fmt::format("\"{}\"", text),
                       "a range is written FROM:TO:STEP");
     }
-    return ordered_json{
-        {"from", number(parts[0])}, {"to", number(parts[1])}, {"step", number(parts[2])}};
+    return ordered_json{{"from", override_number(parts[0], source, pointer)},
+                        {"to", override_number(parts[1], source, pointer)},
+                        {"step", override_number(parts[2], source, pointer)}};
   }
   if (text.find(',') != std::string::npos) {
     ordered_json list = ordered_json::array();
-    for (const auto& p : split(text, ',')) {
-      list.push_back(number(p));
-    }
+    for (const auto& p : split(text, ','))
+      list.push_back(override_number(p, source, pointer));
     return list;
   }
   try {
@@ -392,124 +388,300 @@ ordered_json override_value(const std::string& text, const std::string& source,
   }
 }
 
-}  // namespace
+// One --set PATH=VALUE, split and its path checked against the schema.
+struct Assignment {
+  std::string where;  // "--set PATH=VALUE", the source its errors name
+  std::string path, pointer, section, key, value;
+};
 
-std::string closest_name(const std::string& name, const std::vector<std::string>& candidates) {
-  auto lower = [](std::string s) {
-    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-    return s;
-  };
-  const std::string a = lower(name);
-  std::string best;
-  std::size_t best_distance = std::string::npos;
-  for (const auto& candidate : candidates) {
-    const std::string b = lower(candidate);
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j)
-      row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-      std::size_t diagonal = row[0];
-      row[0] = i;
-      for (std::size_t j = 1; j <= b.size(); ++j) {
-        const std::size_t up = row[j];
-        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1] ? 1 : 0)});
-        diagonal = up;
-      }
-    }
-    // A prefix or suffix match (a unit suffix forgotten or wrong) also counts as close.
-    const bool affix = b.size() > 3 && a.size() > 3 &&
-                       (b.starts_with(a) || a.starts_with(b) || b.ends_with(a) || a.ends_with(b));
-    const std::size_t d = affix ? std::min<std::size_t>(row[b.size()], 1) : row[b.size()];
-    if (d < best_distance) {
-      best_distance = d;
-      best = candidate;
-    }
+Assignment parse_assignment(const std::string& assignment) {
+  Assignment a;
+  a.where = fmt::format("--set {}", assignment);
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw SpecError(a.where, "", "",
+                    "an override is written PATH=VALUE, e.g. vehicle.mass_ratio=6");
   }
-  const std::size_t limit = std::max<std::size_t>(2, name.size() / 3);
-  return best_distance <= limit ? best : std::string();
+  a.path = assignment.substr(0, eq);
+  a.pointer = pointer_of(a.path);
+  const auto dot = a.path.find('.');
+  a.section = dot == std::string::npos ? "" : a.path.substr(0, dot);
+  a.key = dot == std::string::npos ? a.path : a.path.substr(dot + 1);
+  a.value = assignment.substr(eq + 1);
+  if (!is_leaf(a.section, a.key)) {
+    std::vector<std::string> all;
+    for (const auto& d : kLeaves)
+      all.push_back(path_of(d));
+    for (const auto* d : kTextLeaves)
+      all.push_back(fmt::format("{}.{}", d->section, d->key));
+    const std::string near = closest_name(a.path, all);
+    throw SpecError(a.where, a.pointer, "",
+                    fmt::format("{}{}",
+                                a.section.empty() || is_section(a.section) ? "unknown key"
+                                                                           : "unknown section",
+                                near.empty() ? "" : fmt::format("; did you mean \"{}\"?", near)));
+  }
+  return a;
 }
 
-ordered_json parse_json_strict(const std::string& text, const std::string& source) {
-  if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
-    throw SpecError(source, "", "", "the spec is empty (expected a JSON object)");
-  }
-  // Track the path of keys to reject duplicates (nlohmann keeps the last silently) and depth.
-  struct Frame {
-    bool is_array;
-    long index;
-    std::vector<std::string> keys;
-    std::string name;  // this container's key or index in its parent
-  };
-  std::vector<Frame> stack;
-  auto pointer = [&stack](const std::string& leaf) {
-    std::string p;
-    for (std::size_t i = 1; i < stack.size(); ++i) {
-      p += "/" + escape_token(stack[i].name);
-    }
-    return p + "/" + escape_token(leaf);
-  };
-  std::string pending_key;
-  auto element_name = [&]() -> std::string {
-    if (stack.empty())
-      return "";
-    Frame& top = stack.back();
-    if (top.is_array) {
-      return std::to_string(++top.index);
-    }
-    return pending_key;
-  };
-  auto callback = [&](int depth, ordered_json::parse_event_t event, ordered_json& parsed) {
-    using E = ordered_json::parse_event_t;
-    if (depth > kMaxSpecDepth) {
-      throw SpecError(source, "", "",
-                      fmt::format("nesting deeper than {} levels is not a spec", kMaxSpecDepth));
-    }
-    switch (event) {
-      case E::object_start:
-      case E::array_start: {
-        std::string name = element_name();
-        stack.push_back({event == E::array_start, -1, {}, std::move(name)});
-        break;
+// Writes the overrides into `doc`; returns which --set gave each pointer, in order.
+std::vector<std::pair<std::string, std::string>> apply_overrides(
+    ordered_json& doc, const std::string& source, const std::vector<std::string>& overrides) {
+  std::vector<std::pair<std::string, std::string>> set_sources;
+  for (const std::string& assignment : overrides) {
+    const Assignment a = parse_assignment(assignment);
+    ordered_json value = override_value(a.value, a.where, a.pointer);
+    if (a.section.empty()) {
+      doc[a.key] = std::move(value);
+    } else {
+      if (doc.contains(a.section) && !doc[a.section].is_object()) {
+        throw SpecError(source, "/" + a.section, show(doc[a.section]),
+                        "a section must be an object");
       }
-      case E::object_end:
-      case E::array_end:
-        stack.pop_back();
-        break;
-      case E::key: {
-        pending_key = parsed.get<std::string>();
-        auto& keys = stack.back().keys;
-        if (std::find(keys.begin(), keys.end(), pending_key) != keys.end()) {
-          throw SpecError(source, pointer(pending_key), "",
-                          "duplicate key (each key may appear once in an object)");
-        }
-        keys.push_back(pending_key);
-        break;
-      }
-      case E::value:
-        if (!stack.empty() && stack.back().is_array) {
-          ++stack.back().index;
-        }
-        break;
+      doc[a.section][a.key] = std::move(value);
     }
-    return true;
-  };
-  try {
-    return ordered_json::parse(text, callback);
-  } catch (const ordered_json::parse_error& e) {
-    std::string what = e.what();
-    const auto at = what.find("parse error");
-    if (at != std::string::npos) {
-      what = what.substr(at);
-    }
-    throw SpecError(source, "", "", "invalid JSON: " + what);
-  } catch (const ordered_json::out_of_range& e) {
-    // nlohmann reports a literal beyond the range of a double (1e999) as out_of_range.406.
-    std::string what = e.what();
-    const auto at = what.find("number overflow");
-    throw SpecError(source, "", "",
-                    fmt::format("invalid JSON: {} (numbers must be finite doubles, |x| < 1.8e308)",
-                                at == std::string::npos ? what : what.substr(at)));
+    set_sources.emplace_back(a.pointer, a.where);
   }
+  return set_sources;
+}
+
+}  // namespace
+
+// ---- the document and its shape ---------------------------------------------------------------
+
+namespace spec_reader {
+
+const ordered_json* Reader::find(const std::string& path) const {
+  const auto dot = path.find('.');
+  const std::string first = path.substr(0, dot);
+  const auto it = doc.find(first);
+  if (it == doc.end())
+    return nullptr;
+  if (dot == std::string::npos)
+    return &*it;
+  const auto leaf = it->find(path.substr(dot + 1));  // end() unless *it is an object
+  return leaf == it->end() ? nullptr : &*leaf;
+}
+
+std::string Reader::source_of(const std::string& pointer) const {
+  // The last --set of a pointer wins, so search from the end.
+  // NOLINTNEXTLINE(modernize-loop-convert)
+  for (auto it = set_sources.rbegin(); it != set_sources.rend(); ++it) {
+    if (it->first == pointer)
+      return it->second;
+  }
+  return source;
+}
+
+std::string Reader::blame(const std::vector<std::string>& pointers) const {
+  for (const auto& p : pointers) {
+    std::string s = source_of(p);
+    if (s != source)
+      return s;
+  }
+  return source;
+}
+
+}  // namespace spec_reader
+
+namespace {
+
+std::vector<std::string> section_keys(const std::string& section) {
+  std::vector<std::string> keys;
+  for (const auto& d : kLeaves) {
+    if (section == d.section)
+      keys.emplace_back(d.key);
+  }
+  for (const auto* d : kTextLeaves) {
+    if (section == d->section)
+      keys.emplace_back(d->key);
+  }
+  if (section.empty()) {
+    keys.insert(keys.end(), std::begin(kSections), std::end(kSections));
+    keys.insert(keys.end(), std::begin(kTopLevelText), std::end(kTopLevelText));
+  }
+  return keys;
+}
+
+std::string unknown_key_rule(const std::string& key, const std::string& section) {
+  const auto keys = section_keys(section);
+  const std::string near = closest_name(key, keys);
+  if (!near.empty())
+    return fmt::format("unknown key; did you mean \"{}\"?", near);
+  return fmt::format("unknown key (valid keys{}: {})", section.empty() ? "" : " of " + section,
+                     joined(keys));
+}
+
+void check_section(const Reader& r, const std::string& key, const ordered_json& value) {
+  if (!value.is_object()) {
+    throw SpecError(
+        r.source, "/" + key, show(value),
+        fmt::format(
+            "a section must be an object, got {}{}", type_name(value),
+            key == "gravity" && value.is_number() ? "; did you mean \"gravity_m_s2\"?" : ""));
+  }
+  for (const auto& [k, _] : value.items()) {
+    if (!is_leaf(key, k)) {
+      const std::string at = fmt::format("/{}/{}", key, escape_token(k));
+      throw SpecError(r.source_of(at), at, "", unknown_key_rule(k, key));
+    }
+  }
+}
+
+// Structure: a JSON object of known sections and keys only, each section an object.
+void check_structure(const Reader& r) {
+  for (const auto& [key, value] : r.doc.items()) {
+    const bool section = is_section(key);
+    const bool text = std::find(std::begin(kTopLevelText), std::end(kTopLevelText), key) !=
+                      std::end(kTopLevelText);
+    if (!section && !text && !is_leaf("", key)) {
+      throw SpecError(r.source, "/" + escape_token(key), "", unknown_key_rule(key, ""));
+    }
+    if (text && !value.is_string()) {
+      throw SpecError(r.source, "/" + key, show(value), "expected a string");
+    }
+    if (section)
+      check_section(r, key, value);
+  }
+}
+
+std::string model_name(const Reader& r, const TextLeafDef& d) {
+  const std::string path = fmt::format("{}.{}", d.section, d.key);
+  const ordered_json* v = r.find(path);
+  if (v == nullptr)
+    return d.choices.front();
+  const std::string at = pointer_of(path);
+  if (!v->is_string()) {
+    throw SpecError(r.source_of(at), at, show(*v),
+                    fmt::format("expected a model name (a string), got {}", type_name(*v)));
+  }
+  std::string name = v->get<std::string>();
+  if (std::find(d.choices.begin(), d.choices.end(), name) == d.choices.end()) {
+    const std::string near = closest_name(name, d.choices);
+    throw SpecError(
+        r.source_of(at), at, show(*v),
+        fmt::format("unknown {} model{} (valid: {})", d.section,
+                    near.empty() ? "" : fmt::format("; did you mean \"{}\"?", near),
+                    joined(d.choices)));
+  }
+  return name;
+}
+
+Shape read_shape(const Reader& r) {
+  Shape s;
+  s.atmosphere_model = model_name(r, kAtmosphereModel);
+  s.gravity_model = model_name(r, kGravityModel);
+  s.us1976 = s.atmosphere_model == "us1976";
+  s.exponential = s.atmosphere_model == "exponential";
+  s.gravity_section = r.present("gravity");
+  s.inverse_square = s.gravity_model == "inverse_square";
+  const ordered_json* cd = r.find("vehicle.drag_coefficient");
+  s.cd_table = cd != nullptr && cd->is_object() && (cd->contains("mach") || cd->contains("cd"));
+  s.direct_jet = r.present("engine.jet_velocity_m_s");
+  s.has_density = r.present("atmosphere.density_kg_m3");
+  s.has_temperature = r.present("atmosphere.temperature_K");
+  const bool has_exit_pressure =
+      r.present("engine.exit_pressure_atm") || r.present("engine.exit_pressure_Pa");
+  s.paper = !s.us1976 && !s.exponential && !s.inverse_square && !has_exit_pressure && !s.cd_table;
+  return s;
+}
+
+}  // namespace
+
+// ---- leaves and defaults ----------------------------------------------------------------------
+namespace {
+
+// vehicle.drag_coefficient as a Cd(Mach) table, into models.cd_mach and models.cd_table.
+void read_cd_table(const Reader& r, ModelSpec& models) {
+  const std::string pointer = "/vehicle/drag_coefficient";
+  const ordered_json& t = *r.find("vehicle.drag_coefficient");
+  const std::string src = r.source_of(pointer);
+  check_object_keys(t, {"mach", "cd"}, "in a Cd table", src, pointer);
+  for (const char* k : {"mach", "cd"}) {
+    if (!t.contains(k) || !t[k].is_array()) {
+      throw SpecError(src, pointer + (t.contains(k) ? std::string("/") + k : ""),
+                      t.contains(k) ? show(t[k]) : show(t),
+                      fmt::format("a Cd table is {{\"mach\": [...], \"cd\": [...]}}; \"{}\" "
+                                  "must be a list of numbers",
+                                  k));
+    }
+    auto& out = std::string(k) == "mach" ? models.cd_mach : models.cd_table;
+    for (std::size_t i = 0; i < t[k].size(); ++i) {
+      out.push_back(finite_number(t[k][i], src, fmt::format("{}/{}/{}", pointer, k, i)));
+    }
+  }
+  std::size_t bad = 0;
+  bool in_mach = true;
+  if (auto problem = mach_table_problem(models.cd_mach, models.cd_table, &bad, &in_mach)) {
+    const auto& list = in_mach ? models.cd_mach : models.cd_table;
+    const bool lengths = models.cd_mach.size() != models.cd_table.size();
+    const bool row = !lengths && models.cd_mach.size() >= 2;
+    throw SpecError(src,
+                    row ? fmt::format("{}/{}/{}", pointer, in_mach ? "mach" : "cd", bad) : pointer,
+                    row ? fmt::format("{}", list[bad]) : "", *problem);
+  }
+}
+
+// A leaf given in the spec (its values checked against its rule), or defaulted, or absent.
+std::optional<Spec::Leaf> read_leaf(const Reader& r, const Shape& shape, const LeafDef& d) {
+  const std::string path = path_of(d);
+  Spec::Leaf leaf{path, pointer_of(path), "default", {}, {}};
+  const ordered_json* v = r.find(path);
+  if (v == nullptr) {
+    if (d.default_value == nullptr || !d.defaulted(shape))
+      return std::nullopt;
+    leaf.values = {d.default_value()};
+    return leaf;
+  }
+  leaf.source = r.source_of(leaf.pointer);
+  leaf.values = leaf_values(*v, leaf.source, leaf.pointer);
+  for (std::size_t i = 0; i < leaf.values.size(); ++i) {
+    if (!satisfies(d.rule, leaf.values[i])) {
+      throw SpecError(leaf.source,
+                      v->is_array() ? fmt::format("{}/{}", leaf.pointer, i) : leaf.pointer,
+                      fmt::format("{}", leaf.values[i]),
+                      fmt::format("{} {}", d.key, rule_text(d.rule)));
+    }
+  }
+  return leaf;
+}
+
+// The resolved document: every leaf with its values, defaults included.
+ordered_json resolved_document(const std::vector<Spec::Leaf>& leaves, const Reader& r,
+                               const Shape& shape, const ModelSpec& models) {
+  ordered_json resolved = ordered_json::object();
+  for (const auto& leaf : leaves) {
+    ordered_json v =
+        leaf.values.size() == 1 ? ordered_json(leaf.values[0]) : ordered_json(leaf.values);
+    const auto dot = leaf.path.find('.');
+    if (dot == std::string::npos) {
+      resolved[leaf.path] = std::move(v);
+    } else {
+      resolved[leaf.path.substr(0, dot)][leaf.path.substr(dot + 1)] = std::move(v);
+    }
+  }
+  // Model names and the Cd table, only when given or not the paper's (the paper spec's
+  // resolved document is unchanged).
+  if (r.present("atmosphere.model") || shape.atmosphere_model != "constant") {
+    resolved["atmosphere"]["model"] = shape.atmosphere_model;
+  }
+  if (shape.gravity_section) {
+    resolved["gravity"]["model"] = shape.gravity_model;
+  }
+  if (shape.cd_table) {
+    resolved["vehicle"]["drag_coefficient"] = {{"mach", models.cd_mach}, {"cd", models.cd_table}};
+  }
+  return resolved;
+}
+
+}  // namespace
+
+std::optional<double> spec_default(const std::string& path) {
+  for (const auto& d : kLeaves) {
+    if (path == path_of(d) && d.default_value != nullptr)
+      return d.default_value();
+  }
+  return std::nullopt;
 }
 
 // ---- Spec -------------------------------------------------------------------------------------
@@ -540,389 +712,37 @@ Spec Spec::paper_default(const std::vector<std::string>& overrides) {
   return from_text(paper_default_text(), "(embedded paper spec)", overrides);
 }
 
+// The reader in its steps: --set, structure, shape (models), cross-field rules, leaves and
+// defaults, the resolved document, the rules between values.
 Spec Spec::build(ordered_json doc, const std::string& source,
                  const std::vector<std::string>& overrides) {
   if (!doc.is_object()) {
     throw SpecError(source, "", show(doc),
                     fmt::format("a spec is a JSON object, got {}", type_name(doc)));
   }
-  // Which source gave each pointer: the file, or the --set that replaced it.
-  std::vector<std::pair<std::string, std::string>> set_sources;
-  for (const std::string& assignment : overrides) {
-    const std::string where = fmt::format("--set {}", assignment);
-    const auto eq = assignment.find('=');
-    if (eq == std::string::npos || eq == 0) {
-      throw SpecError(where, "", "",
-                      "an override is written PATH=VALUE, e.g. vehicle.mass_ratio=6");
-    }
-    const std::string path = assignment.substr(0, eq);
-    const std::string pointer = pointer_of(path);
-    const auto dot = path.find('.');
-    const std::string section = dot == std::string::npos ? "" : path.substr(0, dot);
-    const std::string key = dot == std::string::npos ? path : path.substr(dot + 1);
-    bool known = false;
-    for (const auto& d : kLeaves) {
-      known = known || (section == d.section && key == d.key);
-    }
-    for (const auto& d : kTextLeaves) {
-      known = known || (section == d.section && key == d.key);
-    }
-    if (!known) {
-      const bool section_known =
-          section.empty() ||
-          std::find(std::begin(kSections), std::end(kSections), section) != std::end(kSections);
-      std::vector<std::string> all;
-      for (const auto& d : kLeaves)
-        all.push_back(path_of(d));
-      for (const auto& d : kTextLeaves)
-        all.push_back(fmt::format("{}.{}", d.section, d.key));
-      const std::string near = closest_name(path, all);
-      throw SpecError(where, pointer, "",
-                      fmt::format("{}{}", section_known ? "unknown key" : "unknown section",
-                                  near.empty() ? "" : fmt::format("; did you mean \"{}\"?", near)));
-    }
-    ordered_json value = override_value(assignment.substr(eq + 1), where, pointer);
-    if (section.empty()) {
-      doc[key] = std::move(value);
-    } else {
-      if (doc.contains(section) && !doc[section].is_object()) {
-        throw SpecError(source, "/" + section, show(doc[section]), "a section must be an object");
-      }
-      doc[section][key] = std::move(value);
-    }
-    set_sources.emplace_back(pointer, where);
-  }
-  auto source_of = [&](const std::string& pointer) {
-    // The last --set of a pointer wins, so search from the end.
-    // NOLINTNEXTLINE(modernize-loop-convert)
-    for (auto it = set_sources.rbegin(); it != set_sources.rend(); ++it) {
-      if (it->first == pointer)
-        return it->second;
-    }
-    return source;
-  };
+  auto set_sources = apply_overrides(doc, source, overrides);
+  const Reader r{std::move(doc), source, std::move(set_sources)};
+  check_structure(r);
+  const Shape shape = read_shape(r);
+  spec_reader::check_cross_rules(r, shape);
 
-  // Structure: known sections and keys only.
-  for (const auto& [key, value] : doc.items()) {
-    const bool is_section =
-        std::find(std::begin(kSections), std::end(kSections), key) != std::end(kSections);
-    const bool is_text = std::find(std::begin(kTopLevelText), std::end(kTopLevelText), key) !=
-                         std::end(kTopLevelText);
-    bool is_leaf = false;
-    for (const auto& d : kLeaves)
-      is_leaf = is_leaf || (!*d.section && key == d.key);
-    if (!is_section && !is_text && !is_leaf) {
-      throw SpecError(source, "/" + escape_token(key), "", unknown_key_rule(key, ""));
-    }
-    if (is_text && !value.is_string()) {
-      throw SpecError(source, "/" + key, show(value), "expected a string");
-    }
-    if (is_section) {
-      if (!value.is_object()) {
-        throw SpecError(
-            source, "/" + key, show(value),
-            fmt::format(
-                "a section must be an object, got {}{}", type_name(value),
-                key == "gravity" && value.is_number() ? "; did you mean \"gravity_m_s2\"?" : ""));
-      }
-      for (const auto& [k, _] : value.items()) {
-        bool known = false;
-        for (const auto& d : kLeaves)
-          known = known || (key == d.section && k == d.key);
-        for (const auto& d : kTextLeaves)
-          known = known || (key == d.section && k == d.key);
-        if (!known) {
-          const std::string at = fmt::format("/{}/{}", key, escape_token(k));
-          throw SpecError(source_of(at), at, "", unknown_key_rule(k, key));
-        }
-      }
-    }
-  }
-
-  auto present = [&doc](const char* section, const char* key) {
-    if (!*section)
-      return doc.contains(key);
-    return doc.contains(section) && doc[section].contains(key);
-  };
-  // The source to blame for a conflict: the --set that wrote one of the members, if any.
-  auto conflict_source = [&](const char* section, const char* a, const char* b) {
-    const std::string sa = source_of(fmt::format("/{}/{}", section, a));
-    return sa != source ? sa : source_of(fmt::format("/{}/{}", section, b));
-  };
-  auto require_one = [&](const char* section, const char* a, const char* b) {
-    const bool has_a = present(section, a);
-    const bool has_b = present(section, b);
-    if (has_a && has_b) {
-      throw SpecError(conflict_source(section, a, b), fmt::format("/{}", section), "",
-                      fmt::format("give exactly one of \"{}\" and \"{}\", not both", a, b));
-    }
-    if (!has_a && !has_b) {
-      throw SpecError(source, fmt::format("/{}", section), "",
-                      fmt::format("missing required key: give \"{}\" or \"{}\"", a, b));
-    }
-  };
-  auto require = [&](const char* section, const char* key) {
-    if (!present(section, key)) {
-      throw SpecError(source, *section ? fmt::format("/{}", section) : "", "",
-                      fmt::format("missing required key \"{}\"", key));
-    }
-  };
-  auto forbid = [&](const char* section, const char* key, const char* because) {
-    if (present(section, key)) {
-      throw SpecError(source_of(fmt::format("/{}/{}", section, key)),
-                      fmt::format("/{}/{}", section, key), "", because);
-    }
-  };
-  auto at_most_one = [&](const char* section, const char* a, const char* b) {
-    if (present(section, a) && present(section, b)) {
-      throw SpecError(conflict_source(section, a, b), fmt::format("/{}", section), "",
-                      fmt::format("give exactly one of \"{}\" and \"{}\", not both", a, b));
-    }
-  };
-
-  // Models (README "Beyond constant air"): names validated, parameters only with their model.
-  auto text_leaf = [&](const TextLeafDef& d) -> std::string {
-    if (!present(d.section, d.key)) {
-      return d.choices.front();
-    }
-    const std::string at = fmt::format("/{}/{}", d.section, d.key);
-    const ordered_json& v = doc[d.section][d.key];
-    if (!v.is_string()) {
-      throw SpecError(source_of(at), at, show(v),
-                      fmt::format("expected a model name (a string), got {}", type_name(v)));
-    }
-    std::string name = v.get<std::string>();
-    if (std::find(d.choices.begin(), d.choices.end(), name) == d.choices.end()) {
-      const std::string near = closest_name(name, d.choices);
-      std::string list;
-      for (const auto& c : d.choices)
-        list += (list.empty() ? "" : ", ") + c;
-      throw SpecError(
-          source_of(at), at, show(v),
-          fmt::format("unknown {} model{} (valid: {})", d.section,
-                      near.empty() ? "" : fmt::format("; did you mean \"{}\"?", near), list));
-    }
-    return name;
-  };
-  const std::string atmosphere_model = text_leaf(kTextLeaves[0]);
-  const std::string gravity_model = text_leaf(kTextLeaves[1]);
-  const bool us1976 = atmosphere_model == "us1976";
-  const bool exponential = atmosphere_model == "exponential";
-  const bool gravity_section = doc.contains("gravity");
-  const bool inverse_square = gravity_model == "inverse_square";
-  if (gravity_section && doc.contains("gravity_m_s2")) {
-    const std::string sa = source_of("/gravity_m_s2");
-    throw SpecError(sa != source ? sa : source_of("/gravity/surface_m_s2"), "", "",
-                    "give exactly one of \"gravity_m_s2\" and the \"gravity\" section, not both");
-  }
-  if (!inverse_square) {
-    forbid("gravity", "radius_m", "applies only to \"model\": \"inverse_square\"");
-  }
-  if (!exponential) {
-    forbid("atmosphere", "scale_height_m", "applies only to \"model\": \"exponential\"");
-  }
-  if (!us1976) {
-    forbid("atmosphere", "launch_altitude_m",
-           "applies only to \"model\": \"us1976\" (the other atmospheres are given by their "
-           "state at the launch site)");
-  } else {
-    const char* why =
-        "the U.S. Standard Atmosphere 1976 defines the air at every altitude; remove it or "
-        "choose another atmosphere \"model\"";
-    for (const char* k :
-         {"density_kg_m3", "temperature_K", "pressure_atm", "pressure_Pa", "gas_constant_J_kgK"}) {
-      forbid("atmosphere", k, why);
-    }
-  }
-  at_most_one("engine", "exit_pressure_atm", "exit_pressure_Pa");
-  const bool has_exit_pressure =
-      present("engine", "exit_pressure_atm") || present("engine", "exit_pressure_Pa");
-  const bool cd_table = present("vehicle", "drag_coefficient") &&
-                        doc["vehicle"]["drag_coefficient"].is_object() &&
-                        (doc["vehicle"]["drag_coefficient"].contains("mach") ||
-                         doc["vehicle"]["drag_coefficient"].contains("cd"));
-  const bool paper = !us1976 && !exponential && !inverse_square && !has_exit_pressure && !cd_table;
-
-  for (const char* s : {"vehicle", "engine", "atmosphere"}) {
-    if (!doc.contains(s)) {
-      throw SpecError(source, "", "", fmt::format("missing required section \"{}\"", s));
-    }
-  }
-  require("vehicle", "dry_mass_kg");
-  require_one("vehicle", "mass_ratio", "propellant_mass_kg");
-  require("vehicle", "diameter_m");
-  require("vehicle", "drag_coefficient");
-
-  const bool direct_jet = present("engine", "jet_velocity_m_s");
-  if (direct_jet) {
-    const char* why =
-        "applies only to a jet velocity computed from the chamber state; remove it "
-        "or remove \"jet_velocity_m_s\"";
-    forbid("engine", "chamber_temperature_K", why);
-    forbid("engine", "chamber_pressure_atm", why);
-    forbid("engine", "chamber_pressure_Pa", why);
-    forbid("engine", "gamma", why);
-    forbid("engine", "gas_constant_J_kgK", why);
-    forbid("engine", "exit_pressure_atm", why);
-    forbid("engine", "exit_pressure_Pa", why);
-  } else {
-    if (!present("engine", "chamber_temperature_K")) {
-      throw SpecError(source, "/engine", "",
-                      "missing required key: give \"jet_velocity_m_s\" or the chamber state "
-                      "(\"chamber_temperature_K\" and \"chamber_pressure_atm\" or \"_Pa\")");
-    }
-    require_one("engine", "chamber_pressure_atm", "chamber_pressure_Pa");
-  }
-  at_most_one("atmosphere", "pressure_atm", "pressure_Pa");
-  const bool has_pressure =
-      present("atmosphere", "pressure_atm") || present("atmosphere", "pressure_Pa");
-  if (!us1976) {  // the standard gives the air state itself
-    require_one("atmosphere", "density_kg_m3", "temperature_K");
-  }
-  if (!us1976 && cd_table && !has_pressure) {
-    throw SpecError(source_of("/vehicle/drag_coefficient"), "/vehicle/drag_coefficient", "",
-                    "a Cd(Mach) table needs the speed of sound: give the air's pressure "
-                    "(\"atmosphere.pressure_atm\" or \"pressure_Pa\")");
-  }
-  if (us1976) {
-    // nothing more to check
-  } else if (present("atmosphere", "density_kg_m3")) {
-    forbid("atmosphere", "gas_constant_J_kgK",
-           "applies only to a density computed from temperature and pressure");
-    if (!direct_jet && !has_pressure) {
-      throw SpecError(source, "/atmosphere", "",
-                      "missing required key: the ideal expansion of the jet needs the ambient "
-                      "pressure (\"pressure_atm\" or \"pressure_Pa\")");
-    }
-  } else if (!has_pressure) {
-    throw SpecError(source, "/atmosphere", "",
-                    "missing required key: give \"pressure_atm\" or \"pressure_Pa\"");
-  }
-
-  // Leaves: values checked against their rule; defaults filled in.
   Spec spec;
   spec.source_ = source;
   for (const auto& d : kLeaves) {
-    const std::string path = path_of(d);
-    const std::string pointer = pointer_of(path);
-    Leaf leaf{path, pointer, "default", {}, {}};
-    const std::string section(d.section), key(d.key);
-    if (cd_table && path == "vehicle.drag_coefficient") {
-      spec.models_.cd_mach.clear();
-      spec.models_.cd_table.clear();
-      const ordered_json& t = doc["vehicle"]["drag_coefficient"];
-      const std::string src = source_of(pointer);
-      for (const auto& [k, _] : t.items()) {
-        if (k != "mach" && k != "cd") {
-          const std::string near = closest_name(k, {"mach", "cd"});
-          throw SpecError(src, pointer + "/" + escape_token(k), "",
-                          near.empty() ? "unknown key in a Cd table (valid: mach, cd)"
-                                       : fmt::format("unknown key in a Cd table; did you mean "
-                                                     "\"{}\"?",
-                                                     near));
-        }
-      }
-      for (const char* k : {"mach", "cd"}) {
-        if (!t.contains(k) || !t[k].is_array()) {
-          throw SpecError(src, pointer + (t.contains(k) ? std::string("/") + k : ""),
-                          t.contains(k) ? show(t[k]) : show(t),
-                          fmt::format("a Cd table is {{\"mach\": [...], \"cd\": [...]}}; \"{}\" "
-                                      "must be a list of numbers",
-                                      k));
-        }
-        auto& out = std::string(k) == "mach" ? spec.models_.cd_mach : spec.models_.cd_table;
-        for (std::size_t i = 0; i < t[k].size(); ++i) {
-          out.push_back(finite_number(t[k][i], src, fmt::format("{}/{}/{}", pointer, k, i)));
-        }
-      }
-      std::size_t bad = 0;
-      bool in_mach = true;
-      if (auto problem =
-              mach_table_problem(spec.models_.cd_mach, spec.models_.cd_table, &bad, &in_mach)) {
-        const auto& list = in_mach ? spec.models_.cd_mach : spec.models_.cd_table;
-        const bool lengths = spec.models_.cd_mach.size() != spec.models_.cd_table.size();
-        const bool row = !lengths && spec.models_.cd_mach.size() >= 2;
-        throw SpecError(
-            src, row ? fmt::format("{}/{}/{}", pointer, in_mach ? "mach" : "cd", bad) : pointer,
-            row ? fmt::format("{}", list[bad]) : "", *problem);
-      }
-      continue;
-    }
-    std::optional<double> conditional_default;
-    if (path == "atmosphere.scale_height_m" && exponential) {
-      conditional_default = kDefaultScaleHeight_m;
-    } else if (path == "atmosphere.launch_altitude_m" && us1976) {
-      conditional_default = 0.0;
-    } else if (path == "gravity.surface_m_s2" && gravity_section) {
-      conditional_default = units::kStandardGravity;
-    } else if (path == "gravity.radius_m" && inverse_square) {
-      conditional_default = kDefaultPlanetRadius_m;
-    } else if (path == "solver.rtol" && !paper) {
-      conditional_default = kDefaultRtol;
-    } else if (path == "solver.atol_m" && !paper) {
-      conditional_default = kDefaultAtol;
-    }
-    if (present(d.section, d.key)) {
-      leaf.source = source_of(pointer);
-      const ordered_json& v = *d.section ? doc[d.section][d.key] : doc[d.key];
-      leaf.values = leaf_values(v, leaf.source, pointer);
-      for (std::size_t i = 0; i < leaf.values.size(); ++i) {
-        if (!satisfies(d.rule, leaf.values[i])) {
-          throw SpecError(leaf.source, v.is_array() ? fmt::format("{}/{}", pointer, i) : pointer,
-                          fmt::format("{}", leaf.values[i]),
-                          fmt::format("{} {}", d.key, rule_text(d.rule)));
-        }
-      }
-    } else if (conditional_default) {
-      leaf.values = {*conditional_default};
-    } else if (path == "gravity_m_s2" && gravity_section) {  // NOLINT(bugprone-branch-clone)
-      continue;  // the gravity section replaces it (before the leaf's own default applies)
-    } else if (d.default_value) {
-      leaf.values = {*d.default_value};
-    } else if (std::string(d.section) == "engine" && !direct_jet &&
-               (std::string(d.key) == "gamma" || std::string(d.key) == "gas_constant_J_kgK")) {
-      leaf.values = {std::string(d.key) == "gamma" ? 1.4 : units::kAirGasConstant};
-    } else if (std::string(d.section) == "atmosphere" &&
-               std::string(d.key) == "gas_constant_J_kgK" &&
-               present("atmosphere", "temperature_K")) {
-      leaf.values = {units::kAirGasConstant};
-    } else {
-      continue;
-    }
-    if (leaf.values.size() > 1) {
-      spec.swept_.push_back(spec.leaves_.size());
-    }
-    spec.leaves_.push_back(std::move(leaf));
-  }
-  // The resolved document: every leaf with its values, defaults included.
-  ordered_json resolved = ordered_json::object();
-  for (const auto& leaf : spec.leaves_) {
-    ordered_json v =
-        leaf.values.size() == 1 ? ordered_json(leaf.values[0]) : ordered_json(leaf.values);
-    const auto dot = leaf.path.find('.');
-    if (dot == std::string::npos) {
-      resolved[leaf.path] = std::move(v);
-    } else {
-      resolved[leaf.path.substr(0, dot)][leaf.path.substr(dot + 1)] = std::move(v);
+    if (shape.cd_table && path_of(d) == "vehicle.drag_coefficient") {
+      read_cd_table(r, spec.models_);
+    } else if (auto leaf = read_leaf(r, shape, d)) {
+      if (leaf->values.size() > 1)
+        spec.swept_.push_back(spec.leaves_.size());
+      spec.leaves_.push_back(std::move(*leaf));
     }
   }
-  // Model names and the Cd table, only when given or not the paper's (the paper spec's
-  // resolved document is unchanged).
-  if (present("atmosphere", "model") || atmosphere_model != "constant") {
-    resolved["atmosphere"]["model"] = atmosphere_model;
-  }
-  if (gravity_section) {
-    resolved["gravity"]["model"] = gravity_model;
-  }
-  if (cd_table) {
-    resolved["vehicle"]["drag_coefficient"] = {{"mach", spec.models_.cd_mach},
-                                               {"cd", spec.models_.cd_table}};
-  }
-  spec.models_.atmosphere = us1976        ? AtmosphereModel::kUs1976
-                            : exponential ? AtmosphereModel::kExponential
-                                          : AtmosphereModel::kConstant;
-  spec.models_.gravity = inverse_square ? GravityModel::kInverseSquare : GravityModel::kConstant;
-  spec.resolved_ = std::move(resolved);
+  spec.models_.atmosphere = shape.us1976        ? AtmosphereModel::kUs1976
+                            : shape.exponential ? AtmosphereModel::kExponential
+                                                : AtmosphereModel::kConstant;
+  spec.models_.gravity =
+      shape.inverse_square ? GravityModel::kInverseSquare : GravityModel::kConstant;
+  spec.resolved_ = resolved_document(spec.leaves_, r, shape, spec.models_);
   spec.check_cases();
   return spec;
 }
@@ -954,6 +774,134 @@ std::vector<std::string> Spec::swept_paths() const {
   return paths;
 }
 
+void Spec::check_cases() const { spec_reader::check_case_rules(leaves_, models_); }
+
+// ---- one case ---------------------------------------------------------------------------------
+namespace {
+
+// The values of one case: each leaf's value at its pick.
+struct CaseValues {
+  const std::vector<Spec::Leaf>& leaves;
+  const std::vector<std::size_t>& pick;
+
+  std::optional<double> get(const char* path) const {
+    for (std::size_t i = 0; i < leaves.size(); ++i) {
+      if (leaves[i].path == path)
+        return leaves[i].values[pick[i]];
+    }
+    return std::nullopt;
+  }
+};
+
+std::optional<double> in_pascal(std::optional<double> atm, std::optional<double> pa) {
+  if (atm)
+    return *atm * units::kPascalPerAtmosphere;
+  return pa;
+}
+
+void read_vehicle(const CaseValues& v, CaseSpec& s) {
+  s.dry_mass_kg = *v.get("vehicle.dry_mass_kg");
+  if (auto r = v.get("vehicle.mass_ratio")) {
+    s.launch_mass_kg = s.dry_mass_kg * *r;  // Eq. 29a
+  } else {
+    s.launch_mass_kg = s.dry_mass_kg + *v.get("vehicle.propellant_mass_kg");  // Eq. 29b
+  }
+  s.diameter_m = *v.get("vehicle.diameter_m");
+  if (s.models.cd_mach.empty()) {
+    s.drag_coefficient = *v.get("vehicle.drag_coefficient");
+  } else {
+    s.drag_coefficient = MachTableDragCoefficient(s.models.cd_mach, s.models.cd_table).at(0.0);
+  }
+}
+
+// The model parameters present replace ModelSpec's defaults.
+void read_model_parameters(const CaseValues& v, ModelSpec& m) {
+  const std::pair<const char*, double*> parameters[] = {
+      {"atmosphere.scale_height_m", &m.scale_height_m},
+      {"atmosphere.launch_altitude_m", &m.launch_altitude_m},
+      {"gravity.surface_m_s2", &m.surface_gravity_m_s2},
+      {"gravity.radius_m", &m.planet_radius_m},
+      {"solver.rtol", &m.rtol},
+      {"solver.atol_m", &m.atol},
+  };
+  for (const auto& [path, member] : parameters) {
+    if (auto x = v.get(path))
+      *member = *x;
+  }
+  if (auto pe = in_pascal(v.get("engine.exit_pressure_atm"), v.get("engine.exit_pressure_Pa")))
+    m.exit_pressure_Pa = *pe;
+}
+
+// The air at launch: the standard's at the launch site (from the model flown), or as given.
+void read_air(const CaseValues& v, CaseSpec& s) {
+  if (s.models.atmosphere == AtmosphereModel::kUs1976) {
+    const AirState air = UsStandardAtmosphere1976(s.models.launch_altitude_m).at(0.0);
+    s.air_pressure_Pa = air.pressure_Pa;
+    s.air_temperature_K = air.temperature_K;
+    s.air_density_kg_m3 = air.density_kg_m3;
+    return;
+  }
+  s.air_pressure_Pa = in_pascal(v.get("atmosphere.pressure_atm"), v.get("atmosphere.pressure_Pa"));
+  if (auto rho = v.get("atmosphere.density_kg_m3")) {
+    s.air_density_kg_m3 = *rho;
+  } else {
+    s.air_temperature_K = *v.get("atmosphere.temperature_K");
+    s.air_density_kg_m3 = ideal_gas_density(*s.air_pressure_Pa, *s.air_temperature_K,
+                                            *v.get("atmosphere.gas_constant_J_kgK"));
+  }
+}
+
+// The jet velocity at launch: given, the ideal expansion to the ambient pressure, or the
+// effective exhaust velocity of the design-exit nozzle flown.
+void read_engine(const CaseValues& v, CaseSpec& s) {
+  s.max_thrust_to_weight = v.get("engine.max_thrust_to_weight");
+  if (auto vj = v.get("engine.jet_velocity_m_s")) {
+    s.jet_velocity_m_s = *vj;
+    return;
+  }
+  ChamberState ch{};
+  ch.temperature_K = *v.get("engine.chamber_temperature_K");
+  ch.pressure_Pa =
+      *in_pascal(v.get("engine.chamber_pressure_atm"), v.get("engine.chamber_pressure_Pa"));
+  ch.gamma = *v.get("engine.gamma");
+  ch.gas_constant_J_kgK = *v.get("engine.gas_constant_J_kgK");
+  s.chamber = ch;
+  if (ch.pressure_Pa > *s.air_pressure_Pa) {
+    s.jet_velocity_m_s = ideal_jet_velocity(ch, *s.air_pressure_Pa);
+  }
+  const auto& p_e = s.models.exit_pressure_Pa;
+  if (p_e && *p_e < ch.pressure_Pa) {
+    s.jet_velocity_m_s = DesignExitNozzle(ch, *p_e).exhaust_velocity(*s.air_pressure_Pa);
+  }
+}
+
+// g at launch: given, or the gravity model's at the launch site (from the model flown).
+void read_gravity(const CaseValues& v, CaseSpec& s) {
+  const ModelSpec& m = s.models;
+  if (auto g = v.get("gravity_m_s2")) {
+    s.gravity_m_s2 = *g;
+  } else if (m.gravity == GravityModel::kInverseSquare) {
+    const double z_L = m.atmosphere == AtmosphereModel::kUs1976 ? m.launch_altitude_m : 0.0;
+    // A planet no larger than the launch site's depth: the model refuses it when flown.
+    s.gravity_m_s2 = m.planet_radius_m + z_L > 0.0
+                         ? InverseSquareGravity(m.surface_gravity_m_s2, m.planet_radius_m, z_L)
+                               .at(0.0)
+                         : std::nan("");
+  } else {
+    s.gravity_m_s2 = m.surface_gravity_m_s2;
+  }
+}
+
+void read_solver(const CaseValues& v, SolverSettings& solver) {
+  solver.intervals = static_cast<int>(*v.get("solver.intervals"));
+  solver.simpson_panels = static_cast<int>(*v.get("solver.simpson_panels"));
+  solver.correction.phi_r = *v.get("solver.phi_r");
+  solver.correction.c_a = *v.get("solver.c_a");
+  solver.search.xtol_rel = *v.get("solver.xtol_rel");
+}
+
+}  // namespace
+
 Case Spec::at(std::size_t index) const {
   Case c;
   c.index = index;
@@ -968,163 +916,16 @@ Case Spec::at(std::size_t index) const {
   for (std::size_t i : swept_) {
     c.parameters.emplace_back(leaves_[i].path, leaves_[i].values[pick[i]]);
   }
-  auto get = [&](const char* path) -> std::optional<double> {
-    for (std::size_t i = 0; i < leaves_.size(); ++i) {
-      if (leaves_[i].path == path)
-        return leaves_[i].values[pick[i]];
-    }
-    return std::nullopt;
-  };
+  const CaseValues values{leaves_, pick};
   CaseSpec& s = c.spec;
-  s.dry_mass_kg = *get("vehicle.dry_mass_kg");
-  if (auto r = get("vehicle.mass_ratio")) {
-    s.launch_mass_kg = s.dry_mass_kg * *r;  // Eq. 29a
-  } else {
-    s.launch_mass_kg = s.dry_mass_kg + *get("vehicle.propellant_mass_kg");  // Eq. 29b
-  }
-  s.diameter_m = *get("vehicle.diameter_m");
-  ModelSpec& models = s.models;
-  models = models_;
-  if (models.cd_mach.empty()) {
-    s.drag_coefficient = *get("vehicle.drag_coefficient");
-  } else {
-    s.drag_coefficient = MachTableDragCoefficient(models.cd_mach, models.cd_table).at(0.0);
-  }
-  if (auto H = get("atmosphere.scale_height_m"))
-    models.scale_height_m = *H;
-  if (auto z = get("atmosphere.launch_altitude_m"))
-    models.launch_altitude_m = *z;
-  if (auto gs = get("gravity.surface_m_s2"))
-    models.surface_gravity_m_s2 = *gs;
-  if (auto R = get("gravity.radius_m"))
-    models.planet_radius_m = *R;
-  if (auto pe = get("engine.exit_pressure_atm")) {
-    models.exit_pressure_Pa = *pe * units::kPascalPerAtmosphere;
-  } else if (auto pe_Pa = get("engine.exit_pressure_Pa")) {
-    models.exit_pressure_Pa = *pe_Pa;
-  }
-  if (auto r = get("solver.rtol"))
-    models.rtol = *r;
-  if (auto a = get("solver.atol_m"))
-    models.atol = *a;
-  if (models.atmosphere == AtmosphereModel::kUs1976) {
-    const AirState air = us1976_air(models.launch_altitude_m);  // the standard at launch
-    s.air_pressure_Pa = air.pressure_Pa;
-    s.air_temperature_K = air.temperature_K;
-    s.air_density_kg_m3 = air.density_kg_m3;
-  } else if (auto p = get("atmosphere.pressure_atm")) {
-    s.air_pressure_Pa = *p * units::kPascalPerAtmosphere;
-  } else if (auto pa = get("atmosphere.pressure_Pa")) {
-    s.air_pressure_Pa = *pa;
-  }
-  if (models.atmosphere == AtmosphereModel::kUs1976) {
-    // set above
-  } else if (auto rho = get("atmosphere.density_kg_m3")) {
-    s.air_density_kg_m3 = *rho;
-  } else {
-    s.air_temperature_K = *get("atmosphere.temperature_K");
-    s.air_density_kg_m3 = ideal_gas_density(*s.air_pressure_Pa, *s.air_temperature_K,
-                                            *get("atmosphere.gas_constant_J_kgK"));
-  }
-  if (auto vj = get("engine.jet_velocity_m_s")) {
-    s.jet_velocity_m_s = *vj;
-  } else {
-    ChamberState ch{};
-    ch.temperature_K = *get("engine.chamber_temperature_K");
-    if (auto p = get("engine.chamber_pressure_atm")) {
-      ch.pressure_Pa = *p * units::kPascalPerAtmosphere;
-    } else {
-      ch.pressure_Pa = *get("engine.chamber_pressure_Pa");
-    }
-    ch.gamma = *get("engine.gamma");
-    ch.gas_constant_J_kgK = *get("engine.gas_constant_J_kgK");
-    s.chamber = ch;
-    if (ch.pressure_Pa > *s.air_pressure_Pa) {
-      s.jet_velocity_m_s = ideal_jet_velocity(ch, *s.air_pressure_Pa);
-    }
-    if (models.exit_pressure_Pa && *models.exit_pressure_Pa < ch.pressure_Pa) {
-      // effective exhaust velocity at launch, v_e + (p_e - p_a) / (rho_e v_e)
-      s.jet_velocity_m_s =
-          DesignExitNozzle(ch, *models.exit_pressure_Pa).exhaust_velocity(*s.air_pressure_Pa);
-    }
-  }
-  if (auto g = get("gravity_m_s2")) {
-    s.gravity_m_s2 = *g;
-  } else if (models.gravity == GravityModel::kInverseSquare) {
-    // g at the launch site: g_s (R / (R + z_L))^2
-    const double z_L =
-        models.atmosphere == AtmosphereModel::kUs1976 ? models.launch_altitude_m : 0.0;
-    const double x = models.planet_radius_m / (models.planet_radius_m + z_L);
-    s.gravity_m_s2 = models.surface_gravity_m_s2 * x * x;
-  } else {
-    s.gravity_m_s2 = models.surface_gravity_m_s2;
-  }
-  s.solver.intervals = static_cast<int>(*get("solver.intervals"));
-  s.solver.simpson_panels = static_cast<int>(*get("solver.simpson_panels"));
-  s.solver.correction.phi_r = *get("solver.phi_r");
-  s.solver.correction.c_a = *get("solver.c_a");
-  s.solver.search.xtol_rel = *get("solver.xtol_rel");
-  s.max_thrust_to_weight = get("engine.max_thrust_to_weight");
+  s.models = models_;
+  read_model_parameters(values, s.models);
+  read_vehicle(values, s);
+  read_air(values, s);
+  read_engine(values, s);
+  read_gravity(values, s);
+  read_solver(values, s.solver);
   return c;
-}
-
-void Spec::check_cases() const {
-  // The cases are the full cartesian product of the leaves, so a rule "a > b for every case"
-  // between two leaves holds exactly when min(a) > max(b): the check costs nothing per case.
-  auto extreme = [this](const char* path, bool want_max) -> std::optional<double> {
-    const Leaf* leaf = find(path);
-    if (leaf == nullptr)
-      return std::nullopt;
-    return want_max ? *std::max_element(leaf->values.begin(), leaf->values.end())
-                    : *std::min_element(leaf->values.begin(), leaf->values.end());
-  };
-  auto scaled = [](std::optional<double> x, double factor) -> std::optional<double> {
-    if (x)
-      return *x * factor;
-    return std::nullopt;
-  };
-  const bool atm = find("engine.chamber_pressure_atm") != nullptr;
-  const char* chamber_path = atm ? "engine.chamber_pressure_atm" : "engine.chamber_pressure_Pa";
-  const auto p_c_min =
-      scaled(extreme(chamber_path, false), atm ? units::kPascalPerAtmosphere : 1.0);
-  auto p_a_max = scaled(extreme("atmosphere.pressure_atm", true), units::kPascalPerAtmosphere);
-  if (!p_a_max)
-    p_a_max = extreme("atmosphere.pressure_Pa", true);
-  if (models_.atmosphere == AtmosphereModel::kUs1976) {
-    // The standard's pressure at the lowest launch site.
-    p_a_max = us1976_air(*extreme("atmosphere.launch_altitude_m", false)).pressure_Pa;
-  }
-  const bool exit_atm = find("engine.exit_pressure_atm") != nullptr;
-  const char* exit_path = exit_atm ? "engine.exit_pressure_atm" : "engine.exit_pressure_Pa";
-  const auto p_e_max =
-      scaled(extreme(exit_path, true), exit_atm ? units::kPascalPerAtmosphere : 1.0);
-  if (p_c_min && p_e_max && !(*p_e_max < *p_c_min)) {
-    const Leaf* leaf = find(exit_path);
-    throw SpecError(
-        leaf->source, leaf->pointer, fmt::format("{} Pa", *p_e_max),
-        fmt::format("the exit pressure must be below the chamber pressure ({} Pa){}", *p_c_min,
-                    leaf->values.size() > 1 ? " in every case of the sweep" : ""));
-  }
-  if (p_c_min && p_a_max && !(*p_c_min > *p_a_max)) {
-    const Leaf* leaf = find(chamber_path);
-    const Leaf* ambient = find("atmosphere.pressure_atm");
-    if (ambient == nullptr)
-      ambient = find("atmosphere.pressure_Pa");
-    if (ambient == nullptr)
-      ambient = find("atmosphere.launch_altitude_m");
-    const bool swept = leaf->values.size() > 1 || ambient->values.size() > 1;
-    throw SpecError(leaf->source, leaf->pointer, fmt::format("{} Pa", *p_c_min),
-                    fmt::format("the chamber pressure must exceed the ambient pressure ({} Pa){}",
-                                *p_a_max, swept ? " in every case of the sweep" : ""));
-  }
-  const auto c_a_max = extreme("solver.c_a", true);
-  const auto phi_r_min = extreme("solver.phi_r", false);
-  if (!(*c_a_max < *phi_r_min)) {
-    const Leaf* leaf = find("solver.c_a");
-    throw SpecError(
-        leaf->source, leaf->pointer, fmt::format("{}", *c_a_max),
-        fmt::format("c_a must be below phi_r = {} so that phi of Eq. 11b stays > 0", *phi_r_min));
-  }
 }
 
 }  // namespace apogee

@@ -13,6 +13,7 @@
 #include "apogee/nozzle.hpp"
 #include "apogee/optimum.hpp"
 #include "apogee/paper_model.hpp"
+#include "apogee/units.hpp"
 
 namespace apogee {
 
@@ -20,17 +21,29 @@ namespace apogee {
 enum class AtmosphereModel { kConstant, kExponential, kUs1976 };
 enum class GravityModel { kConstant, kInverseSquare };
 
+//! The models' choices and parameters. The member initializers are the spec's defaults of
+//! their leaves (the reader reads them from here; spec_default() reports them).
 struct ModelSpec {
   AtmosphereModel atmosphere = AtmosphereModel::kConstant;
-  double scale_height_m = 7200.0;  //!< exponential: H
-  double launch_altitude_m = 0.0;  //!< us1976: geometric altitude of the launch site
+  double scale_height_m = 7200.0;  //!< exponential: H (atmosphere.scale_height_m)
+  double launch_altitude_m = 0.0;  //!< us1976: launch site's geometric altitude
   GravityModel gravity = GravityModel::kConstant;
-  double surface_gravity_m_s2 = 9.80665;   //!< inverse_square: g_s
-  double planet_radius_m = 6371000.0;      //!< inverse_square: R
+  double surface_gravity_m_s2 = units::kStandardGravity;  //!< inverse_square: g_s
+  double planet_radius_m = 6371000.0;  //!< inverse_square: R, the mean Earth radius (IUGG)
   std::optional<double> exit_pressure_Pa;  //!< nozzle of fixed design exit pressure
   std::vector<double> cd_mach, cd_table;   //!< Cd(Mach) table; empty: constant Cd
-  double rtol = 1e-10;                     //!< adaptive integrator, relative tolerance
-  double atol = 1e-8;                      //!< adaptive integrator, absolute tolerance (SI state)
+  double rtol = 1e-10;  //!< adaptive integrator, relative tolerance (solver.rtol)
+  double atol = 1e-8;   //!< adaptive integrator, absolute tolerance, SI state (solver.atol_m)
+};
+
+//! The spec's defaults of the paper model's leaves that no solver or model struct holds
+//! (README "The rocket spec"); the others are SolverSettings' and ModelSpec's.
+struct PaperDefaults {
+  double gamma = 1.4;  //!< engine.gamma, with the chamber state
+  double jet_gas_constant_J_kgK = units::kAirGasConstant;  //!< engine.gas_constant_J_kgK
+  //! atmosphere.gas_constant_J_kgK, with the air's temperature
+  double air_gas_constant_J_kgK = units::kAirGasConstant;
+  double gravity_m_s2 = units::kStandardGravity;  //!< gravity_m_s2, without a gravity section
 };
 
 //! One case of a spec, in SI units, after validation.
@@ -124,8 +137,27 @@ class Spec {
   nlohmann::ordered_json resolved_;
 };
 
-//! Upper limit on the values of one list or range leaf.
+//! Upper limit on the values of one list or range: spec leaves, --set and the CLI's ranges.
 inline constexpr std::size_t kMaxValuesPerLeaf = 10'000'000;
+
+//! What makes FROM:TO:STEP no range.
+enum class RangeProblem {
+  kStepNotPositive,  //!< STEP > 0 fails
+  kToBelowFrom,      //!< TO >= FROM fails
+  kTooManyValues,    //!< (TO - FROM) / STEP < kMaxValuesPerLeaf fails
+};
+//! Why FROM:TO:STEP is not a range, or empty when it is one.
+std::optional<RangeProblem> range_problem(double from, double to, double step);
+//! The one range expander (spec ranges {"from", "to", "step"}, --set PATH=FROM:TO:STEP and the
+//! CLI's FROM:TO:STEP options): FROM + i STEP, i = 0, 1, ... (not accumulated), TO included
+//! when within 1e-9 steps; at most kMaxValuesPerLeaf values.
+//! @throw std::invalid_argument when range_problem() is not empty.
+std::vector<double> expand_range(double from, double to, double step);
+
+//! The default of a numeric leaf given by its dotted path ("solver.intervals"), read from the
+//! struct it belongs to (SolverSettings, ModelSpec, PaperDefaults); empty when the leaf has
+//! none. Some defaults apply only with their model (README "The rocket spec").
+std::optional<double> spec_default(const std::string& path);
 //! Deepest nesting a spec may have.
 inline constexpr int kMaxSpecDepth = 16;
 
