@@ -80,16 +80,11 @@ std::vector<double> parse_range(const std::string& text, const std::string& opti
   const double from = parse_number(text.substr(0, a), option, text);
   const double to = parse_number(text.substr(a + 1, b - a - 1), option, text);
   const double step = parse_number(text.substr(b + 1), option, text);
-  if (!(step > 0.0) || !(to >= from) || (to - from) / step > 1e6) {
-    throw UsageError(fmt::format("{} {}: a range needs STEP > 0, TO >= FROM and at most 1e6 values",
-                                 option, text));
+  if (range_problem(from, to, step)) {
+    throw UsageError(fmt::format("{} {}: a range needs STEP > 0, TO >= FROM and at most {} values",
+                                 option, text, kMaxValuesPerLeaf));
   }
-  std::vector<double> values;
-  const auto count = static_cast<std::size_t>(std::floor((to - from) / step + 1e-9)) + 1;
-  for (std::size_t i = 0; i < count; ++i) {
-    values.push_back(from + static_cast<double>(i) * step);
-  }
-  return values;
+  return expand_range(from, to, step);  // the spec's ranges' expander
 }
 
 void rethrow_for_case(std::size_t index) {
