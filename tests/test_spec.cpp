@@ -7,6 +7,7 @@
 #include <fstream>
 #include <functional>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -795,6 +796,73 @@ TEST(SpecSweep, ChamberPressureRuleHoldsWhenEverySweptCaseIsAboveAmbient) {
   j["engine"]["chamber_pressure_atm"] = {2, 50, 100};
   j["atmosphere"]["pressure_atm"] = {0.5, 1, 1.9};
   EXPECT_EQ(accepted(j).case_count(), 9u);
+}
+
+TEST(SpecRange, OneExpanderFromPlusIStepWithTheLeafLimit) {
+  const std::vector<double> v = expand_range(1.1, 1.3, 0.1);
+  ASSERT_EQ(v.size(), 3u);
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    EXPECT_EQ(v[i], 1.1 + static_cast<double>(i) * 0.1) << i;
+  }
+  EXPECT_EQ(expand_range(2, 2, 1), std::vector<double>{2.0});
+  EXPECT_EQ(range_problem(0, 1, 0), RangeProblem::kStepNotPositive);
+  EXPECT_EQ(range_problem(1, 0, 1), RangeProblem::kToBelowFrom);
+  const auto limit = static_cast<double>(kMaxValuesPerLeaf);
+  EXPECT_EQ(range_problem(0, limit, 1), RangeProblem::kTooManyValues);
+  EXPECT_FALSE(range_problem(0, limit - 1, 1));
+  EXPECT_THROW(expand_range(0, 1, -1), std::invalid_argument);
+}
+
+TEST(SpecRange, SpecRangesAndSetRangesAreExpandedAlike) {
+  Json j = base();
+  j["vehicle"]["mass_ratio"] = {{"from", 2}, {"to", 3}, {"step", 0.25}};
+  const Spec from_spec = accepted(j);
+  const Spec from_set = accepted(base(), {"vehicle.mass_ratio=2:3:0.25"});
+  const std::vector<double> expected = expand_range(2, 3, 0.25);
+  ASSERT_EQ(from_spec.case_count(), expected.size());
+  ASSERT_EQ(from_set.case_count(), expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_EQ(from_spec.at(i).parameters[0].second, expected[i]);
+    EXPECT_EQ(from_set.at(i).parameters[0].second, expected[i]);
+  }
+}
+
+TEST(SpecDefaults, AreReadFromTheStructsTheyBelongTo) {
+  const SolverSettings solver;
+  const ModelSpec models;
+  const PaperDefaults paper;
+  EXPECT_EQ(spec_default("solver.intervals"), solver.intervals);
+  EXPECT_EQ(spec_default("solver.simpson_panels"), solver.simpson_panels);
+  EXPECT_EQ(spec_default("solver.phi_r"), solver.correction.phi_r);
+  EXPECT_EQ(spec_default("solver.c_a"), solver.correction.c_a);
+  EXPECT_EQ(spec_default("solver.xtol_rel"), solver.search.xtol_rel);
+  EXPECT_EQ(spec_default("solver.rtol"), models.rtol);
+  EXPECT_EQ(spec_default("solver.atol_m"), models.atol);
+  EXPECT_EQ(spec_default("atmosphere.scale_height_m"), models.scale_height_m);
+  EXPECT_EQ(spec_default("atmosphere.launch_altitude_m"), models.launch_altitude_m);
+  EXPECT_EQ(spec_default("gravity.surface_m_s2"), models.surface_gravity_m_s2);
+  EXPECT_EQ(spec_default("gravity.radius_m"), models.planet_radius_m);
+  EXPECT_EQ(spec_default("engine.gamma"), paper.gamma);
+  EXPECT_EQ(spec_default("engine.gas_constant_J_kgK"), paper.jet_gas_constant_J_kgK);
+  EXPECT_EQ(spec_default("atmosphere.gas_constant_J_kgK"), paper.air_gas_constant_J_kgK);
+  EXPECT_EQ(spec_default("gravity_m_s2"), paper.gravity_m_s2);
+  EXPECT_FALSE(spec_default("vehicle.dry_mass_kg"));
+  EXPECT_FALSE(spec_default("no.such_leaf"));
+}
+
+TEST(SpecDefaults, FillTheResolvedSpecAndTheCase) {
+  Json j = base();
+  j["engine"].erase("gamma");
+  j["solver"].erase("intervals");
+  const Spec s = accepted(j);
+  const Json& r = s.resolved();
+  for (const char* key : {"intervals", "simpson_panels", "phi_r", "c_a", "xtol_rel"}) {
+    EXPECT_EQ(r["solver"][key].get<double>(), *spec_default(std::string("solver.") + key)) << key;
+  }
+  EXPECT_EQ(r["engine"]["gamma"].get<double>(), PaperDefaults{}.gamma);
+  const CaseSpec c = s.at(0).spec;
+  EXPECT_EQ(c.solver.intervals, SolverSettings{}.intervals);
+  EXPECT_EQ(c.chamber->gamma, PaperDefaults{}.gamma);
 }
 
 // ---- --set overrides ---------------------------------------------------------------------------

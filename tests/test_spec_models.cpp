@@ -215,5 +215,24 @@ TEST(SpecModels, ChamberMustExceedTheStandardsPressureAtLaunch) {
   expect_rejected(j, "/engine/chamber_pressure_Pa", "must exceed the ambient pressure");
 }
 
+TEST(SpecModels, LaunchValuesAreTheModelsAtLaunch) {
+  // Spec::at takes the launch air, g and jet velocity from the models flight_model() flies.
+  Json j = us1976_base();
+  j["atmosphere"]["launch_altitude_m"] = 1500;
+  j["engine"]["exit_pressure_atm"] = 0.5;
+  j["vehicle"]["drag_coefficient"] = {{"mach", {0, 1, 2}}, {"cd", {0.5, 0.9, 0.6}}};
+  const CaseSpec c = Spec::from_text(j.dump(), "m.json").at(0).spec;
+  const FlightModel f = flight_model(c);
+  const PaperModel launch = f.at_launch();
+  const AirState air = f.atmosphere->at(0.0);
+  EXPECT_EQ(c.air_density_kg_m3, air.density_kg_m3);
+  EXPECT_EQ(*c.air_pressure_Pa, air.pressure_Pa);
+  EXPECT_EQ(*c.air_temperature_K, air.temperature_K);
+  EXPECT_EQ(c.gravity_m_s2, launch.g);
+  EXPECT_EQ(c.jet_velocity_m_s, launch.v_j);
+  EXPECT_EQ(c.drag_coefficient, f.drag->at(0.0));
+  EXPECT_EQ(c.paper_model().K, launch.K);
+}
+
 }  // namespace
 }  // namespace apogee
