@@ -70,7 +70,8 @@ struct CaseSpec {
     return std::nullopt;
   }
   //! The models; for models other than the paper's, air_*, gravity_m_s2 and jet_velocity_m_s
-  //! hold their values at launch and drag_coefficient the Cd at Mach 0.
+  //! hold their values at launch and drag_coefficient the Cd at Mach 0, each evaluated by the
+  //! model class flight_model() flies (one derivation: FlightModel::at_launch() agrees).
   ModelSpec models;
 
   //! True when every model is the paper's (constant air, gravity, jet velocity and Cd): the
