@@ -582,22 +582,40 @@ OutputRecords read_output(const std::string& path) {
   return parse_output(read_input_file(path, "an apogee output file"), path);
 }
 
+namespace {
+// `pattern` names `key`: the same path, a path above it (followed by '.' or '['), or its last
+// component.
+bool key_matches(const std::string& key, const std::string& pattern) {
+  if (pattern.empty()) {
+    return false;
+  }
+  if (key == pattern) {
+    return true;
+  }
+  if (key.size() > pattern.size() && key.compare(0, pattern.size(), pattern) == 0 &&
+      (key[pattern.size()] == '.' || key[pattern.size()] == '[')) {
+    return true;
+  }
+  return last_component(key) == pattern;
+}
+}  // namespace
+
 bool is_ignored(const std::string& key, const CompareOptions& options) {
-  auto matches = [&](const std::string& k) {
-    if (k.empty()) {
-      return false;
-    }
-    if (key == k) {
-      return true;
-    }
-    if (key.size() > k.size() && key.compare(0, k.size(), k) == 0 &&
-        (key[k.size()] == '.' || key[k.size()] == '[')) {
-      return true;
-    }
-    return last_component(key) == k;
-  };
+  auto matches = [&](const std::string& k) { return key_matches(key, k); };
   return matches("meta.tool_version") ||
          std::any_of(options.ignore.begin(), options.ignore.end(), matches);
+}
+
+double rtol_of(const std::string& key, const CompareOptions& options) {
+  double rtol = options.rtol;
+  std::size_t longest = 0;
+  for (const auto& [pattern, tolerance] : options.field_rtol) {
+    if (pattern.size() > longest && key_matches(key, pattern)) {
+      longest = pattern.size();
+      rtol = tolerance;
+    }
+  }
+  return rtol;
 }
 
 namespace {
@@ -625,7 +643,8 @@ void compare_record(const OutputRecord& e, const OutputRecord& a, const CompareO
     using K = FieldValue::Kind;
     if (ev.kind == K::kNumber && av.kind == K::kNumber) {
       const double diff = std::fabs(av.number - ev.number);
-      if (ev.number == av.number || diff <= options.atol + options.rtol * std::fabs(ev.number)) {
+      if (ev.number == av.number ||
+          diff <= options.atol + rtol_of(key, options) * std::fabs(ev.number)) {
         continue;
       }
       const double rel = ev.number != 0.0 ? diff / std::fabs(ev.number)

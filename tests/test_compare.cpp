@@ -340,6 +340,21 @@ TEST(Compare, IgnoreMatchesFullPathPrefixOrLastComponent) {
   EXPECT_FALSE(is_ignored("series.t_s_end", ignoring({"series.t_s"})));
 }
 
+TEST(Compare, FieldToleranceLongestMatchWins) {
+  // apogee_m moved by 1e-6 relative: fails at the default rtol, passes with its own tolerance.
+  const std::string moved = replace(kJson, "\"apogee_m\": 35447.388821233704",
+                                    "\"apogee_m\": 35447.42426862254");
+  EXPECT_EQ(compare_texts(kJson, moved).differences.size(), 1u);
+  CompareOptions o;
+  o.field_rtol = {{"apogee_m", 2e-6}};
+  EXPECT_TRUE(compare_texts(kJson, moved, o).match());
+  o.field_rtol = {{"constant_q", 2e-6}, {"constant_q.apogee_m", 1e-9}};  // the longer key wins
+  EXPECT_EQ(compare_texts(kJson, moved, o).differences.size(), 1u);
+  o.field_rtol = {{"constant_q", 1e-9}, {"constant_q.apogee_m", 2e-6}};
+  EXPECT_TRUE(compare_texts(kJson, moved, o).match());
+  EXPECT_DOUBLE_EQ(rtol_of("constant_mdot.apogee_m", o), o.rtol);  // no match: the default
+}
+
 TEST(Compare, CsvAgainstJsonIsRefused) {
   EXPECT_THROW(compare_texts(kJson, kCsv), SpecError);
   EXPECT_THROW(compare_texts(kCsv, kJsonl), SpecError);

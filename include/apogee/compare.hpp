@@ -52,10 +52,15 @@ struct CompareOptions {
   //! lies below it: `constant_q.search`) or a last component (`evaluations`, `t_s` for every
   //! `series.t_s[i]`). `meta.tool_version` is always ignored.
   std::vector<std::string> ignore;
+  //! Relative tolerances of some keys (matched as `ignore`, the longest matching key winning),
+  //! replacing rtol for them: e.g. {"optimal", 1e-4}, {"optimal.apogee_m", 1e-7}.
+  std::vector<std::pair<std::string, double>> field_rtol;
 };
 
 //! True if `key` is ignored by `options` (see CompareOptions::ignore).
 bool is_ignored(const std::string& key, const CompareOptions& options);
+//! The relative tolerance of `key`: that of the longest matching field_rtol entry, else rtol.
+double rtol_of(const std::string& key, const CompareOptions& options);
 
 //! One difference. A missing or extra case has the key "(case)"; a missing or extra field or
 //! case shows "(missing)" on the side that lacks it ("(present)" for a whole case).

@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -15,12 +18,33 @@ namespace {
 struct CompareCliOptions {
   std::string expected, actual;
   CompareOptions compare;
+  std::vector<std::string> tolerances;  // --tol KEY=R
 };
 
+std::string finite_non_negative(const std::string& text);
+
+// --tol KEY=R into (KEY, R). @throw UsageError naming the option.
+std::vector<std::pair<std::string, double>> parse_tolerances(const std::vector<std::string>& t) {
+  std::vector<std::pair<std::string, double>> out;
+  for (const std::string& item : t) {
+    const auto eq = item.rfind('=');
+    const std::string key = eq == std::string::npos ? "" : item.substr(0, eq);
+    const std::string value = eq == std::string::npos ? "" : item.substr(eq + 1);
+    if (key.empty() || !finite_non_negative(value).empty()) {
+      throw UsageError(fmt::format("--tol {:.80}: expected KEY=R with R a finite number >= 0",
+                                   item));
+    }
+    out.emplace_back(key, std::stod(value));
+  }
+  return out;
+}
+
 int run_compare(const CompareCliOptions& o) {
+  CompareOptions options = o.compare;
+  options.field_rtol = parse_tolerances(o.tolerances);
   const OutputRecords expected = read_output(o.expected);
   const OutputRecords actual = read_output(o.actual);
-  const CompareResult result = compare_outputs(expected, actual, o.compare);
+  const CompareResult result = compare_outputs(expected, actual, options);
   const std::string tolerance = fmt::format("rtol {}, atol {}", o.compare.rtol, o.compare.atol);
   if (result.match()) {
     fmt::print(stderr, "apogee compare: {} fields in {} cases match ({})\n", result.fields_compared,
@@ -79,6 +103,13 @@ std::function<int()> setup_compare(CLI::App& app) {
                  "it) or a last component (evaluations); repeatable or comma-separated. "
                  "meta.tool_version is always ignored")
       ->type_name("KEY")
+      ->delimiter(',')
+      ->allow_extra_args(false);
+  app.add_option("--tol", o->tolerances,
+                 "Relative tolerance of some keys, KEY=R (KEY matched as for --ignore, the "
+                 "longest match winning; e.g. optimal=1e-4 --tol optimal.apogee_m=1e-7); "
+                 "repeatable or comma-separated")
+      ->type_name("KEY=R")
       ->delimiter(',')
       ->allow_extra_args(false);
   app.footer(
