@@ -89,7 +89,7 @@ std::vector<std::string> model_assumptions() {
       "(phi = 1) values and a_r = phi_r in Eq. 13",
       "coast: closed form Eqs. 14-16; the fall after apogee is not modelled",
       "Eq. 19 roots use the corrected derivatives (Eqs. 21, 23b, 24, 26a, 26b, 27 as in "
-      "DERIVATION.md)",
+      "docs/derivation.md section 14)",
       "apogee_error_estimate_m: Richardson estimate from N and N/2 intervals (implicit scheme) or "
       "P and P/2 panels (Simpson)",
   };

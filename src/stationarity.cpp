@@ -9,7 +9,7 @@
 namespace apogee {
 namespace {
 
-// tanh(L/2) and sech^2(L/2)/2 = 2x/(x+1)^2 (DERIVATION.md section 3), without overflow.
+// tanh(L/2) and sech^2(L/2)/2 = 2x/(x+1)^2 (docs/derivation.md §9.1), without overflow.
 struct HalfTanh {
   double tanh_half;
   double half_sech2;
@@ -37,7 +37,7 @@ ConstantQSensitivity constant_q_sensitivity(const PaperModel& model, double q, d
   const double Kq = model.K * q;
   const double denom_o = model.m_o * model.g + Kq * q;
   const double dm_dq = 2.0 * Kq * (m - model.m_o) / denom_o;  // Eq. 23c
-  // Eq. 23a-b CORRECTED (compact form of DERIVATION.md section 3, positive v_j):
+  // Eq. 23a-b CORRECTED (compact form of docs/derivation.md §9.3, positive v_j):
   // q dL/dq = -L + 4 K q v_j (m_o - m) / (m (m_o g + K q^2)).
   // The printed 23b has m g + K q^2 where m_o g + K q^2 belongs.
   const double L = burn.log_x(m);
@@ -59,7 +59,7 @@ double constant_q_burnout_velocity_derivative(const PaperModel& model, double q)
   const double Kq = model.K * q;
   const double Kq2 = Kq * q;
   // q dL_r/dq = -L_r + 4 K q g v_j (m_o - m_r) / ((m_o g + K q^2)(m_r g + K q^2)).
-  // (DERIVATION.md section 3 prints K q^2 here; one power of q, checked against finite
+  // (docs/derivation.md §9.5: the outside derivation prints K q^2 here; one power of q, checked against finite
   // differences in tests/test_stationarity.cpp.)
   const double q_dL_dq = -L_r + 4.0 * Kq * model.g * model.v_j * (model.m_o - model.m_r) /
                                     ((model.m_o * model.g + Kq2) * (model.m_r * model.g + Kq2));

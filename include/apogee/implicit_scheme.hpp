@@ -19,7 +19,7 @@ struct ImplicitSeries {
 //! Integrates Eq. 1a over the burn of `program` with N equal steps of the paper's scheme.
 //!
 //! Eq. 17a as printed writes the drag as (K/4)(v^k)^2; with v^k = (v^n + v^{n+1})/2 the
-//! consistent form is K (v^k)^2 = (K/4)(v^n + v^{n+1})^2 (DERIVATION.md section 1), which is
+//! consistent form is K (v^k)^2 = (K/4)(v^n + v^{n+1})^2 (docs/derivation.md §5), which is
 //! what Eq. 17b-d follow from and what is implemented. m^k and mdot^k are the averages of the
 //! program's values at t^n and t^{n+1}. The positive root of Eq. 17b is taken in the
 //! cancellation-free form v^{n+1} = C / (B + sqrt(B^2 + K C)). The altitude is the trapezoidal
