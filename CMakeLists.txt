@@ -22,6 +22,7 @@ find_package(CLI11 REQUIRED CONFIG)
 find_package(nlohmann_json 3.10 REQUIRED CONFIG)
 find_package(fmt REQUIRED CONFIG)
 find_package(Boost 1.74 REQUIRED CONFIG)
+include(GNUInstallDirs)
 if(TARGET NLopt::nlopt_cxx)
   set(APOGEE_NLOPT NLopt::nlopt_cxx)
 else()
@@ -44,56 +45,67 @@ endif()
 
 configure_file(include/apogee/version.hpp.in ${CMAKE_BINARY_DIR}/generated/apogee/version.hpp @ONLY)
 
-add_library(apogee_core
-  src/nozzle.cpp
-  src/atmosphere.cpp
-  src/paper_model.cpp
-  src/coast.cpp
-  src/constant_q.cpp
-  src/constant_flow.cpp
-  src/stationarity.cpp
-  src/scalar_search.cpp
-  src/optimum.cpp
-  src/goddard.cpp
-  src/direct_optimal.cpp
-  src/spec.cpp
-  src/spec_json.cpp
-  src/spec_rules.cpp
-  src/json_writer.cpp
-  src/input_file.cpp
-  src/atomic_file.cpp
-  src/report.cpp
-  src/compare.cpp
-  src/sweep.cpp
-  src/us1976.cpp
-  src/gravity.cpp
-  src/thrust.cpp
-  src/drag.cpp
-  src/flight_model.cpp
-  src/adaptive_flight.cpp
-  src/general_optimum.cpp
-  src/case_solver.cpp
-  src/paper_case.cpp
-  src/general_case.cpp
-  src/liftoff.cpp
-  src/ascent_steppers.cpp
-)
-# odeint's stepper copies of uninitialised Eigen work vectors (src/ascent_steppers.cpp).
-set_source_files_properties(src/ascent_steppers.cpp PROPERTIES COMPILE_OPTIONS
+# ---- The library in layers (README "Layout") ----------------------------------------------------
+# Bottom to top; each layer is a static library linked only to the layer below it. A layer
+# compiles against an include tree of its own: ${build}/layers/NAME/apogee/ holds links to its
+# own header folder and those of the layers below, and no others, so a header that includes
+# one of a higher layer does not compile.
+set(APOGEE_LAYERS core models paper solvers case io)
+set(previous "")
+set(below "")
+foreach(layer ${APOGEE_LAYERS})
+  set(tree ${CMAKE_BINARY_DIR}/layers/${layer})
+  file(MAKE_DIRECTORY ${tree}/apogee)
+  foreach(visible ${below} ${layer})
+    file(REMOVE ${tree}/apogee/${visible})
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/include/apogee/${visible} ${tree}/apogee/${visible}
+         SYMBOLIC)
+  endforeach()
+  file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${layer}/*.cpp)
+  add_library(apogee_${layer} STATIC ${sources})
+  target_include_directories(apogee_${layer} PUBLIC $<BUILD_INTERFACE:${tree}>
+                                                    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  if(previous)
+    target_link_libraries(apogee_${layer} PUBLIC apogee_${previous})
+  endif()
+  set_target_properties(apogee_${layer} PROPERTIES EXPORT_NAME ${layer})
+  list(APPEND below ${layer})
+  set(previous ${layer})
+endforeach()
+target_include_directories(apogee_core PUBLIC $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>)
+target_link_libraries(apogee_core PUBLIC Eigen3::Eigen ${APOGEE_NLOPT} fmt::fmt Boost::headers)
+target_link_libraries(apogee_io PUBLIC nlohmann_json::nlohmann_json)
+# odeint's stepper copies of uninitialised Eigen work vectors (src/models/ascent_steppers.cpp).
+set_source_files_properties(src/models/ascent_steppers.cpp PROPERTIES COMPILE_OPTIONS
                             "-Wno-maybe-uninitialized;-Wno-uninitialized")
-target_include_directories(apogee_core PUBLIC include ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(apogee_core PUBLIC Eigen3::Eigen ${APOGEE_NLOPT} nlohmann_json::nlohmann_json
-                                         fmt::fmt Boost::headers)
+# The whole library, apogee::apogee for consumers.
+add_library(apogee_lib INTERFACE)
+target_link_libraries(apogee_lib INTERFACE apogee_io)
+set_target_properties(apogee_lib PROPERTIES EXPORT_NAME apogee)
 
-add_executable(apogee
-  src/cli/main.cpp
-  src/cli/common.cpp
-  src/cli/simulate.cpp
-  src/cli/optimize.cpp
-  src/cli/curve.cpp
-  src/cli/compare.cpp
-)
-target_link_libraries(apogee PRIVATE apogee_core CLI11::CLI11)
+file(GLOB APOGEE_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
+add_executable(apogee ${APOGEE_CLI_SOURCES})
+target_link_libraries(apogee PRIVATE apogee_lib CLI11::CLI11)
+
+# ---- Install and the CMake package: find_package(apogee) gives apogee::apogee -----------------
+include(CMakePackageConfigHelpers)
+set(APOGEE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/apogee)
+foreach(layer ${APOGEE_LAYERS})
+  list(APPEND APOGEE_LIBRARY_TARGETS apogee_${layer})
+endforeach()
+install(TARGETS ${APOGEE_LIBRARY_TARGETS} apogee_lib EXPORT apogeeTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS apogee RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/apogee DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+install(FILES ${CMAKE_BINARY_DIR}/generated/apogee/version.hpp
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/apogee)
+install(EXPORT apogeeTargets NAMESPACE apogee:: DESTINATION ${APOGEE_CMAKE_DIR})
+configure_package_config_file(cmake/apogeeConfig.cmake.in ${CMAKE_BINARY_DIR}/apogeeConfig.cmake
+                              INSTALL_DESTINATION ${APOGEE_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/apogeeConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/apogeeConfig.cmake ${CMAKE_BINARY_DIR}/apogeeConfigVersion.cmake
+        DESTINATION ${APOGEE_CMAKE_DIR})
 
 if(APOGEE_BUILD_TESTS)
   enable_testing()

@@ -2,11 +2,11 @@
 //   scripts/bench            # builds with -DAPOGEE_BUILD_BENCH=ON and runs everything
 #include <benchmark/benchmark.h>
 
-#include "apogee/constant_flow.hpp"
-#include "apogee/implicit_scheme.hpp"
-#include "apogee/report.hpp"
-#include "apogee/spec.hpp"
-#include "apogee/sweep.hpp"
+#include "apogee/paper/constant_flow.hpp"
+#include "apogee/paper/implicit_scheme.hpp"
+#include "apogee/io/report.hpp"
+#include "apogee/io/spec.hpp"
+#include "apogee/io/sweep.hpp"
 
 namespace {
 

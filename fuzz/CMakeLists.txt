@@ -5,6 +5,6 @@ file(GLOB APOGEE_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz
 foreach(source ${APOGEE_FUZZ_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE apogee_core)
+  target_link_libraries(${name} PRIVATE apogee_lib)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
 endforeach()

@@ -19,9 +19,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "apogee/compare.hpp"
-#include "apogee/error.hpp"
-#include "apogee/json_writer.hpp"
+#include "apogee/io/compare.hpp"
+#include "apogee/core/error.hpp"
+#include "apogee/io/json_writer.hpp"
 
 namespace {
 

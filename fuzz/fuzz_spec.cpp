@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <string>
 
-#include "apogee/error.hpp"
-#include "apogee/spec.hpp"
+#include "apogee/core/error.hpp"
+#include "apogee/io/spec.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

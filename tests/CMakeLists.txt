@@ -18,7 +18,7 @@ list(JOIN APOGEE_SLOW_TESTS ":" APOGEE_SLOW_FILTER)
 # Every tests/test_*.cpp is a unit-test source of one executable.
 file(GLOB APOGEE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(apogee_tests ${APOGEE_TEST_SOURCES})
-target_link_libraries(apogee_tests PRIVATE apogee_core GTest::gtest_main)
+target_link_libraries(apogee_tests PRIVATE apogee_lib GTest::gtest_main)
 target_compile_definitions(apogee_tests PRIVATE
   APOGEE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" APOGEE_BINARY="$<TARGET_FILE:apogee>")
 add_dependencies(apogee_tests apogee)
@@ -38,3 +38,17 @@ foreach(script ${APOGEE_CLI_TESTS})
   endif()
   set_tests_properties(cli.${name} PROPERTIES SKIP_RETURN_CODE 77 LABELS "${labels}")
 endforeach()
+
+# The install and the CMake package: a consumer project built with find_package(apogee)
+# against an install into a temporary prefix (not under the sanitizers or the fuzzers, whose
+# instrumented archives need their runtime in the consumer's link too).
+if(NOT APOGEE_SANITIZE AND NOT APOGEE_FUZZ)
+  add_test(NAME package.install_and_find_package
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/test_install.sh ${PROJECT_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(package.install_and_find_package PROPERTIES LABELS package)
+endif()
+add_test(NAME package.layers
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/test_layers.sh ${PROJECT_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CXX_COMPILER})
+set_tests_properties(package.layers PROPERTIES LABELS package)

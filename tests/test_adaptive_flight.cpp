@@ -7,11 +7,11 @@
 
 #include <fmt/format.h>
 
-#include "apogee/adaptive_flight.hpp"
-#include "apogee/error.hpp"
-#include "apogee/general_optimum.hpp"
-#include "apogee/optimum.hpp"
-#include "apogee/spec.hpp"
+#include "apogee/solvers/adaptive_flight.hpp"
+#include "apogee/core/error.hpp"
+#include "apogee/case/general_optimum.hpp"
+#include "apogee/paper/optimum.hpp"
+#include "apogee/io/spec.hpp"
 
 namespace apogee {
 namespace {

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <string>
 
-#include "apogee/compare.hpp"
-#include "apogee/error.hpp"
+#include "apogee/io/compare.hpp"
+#include "apogee/core/error.hpp"
 
 namespace apogee {
 namespace {

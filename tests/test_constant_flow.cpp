@@ -9,13 +9,13 @@
 #include <iostream>
 #include <string>
 
-#include "apogee/atmosphere.hpp"
-#include "apogee/constant_flow.hpp"
-#include "apogee/error.hpp"
-#include "apogee/implicit_scheme.hpp"
-#include "apogee/nozzle.hpp"
-#include "apogee/paper_model.hpp"
-#include "apogee/units.hpp"
+#include "apogee/models/atmosphere.hpp"
+#include "apogee/paper/constant_flow.hpp"
+#include "apogee/core/error.hpp"
+#include "apogee/paper/implicit_scheme.hpp"
+#include "apogee/models/nozzle.hpp"
+#include "apogee/models/paper_model.hpp"
+#include "apogee/core/units.hpp"
 
 namespace apogee {
 namespace {

@@ -9,12 +9,12 @@
 #include <cmath>
 #include <vector>
 
-#include "apogee/atmosphere.hpp"
-#include "apogee/constant_q.hpp"
-#include "apogee/error.hpp"
-#include "apogee/nozzle.hpp"
-#include "apogee/paper_model.hpp"
-#include "apogee/units.hpp"
+#include "apogee/models/atmosphere.hpp"
+#include "apogee/paper/constant_q.hpp"
+#include "apogee/core/error.hpp"
+#include "apogee/models/nozzle.hpp"
+#include "apogee/models/paper_model.hpp"
+#include "apogee/core/units.hpp"
 
 namespace apogee {
 namespace {

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <string>
 
-#include "apogee/general_optimum.hpp"
-#include "apogee/goddard.hpp"
-#include "apogee/spec.hpp"
+#include "apogee/case/general_optimum.hpp"
+#include "apogee/paper/goddard.hpp"
+#include "apogee/io/spec.hpp"
 
 namespace apogee {
 namespace {

@@ -8,11 +8,11 @@
 
 #include <fmt/format.h>
 
-#include "apogee/coast.hpp"
-#include "apogee/direct_optimal.hpp"
-#include "apogee/error.hpp"
-#include "apogee/goddard.hpp"
-#include "apogee/optimum.hpp"
+#include "apogee/paper/coast.hpp"
+#include "apogee/solvers/direct_optimal.hpp"
+#include "apogee/core/error.hpp"
+#include "apogee/paper/goddard.hpp"
+#include "apogee/paper/optimum.hpp"
 
 namespace apogee {
 namespace {

@@ -8,12 +8,12 @@
 
 #include <cmath>
 
-#include "apogee/coast.hpp"
-#include "apogee/constant_flow.hpp"
-#include "apogee/constant_q.hpp"
-#include "apogee/ascent_steppers.hpp"
-#include "apogee/goddard.hpp"
-#include "apogee/implicit_scheme.hpp"
+#include "apogee/paper/coast.hpp"
+#include "apogee/paper/constant_flow.hpp"
+#include "apogee/paper/constant_q.hpp"
+#include "apogee/models/ascent_steppers.hpp"
+#include "apogee/paper/goddard.hpp"
+#include "apogee/paper/implicit_scheme.hpp"
 
 namespace apogee {
 namespace {

@@ -8,12 +8,12 @@
 
 #include <fmt/format.h>
 
-#include "apogee/coast.hpp"
-#include "apogee/error.hpp"
-#include "apogee/goddard.hpp"
-#include "apogee/optimum.hpp"
-#include "apogee/scalar_search.hpp"
-#include "apogee/simpson.hpp"
+#include "apogee/paper/coast.hpp"
+#include "apogee/core/error.hpp"
+#include "apogee/paper/goddard.hpp"
+#include "apogee/paper/optimum.hpp"
+#include "apogee/core/scalar_search.hpp"
+#include "apogee/core/simpson.hpp"
 
 namespace apogee {
 namespace {

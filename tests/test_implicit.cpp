@@ -7,14 +7,14 @@
 #include <cmath>
 #include <iostream>
 
-#include "apogee/atmosphere.hpp"
-#include "apogee/constant_flow.hpp"
-#include "apogee/constant_q.hpp"
-#include "apogee/implicit_scheme.hpp"
-#include "apogee/nozzle.hpp"
-#include "apogee/optimum.hpp"
-#include "apogee/paper_model.hpp"
-#include "apogee/units.hpp"
+#include "apogee/models/atmosphere.hpp"
+#include "apogee/paper/constant_flow.hpp"
+#include "apogee/paper/constant_q.hpp"
+#include "apogee/paper/implicit_scheme.hpp"
+#include "apogee/models/nozzle.hpp"
+#include "apogee/paper/optimum.hpp"
+#include "apogee/models/paper_model.hpp"
+#include "apogee/core/units.hpp"
 
 namespace apogee {
 namespace {

@@ -5,13 +5,13 @@
 #include <cmath>
 #include <memory>
 
-#include "apogee/adaptive_flight.hpp"
-#include "apogee/drag.hpp"
-#include "apogee/flight_model.hpp"
-#include "apogee/gravity.hpp"
-#include "apogee/spec.hpp"
-#include "apogee/thrust.hpp"
-#include "apogee/units.hpp"
+#include "apogee/solvers/adaptive_flight.hpp"
+#include "apogee/models/drag.hpp"
+#include "apogee/models/flight_model.hpp"
+#include "apogee/models/gravity.hpp"
+#include "apogee/io/spec.hpp"
+#include "apogee/models/thrust.hpp"
+#include "apogee/core/units.hpp"
 
 namespace apogee {
 namespace {

@@ -5,11 +5,11 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "apogee/atmosphere.hpp"
-#include "apogee/coast.hpp"
-#include "apogee/nozzle.hpp"
-#include "apogee/paper_model.hpp"
-#include "apogee/units.hpp"
+#include "apogee/models/atmosphere.hpp"
+#include "apogee/paper/coast.hpp"
+#include "apogee/models/nozzle.hpp"
+#include "apogee/models/paper_model.hpp"
+#include "apogee/core/units.hpp"
 
 namespace apogee {
 namespace {

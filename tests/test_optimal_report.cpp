@@ -4,9 +4,9 @@
 
 #include <string>
 
-#include "apogee/error.hpp"
-#include "apogee/report.hpp"
-#include "apogee/spec.hpp"
+#include "apogee/core/error.hpp"
+#include "apogee/io/report.hpp"
+#include "apogee/io/spec.hpp"
 
 namespace apogee {
 namespace {

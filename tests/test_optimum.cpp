@@ -8,12 +8,12 @@
 #include <limits>
 #include <vector>
 
-#include "apogee/atmosphere.hpp"
-#include "apogee/nozzle.hpp"
-#include "apogee/optimum.hpp"
-#include "apogee/paper_model.hpp"
-#include "apogee/stationarity.hpp"
-#include "apogee/units.hpp"
+#include "apogee/models/atmosphere.hpp"
+#include "apogee/models/nozzle.hpp"
+#include "apogee/paper/optimum.hpp"
+#include "apogee/models/paper_model.hpp"
+#include "apogee/paper/stationarity.hpp"
+#include "apogee/core/units.hpp"
 
 namespace apogee {
 namespace {

@@ -1,8 +1,8 @@
 // The paper's case end to end through the library: docs/derivation.md §12 table.
 #include <gtest/gtest.h>
 
-#include "apogee/report.hpp"
-#include "apogee/spec.hpp"
+#include "apogee/io/report.hpp"
+#include "apogee/io/spec.hpp"
 
 namespace apogee {
 namespace {

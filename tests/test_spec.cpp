@@ -13,8 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "apogee/error.hpp"
-#include "apogee/spec.hpp"
+#include "apogee/core/error.hpp"
+#include "apogee/io/spec.hpp"
 
 namespace apogee {
 namespace {

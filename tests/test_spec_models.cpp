@@ -7,11 +7,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "apogee/error.hpp"
-#include "apogee/flight_model.hpp"
-#include "apogee/spec.hpp"
-#include "apogee/units.hpp"
-#include "apogee/us1976.hpp"
+#include "apogee/core/error.hpp"
+#include "apogee/models/flight_model.hpp"
+#include "apogee/io/spec.hpp"
+#include "apogee/core/units.hpp"
+#include "apogee/models/us1976.hpp"
 
 namespace apogee {
 namespace {

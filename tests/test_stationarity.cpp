@@ -15,15 +15,15 @@
 #include <functional>
 #include <vector>
 
-#include "apogee/atmosphere.hpp"
-#include "apogee/coast.hpp"
-#include "apogee/constant_flow.hpp"
-#include "apogee/constant_q.hpp"
-#include "apogee/nozzle.hpp"
-#include "apogee/optimum.hpp"
-#include "apogee/paper_model.hpp"
-#include "apogee/stationarity.hpp"
-#include "apogee/units.hpp"
+#include "apogee/models/atmosphere.hpp"
+#include "apogee/paper/coast.hpp"
+#include "apogee/paper/constant_flow.hpp"
+#include "apogee/paper/constant_q.hpp"
+#include "apogee/models/nozzle.hpp"
+#include "apogee/paper/optimum.hpp"
+#include "apogee/models/paper_model.hpp"
+#include "apogee/paper/stationarity.hpp"
+#include "apogee/core/units.hpp"
 
 namespace apogee {
 namespace {

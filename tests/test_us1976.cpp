@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "apogee/error.hpp"
-#include "apogee/us1976.hpp"
+#include "apogee/core/error.hpp"
+#include "apogee/models/us1976.hpp"
 
 namespace apogee {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-#include "apogee/error.hpp"
+#include "apogee/core/error.hpp"
 
 namespace apogee::cli {
 

@@ -7,8 +7,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "apogee/case_solver.hpp"
-#include "apogee/spec.hpp"
+#include "apogee/case/case_solver.hpp"
+#include "apogee/io/spec.hpp"
 
 namespace apogee::cli {
 

@@ -8,8 +8,8 @@
 
 #include <fmt/format.h>
 
-#include "apogee/compare.hpp"
-#include "apogee/error.hpp"
+#include "apogee/io/compare.hpp"
+#include "apogee/core/error.hpp"
 #include "subcommands.hpp"
 
 namespace apogee::cli {

@@ -9,7 +9,7 @@
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
-#include "apogee/error.hpp"
+#include "apogee/core/error.hpp"
 #include "apogee/version.hpp"
 #include "subcommands.hpp"
 

@@ -5,11 +5,11 @@
 
 #include <fmt/format.h>
 
-#include "apogee/atomic_file.hpp"
-#include "apogee/case_solver.hpp"
-#include "apogee/error.hpp"
-#include "apogee/json_writer.hpp"
-#include "apogee/report.hpp"
+#include "apogee/io/atomic_file.hpp"
+#include "apogee/case/case_solver.hpp"
+#include "apogee/core/error.hpp"
+#include "apogee/io/json_writer.hpp"
+#include "apogee/io/report.hpp"
 #include "common.hpp"
 #include "subcommands.hpp"
 

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "apogee/case_solver.hpp"
-#include "apogee/report.hpp"
-#include "apogee/spec.hpp"
+#include "apogee/case/case_solver.hpp"
+#include "apogee/io/report.hpp"
+#include "apogee/io/spec.hpp"
 
 int main() {
   const apogee::Spec spec = apogee::Spec::paper_default({"vehicle.mass_ratio=4"});

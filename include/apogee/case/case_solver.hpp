@@ -1,0 +1,177 @@
+#pragma once
+// One case, every model: the pipeline from a validated case to its results. make_case_solver()
+// is the only place that chooses between the paper's solvers (closed forms, implicit scheme,
+// Eq. 19 roots, the semi-analytic Goddard optimum) and the general ones (the adaptive
+// integrator and the direct method); everything above it (the writers of report.hpp, the CLI)
+// sees one result type per question and never asks which model a case uses.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "apogee/case/general_optimum.hpp"
+#include "apogee/paper/goddard.hpp"
+#include "apogee/paper/optimum.hpp"
+#include "apogee/case/case_spec.hpp"
+
+namespace apogee {
+
+//! What the output says instead of the paper's closed-form, approximate and implicit solutions
+//! and the Eq. 19 roots for a model other than the paper's.
+inline constexpr const char* kNotApplicable =
+    "not applicable: the paper's closed-form, approximate and implicit solvers and the Eq. 19 "
+    "roots assume constant air, gravity, jet velocity and Cd";
+
+//! The burn strategies.
+enum class Strategy { kConstantQ, kConstantMdot, kOptimal };
+//! Identifier in outputs: "constant_q", "constant_mdot", "optimal".
+const char* strategy_id(Strategy s);
+
+//! Which strategies a run computes (apogee optimize --strategy); default all.
+struct StrategySelection {
+  bool constant_q = true, constant_mdot = true, optimal = true;
+  bool has(Strategy s) const {
+    return s == Strategy::kConstantQ ? constant_q
+                                     : (s == Strategy::kConstantMdot ? constant_mdot : optimal);
+  }
+};
+
+//! A bounded one-dimensional search with its bounds (q in m/s or mass flow in kg/s).
+struct SearchSummary {
+  ScalarOptimum result;
+  double lo = 0, hi = 0;
+};
+
+//! The second, independent method of the paper for constant q: the root of the corrected
+//! dh/dq = 0 (Eq. 19), and the same burn integrated by the implicit scheme (Eq. 17).
+struct ConstantQChecks {
+  ScalarRoot root;                            //!< over q (m/s)
+  std::optional<Trajectory> root_trajectory;  //!< at root.x, when found
+  Trajectory implicit;                        //!< implicit scheme at the searched q
+  ErrorEstimate implicit_error;               //!< Richardson, N vs N/2
+};
+
+//! The paper's approximate constant-flow model (Eqs. 10-13) at its own optimum (Eq. 19).
+struct ApproximateFlowCheck {
+  std::optional<std::string> unavailable;  //!< why, when the model does not apply to the case
+  ScalarRoot root;                         //!< over v_r (m/s)
+  double mass_flow_kg_s = 0;               //!< Eq. 13 at the root
+  Trajectory trajectory;                   //!< approximate model at its optimum
+  Trajectory flown;                        //!< the real trajectory flown at mass_flow_kg_s
+};
+
+//! One of the simple strategies at its optimum. The checks exist for the paper's model only;
+//! empty means "not applicable" to the case's model.
+struct StrategyOptimum {
+  double decision = 0;  //!< q (m/s) or the mass flow (kg/s) at the optimum
+  Trajectory trajectory;
+  double apogee_error_estimate_m = 0;
+  std::optional<double> apogee_extrapolated_m;  //!< Richardson-extrapolated apogee, when known
+  SearchSummary search;
+  std::optional<ConstantQChecks> constant_q_checks;
+  std::optional<ApproximateFlowCheck> approximate;
+};
+
+//! The optimal program over all burns (the Goddard problem, docs/goddard.md).
+struct OptimalProgram {
+  Trajectory trajectory;
+  std::optional<double> apogee_error_estimate_m;  //!< known for the direct method
+  std::optional<GoddardResult> semi_analytic;     //!< the paper's model
+  std::optional<GeneralDirectOptimum> direct;     //!< every other model
+  double dry_mass_kg = 0;                         //!< m_r, for the arc's propellant
+};
+
+//! The strategies of one case at their optimum (those selected; the others empty).
+struct CaseResult {
+  std::optional<StrategyOptimum> constant_q, constant_mdot;
+  std::optional<OptimalProgram> optimal;
+  double thrust_to_weight_at_launch = 0;  //!< of the optimal constant mass flow, when computed
+  std::vector<std::string> models;        //!< the case's models in words; empty: the paper's
+};
+
+//! A time series of one flight, the same columns for every strategy and model (README
+//! "simulate"). Extras are model-specific solutions beside the common ones (NaN: no value).
+struct TimeSeries {
+  std::vector<std::string> phase;
+  std::vector<double> t_s, mass_kg, mass_flow_kg_s, thrust_N, v_m_s, h_m;
+  //! Derived from the state by the flight model: sensed axial acceleration (T - D) / m, Mach
+  //! number (NaN when the air's speed of sound is unknown), 1/2 rho v^2 and the drag force.
+  std::vector<double> a_m_s2, mach, dynamic_pressure_Pa, drag_N;
+  struct Extra {
+    std::string name;  //!< column name with its unit
+    std::vector<double> values;
+  };
+  std::vector<Extra> extras;
+  std::size_t size() const { return t_s.size(); }
+  //! Appends a row of the state columns (the derived ones are filled in by the solver).
+  void push(const char* phase_name, double t, double m, double mdot, double thrust, double v,
+            double h);
+};
+
+//! One simulated flight.
+struct Simulation {
+  std::optional<double> q_m_s, mass_flow_kg_s;  //!< the decision flown
+  //! Burn and coast summaries, one per solution (the series' own first), by solution name.
+  std::vector<std::pair<std::string, Trajectory>> summaries;
+  std::optional<OptimalProgram> optimal;  //!< Strategy::kOptimal only
+  TimeSeries series;
+  std::vector<std::string> models;  //!< the case's models in words; empty: the paper's
+};
+
+//! One point of the apogee against the offset phi from the optimum (Eqs. 30-31).
+struct CurvePoint {
+  double phi_percent = 0;
+  //! Absent where no burn of the family reaches the point (e.g. below the lift-off flow).
+  std::optional<double> decision, burnout_velocity_m_s, apogee_m;
+  std::optional<double> approximate_apogee_m;  //!< constant flow, paper's model only
+};
+struct Curve {
+  double optimum = 0;  //!< q_opt (m/s, Eq. 30) or v_r,opt (m/s, Eq. 31)
+  std::vector<CurvePoint> points;
+};
+
+//! What the output's meta states about the solvers of a spec (model names do not sweep, so it
+//! holds for every case).
+struct SolverDescription {
+  std::vector<std::pair<std::string, std::string>> methods;  //!< meta.solver
+  std::vector<std::string> assumptions;                      //!< meta.assumptions
+  //! Lines for atmosphere, gravity, thrust, drag coefficient; empty for the paper's model.
+  std::vector<std::string> models;
+};
+
+//! The solvers of one case.
+class CaseSolver {
+ public:
+  virtual ~CaseSolver() = default;
+  //! The selected strategies at their optimum (the simple ones and the optimal program).
+  //! @throw PhysicsError when the physics fails.
+  virtual CaseResult optimize(const SearchBounds& bounds,
+                              const StrategySelection& selection) const = 0;
+  //! The flight of `strategy` at `decision` (q or mass flow; empty: the optimum), with the
+  //! coast sampled at `coast_points` times where the solution is in closed form.
+  virtual Simulation simulate(Strategy strategy, std::optional<double> decision,
+                              int coast_points) const = 0;
+  //! Apogee against phi (percent) for a simple strategy. @throw UsageError for phi <= -100.
+  virtual Curve curve(Strategy strategy, const std::vector<double>& phis) const = 0;
+  virtual SolverDescription describe() const = 0;
+};
+
+//! The solver for a case: the paper's when every model is the paper's, the general one else.
+std::unique_ptr<CaseSolver> make_case_solver(const CaseSpec& spec);
+
+//! The optimum of one case: make_case_solver(spec)->optimize(bounds, selection).
+CaseResult solve_case(const CaseSpec& spec, const SearchBounds& bounds = {},
+                      const StrategySelection& selection = {});
+
+//! Fills a series' derived columns (acceleration, Mach, dynamic pressure, drag) from its state
+//! columns through the flight model.
+void fill_derived_columns(const FlightModel& model, TimeSeries& series);
+
+//! Rethrows the exception being handled with "case I: " in front of its message: PhysicsError
+//! and any other std::exception as PhysicsError (exit 3); SpecError, UsageError and bad_alloc
+//! unchanged.
+[[noreturn]] void rethrow_for_case(std::size_t index);
+
+}  // namespace apogee

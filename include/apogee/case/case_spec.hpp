@@ -1,0 +1,75 @@
+#pragma once
+// One validated case in SI units: what the spec reader (spec.hpp) hands to the solvers, and the
+// flight model it stands for.
+
+#include <optional>
+#include <vector>
+
+#include "apogee/models/flight_model.hpp"
+#include "apogee/models/nozzle.hpp"
+#include "apogee/paper/optimum.hpp"
+#include "apogee/models/paper_model.hpp"
+#include "apogee/core/units.hpp"
+
+namespace apogee {
+
+//! Models beyond the paper's (README "Beyond constant air"); the defaults are the paper's.
+enum class AtmosphereModel { kConstant, kExponential, kUs1976 };
+enum class GravityModel { kConstant, kInverseSquare };
+
+//! The models' choices and parameters. The member initializers are the spec's defaults of
+//! their leaves (the reader reads them from here; spec_default() reports them).
+struct ModelSpec {
+  AtmosphereModel atmosphere = AtmosphereModel::kConstant;
+  double scale_height_m = 7200.0;  //!< exponential: H (atmosphere.scale_height_m)
+  double launch_altitude_m = 0.0;  //!< us1976: launch site's geometric altitude
+  GravityModel gravity = GravityModel::kConstant;
+  double surface_gravity_m_s2 = units::kStandardGravity;  //!< inverse_square: g_s
+  double planet_radius_m = 6371000.0;  //!< inverse_square: R, the mean Earth radius (IUGG)
+  std::optional<double> exit_pressure_Pa;  //!< nozzle of fixed design exit pressure
+  std::vector<double> cd_mach, cd_table;   //!< Cd(Mach) table; empty: constant Cd
+  double rtol = 1e-10;  //!< adaptive integrator, relative tolerance (solver.rtol)
+  double atol = 1e-8;   //!< adaptive integrator, absolute tolerance, SI state (solver.atol_m)
+};
+
+//! One case of a spec, in SI units, after validation.
+struct CaseSpec {
+  double dry_mass_kg = 0;
+  double launch_mass_kg = 0;
+  double diameter_m = 0;
+  double drag_coefficient = 0;
+  std::optional<ChamberState> chamber;  //!< absent when the jet velocity is given directly
+  double jet_velocity_m_s = 0;          //!< given, or ideal expansion of the chamber to p_a
+  std::optional<double> air_pressure_Pa;
+  std::optional<double> air_temperature_K;
+  double air_density_kg_m3 = 0;
+  double gravity_m_s2 = 0;
+  SolverSettings solver;
+  //! Bound on the thrust of the optimal program as a multiple of the launch weight
+  //! m_o g (engine.max_thrust_to_weight, > 1); empty: unbounded (impulses allowed).
+  std::optional<double> max_thrust_to_weight;
+  //! The thrust bound in newtons, max_thrust_to_weight m_o g; empty when unbounded.
+  std::optional<double> max_thrust_N() const {
+    if (max_thrust_to_weight) {
+      return *max_thrust_to_weight * launch_mass_kg * gravity_m_s2;
+    }
+    return std::nullopt;
+  }
+  //! The models; for models other than the paper's, air_*, gravity_m_s2 and jet_velocity_m_s
+  //! hold their values at launch and drag_coefficient the Cd at Mach 0, each evaluated by the
+  //! model class flight_model() flies (one derivation: FlightModel::at_launch() agrees).
+  ModelSpec models;
+
+  //! True when every model is the paper's (constant air, gravity, jet velocity and Cd): the
+  //! paper's solvers apply and the output is the paper model's.
+  bool is_paper_model() const;
+  double propellant_mass_kg() const { return launch_mass_kg - dry_mass_kg; }
+  double drag_constant_kg_m() const;
+  PaperModel paper_model() const;
+};
+
+//! The models of a case, built from its spec. @throw std::invalid_argument on a bad parameter
+//! (the spec reader rejects those first, with the pointer).
+FlightModel flight_model(const CaseSpec& spec);
+
+}  // namespace apogee

@@ -1,0 +1,76 @@
+#pragma once
+// The optimum burn of a case under any flight model (README "Beyond constant air"): constant
+// mass flow (search over the flow) and constant q as a throttle law (search over q), each by
+// NLopt's bounded search on the apogee of the adaptive integrator. The paper's closed-form,
+// approximate and implicit solvers and the Eq. 19 roots do not apply to these models. The
+// optimal program (the Goddard problem) is found by the direct method of direct_optimal.hpp on
+// the model's dynamics.
+
+#include <optional>
+
+#include "apogee/solvers/adaptive_flight.hpp"
+#include "apogee/solvers/direct_optimal.hpp"
+#include "apogee/case/case_spec.hpp"
+#include "apogee/models/flight_model.hpp"
+#include "apogee/paper/optimum.hpp"
+#include "apogee/core/scalar_search.hpp"
+
+namespace apogee {
+
+//! One strategy at its optimum under a general model.
+struct GeneralStrategyOptimum {
+  double lo = 0, hi = 0;               //!< search bounds (q in m/s, or mass flow in kg/s)
+  ScalarOptimum search;                //!< NLopt over the parameter, objective: adaptive apogee
+  Trajectory trajectory;               //!< at search.x
+  double apogee_error_estimate_m = 0;  //!< apogee at (rtol, atol) minus at (rtol, atol) / 100
+};
+
+//! The optimal program (Goddard problem) under a general model, by the direct method.
+struct GeneralDirectOptimum {
+  DirectSettings settings;              //!< N = settings.segments
+  std::optional<double> max_thrust;     //!< thrust bound (N), CaseSpec::max_thrust_N; empty: none
+  std::optional<double> max_mass_flow;  //!< the bound as a mass flow, max_thrust / c(0) (kg/s)
+  DirectResult result;                  //!< result.flight.apogee_m is the optimum found
+  //! Apogee minus that of the same program flown with twice the RK4 steps (burn and coast).
+  double apogee_error_estimate_m = 0;
+  //! The flight as a Trajectory (coast_altitude_m = apogee - burnout altitude).
+  Trajectory trajectory() const;
+};
+
+struct GeneralCaseOptimum {
+  GeneralStrategyOptimum constant_q;
+  GeneralStrategyOptimum constant_mdot;
+  GeneralDirectOptimum optimal;
+};
+
+//! The model's dynamics for the direct method: D(h, v) = K(h, v) v |v| with
+//! K = Cd(|v| / a(h)) rho(h) S / 2, g(h), c(h) = thrust at the ambient pressure p_a(h); the
+//! altitude is clamped to the atmosphere's range (as the adaptive integrator's trial stages).
+AscentDynamics flight_dynamics(const FlightModel& model);
+
+//! Segments N of the direct method for general models (chosen so that a us1976 case of
+//! configs/us1976.json takes under 2 s; RK4 steps and tolerances in optimize_general_direct).
+inline constexpr int kGeneralDirectSegments = 12;
+
+//! The direct problem of a case: its masses, its dynamics, and engine.max_thrust_to_weight as
+//! the mass-flow bound max_thrust_N / c(0).
+DirectProblem general_direct_problem(const FlightModel& model, const CaseSpec& spec);
+
+//! Solves the Goddard problem of a case by solve_direct (warm start: goddard_warm_start of the
+//! launch paper model). @throw PhysicsError as solve_direct.
+GeneralDirectOptimum optimize_general_direct(const FlightModel& model, const CaseSpec& spec);
+
+//! Integrator settings of a case (solver.rtol, solver.atol_m).
+AdaptiveSettings adaptive_settings(const CaseSpec& spec);
+
+//! Default bounds for q: those of the paper's model frozen at launch (default_q_bounds).
+std::pair<double, double> general_q_bounds(const FlightModel& model);
+//! Default bounds for the mass flow: from 1.001 lift-off flows m_o g(0) / c(0) to 1000 of them.
+std::pair<double, double> general_mass_flow_bounds(const FlightModel& model);
+
+//! @throw PhysicsError when the physics fails at the optimum.
+GeneralStrategyOptimum optimize_general(const FlightModel& model, BurnProgram program,
+                                        const CaseSpec& spec, const SearchBounds& bounds = {});
+GeneralCaseOptimum optimize_general_case(const CaseSpec& spec, const SearchBounds& bounds = {});
+
+}  // namespace apogee

@@ -1,0 +1,30 @@
+#pragma once
+// Boost.Odeint steppers for the one equation of motion (equation_of_motion.hpp): the state is an
+// Eigen::Vector3d, added and scaled as a whole by odeint's vector_space_algebra.
+
+#include <boost/numeric/odeint.hpp>
+#include <boost/numeric/odeint/external/eigen/eigen.hpp>
+
+#include "apogee/models/equation_of_motion.hpp"
+
+namespace apogee {
+
+//! Classical fourth-order Runge-Kutta on the state (fixed steps).
+using AscentRk4 =
+    boost::numeric::odeint::runge_kutta4<AscentState, double, AscentState, double,
+                                         boost::numeric::odeint::vector_space_algebra>;
+//! Dormand-Prince 5(4), for the controlled stepper with dense output.
+using AscentDopri5 =
+    boost::numeric::odeint::runge_kutta_dopri5<AscentState, double, AscentState, double,
+                                               boost::numeric::odeint::vector_space_algebra>;
+
+//! The controlled, dense-output Dormand-Prince stepper at the tolerances atol and rtol.
+using AscentDenseDopri5 =
+    boost::numeric::odeint::result_of::make_dense_output<AscentDopri5>::type;
+AscentDenseDopri5 make_ascent_dense_output(double atol, double rtol);
+//! The controlled Dormand-Prince stepper (no dense output) at the tolerances atol and rtol.
+using AscentControlledDopri5 =
+    boost::numeric::odeint::result_of::make_controlled<AscentDopri5>::type;
+AscentControlledDopri5 make_ascent_controlled(double atol, double rtol);
+
+}  // namespace apogee

@@ -1,0 +1,27 @@
+#pragma once
+// The one lift-off check: a rocket rises from rest only if its thrust exceeds its weight at
+// launch, T(0) > m_o g(h_o). Every burn the library flies or optimises checks it here, with one
+// message and one exception type.
+
+#include <string_view>
+
+#include "apogee/core/error.hpp"
+#include "apogee/models/paper_model.hpp"
+
+namespace apogee {
+
+//! The rocket cannot lift off: its thrust does not exceed its weight at launch.
+class LiftoffError : public PhysicsError {
+ public:
+  using PhysicsError::PhysicsError;
+};
+
+//! @throw LiftoffError "<burn> gives thrust T N at lift-off, not above the weight W N" unless
+//! thrust_N > weight_N (NaN fails). `burn` names the burn, e.g. "constant mass flow 5 kg/s".
+void check_liftoff(double thrust_N, double weight_N, std::string_view burn);
+
+//! The mass flow whose thrust equals the launch weight in the paper's model, m_o g / v_j (kg/s):
+//! a constant flow must exceed it to lift off.
+double liftoff_mass_flow(const PaperModel& model);
+
+}  // namespace apogee

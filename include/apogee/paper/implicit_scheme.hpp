@@ -1,0 +1,77 @@
+#pragma once
+// The paper's implicit, Crank-Nicolson-like scheme for Eq. 1a (section 2.4, Eq. 17).
+
+#include <cmath>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "apogee/core/error.hpp"
+#include "apogee/models/paper_model.hpp"
+
+namespace apogee {
+
+//! Nodes of an implicit-scheme trajectory, for printing. Index n = 0..N.
+struct ImplicitSeries {
+  std::vector<double> t, m, mass_flow, v, h;
+};
+
+//! Integrates Eq. 1a over the burn of `program` with N equal steps of the paper's scheme.
+//!
+//! Eq. 17a as printed writes the drag as (K/4)(v^k)^2; with v^k = (v^n + v^{n+1})/2 the
+//! consistent form is K (v^k)^2 = (K/4)(v^n + v^{n+1})^2 (docs/derivation.md §5), which is
+//! what Eq. 17b-d follow from and what is implemented. m^k and mdot^k are the averages of the
+//! program's values at t^n and t^{n+1}. The positive root of Eq. 17b is taken in the
+//! cancellation-free form v^{n+1} = C / (B + sqrt(B^2 + K C)). The altitude is the trapezoidal
+//! integral of the velocities, second order like the scheme.
+//!
+//! `Program` provides burn_time(), mass(t) and mass_flow(t) (positive, kg/s).
+//! @throw PhysicsError if the velocity would become negative (thrust below weight).
+template <class Program>
+BurnoutState integrate_implicit(const PaperModel& model, const Program& program, int intervals,
+                                ImplicitSeries* series = nullptr) {
+  const double t_r = program.burn_time();
+  const double dt = t_r / intervals;
+  const double K = model.K;
+  double v = 0.0;
+  double h = 0.0;
+  double m_prev = program.mass(0.0);
+  double mdot_prev = program.mass_flow(0.0);
+  if (series != nullptr) {
+    *series = ImplicitSeries{};
+    series->t.push_back(0.0);
+    series->m.push_back(m_prev);
+    series->mass_flow.push_back(mdot_prev);
+    series->v.push_back(0.0);
+    series->h.push_back(0.0);
+  }
+  for (int n = 0; n < intervals; ++n) {
+    const double t_next = (n + 1 == intervals) ? t_r : (n + 1) * dt;
+    const double m_next = program.mass(t_next);
+    const double mdot_next = program.mass_flow(t_next);
+    const double m_k = 0.5 * (m_prev + m_next);
+    const double mdot_k = 0.5 * (mdot_prev + mdot_next);
+    const double B = 2.0 * m_k / dt + K * v;  // Eq. 17c
+    const double C = 4.0 * (m_k * v / dt + mdot_k * model.v_j - m_k * model.g) - K * v * v;  // 17d
+    const double v_next = C / (B + std::sqrt(B * B + K * C));  // Eq. 17b
+    if (!(v_next >= 0.0)) {
+      throw PhysicsError(fmt::format(
+          "thrust below weight at t = {} s (mass {} kg, mass flow {} kg/s): the rocket cannot rise",
+          t_next, m_next, mdot_next));
+    }
+    h += 0.5 * dt * (v + v_next);
+    v = v_next;
+    m_prev = m_next;
+    mdot_prev = mdot_next;
+    if (series != nullptr) {
+      series->t.push_back(t_next);
+      series->m.push_back(m_next);
+      series->mass_flow.push_back(mdot_next);
+      series->v.push_back(v);
+      series->h.push_back(h);
+    }
+  }
+  return {t_r, v, h};
+}
+
+}  // namespace apogee

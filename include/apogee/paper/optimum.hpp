@@ -1,0 +1,96 @@
+#pragma once
+// The optimum burn of one case (paper section 3): for each strategy, the burnout velocity
+// that maximises the apogee, found by NLopt's bounded search and by the root of Eq. 19.
+
+#include <optional>
+#include <string>
+
+#include "apogee/paper/constant_flow.hpp"
+#include "apogee/models/paper_model.hpp"
+#include "apogee/core/scalar_search.hpp"
+
+namespace apogee {
+
+//! Numerical settings of the paper's solvers.
+struct SolverSettings {
+  int intervals = 100;        //!< steps of the implicit scheme, Eq. 17 (the paper's 100)
+  int simpson_panels = 64;    //!< panels of Simpson's rule for h_r and the Eq. 20b integrals
+  FlowCorrection correction;  //!< phi_r and C_a of Eq. 11b
+  SearchSettings search;
+};
+
+//! Optional bounds on the decision variables, overriding the derived ones.
+struct SearchBounds {
+  std::optional<double> q_lo, q_hi;                  //!< m/s
+  std::optional<double> mass_flow_lo, mass_flow_hi;  //!< kg/s
+};
+
+//! A burn and its coast, summarised.
+struct Trajectory {
+  double burn_time_s = 0, burnout_velocity_m_s = 0, burnout_altitude_m = 0;
+  double coast_altitude_m = 0, coast_time_s = 0;
+  double apogee_m = 0;
+  double apogee_time_s() const { return burn_time_s + coast_time_s; }
+};
+
+//! Burn + coast (Eqs. 14-16) from a burnout state.
+Trajectory with_coast(const PaperModel& model, const BurnoutState& b);
+
+//! Closed-form constant-q trajectory (Eqs. 5-9, Simpson for h_r, Eqs. 14-16).
+Trajectory constant_q_trajectory(const PaperModel& model, double q, int panels);
+//! Implicit-scheme trajectory for the constant-q mass program (Eqs. 5-6, 17).
+Trajectory constant_q_implicit_trajectory(const PaperModel& model, double q, int intervals);
+//! Implicit-scheme trajectory at constant mass flow (Eqs. 12c-d, 17).
+Trajectory constant_flow_implicit_trajectory(const PaperModel& model, double mass_flow,
+                                             int intervals);
+//! The paper's approximate constant-flow trajectory (Eqs. 11-13, Simpson, Eqs. 14-16).
+Trajectory approximate_flow_trajectory(const PaperModel& model, double mass_flow,
+                                       const SolverSettings& s);
+
+//! Richardson estimate for a second-order result computed with N and a coarser N/2.
+struct ErrorEstimate {
+  double extrapolated = 0;  //!< (4 h_N - h_{N/2}) / 3, or the order-4 analogue for Simpson
+  double error = 0;         //!< h_N - extrapolated: estimated error of the reported value
+};
+
+//! The constant-q strategy at its optimum.
+struct ConstantQOptimum {
+  double q_lo = 0, q_hi = 0;                  //!< search bounds (m/s)
+  ScalarOptimum search;                       //!< NLopt over q, objective Eq. 18 (closed form)
+  Trajectory trajectory;                      //!< at search.x
+  ErrorEstimate simpson_error;                //!< apogee error from Simpson's rule (P vs P/2)
+  ScalarRoot root;                            //!< zero of the corrected dh/dq (Eq. 19)
+  std::optional<Trajectory> root_trajectory;  //!< at root.x
+  Trajectory implicit;                        //!< implicit scheme with the Eq. 5 flow at search.x
+  ErrorEstimate implicit_error;               //!< Richardson on the implicit apogee
+};
+
+//! The constant-flow strategy at its optimum.
+struct ConstantFlowOptimum {
+  double mass_flow_lo = 0, mass_flow_hi = 0;  //!< search bounds (kg/s)
+  ScalarOptimum search;          //!< NLopt over mdot, objective: implicit-scheme apogee
+  Trajectory trajectory;         //!< implicit scheme at search.x
+  ErrorEstimate implicit_error;  //!< Richardson on the apogee (N vs N/2)
+  //! Approximate model (Eqs. 11-13): the root of its corrected dh/dv_r (Eq. 19).
+  std::optional<std::string> approximate_unavailable;  //!< why, when the model does not apply
+  ScalarRoot approximate_root;                         //!< over v_r
+  double approximate_mass_flow = 0;                    //!< Eq. 13 at the root (kg/s)
+  Trajectory approximate;                              //!< approximate model at its optimum
+  Trajectory flown_at_approximate;  //!< implicit scheme flown at approximate_mass_flow
+};
+
+//! Default search bounds for q: (1e-3, 20) x v_j ln r. The burnout velocity v_r = q tanh(L_r/2)
+//! never exceeds the impulsive limit v_j ln r, but q itself can: for light drag the optimum q
+//! lies several times above it (e.g. r = 2, Cd 0.9, d 0.1 m: q_opt ~ 4.5 v_j ln r).
+std::pair<double, double> default_q_bounds(const PaperModel& model);
+//! Default bounds for the constant mass flow: from just above the lift-off flow m_o g / v_j to
+//! the larger of 100 lift-off flows and the flow whose Eq. 13 burnout velocity is 2 v_j ln r.
+std::pair<double, double> default_mass_flow_bounds(const PaperModel& model,
+                                                   const SolverSettings& s);
+
+ConstantQOptimum optimize_constant_q(const PaperModel& model, const SolverSettings& s,
+                                     const SearchBounds& bounds = {});
+ConstantFlowOptimum optimize_constant_flow(const PaperModel& model, const SolverSettings& s,
+                                           const SearchBounds& bounds = {});
+
+}  // namespace apogee

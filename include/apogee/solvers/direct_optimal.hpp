@@ -1,0 +1,117 @@
+#pragma once
+// A direct method for the Goddard problem with general dynamics (docs/goddard.md, "Direct
+// method"): the mass-flow program is transcribed on N segments (piecewise constant mass flow,
+// free segment durations), the flight (the one equation of motion, equation_of_motion.hpp) is
+// integrated by fixed-step RK4 (Boost.Odeint's runge_kutta4), and the apogee is
+// maximised with NLopt's LD_SLSQP (central finite-difference gradients), warm-started from the
+// bang-singular-coast structure of solve_goddard.
+//
+//   dh/dt = v,   m dv/dt = mdot c(h) - D(h, v) - m g(h),   dm/dt = -mdot,   m: m_o -> m_r.
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "apogee/models/equation_of_motion.hpp"
+#include "apogee/paper/goddard.hpp"
+#include "apogee/models/paper_model.hpp"
+
+namespace apogee {
+
+//! The physics of a vertical ascent, pluggable: any altitude-dependent atmosphere, gravity or
+//! nozzle fits (SI units, or any consistent normalised units).
+struct AscentDynamics {
+  //! Drag force D(h, v) along -v (N): signed, D > 0 for v > 0 (e.g. K v |v|).
+  std::function<double(double h, double v)> drag;
+  //! Gravitational acceleration g(h) (m/s^2), > 0.
+  std::function<double(double h)> gravity;
+  //! Effective exhaust velocity c(h) (m/s), > 0: thrust = mdot c(h).
+  std::function<double(double h)> exhaust_velocity;
+};
+
+//! The local conditions of the one equation of motion (equation_of_motion.hpp) at the state x:
+//! c(h), D(h, v), g(h); the drag constant is NaN (D need not be K v |v|).
+LocalConditions local_conditions(const AscentDynamics& d, const AscentState& x);
+
+//! The paper's model (Eq. 1a): D = K v |v|, constant g and c = v_j.
+AscentDynamics paper_dynamics(const PaperModel& model);
+
+//! One Goddard problem: maximise the apogee h(t_f) (v(t_f) = 0) burning exactly m_o - m_r.
+struct DirectProblem {
+  AscentDynamics dynamics;
+  double m_o = 0;                       //!< launch mass (kg)
+  double m_r = 0;                       //!< burnout (dry) mass (kg)
+  double h_o = 0;                       //!< launch altitude (m)
+  std::optional<double> max_mass_flow;  //!< bound on mdot (kg/s); empty: unbounded (impulses)
+};
+
+//! The paper's model as a direct problem; a thrust bound T_max (N) becomes mdot <= T_max / v_j.
+DirectProblem paper_direct_problem(const PaperModel& model, std::optional<double> max_thrust = {});
+
+//! A segment of the program: constant mass flow for a duration.
+struct DirectSegment {
+  double duration_s = 0;
+  double mass_flow_kg_s = 0;
+};
+
+//! Numerical settings of the transcription and of the optimiser.
+struct DirectSettings {
+  int segments = 16;           //!< N
+  int steps_per_segment = 8;   //!< RK4 steps per segment, at least min_burn_steps / N
+  int min_burn_steps = 512;    //!< lower bound on the RK4 steps of the whole burn
+  int coast_steps = 400;       //!< RK4 steps of the coast, in the velocity v_r -> 0
+  double xtol_rel = 1e-10;     //!< NLopt xtol_rel on the scaled variables
+  double ftol_rel = 1e-15;     //!< NLopt ftol_rel on the scaled apogee gain
+  int max_evaluations = 4000;  //!< NLopt maxeval (gradient evaluations count once)
+  double min_duration = 1e-9;  //!< lower bound of a segment's duration, times the warm burn time
+  double fd_step = 1e-7;       //!< central-difference step in the scaled variables
+};
+
+//! The flight of a program: burn (RK4 in time) then coast (RK4 in v down to v = 0).
+struct DirectFlight {
+  double burn_time_s = 0, burnout_velocity_m_s = 0, burnout_altitude_m = 0;
+  double coast_time_s = 0, apogee_m = 0;
+  double propellant_kg = 0;  //!< sum of mdot_i dt_i
+};
+
+//! Flies a program from (h_o, 0, m_o). The coast needs a positive burnout velocity (else the
+//! apogee is the burnout altitude).
+//! With `samples`, the state after every RK4 step of the burn and of the coast is appended
+//! (t, m, mass flow, thrust, v, h; phase kBurn or kCoast), starting with the launch state.
+DirectFlight fly_program(const DirectProblem& problem, const std::vector<DirectSegment>& program,
+                         const DirectSettings& settings = {},
+                         std::vector<GoddardSample>* samples = nullptr);
+
+//! Result of the direct method.
+struct DirectResult {
+  std::vector<DirectSegment> program;  //!< the optimised program (propellant exactly m_o - m_r)
+  DirectFlight flight;                 //!< its flight; flight.apogee_m is the optimum found
+  double warm_start_apogee_m = 0;      //!< apogee of the warm start
+  int nlopt_code = 0;                  //!< NLopt's nlopt_result
+  std::string status;                  //!< in words (nlopt_result_text)
+  int evaluations = 0;                 //!< flights computed (objective and gradients)
+  bool converged() const { return nlopt_code > 0; }
+};
+
+//! The semi-analytic optimum of `model` mapped onto `segments` segments: the boost (impulse or
+//! full thrust) as the first segment, the singular arc split into equal times.
+//! @throw std::invalid_argument if segments < 1.
+std::vector<DirectSegment> goddard_warm_start(const PaperModel& model, const GoddardResult& r,
+                                              int segments);
+
+//! The paper's model that matches a direct problem at launch (D(h_o, 1) as K, g(h_o), c(h_o)),
+//! used to warm-start problems with altitude-dependent models.
+PaperModel launch_paper_model(const DirectProblem& problem);
+
+//! Solves the direct problem from `warm_start` (empty: goddard_warm_start of the
+//! launch_paper_model and its bound). Does not throw on non-convergence (see status).
+//! @throw PhysicsError if m_o <= m_r, or the bound does not lift the rocket off.
+DirectResult solve_direct(const DirectProblem& problem, const DirectSettings& settings = {},
+                          const std::vector<DirectSegment>& warm_start = {});
+
+//! The COPS 3.0 Goddard rocket (problem 10; Bryson 1999), normalised units: h_o = 1, m_o = 1,
+//! m_r = 0.6, c = 0.5, D = 310 v |v| exp(-500 (h - 1)), g = 1/h^2, T <= 3.5 (mdot <= 7).
+DirectProblem cops_goddard_problem();
+
+}  // namespace apogee

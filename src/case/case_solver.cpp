@@ -1,0 +1,121 @@
+// The one place that chooses the solvers of a case, and what every pipeline shares.
+
+#include "apogee/case/case_solver.hpp"
+
+#include <cmath>
+#include <limits>
+#include <new>
+
+#include <fmt/format.h>
+#include <boost/math/tools/roots.hpp>
+
+#include "apogee/core/error.hpp"
+#include "paper_case.hpp"
+
+namespace apogee {
+
+const char* strategy_id(Strategy s) {
+  switch (s) {
+    case Strategy::kConstantQ:
+      return "constant_q";
+    case Strategy::kConstantMdot:
+      return "constant_mdot";
+    case Strategy::kOptimal:
+      return "optimal";
+  }
+  return "?";
+}
+
+void TimeSeries::push(const char* phase_name, double t, double m, double mdot, double thrust,
+                      double v, double h) {
+  phase.emplace_back(phase_name);
+  t_s.push_back(t);
+  mass_kg.push_back(m);
+  mass_flow_kg_s.push_back(mdot);
+  thrust_N.push_back(thrust);
+  v_m_s.push_back(v);
+  h_m.push_back(h);
+}
+
+std::unique_ptr<CaseSolver> make_case_solver(const CaseSpec& spec) {
+  if (spec.is_paper_model()) {
+    return std::make_unique<PaperCaseSolver>(spec);
+  }
+  return std::make_unique<GeneralCaseSolver>(spec);
+}
+
+CaseResult solve_case(const CaseSpec& spec, const SearchBounds& bounds,
+                      const StrategySelection& selection) {
+  return make_case_solver(spec)->optimize(bounds, selection);
+}
+
+void fill_derived_columns(const FlightModel& model, TimeSeries& s) {
+  const double h_lo = model.atmosphere->min_altitude_m();
+  const double h_hi = model.atmosphere->max_altitude_m();
+  const std::size_t n = s.size();
+  s.a_m_s2.resize(n);
+  s.mach.resize(n);
+  s.dynamic_pressure_Pa.resize(n);
+  s.drag_N.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double v = s.v_m_s[i];
+    const AirState air = model.atmosphere->at(std::clamp(s.h_m[i], h_lo, h_hi));
+    const double drag = model.drag_constant(air, v) * v * std::abs(v);  // Eq. 1b
+    s.drag_N[i] = drag;
+    s.dynamic_pressure_Pa[i] = 0.5 * air.density_kg_m3 * v * v;
+    s.mach[i] = std::isfinite(air.speed_of_sound_m_s) && air.speed_of_sound_m_s > 0.0
+                    ? std::abs(v) / air.speed_of_sound_m_s
+                    : std::numeric_limits<double>::quiet_NaN();
+    s.a_m_s2[i] = (s.thrust_N[i] - drag) / s.mass_kg[i];  // what an accelerometer reads
+  }
+}
+
+void check_model(const PaperModel& m) {
+  if (!(std::isfinite(m.m_o) && std::isfinite(m.m_r) && std::isfinite(m.v_j) &&
+        std::isfinite(m.K) && std::isfinite(m.g) && m.m_o > m.m_r && m.v_j > 0.0)) {
+    throw PhysicsError(fmt::format(
+        "the derived model is not finite (m_o = {} kg, m_r = {} kg, v_j = {} m/s, K = {} kg/m)",
+        m.m_o, m.m_r, m.v_j, m.K));
+  }
+}
+
+double decision_at_phi(double optimum, double phi_percent) {
+  const double x = optimum * (1.0 + phi_percent / 100.0);
+  if (!(x > 0.0)) {
+    throw UsageError(fmt::format("--phi {}: q must stay > 0 (phi > -100 %)", phi_percent));
+  }
+  return x;
+}
+
+std::optional<double> bracketed_root(const std::function<double(double)>& f, double lo,
+                                     double hi) {
+  const double f_lo = f(lo);
+  if (f_lo == 0.0)
+    return lo;
+  const double f_hi = f(hi);
+  if (f_hi == 0.0)
+    return hi;
+  if (!((f_lo < 0.0) != (f_hi < 0.0)) || std::isnan(f_lo) || std::isnan(f_hi)) {
+    return std::nullopt;
+  }
+  boost::uintmax_t iterations = 200;
+  const auto [a, b] = boost::math::tools::toms748_solve(
+      f, lo, hi, f_lo, f_hi, boost::math::tools::eps_tolerance<double>(48), iterations);
+  return 0.5 * (a + b);
+}
+
+void rethrow_for_case(std::size_t index) {
+  try {
+    throw;
+  } catch (const SpecError&) {
+    throw;
+  } catch (const UsageError&) {
+    throw;
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw PhysicsError(fmt::format("case {}: {}", index, e.what()));
+  }
+}
+
+}  // namespace apogee

@@ -1,0 +1,222 @@
+// The case pipeline for every model other than the paper's (README "Beyond constant air"): the
+// adaptive integrator for the simple strategies, the direct method for the optimal program.
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "apogee/solvers/adaptive_flight.hpp"
+#include "apogee/core/error.hpp"
+#include "apogee/case/general_optimum.hpp"
+#include "paper_case.hpp"
+
+namespace apogee {
+namespace {
+
+BurnProgram program_of(Strategy s) {
+  return s == Strategy::kConstantQ ? BurnProgram::kConstantQ : BurnProgram::kConstantFlow;
+}
+
+StrategyOptimum from_general(const GeneralStrategyOptimum& g) {
+  StrategyOptimum s;
+  s.decision = g.search.x;
+  s.trajectory = g.trajectory;
+  s.apogee_error_estimate_m = g.apogee_error_estimate_m;
+  s.search = {g.search, g.lo, g.hi};
+  return s;
+}
+
+std::vector<std::string> general_model_assumptions(const FlightModel& model) {
+  std::vector<std::string> a = {
+      "vertical ascent; m dv/dt = mdot c(p_a(h)) - K(h, v) v |v| - m g(h) with K = Cd(M) rho(h) "
+      "S / 2 (Eq. 1a with altitude-dependent air, gravity, exhaust velocity and Cd)",
+  };
+  for (const auto& line : model.description()) {
+    a.push_back(line);
+  }
+  a.insert(
+      a.end(),
+      {
+          "exponential atmosphere: density and pressure fall as exp(-h / H), isothermal at the "
+          "launch "
+          "temperature; U.S. Standard Atmosphere 1976: layer equations to 86 km, its Table I "
+          "log-linearly interpolated above; the launch altitude shifts h",
+          "inverse-square gravity: g_s (R / (R + z_launch + h))^2",
+          "nozzle of design exit pressure: thrust per unit mass flow v_e + (p_e - p_a) / (rho_e "
+          "v_e), "
+          "exit state isentropic from the chamber; for the constant-q throttle law the chamber and "
+          "exit states are held at their design values (only the throat area changes)",
+          "Cd(Mach): linear in Mach between the table's rows, held at the end values outside",
+          "constant q as a throttle law: thrust = m g(h) + K(h, v) q^2, mass flow = thrust / c(h)",
+          "derived values (jet_velocity_m_s, drag_constant_kg_m, air_density_kg_m3) are at launch",
+          "trajectories from Boost.Odeint's controlled Dormand-Prince 5(4) with dense output, "
+          "tolerances solver.rtol and solver.atol_m; burnout (m = m_r) and apogee (v = 0) located "
+          "on the dense output by TOMS 748",
+          "apogee_error_estimate_m: the apogee minus that of a run at tolerances / 100",
+          "the paper's closed-form, approximate and implicit solvers and the Eq. 19 roots are not "
+          "applicable; the coast ends at apogee; the fall is not modelled",
+      });
+  return a;
+}
+
+}  // namespace
+
+GeneralCaseSolver::GeneralCaseSolver(const CaseSpec& spec)
+    : spec_(spec), model_(flight_model(spec)) {}
+
+CaseResult GeneralCaseSolver::optimize(const SearchBounds& bounds,
+                                       const StrategySelection& selection) const {
+  CaseResult r;
+  if (selection.constant_q)
+    r.constant_q =
+        from_general(optimize_general(model_, BurnProgram::kConstantQ, spec_, bounds));
+  if (selection.constant_mdot) {
+    r.constant_mdot =
+        from_general(optimize_general(model_, BurnProgram::kConstantFlow, spec_, bounds));
+    const PaperModel launch = model_.at_launch();
+    r.thrust_to_weight_at_launch =
+        r.constant_mdot->decision * launch.v_j / (launch.m_o * launch.g);
+  }
+  if (selection.optimal)
+    r.optimal = optimal_program();
+  r.models = model_.description();
+  return r;
+}
+
+OptimalProgram GeneralCaseSolver::optimal_program() const {
+  OptimalProgram o;
+  o.direct = optimize_general_direct(model_, spec_);
+  o.trajectory = o.direct->trajectory();
+  o.apogee_error_estimate_m = o.direct->apogee_error_estimate_m;
+  o.dry_mass_kg = model_.m_r;
+  return o;
+}
+
+Simulation GeneralCaseSolver::simulate(Strategy strategy, std::optional<double> decision,
+                                       int /*coast_points: the integrator's steps are the rows*/)
+    const {
+  Simulation sim;
+  TimeSeries& out = sim.series;
+  if (strategy == Strategy::kOptimal) {
+    // The direct method's RK4 steps are the series (the coast is integrated in v).
+    sim.optimal = optimal_program();
+    sim.summaries.emplace_back("direct", sim.optimal->trajectory);
+    std::vector<GoddardSample> samples;
+    fly_program(general_direct_problem(model_, spec_), sim.optimal->direct->result.program,
+                sim.optimal->direct->settings, &samples);
+    TimeSeries::Extra impulse{"impulse_propellant_kg", {}};
+    for (const GoddardSample& s : samples) {
+      out.push(to_string(s.phase), s.t, s.m, s.mass_flow, s.thrust, s.v, s.h);
+      impulse.values.push_back(s.impulse_mass);
+    }
+    out.extras = {std::move(impulse)};
+  } else {
+    const BurnProgram program = program_of(strategy);
+    const double x =
+        decision ? *decision : optimize_general(model_, program, spec_).search.x;
+    (strategy == Strategy::kConstantQ ? sim.q_m_s : sim.mass_flow_kg_s) = x;
+    std::vector<FlightSample> samples;
+    sim.summaries.emplace_back(
+        "adaptive", fly_adaptive(model_, program, x, adaptive_settings(spec_), &samples));
+    for (const FlightSample& s : samples) {
+      out.push(s.burn ? "burn" : "coast", s.t_s, s.m_kg, s.mass_flow_kg_s, s.thrust_N, s.v_m_s,
+               s.h_m);
+    }
+  }
+  fill_derived_columns(model_, out);
+  sim.models = model_.description();
+  return sim;
+}
+
+Curve GeneralCaseSolver::curve(Strategy strategy, const std::vector<double>& phis) const {
+  if (strategy != Strategy::kConstantQ) {
+    return constant_flow_curve(phis);
+  }
+  const AdaptiveSettings settings = adaptive_settings(spec_);
+  Curve c;
+  c.optimum = optimize_general(model_, BurnProgram::kConstantQ, spec_).search.x;  // Eq. 30
+  for (double phi : phis) {
+    const double q = decision_at_phi(c.optimum, phi);
+    CurvePoint p{phi, q, std::nullopt, std::nullopt, std::nullopt};
+    try {
+      const Trajectory t = fly_adaptive(model_, BurnProgram::kConstantQ, q, settings);
+      p.burnout_velocity_m_s = t.burnout_velocity_m_s;
+      p.apogee_m = t.apogee_m;
+    } catch (const PhysicsError&) {
+      // no flight at this q: left empty
+    }
+    c.points.push_back(p);
+  }
+  return c;
+}
+
+// Eq. 31 on the adaptive trajectories: the flow whose burnout velocity is (1 + phi) v_r,opt.
+// v_r need not be monotonic in the flow in variable air: the flow is taken on the branch
+// through the optimum, by stepping from the optimum's flow (factor 1.05) towards the bound
+// until v_r crosses the target, then the root in that step.
+Curve GeneralCaseSolver::constant_flow_curve(const std::vector<double>& phis) const {
+  const AdaptiveSettings settings = adaptive_settings(spec_);
+  const GeneralStrategyOptimum best = optimize_general(model_, BurnProgram::kConstantFlow, spec_);
+  Curve c;
+  c.optimum = best.trajectory.burnout_velocity_m_s;
+  auto v_r = [&](double mdot) {
+    return fly_adaptive(model_, BurnProgram::kConstantFlow, mdot, settings).burnout_velocity_m_s;
+  };
+  const double x_opt = best.search.x;
+  for (double phi : phis) {
+    const double v = c.optimum * (1.0 + phi / 100.0);
+    std::optional<double> mdot;
+    if (phi == 0.0) {
+      mdot = x_opt;
+    }
+    const bool up = phi > 0.0;
+    for (double x = x_opt; !mdot && (up ? x < best.hi : x > best.lo);) {
+      const double x_next = up ? std::min(x * 1.05, best.hi) : std::max(x / 1.05, best.lo);
+      try {
+        mdot = bracketed_root([&](double m) { return v_r(m) - v; }, std::min(x, x_next),
+                              std::max(x, x_next));
+      } catch (const PhysicsError&) {
+        break;  // below the lift-off flow
+      }
+      x = x_next;
+    }
+    CurvePoint p{phi, std::nullopt, std::nullopt, std::nullopt, std::nullopt};
+    if (mdot) {
+      const Trajectory t = fly_adaptive(model_, BurnProgram::kConstantFlow, *mdot, settings);
+      p.decision = *mdot;
+      p.burnout_velocity_m_s = t.burnout_velocity_m_s;
+      p.apogee_m = t.apogee_m;
+    }
+    c.points.push_back(p);
+  }
+  return c;
+}
+
+SolverDescription GeneralCaseSolver::describe() const {
+  SolverDescription d;
+  d.methods = {
+      {"search", "NLopt LN_BOBYQA on ln(x), bounded, objective: the adaptive apogee"},
+      {"integrator",
+       fmt::format("Boost.Odeint runge_kutta_dopri5, controlled, dense output, rtol {} atol {}",
+                   spec_.models.rtol, spec_.models.atol)},
+      {"events", "TOMS 748 (Boost.Math) on the dense-output interpolant"},
+      {"root_finder", kNotApplicable},
+      {"implicit_scheme", kNotApplicable},
+      {"optimal",
+       fmt::format(
+           "Goddard problem, direct method (docs/goddard.md): N = {} segments of "
+           "constant mass flow and free duration, fixed-step RK4 (>= 256 burn steps, then 200 "
+           "coast steps in the velocity), NLopt LD_SLSQP with central-difference gradients "
+           "(xtol_rel 1e-6, ftol_rel 1e-10, at most 4000 flights), warm start "
+           "from the semi-analytic optimum of the model frozen at launch; thrust bound "
+           "engine.max_thrust_to_weight as the mass flow T_max / c(0) (unbounded when "
+           "absent)",
+           kGeneralDirectSegments)},
+  };
+  d.assumptions = general_model_assumptions(model_);
+  d.models = model_.description();
+  return d;
+}
+
+}  // namespace apogee

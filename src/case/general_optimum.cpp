@@ -1,0 +1,165 @@
+#include "apogee/case/general_optimum.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "apogee/core/error.hpp"
+#include "apogee/models/liftoff.hpp"
+
+namespace apogee {
+
+AdaptiveSettings adaptive_settings(const CaseSpec& spec) {
+  AdaptiveSettings s;
+  s.rtol = spec.models.rtol;
+  s.atol = spec.models.atol;
+  return s;
+}
+
+std::pair<double, double> general_q_bounds(const FlightModel& model) {
+  return default_q_bounds(model.at_launch());
+}
+
+std::pair<double, double> general_mass_flow_bounds(const FlightModel& model) {
+  const double liftoff = liftoff_mass_flow(model.at_launch());
+  return {1.001 * liftoff, 1000.0 * liftoff};
+}
+
+GeneralStrategyOptimum optimize_general(const FlightModel& model, BurnProgram program,
+                                        const CaseSpec& spec, const SearchBounds& bounds) {
+  const bool cq = program == BurnProgram::kConstantQ;
+  auto [lo, hi] = cq ? general_q_bounds(model) : general_mass_flow_bounds(model);
+  if (cq) {
+    lo = bounds.q_lo.value_or(lo);
+    hi = bounds.q_hi.value_or(hi);
+  } else {
+    lo = bounds.mass_flow_lo.value_or(lo);
+    hi = bounds.mass_flow_hi.value_or(hi);
+  }
+  if (!(lo > 0.0 && hi > lo && std::isfinite(hi))) {
+    throw PhysicsError(fmt::format("{} bounds must satisfy 0 < low < high, got [{}, {}]",
+                                   cq ? "q" : "mass flow", lo, hi));
+  }
+  const AdaptiveSettings settings = adaptive_settings(spec);
+  // The start: the paper's optimum for the model frozen at launch, when it can be computed.
+  double x0 = 0.0;
+  try {
+    const PaperModel p = model.at_launch();
+    x0 = cq ? optimize_constant_q(p, spec.solver).search.x
+            : optimize_constant_flow(p, spec.solver).search.x;
+  } catch (const std::exception&) {
+    x0 = std::sqrt(lo * hi);  // the geometric mean of the bounds
+  }
+  // A parameter whose rocket cannot lift off scores 0 m (below every flight), so the search
+  // moves away from it; any other failure is an error.
+  // The first other failure is kept, so that the case fails with its own message rather than
+  // NLopt's.
+  std::exception_ptr failure;
+  auto apogee = [&](double x) {
+    try {
+      return fly_adaptive(model, program, x, settings).apogee_m;
+    } catch (const LiftoffError&) {
+      return 0.0;
+    } catch (...) {
+      if (!failure)
+        failure = std::current_exception();
+      throw;
+    }
+  };
+  GeneralStrategyOptimum r;
+  r.lo = lo;
+  r.hi = hi;
+  try {
+    r.search = maximize_bounded(apogee, lo, hi, std::clamp(x0, lo, hi), spec.solver.search);
+  } catch (...) {
+    if (failure)
+      std::rethrow_exception(failure);
+    throw;
+  }
+  if (failure)
+    std::rethrow_exception(failure);
+  r.trajectory = fly_adaptive(model, program, r.search.x, settings);
+  AdaptiveSettings fine = settings;
+  fine.rtol = std::max(settings.rtol / 100.0, 1e-15);
+  fine.atol = settings.atol / 100.0;
+  r.apogee_error_estimate_m =
+      r.trajectory.apogee_m - fly_adaptive(model, program, r.search.x, fine).apogee_m;
+  return r;
+}
+
+Trajectory GeneralDirectOptimum::trajectory() const {
+  const DirectFlight& f = result.flight;
+  Trajectory t;
+  t.burn_time_s = f.burn_time_s;
+  t.burnout_velocity_m_s = f.burnout_velocity_m_s;
+  t.burnout_altitude_m = f.burnout_altitude_m;
+  t.coast_altitude_m = f.apogee_m - f.burnout_altitude_m;
+  t.coast_time_s = f.coast_time_s;
+  t.apogee_m = f.apogee_m;
+  return t;
+}
+
+AscentDynamics flight_dynamics(const FlightModel& model) {
+  const auto m = std::make_shared<const FlightModel>(model);
+  const double h_lo = model.atmosphere->min_altitude_m();
+  const double h_hi = model.atmosphere->max_altitude_m();
+  AscentDynamics d;
+  d.drag = [m, h_lo, h_hi](double h, double v) {
+    const AirState air = m->atmosphere->at(std::clamp(h, h_lo, h_hi));
+    return m->drag_constant(air, v) * v * std::abs(v);
+  };
+  d.gravity = [m](double h) { return m->gravity->at(h); };
+  d.exhaust_velocity = [m, h_lo, h_hi](double h) {
+    return m->thrust->is_constant() ? m->thrust->exhaust_velocity(0.0)
+                                    : m->thrust->exhaust_velocity(
+                                          m->atmosphere->at(std::clamp(h, h_lo, h_hi)).pressure_Pa);
+  };
+  return d;
+}
+
+DirectProblem general_direct_problem(const FlightModel& model, const CaseSpec& spec) {
+  DirectProblem p;
+  p.dynamics = flight_dynamics(model);
+  p.m_o = model.m_o;
+  p.m_r = model.m_r;
+  p.h_o = 0.0;
+  if (const auto t_max = spec.max_thrust_N()) {
+    p.max_mass_flow = *t_max / model.exhaust_velocity(0.0);
+  }
+  return p;
+}
+
+GeneralDirectOptimum optimize_general_direct(const FlightModel& model, const CaseSpec& spec) {
+  GeneralDirectOptimum o;
+  // Measured on configs/us1976.json (r = 4, 6, 8): about 1-1.5 s a case, integration error
+  // (apogee_error_estimate_m) below 2 m, i.e. a few 1e-6 of the apogee.
+  o.settings.segments = kGeneralDirectSegments;
+  o.settings.min_burn_steps = 256;
+  o.settings.coast_steps = 200;
+  o.settings.xtol_rel = 1e-6;
+  o.settings.ftol_rel = 1e-10;
+  o.settings.max_evaluations = 4000;
+  o.max_thrust = spec.max_thrust_N();
+  const DirectProblem problem = general_direct_problem(model, spec);
+  o.max_mass_flow = problem.max_mass_flow;
+  o.result = solve_direct(problem, o.settings);
+  DirectSettings fine = o.settings;
+  fine.steps_per_segment *= 2;
+  fine.min_burn_steps *= 2;
+  fine.coast_steps *= 2;
+  o.apogee_error_estimate_m =
+      o.result.flight.apogee_m - fly_program(problem, o.result.program, fine).apogee_m;
+  return o;
+}
+
+GeneralCaseOptimum optimize_general_case(const CaseSpec& spec, const SearchBounds& bounds) {
+  const FlightModel model = flight_model(spec);
+  return {optimize_general(model, BurnProgram::kConstantQ, spec, bounds),
+          optimize_general(model, BurnProgram::kConstantFlow, spec, bounds),
+          optimize_general_direct(model, spec)};
+}
+
+}  // namespace apogee

@@ -1,0 +1,282 @@
+// The case pipeline for the paper's model (constant air, gravity, jet velocity and Cd): the
+// closed forms, the implicit scheme, the Eq. 19 roots and the semi-analytic Goddard optimum.
+
+#include "paper_case.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "apogee/paper/coast.hpp"
+#include "apogee/paper/constant_flow.hpp"
+#include "apogee/paper/constant_q.hpp"
+#include "apogee/core/error.hpp"
+#include "apogee/paper/implicit_scheme.hpp"
+#include "apogee/paper/stationarity.hpp"
+
+namespace apogee {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr int kPointsPerGoddardPhase = 101;  //!< samples per burn phase of the optimal program
+
+StrategyOptimum from_paper(const ConstantQOptimum& q) {
+  StrategyOptimum s;
+  s.decision = q.search.x;
+  s.trajectory = q.trajectory;
+  s.apogee_error_estimate_m = q.simpson_error.error;
+  s.search = {q.search, q.q_lo, q.q_hi};
+  s.constant_q_checks = ConstantQChecks{q.root, q.root_trajectory, q.implicit, q.implicit_error};
+  return s;
+}
+
+StrategyOptimum from_paper(const ConstantFlowOptimum& f) {
+  StrategyOptimum s;
+  s.decision = f.search.x;
+  s.trajectory = f.trajectory;
+  s.apogee_error_estimate_m = f.implicit_error.error;
+  s.apogee_extrapolated_m = f.implicit_error.extrapolated;
+  s.search = {f.search, f.mass_flow_lo, f.mass_flow_hi};
+  s.approximate = ApproximateFlowCheck{f.approximate_unavailable, f.approximate_root,
+                                       f.approximate_mass_flow, f.approximate,
+                                       f.flown_at_approximate};
+  return s;
+}
+
+// The implicit-scheme mass flow whose burnout velocity is v (v_r grows with the flow), or
+// nothing when v lies outside what the flows in [lo, hi] reach.
+std::optional<double> mass_flow_for_implicit_burnout(const PaperModel& model, int N, double v,
+                                                     double lo, double hi) {
+  auto f = [&](double mdot) {
+    return constant_flow_implicit_trajectory(model, mdot, N).burnout_velocity_m_s - v;
+  };
+  return bracketed_root(f, lo, hi);
+}
+
+// The coast after a burn, at common times: a solution that has reached its apogee is held there.
+struct CoastColumn {
+  Trajectory t;
+  Coast coast;
+  double velocity(double tau) const {
+    return tau >= t.coast_time_s ? 0.0 : coast.velocity(tau);
+  }
+  double altitude(double tau) const {
+    return t.burnout_altitude_m +
+           (tau >= t.coast_time_s ? t.coast_altitude_m : coast.height_at(tau));
+  }
+};
+
+// The assumptions every output of the paper's model states (README "Assumptions").
+std::vector<std::string> model_assumptions() {
+  return {
+      "vertical ascent; air of constant density and constant gravity along the whole flight "
+      "(the paper's model, Eq. 1a)",
+      "jet velocity: calorically perfect gas expanded isentropically from the chamber to the "
+      "ambient pressure (ideal, fully expanded nozzle); gamma and gas constant as in "
+      "meta.resolved_spec (defaults 1.4 and 287.05 J/(kg K), not given by the paper)",
+      "thrust = mass flow x jet velocity; air density from the ideal-gas law",
+      "constant q: closed form Eqs. 5-9 with the exact v_r = q tanh(L_r/2); h_r by Simpson's rule",
+      "constant mass flow: numerical optimum from the implicit scheme Eq. 17 (drag term read as "
+      "K (v^k)^2); approximate model Eqs. 10-13 with q_r, q_o of Eq. 11b read as the uncorrected "
+      "(phi = 1) values and a_r = phi_r in Eq. 13",
+      "coast: closed form Eqs. 14-16; the fall after apogee is not modelled",
+      "Eq. 19 roots use the corrected derivatives (Eqs. 21, 23b, 24, 26a, 26b, 27 as in "
+      "docs/derivation.md section 14)",
+      "apogee_error_estimate_m: Richardson estimate from N and N/2 intervals (implicit scheme) or "
+      "P and P/2 panels (Simpson)",
+  };
+}
+
+}  // namespace
+
+PaperCaseSolver::PaperCaseSolver(const CaseSpec& spec)
+    : spec_(spec), model_(spec.paper_model()), flight_(flight_model(spec)) {
+  check_model(model_);
+}
+
+CaseResult PaperCaseSolver::optimize(const SearchBounds& bounds,
+                                     const StrategySelection& selection) const {
+  const SolverSettings& s = spec_.solver;
+  CaseResult r;
+  if (selection.constant_q)
+    r.constant_q = from_paper(optimize_constant_q(model_, s, bounds));
+  if (selection.constant_mdot) {
+    r.constant_mdot = from_paper(optimize_constant_flow(model_, s, bounds));
+    r.thrust_to_weight_at_launch =
+        r.constant_mdot->decision * model_.v_j / (model_.m_o * model_.g);
+  }
+  if (selection.optimal)
+    r.optimal = optimal_program();
+  return r;
+}
+
+OptimalProgram PaperCaseSolver::optimal_program() const {
+  OptimalProgram o;
+  o.semi_analytic = solve_goddard(model_, spec_.max_thrust_N());
+  o.trajectory = o.semi_analytic->trajectory;
+  o.dry_mass_kg = model_.m_r;
+  return o;
+}
+
+Simulation PaperCaseSolver::simulate(Strategy strategy, std::optional<double> decision,
+                                     int coast_points) const {
+  Simulation sim = strategy == Strategy::kOptimal ? simulate_optimal(coast_points)
+                                                  : simulate_burn(strategy, decision, coast_points);
+  fill_derived_columns(flight_, sim.series);
+  return sim;
+}
+
+Simulation PaperCaseSolver::simulate_burn(Strategy strategy, std::optional<double> decision,
+                                          int coast_points) const {
+  const SolverSettings& s = spec_.solver;
+  const int N = s.intervals;
+  const int P = s.simpson_panels;
+  Simulation sim;
+  ImplicitSeries nodes;
+  std::function<double(double)> v_model, h_model;
+  std::optional<ApproximateConstantFlowBurn> approx;
+  std::optional<ConstantQBurn> cq;
+  std::optional<Trajectory> reference;
+  std::string name;
+  BurnoutState implicit_burnout{};
+  if (strategy == Strategy::kConstantQ) {
+    name = "closed_form";
+    const double q = decision ? *decision : optimize_constant_q(model_, s).search.x;
+    sim.q_m_s = q;
+    cq.emplace(model_, q);
+    implicit_burnout = integrate_implicit(model_, *cq, N, &nodes);
+    reference = with_coast(model_, cq->burnout(P));
+    v_model = [&](double t) { return cq->velocity(t); };
+    h_model = [&](double t) { return cq->altitude(t, P); };
+  } else {
+    name = "approximate";
+    const double mdot = decision ? *decision : optimize_constant_flow(model_, s).search.x;
+    sim.mass_flow_kg_s = mdot;
+    implicit_burnout = integrate_implicit(model_, ConstantFlowProgram(model_, mdot), N, &nodes);
+    try {
+      approx.emplace(model_, mdot, s.correction);
+      reference = with_coast(model_, approx->burnout(P));
+      v_model = [&](double t) { return approx->velocity(t); };
+      h_model = [&](double t) { return approx->altitude(t, P); };
+    } catch (const PhysicsError&) {
+      // The approximate model does not apply (e.g. thrust-to-weight too low): implicit only.
+    }
+  }
+  const Trajectory implicit = with_coast(model_, implicit_burnout);
+  sim.summaries.emplace_back("implicit", implicit);
+  if (reference)
+    sim.summaries.emplace_back(name, *reference);
+  TimeSeries& out = sim.series;
+  TimeSeries::Extra v_ref{fmt::format("v_{}_m_s", name), {}};
+  TimeSeries::Extra h_ref{fmt::format("h_{}_m", name), {}};
+  for (std::size_t n = 0; n < nodes.t.size(); ++n) {
+    const double t = nodes.t[n];
+    out.push("burn", t, nodes.m[n], nodes.mass_flow[n], nodes.mass_flow[n] * model_.v_j,
+             nodes.v[n], nodes.h[n]);
+    v_ref.values.push_back(reference ? v_model(t) : kNaN);
+    h_ref.values.push_back(reference ? h_model(t) : kNaN);
+  }
+  // Coast: common times after burnout for both solutions (Eqs. 14-16).
+  const CoastColumn coast_i{implicit, Coast(model_.k_r(), model_.g, implicit.burnout_velocity_m_s)};
+  std::optional<CoastColumn> coast_m;
+  if (reference)
+    coast_m.emplace(
+        CoastColumn{*reference, Coast(model_.k_r(), model_.g, reference->burnout_velocity_m_s)});
+  const double T = std::max(implicit.coast_time_s, reference ? reference->coast_time_s : 0.0);
+  for (int k = 1; k <= coast_points; ++k) {
+    const double tau = T * k / coast_points;
+    out.push("coast", implicit.burn_time_s + tau, model_.m_r, 0.0, 0.0, coast_i.velocity(tau),
+             coast_i.altitude(tau));
+    v_ref.values.push_back(coast_m ? coast_m->velocity(tau) : kNaN);
+    h_ref.values.push_back(coast_m ? coast_m->altitude(tau) : kNaN);
+  }
+  out.extras = {std::move(v_ref), std::move(h_ref)};
+  return sim;
+}
+
+Simulation PaperCaseSolver::simulate_optimal(int coast_points) const {
+  Simulation sim;
+  sim.optimal = optimal_program();
+  const GoddardResult& g = *sim.optimal->semi_analytic;
+  sim.summaries.emplace_back("semi_analytic", g.trajectory);
+  TimeSeries& out = sim.series;
+  TimeSeries::Extra impulse{"impulse_propellant_kg", {}};
+  for (const GoddardSample& s : sample_goddard(model_, g, kPointsPerGoddardPhase, false)) {
+    out.push(to_string(s.phase), s.t, s.m, s.mass_flow, s.thrust, s.v, s.h);
+    impulse.values.push_back(s.impulse_mass);
+  }
+  // The coast at coast_points samples after burnout, up to the apogee (Eqs. 14-16).
+  const BurnoutState& b = g.burnout;
+  const Coast coast(model_.k_r(), model_.g, b.v_r);
+  const double tau_a = coast.time_to_apogee();
+  for (int i = 1; i <= coast_points; ++i) {
+    const double tau = tau_a * i / coast_points;
+    const bool last = i == coast_points;
+    out.push("coast", b.t_r + tau, model_.m_r, 0.0, 0.0, last ? 0.0 : coast.velocity(tau),
+             b.h_r + (last ? coast.height() : coast.height_at(tau)));
+    impulse.values.push_back(0.0);
+  }
+  out.extras = {std::move(impulse)};
+  return sim;
+}
+
+Curve PaperCaseSolver::curve(Strategy strategy, const std::vector<double>& phis) const {
+  const SolverSettings& s = spec_.solver;
+  Curve c;
+  if (strategy == Strategy::kConstantQ) {
+    c.optimum = optimize_constant_q(model_, s).search.x;  // Eq. 30: phi = (q - q_opt)/q_opt
+    for (double phi : phis) {
+      const double q = decision_at_phi(c.optimum, phi);
+      const Trajectory t = constant_q_trajectory(model_, q, s.simpson_panels);
+      c.points.push_back({phi, q, t.burnout_velocity_m_s, t.apogee_m, std::nullopt});
+    }
+    return c;
+  }
+  // Eq. 31: phi = (v_r - v_r,opt)/v_r,opt on the implicit-scheme trajectories; the approximate
+  // model's apogee at the same phi about its own optimum stands beside it.
+  const ConstantFlowOptimum best = optimize_constant_flow(model_, s);
+  c.optimum = best.trajectory.burnout_velocity_m_s;
+  for (double phi : phis) {
+    const double v = c.optimum * (1.0 + phi / 100.0);
+    const auto mdot = mass_flow_for_implicit_burnout(model_, s.intervals, v, best.mass_flow_lo,
+                                                     best.mass_flow_hi);
+    CurvePoint p{phi, std::nullopt, std::nullopt, std::nullopt, std::nullopt};
+    if (mdot) {
+      const Trajectory t = constant_flow_implicit_trajectory(model_, *mdot, s.intervals);
+      p.decision = *mdot;
+      p.burnout_velocity_m_s = t.burnout_velocity_m_s;
+      p.apogee_m = t.apogee_m;
+    }
+    if (!best.approximate_unavailable) {
+      try {
+        p.approximate_apogee_m = approximate_flow_apogee(
+            model_, best.approximate_root.x * (1.0 + phi / 100.0), s.correction, s.simpson_panels);
+      } catch (const PhysicsError&) {
+        // below the approximate model's domain: left empty
+      }
+    }
+    c.points.push_back(p);
+  }
+  return c;
+}
+
+SolverDescription PaperCaseSolver::describe() const {
+  SolverDescription d;
+  d.methods = {
+      {"search", "NLopt LN_BOBYQA on ln(x), bounded"},
+      {"root_finder", "TOMS 748 (Boost.Math) on the Eq. 19 derivative"},
+      {"implicit_scheme", "Eq. 17, N = solver.intervals equal steps"},
+      {"quadrature", "composite Simpson, P = solver.simpson_panels panels"},
+      {"optimal",
+       "Goddard problem, semi-analytic (docs/goddard.md): impulse or full thrust onto the "
+       "singular arc m g = K v^2 (1 + v/v_j), the arc in closed form, coast Eqs. 14-16; thrust "
+       "bound engine.max_thrust_to_weight (unbounded when absent)"},
+  };
+  d.assumptions = model_assumptions();
+  return d;
+}
+
+}  // namespace apogee

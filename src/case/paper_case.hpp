@@ -1,0 +1,62 @@
+#pragma once
+// The case solvers behind make_case_solver() (include/apogee/case_solver.hpp); internal.
+
+#include "apogee/case/case_solver.hpp"
+#include "apogee/models/flight_model.hpp"
+#include "apogee/models/paper_model.hpp"
+
+namespace apogee {
+
+//! The paper's model: closed forms, implicit scheme, Eq. 19 roots, semi-analytic Goddard.
+class PaperCaseSolver final : public CaseSolver {
+ public:
+  //! @throw PhysicsError unless the derived model is finite (check_model).
+  explicit PaperCaseSolver(const CaseSpec& spec);
+  CaseResult optimize(const SearchBounds& bounds,
+                      const StrategySelection& selection) const override;
+  Simulation simulate(Strategy strategy, std::optional<double> decision,
+                      int coast_points) const override;
+  Curve curve(Strategy strategy, const std::vector<double>& phis) const override;
+  SolverDescription describe() const override;
+
+ private:
+  OptimalProgram optimal_program() const;
+  Simulation simulate_burn(Strategy strategy, std::optional<double> decision,
+                           int coast_points) const;
+  Simulation simulate_optimal(int coast_points) const;
+
+  CaseSpec spec_;
+  PaperModel model_;
+  FlightModel flight_;
+};
+
+//! Every other model: the adaptive integrator and the direct method on the flight model.
+class GeneralCaseSolver final : public CaseSolver {
+ public:
+  explicit GeneralCaseSolver(const CaseSpec& spec);
+  CaseResult optimize(const SearchBounds& bounds,
+                      const StrategySelection& selection) const override;
+  Simulation simulate(Strategy strategy, std::optional<double> decision,
+                      int coast_points) const override;
+  Curve curve(Strategy strategy, const std::vector<double>& phis) const override;
+  SolverDescription describe() const override;
+
+ private:
+  OptimalProgram optimal_program() const;
+  Curve constant_flow_curve(const std::vector<double>& phis) const;
+
+  CaseSpec spec_;
+  FlightModel model_;
+};
+
+//! @throw PhysicsError unless every constant of the model is finite and m_o > m_r, v_j > 0
+//! (extreme but legal specs can overflow, e.g. a diameter of 1e200 m).
+void check_model(const PaperModel& model);
+
+//! q at the offset phi (percent) from q_opt (Eq. 30). @throw UsageError unless q > 0.
+double decision_at_phi(double optimum, double phi_percent);
+
+//! The root of f in [lo, hi] by TOMS 748, or nothing when f(lo) < 0 < f(hi) does not hold.
+std::optional<double> bracketed_root(const std::function<double(double)>& f, double lo, double hi);
+
+}  // namespace apogee

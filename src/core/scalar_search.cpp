@@ -1,0 +1,152 @@
+#include "apogee/core/scalar_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <fmt/format.h>
+#include <nlopt.hpp>
+
+#include "apogee/core/error.hpp"
+#include "apogee/core/roots.hpp"
+
+namespace apogee {
+
+std::string nlopt_result_text(int code) {
+  switch (code) {
+    case NLOPT_SUCCESS:
+      return "success";
+    case NLOPT_STOPVAL_REACHED:
+      return "stop value reached";
+    case NLOPT_FTOL_REACHED:
+      return "converged (function tolerance reached)";
+    case NLOPT_XTOL_REACHED:
+      return "converged (x tolerance reached)";
+    case NLOPT_MAXEVAL_REACHED:
+      return "stopped: evaluation limit reached";
+    case NLOPT_MAXTIME_REACHED:
+      return "stopped: time limit reached";
+    case NLOPT_FAILURE:
+      return "failed (generic NLopt failure)";
+    case NLOPT_INVALID_ARGS:
+      return "failed: invalid arguments";
+    case NLOPT_OUT_OF_MEMORY:
+      return "failed: out of memory";
+    case NLOPT_ROUNDOFF_LIMITED:
+      return "stopped: limited by round-off";
+    case NLOPT_FORCED_STOP:
+      return "stopped: forced stop";
+    default:
+      return fmt::format("unknown NLopt result {}", code);
+  }
+}
+
+ScalarOptimum maximize_bounded(const std::function<double(double)>& f, double lo, double hi,
+                               double x0, const SearchSettings& settings) {
+  ScalarOptimum out;
+  const double u_lo = std::log(lo);
+  const double u_hi = std::log(hi);
+  nlopt::opt opt(nlopt::LN_BOBYQA, 1);
+  opt.set_lower_bounds(std::vector<double>{u_lo});
+  opt.set_upper_bounds(std::vector<double>{u_hi});
+  // xtol_rel in x is an absolute tolerance in u = ln x.
+  opt.set_xtol_abs(settings.xtol_rel);
+  opt.set_maxeval(settings.max_evaluations);
+  struct Context {
+    const std::function<double(double)>* f;
+    int evaluations;
+  } ctx{&f, 0};
+  opt.set_max_objective(
+      [](unsigned, const double* u, double*, void* data) {
+        auto* c = static_cast<Context*>(data);
+        ++c->evaluations;
+        return (*c->f)(std::exp(u[0]));
+      },
+      &ctx);
+  const double u0 = std::clamp(std::log(x0), u_lo, u_hi);
+  opt.set_initial_step(std::vector<double>{std::min(0.25, 0.25 * (u_hi - u_lo))});
+  std::vector<double> u{u0};
+  double best = 0.0;
+  nlopt::result code = nlopt::FAILURE;
+  try {
+    code = opt.optimize(u, best);
+  } catch (const nlopt::roundoff_limited&) {
+    code = nlopt::ROUNDOFF_LIMITED;
+    best = f(std::exp(u[0]));
+    ++ctx.evaluations;
+  } catch (const nlopt::forced_stop&) {
+    throw PhysicsError("the NLopt search was stopped by its objective");
+  } catch (const std::runtime_error& e) {
+    // nlopt::opt::optimize reports NLOPT_FAILURE as std::runtime_error("nlopt failure"); an
+    // objective's own PhysicsError passes through unchanged above this handler's type.
+    if (dynamic_cast<const PhysicsError*>(&e) != nullptr)
+      throw;
+    throw PhysicsError(fmt::format("the NLopt search failed: {}", e.what()));
+  }
+  out.x = std::exp(u[0]);
+  out.f = best;
+  out.evaluations = ctx.evaluations;
+  out.nlopt_code = static_cast<int>(code);
+  out.status = nlopt_result_text(out.nlopt_code);
+  constexpr double kBoundTolerance = 1e-6;
+  out.at_lower_bound = u[0] - u_lo < kBoundTolerance;
+  out.at_upper_bound = u_hi - u[0] < kBoundTolerance;
+  return out;
+}
+
+namespace {
+
+ScalarRoot solve_in_bracket(const std::function<double(double)>& f, double lo, double hi,
+                            double f_lo, double f_hi, int evaluations) {
+  ScalarRoot out;
+  out.evaluations = evaluations;
+  if (const auto problem = bracket_problem(lo, hi, f_lo, f_hi)) {
+    out.message = std::isfinite(f_lo) && std::isfinite(f_hi)
+                      ? *problem + ": no stationary point inside the bounds"
+                      : *problem;
+    return out;
+  }
+  const RootBracket r = solve_bracketed(f, lo, hi, f_lo, f_hi);
+  out.evaluations += r.evaluations;
+  out.found = true;
+  out.x = r.root();
+  return out;
+}
+
+}  // namespace
+
+ScalarRoot find_root_bracketed(const std::function<double(double)>& f, double lo, double hi) {
+  return solve_in_bracket(f, lo, hi, f(lo), f(hi), 2);
+}
+
+ScalarRoot find_descending_root_near(const std::function<double(double)>& f, double lo, double hi,
+                                     double x0, double growth) {
+  double factor = growth;
+  double a = std::clamp(x0, lo, hi);
+  double f_a = f(a);
+  int evaluations = 1;
+  double b = a;
+  double f_b = f_a;
+  if (f_a > 0.0) {  // the root lies above: step up
+    while (f_b > 0.0 && b < hi) {
+      a = b;
+      f_a = f_b;
+      b = std::min(hi, b * factor);
+      factor *= factor;
+      f_b = f(b);
+      ++evaluations;
+    }
+  } else {  // the root lies below: step down
+    while (f_a <= 0.0 && a > lo) {
+      b = a;
+      f_b = f_a;
+      a = std::max(lo, a / factor);
+      factor *= factor;
+      f_a = f(a);
+      ++evaluations;
+    }
+  }
+  return solve_in_bracket(f, a, b, f_a, f_b, evaluations);
+}
+
+}  // namespace apogee

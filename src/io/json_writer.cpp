@@ -1,0 +1,113 @@
+#include "apogee/io/json_writer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "apogee/core/error.hpp"
+
+namespace apogee {
+
+std::string format_number(double x) {
+  if (!std::isfinite(x)) {
+    throw PhysicsError(fmt::format("a result is not a finite number ({})", x));
+  }
+  return fmt::format("{}", x);
+}
+
+namespace {
+
+void write(const nlohmann::ordered_json& v, int indent, int level, std::string& out) {
+  using V = nlohmann::ordered_json::value_t;
+  const std::string pad =
+      indent < 0 ? "" : std::string(static_cast<std::size_t>(indent * (level + 1)), ' ');
+  const std::string close_pad =
+      indent < 0 ? "" : std::string(static_cast<std::size_t>(indent * level), ' ');
+  const char* newline = indent < 0 ? "" : "\n";
+  const char* colon = indent < 0 ? ":" : ": ";
+  switch (v.type()) {
+    case V::object: {
+      if (v.empty()) {
+        out += "{}";
+        return;
+      }
+      out += "{";
+      out += newline;
+      bool first = true;
+      for (const auto& [key, value] : v.items()) {
+        if (!first) {
+          out += ",";
+          out += newline;
+        }
+        first = false;
+        out += pad;
+        out += nlohmann::ordered_json(key).dump();
+        out += colon;
+        write(value, indent, level + 1, out);
+      }
+      out += newline;
+      out += close_pad;
+      out += "}";
+      return;
+    }
+    case V::array: {
+      if (v.empty()) {
+        out += "[]";
+        return;
+      }
+      // Arrays of numbers (and nulls) stay on one line: time series are long.
+      const bool flat = std::all_of(v.begin(), v.end(),
+                                    [](const auto& e) { return e.is_number() || e.is_null(); });
+      out += "[";
+      bool first = true;
+      for (const auto& e : v) {
+        if (!first) {
+          out += flat ? (indent < 0 ? "," : ", ") : ",";
+        }
+        first = false;
+        if (!flat) {
+          out += newline;
+          out += pad;
+        }
+        write(e, indent, level + 1, out);
+      }
+      if (!flat) {
+        out += newline;
+        out += close_pad;
+      }
+      out += "]";
+      return;
+    }
+    case V::number_float:
+      out += format_number(v.get<double>());
+      return;
+    default:
+      out += v.dump();
+      return;
+  }
+}
+
+}  // namespace
+
+std::string to_json_text(const nlohmann::ordered_json& value, int indent) {
+  std::string out;
+  write(value, indent, 0, out);
+  return out;
+}
+
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) {
+    return text;
+  }
+  std::string quoted = "\"";
+  for (char c : text) {
+    quoted += c;
+    if (c == '"') {
+      quoted += '"';
+    }
+  }
+  return quoted + "\"";
+}
+
+}  // namespace apogee

@@ -1,0 +1,298 @@
+// The spec's cross-field rules as tables: which keys go together (checked on the document,
+// before the leaves are read) and which values must hold between leaves in every case.
+
+#include <algorithm>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "apogee/core/error.hpp"
+#include "apogee/core/units.hpp"
+#include "apogee/models/us1976.hpp"
+#include "spec_reader.hpp"
+
+namespace apogee::spec_reader {
+namespace {
+
+// ---- rules between the keys present ---------------------------------------------------------
+
+enum class Check {
+  kRequireSection,  // every field (a section name) present
+  kRequire,         // every field present
+  kAnyOf,           // at least one field present
+  kExactlyOne,      // one of the two fields, not both, not neither
+  kAtMostOne,       // not both fields
+  kForbid,          // no field present (the message says why)
+};
+
+struct CrossRule {
+  const char* name;
+  bool (*applies)(const Shape&);
+  Check check;
+  std::vector<std::string> fields;  // dotted paths
+  std::string message;              // "": the check's own wording, naming the fields
+  std::optional<std::string> pointer = std::nullopt;  // empty: the fields' section
+  std::vector<std::string> blame = {};  // pointers whose --set is blamed; empty: the fields'
+};
+
+bool always(const Shape& /*shape*/) { return true; }
+
+const char* const kUs1976DefinesTheAir =
+    "the U.S. Standard Atmosphere 1976 defines the air at every altitude; remove it or choose "
+    "another atmosphere \"model\"";
+const char* const kOnlyWithChamber =
+    "applies only to a jet velocity computed from the chamber state; remove it or remove "
+    "\"jet_velocity_m_s\"";
+
+// In the order checked: the first rule broken is the one reported.
+const CrossRule kCrossRules[] = {
+    {"one gravity", always, Check::kAtMostOne, {"gravity_m_s2", "gravity"},
+     "give exactly one of \"gravity_m_s2\" and the \"gravity\" section, not both", "",
+     {"/gravity_m_s2", "/gravity/surface_m_s2"}},
+    {"radius only with inverse-square gravity", [](const Shape& s) { return !s.inverse_square; },
+     Check::kForbid, {"gravity.radius_m"}, "applies only to \"model\": \"inverse_square\""},
+    {"scale height only with the exponential atmosphere",
+     [](const Shape& s) { return !s.exponential; }, Check::kForbid,
+     {"atmosphere.scale_height_m"}, "applies only to \"model\": \"exponential\""},
+    {"launch altitude only with the standard atmosphere",
+     [](const Shape& s) { return !s.us1976; }, Check::kForbid, {"atmosphere.launch_altitude_m"},
+     "applies only to \"model\": \"us1976\" (the other atmospheres are given by their state at "
+     "the launch site)"},
+    {"the standard atmosphere defines the air", [](const Shape& s) { return s.us1976; },
+     Check::kForbid,
+     {"atmosphere.density_kg_m3", "atmosphere.temperature_K", "atmosphere.pressure_atm",
+      "atmosphere.pressure_Pa", "atmosphere.gas_constant_J_kgK"},
+     kUs1976DefinesTheAir},
+    {"one exit pressure", always, Check::kAtMostOne,
+     {"engine.exit_pressure_atm", "engine.exit_pressure_Pa"}, ""},
+    {"required sections", always, Check::kRequireSection, {"vehicle", "engine", "atmosphere"},
+     ""},
+    {"dry mass", always, Check::kRequire, {"vehicle.dry_mass_kg"}, ""},
+    {"launch mass", always, Check::kExactlyOne,
+     {"vehicle.mass_ratio", "vehicle.propellant_mass_kg"}, ""},
+    {"diameter", always, Check::kRequire, {"vehicle.diameter_m"}, ""},
+    {"drag coefficient", always, Check::kRequire, {"vehicle.drag_coefficient"}, ""},
+    {"jet velocity or chamber state", [](const Shape& s) { return s.direct_jet; },
+     Check::kForbid,
+     {"engine.chamber_temperature_K", "engine.chamber_pressure_atm", "engine.chamber_pressure_Pa",
+      "engine.gamma", "engine.gas_constant_J_kgK", "engine.exit_pressure_atm",
+      "engine.exit_pressure_Pa"},
+     kOnlyWithChamber},
+    {"chamber temperature", [](const Shape& s) { return !s.direct_jet; }, Check::kRequire,
+     {"engine.chamber_temperature_K"},
+     "missing required key: give \"jet_velocity_m_s\" or the chamber state "
+     "(\"chamber_temperature_K\" and \"chamber_pressure_atm\" or \"_Pa\")"},
+    {"chamber pressure", [](const Shape& s) { return !s.direct_jet; }, Check::kExactlyOne,
+     {"engine.chamber_pressure_atm", "engine.chamber_pressure_Pa"}, ""},
+    {"one ambient pressure", always, Check::kAtMostOne,
+     {"atmosphere.pressure_atm", "atmosphere.pressure_Pa"}, ""},
+    {"density or temperature", [](const Shape& s) { return !s.us1976; }, Check::kExactlyOne,
+     {"atmosphere.density_kg_m3", "atmosphere.temperature_K"}, ""},
+    {"a Cd table needs the speed of sound",
+     [](const Shape& s) { return !s.us1976 && s.cd_table; }, Check::kAnyOf,
+     {"atmosphere.pressure_atm", "atmosphere.pressure_Pa"},
+     "a Cd(Mach) table needs the speed of sound: give the air's pressure "
+     "(\"atmosphere.pressure_atm\" or \"pressure_Pa\")",
+     "/vehicle/drag_coefficient", {"/vehicle/drag_coefficient"}},
+    {"gas constant only with a temperature",
+     [](const Shape& s) { return !s.us1976 && s.has_density; }, Check::kForbid,
+     {"atmosphere.gas_constant_J_kgK"},
+     "applies only to a density computed from temperature and pressure"},
+    {"the ideal expansion needs the ambient pressure",
+     [](const Shape& s) { return !s.us1976 && s.has_density && !s.direct_jet; }, Check::kAnyOf,
+     {"atmosphere.pressure_atm", "atmosphere.pressure_Pa"},
+     "missing required key: the ideal expansion of the jet needs the ambient pressure "
+     "(\"pressure_atm\" or \"pressure_Pa\")"},
+    {"the density needs the pressure", [](const Shape& s) { return !s.us1976 && !s.has_density; },
+     Check::kExactlyOne, {"atmosphere.pressure_atm", "atmosphere.pressure_Pa"}, ""},
+};
+
+std::string key_of(const std::string& path) {
+  const auto dot = path.find('.');
+  return dot == std::string::npos ? path : path.substr(dot + 1);
+}
+
+std::string section_pointer(const std::string& path) {
+  const auto dot = path.find('.');
+  return dot == std::string::npos ? std::string() : fmt::format("/{}", path.substr(0, dot));
+}
+
+struct Violation {
+  std::string source, pointer, value, rule;
+};
+
+// A check of presence broken by a missing field (`missing`) or by one too many (not `missing`).
+Violation broken(const Reader& r, const CrossRule& rule, bool missing,
+                 const std::string& wording) {
+  std::vector<std::string> blamed = rule.blame;
+  if (blamed.empty() && !missing) {
+    for (const auto& f : rule.fields)
+      blamed.push_back(pointer_of(f));
+  }
+  return {blamed.empty() ? r.source : r.blame(blamed),
+          rule.pointer.value_or(section_pointer(rule.fields.front())), "",
+          rule.message.empty() ? wording : rule.message};
+}
+
+std::optional<Violation> violation(const Reader& r, const CrossRule& rule) {
+  const auto& f = rule.fields;
+  std::size_t count = 0;
+  for (const auto& field : f)
+    count += r.present(field) ? 1 : 0;
+  switch (rule.check) {
+    case Check::kRequireSection:
+      for (const auto& field : f) {
+        if (!r.present(field))
+          return Violation{r.source, "", "",
+                           fmt::format("missing required section \"{}\"", field)};
+      }
+      return std::nullopt;
+    case Check::kRequire:
+      for (const auto& field : f) {
+        if (!r.present(field))
+          return broken(r, rule, true, fmt::format("missing required key \"{}\"", key_of(field)));
+      }
+      return std::nullopt;
+    case Check::kForbid:
+      for (const auto& field : f) {
+        if (r.present(field))
+          return Violation{r.source_of(pointer_of(field)), pointer_of(field), "", rule.message};
+      }
+      return std::nullopt;
+    case Check::kAnyOf:
+    case Check::kExactlyOne:
+    case Check::kAtMostOne:
+      break;
+  }
+  if (count > 1 && rule.check != Check::kAnyOf) {
+    return broken(r, rule, false,
+                  fmt::format("give exactly one of \"{}\" and \"{}\", not both", key_of(f[0]),
+                              key_of(f[1])));
+  }
+  if (count == 0 && rule.check != Check::kAtMostOne) {
+    return broken(r, rule, true,
+                  fmt::format("missing required key: give \"{}\" or \"{}\"", key_of(f[0]),
+                              key_of(f[1])));
+  }
+  return std::nullopt;
+}
+
+// ---- rules between the values, in every case --------------------------------------------------
+
+const Spec::Leaf* find_leaf(const std::vector<Spec::Leaf>& leaves, const std::string& path) {
+  for (const auto& leaf : leaves) {
+    if (leaf.path == path)
+      return &leaf;
+  }
+  return nullptr;
+}
+
+// The cases are the full cartesian product of the leaves, so a rule "a > b for every case"
+// between two leaves holds exactly when min(a) > max(b): the check costs nothing per case.
+struct Extremes {
+  const std::vector<Spec::Leaf>& leaves;
+  const ModelSpec& models;
+
+  std::optional<double> of(const std::string& path, bool want_max, double factor = 1.0) const {
+    const Spec::Leaf* leaf = find_leaf(leaves, path);
+    if (leaf == nullptr)
+      return std::nullopt;
+    return factor * (want_max ? *std::max_element(leaf->values.begin(), leaf->values.end())
+                              : *std::min_element(leaf->values.begin(), leaf->values.end()));
+  }
+  // The first of an atm and a Pa leaf present, in Pa.
+  std::optional<double> pressure(const std::string& prefix, bool want_max) const {
+    if (find_leaf(leaves, prefix + "_atm") != nullptr)
+      return of(prefix + "_atm", want_max, units::kPascalPerAtmosphere);
+    return of(prefix + "_Pa", want_max);
+  }
+  const Spec::Leaf& first(const std::string& a, const std::string& b) const {
+    const Spec::Leaf* leaf = find_leaf(leaves, a);
+    return leaf != nullptr ? *leaf : *find_leaf(leaves, b);
+  }
+};
+
+struct CaseRule {
+  const char* name;
+  std::vector<std::string> fields;
+  std::optional<Violation> (*check)(const Extremes&);  // the message names the values
+};
+
+std::optional<Violation> exit_below_chamber(const Extremes& x) {
+  const auto p_c_min = x.pressure("engine.chamber_pressure", false);
+  const auto p_e_max = x.pressure("engine.exit_pressure", true);
+  if (!p_c_min || !p_e_max || *p_e_max < *p_c_min)
+    return std::nullopt;
+  const Spec::Leaf& leaf = x.first("engine.exit_pressure_atm", "engine.exit_pressure_Pa");
+  return Violation{leaf.source, leaf.pointer, fmt::format("{} Pa", *p_e_max),
+                   fmt::format("the exit pressure must be below the chamber pressure ({} Pa){}",
+                               *p_c_min,
+                               leaf.values.size() > 1 ? " in every case of the sweep" : "")};
+}
+
+std::optional<Violation> chamber_above_ambient(const Extremes& x) {
+  const auto p_c_min = x.pressure("engine.chamber_pressure", false);
+  auto p_a_max = x.pressure("atmosphere.pressure", true);
+  if (x.models.atmosphere == AtmosphereModel::kUs1976) {
+    // The standard's pressure at the lowest launch site.
+    p_a_max = us1976_air(*x.of("atmosphere.launch_altitude_m", false)).pressure_Pa;
+  }
+  if (!p_c_min || !p_a_max || *p_c_min > *p_a_max)
+    return std::nullopt;
+  const Spec::Leaf& leaf = x.first("engine.chamber_pressure_atm", "engine.chamber_pressure_Pa");
+  const Spec::Leaf* ambient = find_leaf(x.leaves, "atmosphere.pressure_atm");
+  if (ambient == nullptr)
+    ambient = find_leaf(x.leaves, "atmosphere.pressure_Pa");
+  if (ambient == nullptr)
+    ambient = find_leaf(x.leaves, "atmosphere.launch_altitude_m");
+  const bool swept = leaf.values.size() > 1 || ambient->values.size() > 1;
+  return Violation{leaf.source, leaf.pointer, fmt::format("{} Pa", *p_c_min),
+                   fmt::format("the chamber pressure must exceed the ambient pressure ({} Pa){}",
+                               *p_a_max, swept ? " in every case of the sweep" : "")};
+}
+
+std::optional<Violation> c_a_below_phi_r(const Extremes& x) {
+  const auto c_a_max = x.of("solver.c_a", true);
+  const auto phi_r_min = x.of("solver.phi_r", false);
+  if (*c_a_max < *phi_r_min)
+    return std::nullopt;
+  const Spec::Leaf& leaf = *find_leaf(x.leaves, "solver.c_a");
+  return Violation{
+      leaf.source, leaf.pointer, fmt::format("{}", *c_a_max),
+      fmt::format("c_a must be below phi_r = {} so that phi of Eq. 11b stays > 0", *phi_r_min)};
+}
+
+const CaseRule kCaseRules[] = {
+    {"exit pressure below chamber pressure",
+     {"engine.exit_pressure_atm", "engine.exit_pressure_Pa", "engine.chamber_pressure_atm",
+      "engine.chamber_pressure_Pa"},
+     exit_below_chamber},
+    {"chamber pressure above ambient pressure",
+     {"engine.chamber_pressure_atm", "engine.chamber_pressure_Pa", "atmosphere.pressure_atm",
+      "atmosphere.pressure_Pa", "atmosphere.launch_altitude_m"},
+     chamber_above_ambient},
+    {"c_a below phi_r", {"solver.c_a", "solver.phi_r"}, c_a_below_phi_r},
+};
+
+}  // namespace
+
+void check_cross_rules(const Reader& r, const Shape& shape) {
+  for (const CrossRule& rule : kCrossRules) {
+    if (!rule.applies(shape))
+      continue;
+    if (auto v = violation(r, rule))
+      throw SpecError(v->source, v->pointer, v->value, v->rule);
+  }
+}
+
+void check_case_rules(const std::vector<Spec::Leaf>& leaves, const ModelSpec& models) {
+  const Extremes extremes{leaves, models};
+  for (const CaseRule& rule : kCaseRules) {
+    if (auto v = rule.check(extremes))
+      throw SpecError(v->source, v->pointer, v->value, v->rule);
+  }
+}
+
+}  // namespace apogee::spec_reader

@@ -1,0 +1,16 @@
+#include "apogee/models/liftoff.hpp"
+
+#include <fmt/format.h>
+
+namespace apogee {
+
+void check_liftoff(double thrust_N, double weight_N, std::string_view burn) {
+  if (!(thrust_N > weight_N)) {
+    throw LiftoffError(fmt::format("{} gives thrust {} N at lift-off, not above the weight {} N",
+                                   burn, thrust_N, weight_N));
+  }
+}
+
+double liftoff_mass_flow(const PaperModel& model) { return model.m_o * model.g / model.v_j; }
+
+}  // namespace apogee

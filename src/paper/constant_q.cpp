@@ -1,0 +1,62 @@
+#include "apogee/paper/constant_q.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "apogee/core/error.hpp"
+#include "apogee/core/simpson.hpp"
+
+namespace apogee {
+
+ConstantQBurn::ConstantQBurn(const PaperModel& model, double q)
+    : model_(model), q_(q), Kq2_(model.K * q * q) {
+  if (!(model.K > 0.0)) {
+    throw PhysicsError(
+        "the constant-q strategy needs drag (K > 0): with K = 0, q = sqrt((mdot v_j - m g)/K) is "
+        "undefined");
+  }
+  if (!(q > 0.0) || !std::isfinite(q)) {
+    throw PhysicsError(fmt::format("constant q needs 0 < q < inf, got q = {} m/s", q));
+  }
+  const double g = model.g;
+  // Eq. 7, as log1p of the relative change so that tiny propellant loads keep their digits.
+  t_r_ = model.v_j / g * std::log1p((model.m_o - model.m_r) * g / (model.m_r * g + Kq2_));
+}
+
+double ConstantQBurn::mass(double t) const {
+  const double g = model_.g;
+  const double c = Kq2_ / g;
+  return (model_.m_o + c) * std::exp(-g * t / model_.v_j) - c;  // Eq. 6
+}
+
+double ConstantQBurn::log_x(double m) const {
+  const double g = model_.g;
+  // ln of the bracket of Eq. 8b: ln(m_o/m) + ln((m g + K q^2)/(m_o g + K q^2)).
+  const double log_ratio =
+      std::log(model_.m_o / m) + std::log1p(-(model_.m_o - m) * g / (model_.m_o * g + Kq2_));
+  return 2.0 * model_.v_j / q_ * log_ratio;
+}
+
+double ConstantQBurn::velocity_at_mass(double m) const {
+  return q_ * std::tanh(0.5 * log_x(m));  // Eq. 8a: q (x-1)/(x+1) = q tanh(ln(x)/2)
+}
+
+double ConstantQBurn::velocity(double t) const {
+  return q_ * std::tanh(0.5 * log_x_at(t, mass(t)));  // Eq. 8a
+}
+
+double ConstantQBurn::altitude(double t, int panels) const {
+  // q tanh(L/2) = q (1 - e^{-L}) / (1 + e^{-L}) with L >= 0 on the burn: one exp instead of a
+  // tanh (half the cost); the absolute error stays below q eps.
+  return integrate_over_burn(t, panels, [this](double, double, double L) {
+    const double e = std::exp(-L);
+    return q_ * (1.0 - e) / (1.0 + e);
+  });
+}
+
+BurnoutState ConstantQBurn::burnout(int panels) const {
+  return {t_r_, burnout_velocity(), altitude(t_r_, panels)};
+}
+
+}  // namespace apogee

@@ -1,0 +1,219 @@
+#include "apogee/paper/optimum.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "apogee/paper/coast.hpp"
+#include "apogee/paper/constant_q.hpp"
+#include "apogee/core/error.hpp"
+#include "apogee/paper/implicit_scheme.hpp"
+#include "apogee/models/liftoff.hpp"
+#include "apogee/paper/stationarity.hpp"
+
+namespace apogee {
+
+Trajectory with_coast(const PaperModel& model, const BurnoutState& b) {
+  const Coast coast(model.k_r(), model.g, b.v_r);
+  Trajectory t;
+  t.burn_time_s = b.t_r;
+  t.burnout_velocity_m_s = b.v_r;
+  t.burnout_altitude_m = b.h_r;
+  t.coast_altitude_m = coast.height();
+  t.coast_time_s = coast.time_to_apogee();
+  t.apogee_m = b.h_r + t.coast_altitude_m;  // Eq. 18
+  return t;
+}
+
+Trajectory constant_q_trajectory(const PaperModel& model, double q, int panels) {
+  return with_coast(model, ConstantQBurn(model, q).burnout(panels));
+}
+
+Trajectory constant_q_implicit_trajectory(const PaperModel& model, double q, int intervals) {
+  return with_coast(model, integrate_implicit(model, ConstantQBurn(model, q), intervals));
+}
+
+Trajectory constant_flow_implicit_trajectory(const PaperModel& model, double mass_flow,
+                                             int intervals) {
+  check_liftoff(mass_flow * model.v_j, model.m_o * model.g,
+                fmt::format("constant mass flow {} kg/s", mass_flow));
+  return with_coast(model,
+                    integrate_implicit(model, ConstantFlowProgram(model, mass_flow), intervals));
+}
+
+Trajectory approximate_flow_trajectory(const PaperModel& model, double mass_flow,
+                                       const SolverSettings& s) {
+  return with_coast(
+      model, ApproximateConstantFlowBurn(model, mass_flow, s.correction).burnout(s.simpson_panels));
+}
+
+namespace {
+
+// Richardson extrapolation of a result of order p computed at resolution n and n/2.
+ErrorEstimate richardson(double fine, double coarse, int order) {
+  const double factor = std::pow(2.0, order);
+  const double extrapolated = (factor * fine - coarse) / (factor - 1.0);
+  return {extrapolated, fine - extrapolated};
+}
+
+// The coarser resolution used for an error estimate: N/2 when that is a valid resolution,
+// otherwise the estimate is made the other way round from 2N.
+ErrorEstimate implicit_estimate(const std::function<double(int)>& apogee_at, int n, double fine) {
+  if (n >= 4 && n % 2 == 0) {
+    return richardson(fine, apogee_at(n / 2), 2);
+  }
+  const double finer = apogee_at(2 * n);
+  const ErrorEstimate e = richardson(finer, fine, 2);
+  return {e.extrapolated, fine - e.extrapolated};
+}
+
+void check_bounds(double lo, double hi, const char* what) {
+  if (!(lo > 0.0 && hi > lo && std::isfinite(hi))) {
+    throw UsageError(
+        fmt::format("{} bounds must satisfy 0 < low < high, got [{}, {}]", what, lo, hi));
+  }
+}
+
+}  // namespace
+
+std::pair<double, double> default_q_bounds(const PaperModel& model) {
+  const double dv = model.ideal_delta_v();
+  return {1e-3 * dv, 20.0 * dv};
+}
+
+std::pair<double, double> default_mass_flow_bounds(const PaperModel& model,
+                                                   const SolverSettings& s) {
+  const double liftoff = liftoff_mass_flow(model);
+  const double fast = ApproximateConstantFlowBurn::mass_flow_for_burnout_velocity(
+      model, 2.0 * model.ideal_delta_v(), s.correction.phi_r);
+  return {liftoff * (1.0 + 1e-6), std::max(100.0 * liftoff, fast)};
+}
+
+ConstantQOptimum optimize_constant_q(const PaperModel& model, const SolverSettings& s,
+                                     const SearchBounds& bounds) {
+  if (!(model.K > 0.0)) {
+    throw PhysicsError(
+        "constant q is undefined without drag (K = 0: q = sqrt((mdot v_j - m g)/K)); give "
+        "drag_coefficient > 0 (without drag the best burn is an impulse)");
+  }
+  ConstantQOptimum out;
+  const auto [lo, hi] = default_q_bounds(model);
+  out.q_lo = bounds.q_lo.value_or(lo);
+  out.q_hi = bounds.q_hi.value_or(hi);
+  check_bounds(out.q_lo, out.q_hi, "q");
+  // Start near the optimum: (1 + 0.44 ln r) x the dry vehicle's terminal speed sqrt(g / k_r),
+  // a fit to the paper's cases (within 1 % for r = 4, 6, 8); the search is local but converges
+  // from far away too, only with more evaluations.
+  const double terminal = std::sqrt(model.g / model.k_r());
+  const double x0 =
+      model.K > 0.0 ? terminal * (1.0 + 0.44 * std::log(model.mass_ratio())) : out.q_hi;
+  const int P = s.simpson_panels;
+  out.search =
+      maximize_bounded([&](double q) { return constant_q_trajectory(model, q, P).apogee_m; },
+                       out.q_lo, out.q_hi, x0, s.search);
+  const double q = out.search.x;
+  out.trajectory = constant_q_trajectory(model, q, P);
+  if (P >= 4 && P % 4 == 0) {
+    out.simpson_error =
+        richardson(out.trajectory.apogee_m, constant_q_trajectory(model, q, P / 2).apogee_m, 4);
+  } else {
+    const ErrorEstimate e =
+        richardson(constant_q_trajectory(model, q, 2 * P).apogee_m, out.trajectory.apogee_m, 4);
+    out.simpson_error = {e.extrapolated, out.trajectory.apogee_m - e.extrapolated};
+  }
+  // The bracket of the Eq. 19 root is grown from the search's optimum (1 % first): a good
+  // bracket, few evaluations. The root is still located by dh/dq alone; the search only says
+  // where to look, and a wrong guess costs evaluations, not correctness.
+  out.root = find_descending_root_near(
+      [&](double x) { return constant_q_altitude_derivative(model, x, P).total(); }, out.q_lo,
+      out.q_hi, q, 1.01);
+  if (out.root.found) {
+    out.root_trajectory = constant_q_trajectory(model, out.root.x, P);
+  }
+  const int N = s.intervals;
+  out.implicit = constant_q_implicit_trajectory(model, q, N);
+  out.implicit_error =
+      implicit_estimate([&](int n) { return constant_q_implicit_trajectory(model, q, n).apogee_m; },
+                        N, out.implicit.apogee_m);
+  return out;
+}
+
+ConstantFlowOptimum optimize_constant_flow(const PaperModel& model, const SolverSettings& s,
+                                           const SearchBounds& bounds) {
+  ConstantFlowOptimum out;
+  const auto [lo, hi] = default_mass_flow_bounds(model, s);
+  out.mass_flow_lo = bounds.mass_flow_lo.value_or(lo);
+  out.mass_flow_hi = bounds.mass_flow_hi.value_or(hi);
+  check_bounds(out.mass_flow_lo, out.mass_flow_hi, "mass flow");
+  const double liftoff = liftoff_mass_flow(model);
+  if (!(out.mass_flow_lo > liftoff)) {
+    throw UsageError(fmt::format(
+        "the lower mass-flow bound {} kg/s must exceed the lift-off flow m_o g / v_j = {} kg/s",
+        out.mass_flow_lo, liftoff));
+  }
+  const int N = s.intervals;
+  // Start from the flow whose Eq. 13 burnout velocity is (0.75 + 1.05 ln r) x the dry terminal
+  // speed, a fit to the paper's numerical optima (within 5 %).
+  const double x0 =
+      model.K > 0.0
+          ? ApproximateConstantFlowBurn::mass_flow_for_burnout_velocity(
+                model,
+                std::sqrt(model.g / model.k_r()) * (0.75 + 1.05 * std::log(model.mass_ratio())),
+                s.correction.phi_r)
+          : out.mass_flow_hi;
+  out.search = maximize_bounded(
+      [&](double mdot) { return constant_flow_implicit_trajectory(model, mdot, N).apogee_m; },
+      out.mass_flow_lo, out.mass_flow_hi, x0, s.search);
+  out.trajectory = constant_flow_implicit_trajectory(model, out.search.x, N);
+  out.implicit_error = implicit_estimate(
+      [&](int n) { return constant_flow_implicit_trajectory(model, out.search.x, n).apogee_m; }, N,
+      out.trajectory.apogee_m);
+
+  // The approximate model and its Eq. 19 root, over the burnout velocity v_r of Eq. 13.
+  if (!(model.K > 0.0)) {
+    out.approximate_unavailable = "the approximate model (Eqs. 10-13) needs drag (K > 0)";
+    return out;
+  }
+  const double phi_r = s.correction.phi_r;
+  const double v_of_mdot_lo = std::sqrt(std::max(
+      0.0,
+      (phi_r * ApproximateConstantFlowBurn::minimum_mass_flow(model, s.correction) * model.v_j -
+       model.m_r * model.g) /
+          model.K));
+  const double v_lo =
+      std::max(v_of_mdot_lo * (1.0 + 1e-9),
+               std::sqrt(std::max(
+                   0.0, (phi_r * out.mass_flow_lo * model.v_j - model.m_r * model.g) / model.K)));
+  // Eq. 13 lets v_r grow without limit with the flow, past what any burn reaches: the upper
+  // end is the impulsive limit v_j ln r (beyond it the approximate h(v_r) rises again, an
+  // artefact of the approximation).
+  const double v_hi =
+      std::min(model.ideal_delta_v(),
+               std::sqrt((phi_r * out.mass_flow_hi * model.v_j - model.m_r * model.g) / model.K));
+  const int P = s.simpson_panels;
+  // Bracket grown from the numerical optimum's burnout velocity (the two models' optima lie within
+  // a few per cent of each other for the paper's cases).
+  const double v_guess = out.trajectory.burnout_velocity_m_s;
+  if (!(v_hi > v_lo)) {
+    out.approximate_unavailable =
+        "the approximate model is not defined inside the mass-flow bounds";
+    return out;
+  }
+  out.approximate_root = find_descending_root_near(
+      [&](double v_r) {
+        return approximate_flow_altitude_derivative(model, v_r, s.correction, P).total();
+      },
+      v_lo, v_hi, v_guess, 1.02);
+  if (!out.approximate_root.found) {
+    out.approximate_unavailable = out.approximate_root.message;
+    return out;
+  }
+  out.approximate_mass_flow = ApproximateConstantFlowBurn::mass_flow_for_burnout_velocity(
+      model, out.approximate_root.x, phi_r);
+  out.approximate = approximate_flow_trajectory(model, out.approximate_mass_flow, s);
+  out.flown_at_approximate = constant_flow_implicit_trajectory(model, out.approximate_mass_flow, N);
+  return out;
+}
+
+}  // namespace apogee

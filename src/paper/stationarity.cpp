@@ -1,0 +1,174 @@
+#include "apogee/paper/stationarity.hpp"
+
+#include <cmath>
+
+#include "apogee/paper/coast.hpp"
+#include "apogee/paper/constant_q.hpp"
+#include "apogee/core/simpson.hpp"
+
+namespace apogee {
+namespace {
+
+// tanh(L/2) and sech^2(L/2)/2 = 2x/(x+1)^2 (docs/derivation.md §9.1), without overflow.
+struct HalfTanh {
+  double tanh_half;
+  double half_sech2;
+};
+HalfTanh half_tanh(double L) {
+  // With e = exp(-|L|): tanh(|L|/2) = (1 - e)/(1 + e), 2x/(x+1)^2 = 2e/(1+e)^2 (even in L).
+  const double e = std::exp(-std::abs(L));
+  const double th = (1.0 - e) / (1.0 + e);
+  return {L < 0.0 ? -th : th, 2.0 * e / ((1.0 + e) * (1.0 + e))};
+}
+
+}  // namespace
+
+double coast_height_derivative(const PaperModel& model, double v_r) {
+  // Eq. 21 CORRECTED: d/dv_r [ln(1 + k_r v_r^2/g)/(2 k_r)] = v_r/(k_r v_r^2 + g).
+  // The paper prints 2 v_r/(k_r v_r^2 + g), twice the derivative of its own Eq. 16.
+  return v_r / (model.k_r() * v_r * v_r + model.g);
+}
+
+// ---- constant q -------------------------------------------------------------------------------
+
+ConstantQSensitivity constant_q_sensitivity(const PaperModel& model, double q, double t) {
+  const ConstantQBurn burn(model, q);
+  const double m = burn.mass(t);
+  const double Kq = model.K * q;
+  const double denom_o = model.m_o * model.g + Kq * q;
+  const double dm_dq = 2.0 * Kq * (m - model.m_o) / denom_o;  // Eq. 23c
+  // Eq. 23a-b CORRECTED (compact form of docs/derivation.md §9.3, positive v_j):
+  // q dL/dq = -L + 4 K q v_j (m_o - m) / (m (m_o g + K q^2)).
+  // The printed 23b has m g + K q^2 where m_o g + K q^2 belongs.
+  const double L = burn.log_x(m);
+  const double q_dL_dq = -L + 4.0 * Kq * model.v_j * (model.m_o - m) / (m * denom_o);
+  const HalfTanh ht = half_tanh(L);
+  return {dm_dq, ht.tanh_half + ht.half_sech2 * q_dL_dq};  // Eq. 22
+}
+
+double constant_q_burn_time_derivative(const PaperModel& model, double q) {
+  // Eq. 24 CORRECTED: K q, not the printed K q^2 (dimensionally wrong by a factor q).
+  const double Kq2 = model.K * q * q;
+  return -2.0 * model.v_j * model.K * q * (model.m_o - model.m_r) /
+         ((model.m_r * model.g + Kq2) * (model.m_o * model.g + Kq2));
+}
+
+double constant_q_burnout_velocity_derivative(const PaperModel& model, double q) {
+  const ConstantQBurn burn(model, q);
+  const double L_r = burn.log_x(model.m_r);
+  const double Kq = model.K * q;
+  const double Kq2 = Kq * q;
+  // q dL_r/dq = -L_r + 4 K q g v_j (m_o - m_r) / ((m_o g + K q^2)(m_r g + K q^2)).
+  // (docs/derivation.md §9.5: the outside derivation prints K q^2 here; one power of q, checked against finite
+  // differences in tests/test_stationarity.cpp.)
+  const double q_dL_dq = -L_r + 4.0 * Kq * model.g * model.v_j * (model.m_o - model.m_r) /
+                                    ((model.m_o * model.g + Kq2) * (model.m_r * model.g + Kq2));
+  const HalfTanh ht = half_tanh(L_r);
+  return ht.tanh_half + ht.half_sech2 * q_dL_dq;
+}
+
+AltitudeDerivative constant_q_altitude_derivative(const PaperModel& model, double q, int panels) {
+  const ConstantQBurn burn(model, q);
+  const double t_r = burn.burn_time();
+  const double Kq = model.K * q;
+  const double denom_o = model.m_o * model.g + Kq * q;
+  // Eq. 22 with the corrected Eq. 23 at each node.
+  auto integrand = [&](double, double m, double L) {
+    const double q_dL_dq = -L + 4.0 * Kq * model.v_j * (model.m_o - m) / (m * denom_o);
+    const HalfTanh ht = half_tanh(L);
+    return ht.tanh_half + ht.half_sech2 * q_dL_dq;
+  };
+  const double v_r = burn.burnout_velocity();
+  AltitudeDerivative d{};
+  d.integral = burn.integrate_over_burn(t_r, panels, integrand);  // Eq. 20b, first term
+  d.burn_end = v_r * constant_q_burn_time_derivative(model, q);   // Eq. 20b, Leibniz term
+  d.coast = coast_height_derivative(model, v_r) * constant_q_burnout_velocity_derivative(model, q);
+  return d;
+}
+
+// ---- approximate constant flow ----------------------------------------------------------------
+
+namespace {
+
+// Everything of the approximate model that depends on v_r but not on t, with derivatives.
+struct FlowDesign {
+  PaperModel model;
+  FlowCorrection corr;
+  double v_r, mdot, dmdot, beta;  // mdot(v_r) (Eq. 13), dmdot/dv_r, beta = dmdot/mdot
+  double A, dA;                   // A = sqrt((q_r - q_o)/q_r) of Eq. 11b, dA/dv_r
+  ApproximateConstantFlowBurn burn;
+
+  FlowDesign(const PaperModel& m, double vr, FlowCorrection c)
+      : model(m),
+        corr(c),
+        v_r(vr),
+        mdot(ApproximateConstantFlowBurn::mass_flow_for_burnout_velocity(m, vr, c.phi_r)),
+        dmdot(2.0 * m.K * vr / (c.phi_r * m.v_j)),
+        beta(dmdot / mdot),
+        burn(m, mdot, c) {
+    A = burn.correction_amplitude();
+    const double q_o = burn.q_launch_uncorrected();
+    const double q_r = burn.q_burnout_uncorrected();
+    // Uncorrected reading of Eq. 11b: dq_{r,o}/dv_r = v_j mdot' / (2 K q_{r,o}).
+    const double dq_o = m.v_j * dmdot / (2.0 * m.K * q_o);
+    const double dq_r = m.v_j * dmdot / (2.0 * m.K * q_r);
+    dA = -(dq_o * q_r - q_o * dq_r) / (2.0 * A * q_r * q_r);
+  }
+
+  // dm/dv_r, dq/dv_r and dv/dv_r at time t (fixed t).
+  FlowSensitivity at(double t) const {
+    const double m = burn.mass(t);
+    const double m_p = model.m_o - model.m_r;
+    // Eq. 26b CORRECTED: (m - m_o) beta, without the printed 1/phi_r.
+    const double dm = (m - model.m_o) * beta;
+    const double phi = burn.phi(m);
+    const double dphi = -corr.c_a / m_p * (dA * (m - model.m_r) + A * dm);
+    const double q = std::sqrt((phi * mdot * model.v_j - m * model.g) / model.K);  // Eq. 11a
+    // Eq. 26a CORRECTED: the full derivative of Eq. 11a,
+    // q' = (v_j (phi' mdot + phi mdot') - g m') / (2 K q); the printed form is dimensionally
+    // inconsistent and drops phi'.
+    const double dq =
+        (model.v_j * (dphi * mdot + phi * dmdot) - model.g * dm) / (2.0 * model.K * q);
+    const double L = 2.0 * model.K * q / mdot * std::log(model.m_o / m);  // Eq. 12b, corrected
+    // Eq. 27 CORRECTED (positive mdot): q L' = L (q' - q beta) - (2 K q^2 / (mdot m)) m'.
+    // The printed middle term has v for v_r and misses a factor 1/phi_r.
+    const double q_dL = L * (dq - q * beta) - 2.0 * model.K * q * q / (mdot * m) * dm;
+    const HalfTanh ht = half_tanh(L);
+    return {dm, dq, ht.tanh_half * dq + ht.half_sech2 * q_dL};  // Eq. 25
+  }
+};
+
+}  // namespace
+
+FlowSensitivity approximate_flow_sensitivity(const PaperModel& model, double v_r,
+                                             FlowCorrection corr, double t) {
+  return FlowDesign(model, v_r, corr).at(t);
+}
+
+double approximate_flow_burn_time_derivative(const PaperModel& model, double v_r,
+                                             FlowCorrection corr) {
+  const FlowDesign d(model, v_r, corr);
+  return -d.burn.burn_time() * d.beta;  // Eq. 28 with q = q_r = v_r
+}
+
+AltitudeDerivative approximate_flow_altitude_derivative(const PaperModel& model, double v_r,
+                                                        FlowCorrection corr, int panels) {
+  const FlowDesign d(model, v_r, corr);
+  const double t_r = d.burn.burn_time();
+  AltitudeDerivative out{};
+  out.integral = simpson([&](double t) { return d.at(t).dv_dvr; }, 0.0, t_r, panels);
+  out.burn_end = d.burn.velocity(t_r) * (-t_r * d.beta);  // v(t_r) dt_r/dv_r, Eq. 28
+  out.coast = coast_height_derivative(model, v_r);        // Eq. 21 corrected; v_r is the variable
+  return out;
+}
+
+double approximate_flow_apogee(const PaperModel& model, double v_r, FlowCorrection corr,
+                               int panels) {
+  const double mdot =
+      ApproximateConstantFlowBurn::mass_flow_for_burnout_velocity(model, v_r, corr.phi_r);
+  const ApproximateConstantFlowBurn burn(model, mdot, corr);
+  const BurnoutState b = burn.burnout(panels);
+  return b.h_r + Coast(model.k_r(), model.g, b.v_r).height();  // Eq. 18
+}
+
+}  // namespace apogee

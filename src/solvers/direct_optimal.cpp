@@ -1,0 +1,419 @@
+#include "apogee/solvers/direct_optimal.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+#include <Eigen/Core>
+#include <fmt/format.h>
+#include <nlopt.hpp>
+
+#include "apogee/models/ascent_steppers.hpp"
+#include "apogee/core/error.hpp"
+#include "apogee/models/liftoff.hpp"
+#include "apogee/core/scalar_search.hpp"
+
+namespace apogee {
+
+AscentDynamics paper_dynamics(const PaperModel& model) {
+  const double K = model.K, g = model.g, c = model.v_j;
+  return {[K](double, double v) { return K * v * std::abs(v); }, [g](double) { return g; },
+          [c](double) { return c; }};
+}
+
+DirectProblem paper_direct_problem(const PaperModel& model, std::optional<double> max_thrust) {
+  DirectProblem p;
+  p.dynamics = paper_dynamics(model);
+  p.m_o = model.m_o;
+  p.m_r = model.m_r;
+  p.h_o = 0.0;
+  if (max_thrust) {
+    p.max_mass_flow = *max_thrust / model.v_j;
+  }
+  return p;
+}
+
+DirectProblem cops_goddard_problem() {
+  // COPS 3.0 (Dolan, More, Munson 2004), problem 10 "Goddard rocket": h_0 = v_0... = 1 units,
+  // T_c = 3.5, h_c = 500, v_c = 620, m_c = 0.6, c = 0.5 sqrt(g_0 h_0), D_c = 0.5 v_c m_0 / g_0,
+  // T_max = T_c m_0 g_0.
+  constexpr double h_0 = 1.0, m_0 = 1.0, g_0 = 1.0;
+  constexpr double T_c = 3.5, h_c = 500.0, v_c = 620.0, m_c = 0.6;
+  const double c = 0.5 * std::sqrt(g_0 * h_0);
+  constexpr double D_c = 0.5 * v_c * m_0 / g_0;
+  DirectProblem p;
+  p.dynamics.drag = [](double h, double v) {
+    return D_c * v * std::abs(v) * std::exp(-h_c * (h - h_0) / h_0);
+  };
+  p.dynamics.gravity = [](double h) { return g_0 * (h_0 / h) * (h_0 / h); };
+  p.dynamics.exhaust_velocity = [c](double) { return c; };
+  p.m_o = m_0;
+  p.m_r = m_c * m_0;
+  p.h_o = h_0;
+  p.max_mass_flow = T_c * m_0 * g_0 / c;
+  return p;
+}
+
+namespace {
+
+void validate(const DirectProblem& p) {
+  if (!(p.m_o > p.m_r && p.m_r > 0.0 && std::isfinite(p.m_o) && std::isfinite(p.h_o))) {
+    throw PhysicsError(
+        fmt::format("direct Goddard problem needs m_o > m_r > 0 (m_o {}, m_r {})", p.m_o, p.m_r));
+  }
+  if (!p.dynamics.drag || !p.dynamics.gravity || !p.dynamics.exhaust_velocity) {
+    throw std::invalid_argument("direct Goddard problem: every dynamics function must be set");
+  }
+  if (p.max_mass_flow) {
+    check_liftoff(*p.max_mass_flow * p.dynamics.exhaust_velocity(p.h_o),
+                  p.m_o * p.dynamics.gravity(p.h_o),
+                  fmt::format("the mass-flow bound {}", *p.max_mass_flow));
+  }
+}
+
+}  // namespace
+
+namespace {
+
+namespace odeint = boost::numeric::odeint;
+
+// Appends the samples of a direct-method flight (nothing without a sample vector).
+struct DirectRecorder {
+  const AscentDynamics& d;
+  std::vector<GoddardSample>* samples;
+  void operator()(GoddardPhase phase, double t, const AscentState& x, double mdot) const {
+    if (samples == nullptr)
+      return;
+    GoddardSample out;
+    out.t = t;
+    out.m = x[kMass];
+    out.mass_flow = mdot;
+    out.thrust = mdot * d.exhaust_velocity(x[kAltitude]);
+    out.v = x[kVelocity];
+    out.h = x[kAltitude];
+    out.phase = phase;
+    samples->push_back(out);
+  }
+};
+
+// The burn: RK4 on the one equation of motion, `sub` equal steps per segment. The mass is
+// linear in t, so the integrated mass is replaced by its exact value at each segment's end.
+AscentState fly_burn(const DirectProblem& problem, const std::vector<DirectSegment>& program,
+                     int sub, const DirectRecorder& record, DirectFlight& f) {
+  AscentState x(problem.h_o, 0.0, problem.m_o);
+  double m = problem.m_o;
+  double t = 0.0;
+  record(GoddardPhase::kBurn, 0.0, x, program.empty() ? 0.0 : program.front().mass_flow_kg_s);
+  AscentRk4 rk4;
+  for (const DirectSegment& seg : program) {
+    const double mdot = seg.mass_flow_kg_s;
+    const double dt = seg.duration_s / sub;
+    const auto rhs = ascent_ode(problem.dynamics, [mdot](const AscentState&, const LocalConditions& c) {
+      return constant_mass_flow(mdot, c);
+    });
+    for (int k = 0; k < sub; ++k) {
+      rk4.do_step(rhs, x, t + dt * k, dt);
+      record(GoddardPhase::kBurn, t + dt * (k + 1), x, mdot);
+    }
+    m -= mdot * seg.duration_s;
+    x[kMass] = m;
+    t += seg.duration_s;
+    f.propellant_kg += mdot * seg.duration_s;
+  }
+  f.burn_time_s = t;
+  f.burnout_velocity_m_s = x[kVelocity];
+  f.burnout_altitude_m = x[kAltitude];
+  f.apogee_m = x[kAltitude];
+  return x;
+}
+
+// The coast in the velocity: d(h, t)/dv = (v, 1) / a with a = dv/dt of the one equation of
+// motion (no thrust, a < 0 for v >= 0), RK4 from v_r down to exactly 0 in `steps` steps, so
+// that the apogee is a smooth function of the burnout state.
+void fly_coast(const DirectProblem& problem, AscentState x, int steps,
+               const DirectRecorder& record, DirectFlight& f) {
+  const double m_r = problem.m_o - f.propellant_kg;
+  x[kMass] = m_r;
+  const auto in_velocity = [&](const Eigen::Vector2d& y, Eigen::Vector2d& dydv, double v) {
+    const AscentState s(y[0], v, m_r);
+    const double a = ascent_rate(s, local_conditions(problem.dynamics, s), coasting())[kVelocity];
+    dydv = {v / a, 1.0 / a};
+  };
+  odeint::runge_kutta4<Eigen::Vector2d, double, Eigen::Vector2d, double,
+                       odeint::vector_space_algebra>
+      rk4;
+  const double v_r = x[kVelocity];
+  const double dv = -v_r / steps;
+  Eigen::Vector2d y(x[kAltitude], 0.0);  // (h, coast time)
+  for (int k = 0; k < steps; ++k) {
+    rk4.do_step(in_velocity, y, v_r + k * dv, dv);
+    x = {y[0], k + 1 == steps ? 0.0 : v_r + (k + 1) * dv, m_r};
+    record(GoddardPhase::kCoast, f.burn_time_s + y[1], x, 0.0);
+  }
+  f.coast_time_s = y[1];
+  f.apogee_m = y[0];
+}
+
+}  // namespace
+
+LocalConditions local_conditions(const AscentDynamics& d, const AscentState& x) {
+  const double h = x[kAltitude];
+  return {d.exhaust_velocity(h), std::nan(""), d.drag(h, x[kVelocity]), d.gravity(h)};
+}
+
+DirectFlight fly_program(const DirectProblem& problem, const std::vector<DirectSegment>& program,
+                         const DirectSettings& settings, std::vector<GoddardSample>* samples) {
+  const int n_seg = std::max<int>(1, static_cast<int>(program.size()));
+  const int sub = std::max(settings.steps_per_segment,
+                           (settings.min_burn_steps + n_seg - 1) / std::max(1, n_seg));
+  const DirectRecorder record{problem.dynamics, samples};
+  DirectFlight f;
+  const AscentState burnout = fly_burn(problem, program, sub, record, f);
+  if (burnout[kVelocity] > 0.0) {
+    fly_coast(problem, burnout, std::max(2, settings.coast_steps), record, f);
+  }
+  return f;
+}
+
+std::vector<DirectSegment> goddard_warm_start(const PaperModel& model, const GoddardResult& r,
+                                              int segments) {
+  if (segments < 1) {
+    throw std::invalid_argument("goddard_warm_start: segments must be >= 1");
+  }
+  const double m_p = model.m_o - model.m_r;
+  const double t_r = r.burnout.t_r;
+  const double t_tiny = 1e-4 * std::max(t_r, 1e-300);
+  std::vector<DirectSegment> out;
+  if (segments == 1 || !r.has_arc) {
+    // One burn at the mean flow of the optimum, or (no arc) the boost split evenly.
+    const double t_b = t_r > 0.0 ? t_r : t_tiny;
+    for (int i = 0; i < segments; ++i) {
+      out.push_back({t_b / segments, m_p / t_b});
+    }
+    return out;
+  }
+  const GoddardState& b = r.boost_end;
+  // Boost: the impulse as a short segment, or the full-thrust burn.
+  const double boost_time = r.max_thrust ? b.t : t_tiny;
+  out.push_back({boost_time, (model.m_o - b.m) / boost_time});
+  const GoddardArc arc(model, b.t, b.v, b.h);
+  const int n_arc = segments - 1;
+  double m_prev = b.m;
+  for (int i = 1; i <= n_arc; ++i) {
+    const double t_i = b.t + (t_r - b.t) * i / n_arc;
+    const double m_i = i == n_arc ? model.m_r : arc.mass_at_velocity(arc.velocity_at_time(t_i));
+    const double dt = (t_r - b.t) / n_arc;
+    out.push_back({dt, (m_prev - m_i) / dt});
+    m_prev = m_i;
+  }
+  return out;
+}
+
+PaperModel launch_paper_model(const DirectProblem& p) {
+  const double h = p.h_o;
+  return {p.m_o, p.m_r, p.dynamics.exhaust_velocity(h), p.dynamics.drag(h, 1.0),
+          p.dynamics.gravity(h)};
+}
+
+namespace {
+
+// The scaled decision variables: x = (w_0..w_{N-1}, d_0..d_{N-1}); segment i burns the
+// propellant m_p w_i / sum(w) (exactly m_p in total) in t_ref d_i.
+struct Transcription {
+  const DirectProblem* problem = nullptr;
+  const DirectSettings* settings = nullptr;
+  int n = 0;
+  double m_p = 0, t_ref = 0, h_ref = 0;
+  int evaluations = 0;
+
+  std::vector<DirectSegment> program(const double* x) const {
+    double sum = 0.0;
+    for (int i = 0; i < n; ++i)
+      sum += x[i];
+    std::vector<DirectSegment> prog(n);
+    for (int i = 0; i < n; ++i) {
+      const double dt = t_ref * x[n + i];
+      prog[i] = {dt, m_p * (x[i] / sum) / dt};
+    }
+    return prog;
+  }
+  double objective(const double* x) {
+    ++evaluations;
+    const DirectFlight f = fly_program(*problem, program(x), *settings);
+    return (f.apogee_m - problem->h_o) / h_ref;
+  }
+  // The objective and, with `grad`, its central finite-difference gradient.
+  double objective_and_gradient(unsigned dim, const double* xv, double* grad) {
+    const double f0 = objective(xv);
+    if (grad != nullptr) {
+      Eigen::Map<Eigen::VectorXd> g(grad, dim);
+      Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(xv, dim);
+      for (unsigned j = 0; j < dim; ++j) {
+        const double step = settings->fd_step * std::max(1.0, std::abs(xv[j]));
+        y[j] = xv[j] + step;
+        const double fp = objective(y.data());
+        y[j] = xv[j] - step;
+        const double fm = objective(y.data());
+        y[j] = xv[j];
+        g[j] = (fp - fm) / (2.0 * step);
+      }
+    }
+    return f0;
+  }
+};
+
+// m_p w_i <= mdot_max t_ref d_i, scaled by m_p: w_i - ratio d_i <= 0, ratio = mdot_max t_ref / m_p.
+struct FlowBound {
+  unsigned i, n;
+  double ratio;
+};
+
+// The warm start: the given one, or goddard_warm_start of the launch_paper_model.
+std::vector<DirectSegment> warm_program(const DirectProblem& problem,
+                                        const DirectSettings& settings,
+                                        const std::vector<DirectSegment>& warm_start) {
+  if (!warm_start.empty()) {
+    return warm_start;
+  }
+  const PaperModel local = launch_paper_model(problem);
+  std::optional<double> t_max;
+  if (problem.max_mass_flow) {
+    t_max = *problem.max_mass_flow * local.v_j;
+  }
+  return goddard_warm_start(local, solve_goddard(local, t_max), settings.segments);
+}
+
+// Start point and bounds of the scaled variables for the warm start.
+struct StartPoint {
+  std::vector<double> x, lo, hi;
+};
+StartPoint start_point(const DirectProblem& problem, const DirectSettings& settings,
+                       const std::vector<DirectSegment>& warm, double t_ref) {
+  const int n = static_cast<int>(warm.size());
+  const auto size = 2 * static_cast<std::size_t>(n);
+  StartPoint p{std::vector<double>(size), std::vector<double>(size), std::vector<double>(size)};
+  double burnt = 0.0;
+  for (const auto& s : warm)
+    burnt += s.mass_flow_kg_s * s.duration_s;
+  for (int i = 0; i < n; ++i) {
+    p.x[i] = std::max(0.0, warm[i].mass_flow_kg_s * warm[i].duration_s / burnt);
+    p.lo[i] = 0.0;
+    p.hi[i] = 1.0;
+    p.lo[n + i] = settings.min_duration;
+    p.hi[n + i] = 10.0;
+    p.x[n + i] = std::clamp(warm[i].duration_s / t_ref, p.lo[n + i], p.hi[n + i]);
+  }
+  if (problem.max_mass_flow) {
+    // Keep the start feasible: stretch a segment that exceeds the bound.
+    const double m_p = problem.m_o - problem.m_r;
+    for (int i = 0; i < n; ++i) {
+      const double need = m_p * p.x[i] / (*problem.max_mass_flow * t_ref);
+      p.x[n + i] = std::min(p.hi[n + i], std::max(p.x[n + i], need));
+    }
+  }
+  return p;
+}
+
+// The objective and the constraints of the transcription; `bounds` must outlive `opt`.
+void set_up(nlopt::opt& opt, Transcription& tr, std::vector<FlowBound>& bounds) {
+  opt.set_max_objective(
+      [](unsigned dim, const double* xv, double* grad, void* data) {
+        return static_cast<Transcription*>(data)->objective_and_gradient(dim, xv, grad);
+      },
+      &tr);
+  // sum(w) = 1 removes the scale invariance of the fractions; its Jacobian is (1..1, 0..0).
+  opt.add_equality_constraint(
+      [](unsigned dim, const double* xv, double* grad, void*) {
+        const unsigned n2 = dim / 2;
+        if (grad != nullptr) {
+          Eigen::Map<Eigen::VectorXd> g(grad, dim);
+          g.head(n2).setOnes();
+          g.tail(dim - n2).setZero();
+        }
+        double s = -1.0;
+        for (unsigned i = 0; i < n2; ++i) {
+          s += xv[i];
+        }
+        return s;
+      },
+      nullptr, 1e-14);
+  for (auto& b : bounds) {
+    opt.add_inequality_constraint(
+        [](unsigned dim, const double* xv, double* grad, void* data) {
+          const auto* bd = static_cast<const FlowBound*>(data);
+          if (grad != nullptr) {
+            Eigen::Map<Eigen::VectorXd> g(grad, dim);
+            g.setZero();
+            g[bd->i] = 1.0;
+            g[bd->n + bd->i] = -bd->ratio;
+          }
+          return xv[bd->i] - bd->ratio * xv[bd->n + bd->i];
+        },
+        &b, 1e-14);
+  }
+}
+
+// Runs the optimiser from x (updated in place); NLopt's result code, a PhysicsError passed on.
+nlopt::result run(nlopt::opt& opt, std::vector<double>& x) {
+  double best = 0.0;
+  try {
+    return opt.optimize(x, best);
+  } catch (const nlopt::roundoff_limited&) {
+    return nlopt::ROUNDOFF_LIMITED;
+  } catch (const nlopt::forced_stop&) {
+    return nlopt::FORCED_STOP;
+  } catch (const std::runtime_error& e) {
+    if (dynamic_cast<const PhysicsError*>(&e) != nullptr)
+      throw;
+    return nlopt::FAILURE;
+  }
+}
+
+}  // namespace
+
+DirectResult solve_direct(const DirectProblem& problem, const DirectSettings& settings,
+                          const std::vector<DirectSegment>& warm_start) {
+  validate(problem);
+  const std::vector<DirectSegment> warm = warm_program(problem, settings, warm_start);
+  const int n = static_cast<int>(warm.size());
+  const double m_p = problem.m_o - problem.m_r;
+  double t_ref = 0.0;
+  for (const auto& s : warm)
+    t_ref += s.duration_s;
+  const DirectFlight warm_flight = fly_program(problem, warm, settings);
+  Transcription tr{&problem, &settings, n,
+                   m_p,      t_ref,     std::max(warm_flight.apogee_m - problem.h_o, 1e-300)};
+  StartPoint start = start_point(problem, settings, warm, t_ref);
+
+  nlopt::opt opt(nlopt::LD_SLSQP, static_cast<unsigned>(2 * n));
+  opt.set_lower_bounds(start.lo);
+  opt.set_upper_bounds(start.hi);
+  opt.set_xtol_rel(settings.xtol_rel);
+  opt.set_ftol_rel(settings.ftol_rel);
+  opt.set_maxeval(settings.max_evaluations);
+  std::vector<FlowBound> bounds;
+  if (problem.max_mass_flow) {
+    const double ratio = *problem.max_mass_flow * t_ref / m_p;
+    for (int i = 0; i < n; ++i)
+      bounds.push_back({static_cast<unsigned>(i), static_cast<unsigned>(n), ratio});
+  }
+  set_up(opt, tr, bounds);
+  const nlopt::result code = run(opt, start.x);
+
+  DirectResult out;
+  out.warm_start_apogee_m = warm_flight.apogee_m;
+  out.program = tr.program(start.x.data());
+  out.flight = fly_program(problem, out.program, settings);
+  if (!(out.flight.apogee_m >= warm_flight.apogee_m)) {
+    // Never report worse than the start (a failed or round-off-limited run).
+    out.program = warm;
+    out.flight = warm_flight;
+  }
+  out.nlopt_code = static_cast<int>(code);
+  out.status = nlopt_result_text(out.nlopt_code);
+  out.evaluations = tr.evaluations;
+  return out;
+}
+
+}  // namespace apogee
