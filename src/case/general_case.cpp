@@ -60,6 +60,18 @@ std::vector<std::string> general_model_assumptions(const FlightModel& model) {
   return a;
 }
 
+// meta.solver.optimal: the direct method and the settings it runs with.
+std::string direct_method_text(const DirectSettings& s) {
+  return fmt::format(
+      "Goddard problem, direct method (docs/goddard.md): N = {} segments of constant mass flow "
+      "and free duration, fixed-step RK4 (>= {} burn steps, then {} coast steps in the "
+      "velocity), NLopt LD_SLSQP with central-difference gradients (xtol_rel {}, ftol_rel {}, at "
+      "most {} flights), warm start from the semi-analytic optimum of the model frozen at "
+      "launch; thrust bound engine.max_thrust_to_weight as the mass flow T_max / c(0) "
+      "(unbounded when absent)",
+      s.segments, s.min_burn_steps, s.coast_steps, s.xtol_rel, s.ftol_rel, s.max_evaluations);
+}
+
 }  // namespace
 
 GeneralCaseSolver::GeneralCaseSolver(const CaseSpec& spec)
@@ -203,16 +215,7 @@ SolverDescription GeneralCaseSolver::describe() const {
       {"events", "TOMS 748 (Boost.Math) on the dense-output interpolant"},
       {"root_finder", kNotApplicable},
       {"implicit_scheme", kNotApplicable},
-      {"optimal",
-       fmt::format(
-           "Goddard problem, direct method (docs/goddard.md): N = {} segments of "
-           "constant mass flow and free duration, fixed-step RK4 (>= 256 burn steps, then 200 "
-           "coast steps in the velocity), NLopt LD_SLSQP with central-difference gradients "
-           "(xtol_rel 1e-6, ftol_rel 1e-10, at most 4000 flights), warm start "
-           "from the semi-analytic optimum of the model frozen at launch; thrust bound "
-           "engine.max_thrust_to_weight as the mass flow T_max / c(0) (unbounded when "
-           "absent)",
-           kGeneralDirectSegments)},
+      {"optimal", direct_method_text(general_direct_settings())},
   };
   d.assumptions = general_model_assumptions(model_);
   d.models = model_.description();

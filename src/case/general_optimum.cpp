@@ -25,7 +25,7 @@ std::pair<double, double> general_q_bounds(const FlightModel& model) {
 
 std::pair<double, double> general_mass_flow_bounds(const FlightModel& model) {
   const double liftoff = liftoff_mass_flow(model.at_launch());
-  return {1.001 * liftoff, 1000.0 * liftoff};
+  return {kGeneralMassFlowLower * liftoff, kGeneralMassFlowUpper * liftoff};
 }
 
 GeneralStrategyOptimum optimize_general(const FlightModel& model, BurnProgram program,
@@ -132,16 +132,22 @@ DirectProblem general_direct_problem(const FlightModel& model, const CaseSpec& s
   return p;
 }
 
+DirectSettings general_direct_settings() {
+  DirectSettings s;
+  s.segments = kGeneralDirectSegments;
+  s.min_burn_steps = 256;
+  s.coast_steps = 200;
+  s.xtol_rel = 1e-6;
+  s.ftol_rel = 1e-10;
+  s.max_evaluations = 4000;
+  return s;
+}
+
 GeneralDirectOptimum optimize_general_direct(const FlightModel& model, const CaseSpec& spec) {
   GeneralDirectOptimum o;
   // Measured on configs/us1976.json (r = 4, 6, 8): about 1-1.5 s a case, integration error
   // (apogee_error_estimate_m) below 2 m, i.e. a few 1e-6 of the apogee.
-  o.settings.segments = kGeneralDirectSegments;
-  o.settings.min_burn_steps = 256;
-  o.settings.coast_steps = 200;
-  o.settings.xtol_rel = 1e-6;
-  o.settings.ftol_rel = 1e-10;
-  o.settings.max_evaluations = 4000;
+  o.settings = general_direct_settings();
   o.max_thrust = spec.max_thrust_N();
   const DirectProblem problem = general_direct_problem(model, spec);
   o.max_mass_flow = problem.max_mass_flow;

@@ -71,12 +71,15 @@ struct CoastColumn {
 
 // The assumptions every output of the paper's model states (README "Assumptions").
 std::vector<std::string> model_assumptions() {
+  const PaperDefaults defaults;
   return {
       "vertical ascent; air of constant density and constant gravity along the whole flight "
       "(the paper's model, Eq. 1a)",
-      "jet velocity: calorically perfect gas expanded isentropically from the chamber to the "
-      "ambient pressure (ideal, fully expanded nozzle); gamma and gas constant as in "
-      "meta.resolved_spec (defaults 1.4 and 287.05 J/(kg K), not given by the paper)",
+      fmt::format("jet velocity: calorically perfect gas expanded isentropically from the "
+                  "chamber to the ambient pressure (ideal, fully expanded nozzle); gamma and gas "
+                  "constant as in meta.resolved_spec (defaults {} and {} J/(kg K), not given by "
+                  "the paper)",
+                  defaults.gamma, defaults.jet_gas_constant_J_kgK),
       "thrust = mass flow x jet velocity; air density from the ideal-gas law",
       "constant q: closed form Eqs. 5-9 with the exact v_r = q tanh(L_r/2); h_r by Simpson's rule",
       "constant mass flow: numerical optimum from the implicit scheme Eq. 17 (drag term read as "

@@ -18,8 +18,9 @@ void add_spec_options(CLI::App& app, SpecOptions& o) {
       ->type_name("PATH=VALUE")
       ->allow_extra_args(false);
   app.add_option("--intervals", o.intervals,
-                 "Steps N of the implicit scheme, Eq. 17 (same as --set solver.intervals=N; "
-                 "default 100 as in the paper)")
+                 fmt::format("Steps N of the implicit scheme, Eq. 17 (same as --set "
+                             "solver.intervals=N; default {} as in the paper)",
+                             SolverSettings{}.intervals))
       ->type_name("N");
 }
 

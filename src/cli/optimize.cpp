@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "apogee/io/atomic_file.hpp"
+#include "apogee/case/general_optimum.hpp"
 #include "apogee/core/error.hpp"
 #include "apogee/io/json_writer.hpp"
 #include "apogee/io/report.hpp"
@@ -259,12 +260,18 @@ std::function<int()> setup_optimize(CLI::App& app) {
                  "standard output")
       ->type_name("FILE");
   app.add_option("--q-bounds", o->q_bounds,
-                 "Search bounds of q for constant q, LOW:HIGH in m/s (default: 0.001 to 2 times "
-                 "v_j ln r)")
+                 fmt::format("Search bounds of q for constant q, LOW:HIGH in m/s (default: {} to "
+                             "{} times v_j ln r, v_j and g at launch)",
+                             kQLowerBound, kQUpperBound))
       ->type_name("LO:HI");
-  app.add_option("--mass-flow-bounds", o->mass_flow_bounds,
-                 "Search bounds of the constant mass flow, LOW:HIGH in kg/s (default: just above "
-                 "the lift-off flow m_o g / v_j to well past the impulsive limit)")
+  app.add_option(
+         "--mass-flow-bounds", o->mass_flow_bounds,
+         fmt::format("Search bounds of the constant mass flow, LOW:HIGH in kg/s (default: the "
+                     "paper's model from (1 + {}) lift-off flows m_o g / v_j to the larger of "
+                     "{} lift-off flows and the flow whose Eq. 13 burnout velocity is 2 v_j ln r; "
+                     "other models {} to {} lift-off flows)",
+                     kMassFlowLowerMargin, kMassFlowUpperFactor, kGeneralMassFlowLower,
+                     kGeneralMassFlowUpper))
       ->type_name("LO:HI");
   app.add_option("--threads", o->threads,
                  "Worker threads (default: all cores); the output does "

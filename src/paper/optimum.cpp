@@ -79,7 +79,7 @@ void check_bounds(double lo, double hi, const char* what) {
 
 std::pair<double, double> default_q_bounds(const PaperModel& model) {
   const double dv = model.ideal_delta_v();
-  return {1e-3 * dv, 20.0 * dv};
+  return {kQLowerBound * dv, kQUpperBound * dv};
 }
 
 std::pair<double, double> default_mass_flow_bounds(const PaperModel& model,
@@ -87,7 +87,7 @@ std::pair<double, double> default_mass_flow_bounds(const PaperModel& model,
   const double liftoff = liftoff_mass_flow(model);
   const double fast = ApproximateConstantFlowBurn::mass_flow_for_burnout_velocity(
       model, 2.0 * model.ideal_delta_v(), s.correction.phi_r);
-  return {liftoff * (1.0 + 1e-6), std::max(100.0 * liftoff, fast)};
+  return {liftoff * (1.0 + kMassFlowLowerMargin), std::max(kMassFlowUpperFactor * liftoff, fast)};
 }
 
 ConstantQOptimum optimize_constant_q(const PaperModel& model, const SolverSettings& s,

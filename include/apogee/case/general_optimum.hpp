@@ -48,6 +48,10 @@ struct GeneralCaseOptimum {
 //! altitude is clamped to the atmosphere's range (as the adaptive integrator's trial stages).
 AscentDynamics flight_dynamics(const FlightModel& model);
 
+//! The direct method's settings for general models (optimize_general_direct; the output's
+//! meta.solver.optimal states them).
+DirectSettings general_direct_settings();
+
 //! Segments N of the direct method for general models (chosen so that a us1976 case of
 //! configs/us1976.json takes under 2 s; RK4 steps and tolerances in optimize_general_direct).
 inline constexpr int kGeneralDirectSegments = 12;
@@ -65,7 +69,11 @@ AdaptiveSettings adaptive_settings(const CaseSpec& spec);
 
 //! Default bounds for q: those of the paper's model frozen at launch (default_q_bounds).
 std::pair<double, double> general_q_bounds(const FlightModel& model);
-//! Default bounds for the mass flow: from 1.001 lift-off flows m_o g(0) / c(0) to 1000 of them.
+//! Default bounds of the mass flow for general models, in lift-off flows m_o g(0) / c(0).
+inline constexpr double kGeneralMassFlowLower = 1.001;
+inline constexpr double kGeneralMassFlowUpper = 1000.0;
+//! Default bounds for the mass flow: kGeneralMassFlowLower to kGeneralMassFlowUpper lift-off
+//! flows.
 std::pair<double, double> general_mass_flow_bounds(const FlightModel& model);
 
 //! @throw PhysicsError when the physics fails at the optimum.

@@ -15,15 +15,6 @@
 
 namespace apogee {
 
-//! The spec's defaults of the paper model's leaves that no solver or model struct holds
-//! (README "The rocket spec"); the others are SolverSettings' and ModelSpec's.
-struct PaperDefaults {
-  double gamma = 1.4;  //!< engine.gamma, with the chamber state
-  double jet_gas_constant_J_kgK = units::kAirGasConstant;  //!< engine.gas_constant_J_kgK
-  //! atmosphere.gas_constant_J_kgK, with the air's temperature
-  double air_gas_constant_J_kgK = units::kAirGasConstant;
-  double gravity_m_s2 = units::kStandardGravity;  //!< gravity_m_s2, without a gravity section
-};
 
 //! A swept leaf: its dotted path (as --set writes it) and the value of one case.
 using CaseParameters = std::vector<std::pair<std::string, double>>;

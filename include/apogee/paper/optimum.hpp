@@ -79,7 +79,16 @@ struct ConstantFlowOptimum {
   Trajectory flown_at_approximate;  //!< implicit scheme flown at approximate_mass_flow
 };
 
-//! Default search bounds for q: (1e-3, 20) x v_j ln r. The burnout velocity v_r = q tanh(L_r/2)
+//! Default search bounds of q, in impulsive limits v_j ln r (default_q_bounds).
+inline constexpr double kQLowerBound = 1e-3;
+inline constexpr double kQUpperBound = 20.0;
+//! Default bounds of the constant mass flow: the lower kMassFlowLowerMargin above the lift-off
+//! flow m_o g / v_j, the upper kMassFlowUpperFactor lift-off flows or more
+//! (default_mass_flow_bounds).
+inline constexpr double kMassFlowLowerMargin = 1e-6;
+inline constexpr double kMassFlowUpperFactor = 100.0;
+
+//! Default search bounds for q: (kQLowerBound, kQUpperBound) x v_j ln r. The burnout velocity v_r = q tanh(L_r/2)
 //! never exceeds the impulsive limit v_j ln r, but q itself can: for light drag the optimum q
 //! lies several times above it (e.g. r = 2, Cd 0.9, d 0.1 m: q_opt ~ 4.5 v_j ln r).
 std::pair<double, double> default_q_bounds(const PaperModel& model);
