@@ -60,6 +60,16 @@ std::vector<std::string> general_model_assumptions(const FlightModel& model) {
   return a;
 }
 
+// A tolerance as written in the docs: "1e-6", not fmt's "1e-06".
+std::string tolerance_text(double x) {
+  std::string t = fmt::format("{}", x);
+  for (const char* padded : {"e-0", "e+0"}) {
+    if (const auto at = t.find(padded); at != std::string::npos)
+      t.erase(at + 2, 1);
+  }
+  return t;
+}
+
 // meta.solver.optimal: the direct method and the settings it runs with.
 std::string direct_method_text(const DirectSettings& s) {
   return fmt::format(
@@ -69,7 +79,8 @@ std::string direct_method_text(const DirectSettings& s) {
       "most {} flights), warm start from the semi-analytic optimum of the model frozen at "
       "launch; thrust bound engine.max_thrust_to_weight as the mass flow T_max / c(0) "
       "(unbounded when absent)",
-      s.segments, s.min_burn_steps, s.coast_steps, s.xtol_rel, s.ftol_rel, s.max_evaluations);
+      s.segments, s.min_burn_steps, s.coast_steps, tolerance_text(s.xtol_rel),
+      tolerance_text(s.ftol_rel), s.max_evaluations);
 }
 
 }  // namespace
