@@ -7,9 +7,9 @@
 #include <new>
 
 #include <fmt/format.h>
-#include <boost/math/tools/roots.hpp>
 
 #include "apogee/core/error.hpp"
+#include "apogee/core/roots.hpp"
 #include "paper_case.hpp"
 
 namespace apogee {
@@ -90,21 +90,14 @@ double decision_at_phi(double optimum, double phi_percent) {
 std::optional<double> bracketed_root(const std::function<double(double)>& f, double lo,
                                      double hi) {
   const double f_lo = f(lo);
-  if (f_lo == 0.0)
-    return lo;
   const double f_hi = f(hi);
-  if (f_hi == 0.0)
-    return hi;
-  if (!((f_lo < 0.0) != (f_hi < 0.0)) || std::isnan(f_lo) || std::isnan(f_hi)) {
+  if (bracket_problem(lo, hi, f_lo, f_hi)) {
     return std::nullopt;
   }
-  boost::uintmax_t iterations = 200;
-  const auto [a, b] = boost::math::tools::toms748_solve(
-      f, lo, hi, f_lo, f_hi, boost::math::tools::eps_tolerance<double>(48), iterations);
-  return 0.5 * (a + b);
+  return solve_bracketed(f, lo, hi, f_lo, f_hi).root();
 }
 
-void rethrow_for_case(std::size_t index) {
+std::string case_failure_message() {
   try {
     throw;
   } catch (const SpecError&) {
@@ -114,8 +107,12 @@ void rethrow_for_case(std::size_t index) {
   } catch (const std::bad_alloc&) {
     throw;
   } catch (const std::exception& e) {
-    throw PhysicsError(fmt::format("case {}: {}", index, e.what()));
+    return e.what();
   }
+}
+
+void rethrow_for_case(std::size_t index) {
+  throw PhysicsError(fmt::format("case {}: {}", index, case_failure_message()));
 }
 
 }  // namespace apogee

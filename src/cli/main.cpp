@@ -42,12 +42,12 @@ int run_cli(int argc, char** argv) {
     sub->callback([&run, fn] { run = fn; });
   };
   add("optimize",
-      "Optimal burnout velocity and apogee for each case, both strategies, two "
-      "independent methods (NLopt search and the Eq. 19 root)",
+      "Optimal burnout velocity and apogee for each case: constant q and constant mass flow "
+      "(NLopt search and, in the paper's model, the Eq. 19 root) and the optimal program",
       apogee::cli::setup_optimize);
   add("simulate",
-      "Time series of one burn and its coast: closed form or approximate solution "
-      "beside the implicit scheme",
+      "Time series of one flight, burn and coast, the same columns for every strategy and "
+      "model (the paper's closed form or approximate solution as extra columns)",
       apogee::cli::setup_simulate);
   add("curve",
       "Apogee against the offset phi from the optimum (Eqs. 30-31, the paper's "

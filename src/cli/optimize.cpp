@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cstdio>
 #include <mutex>
-#include <new>
 #include <optional>
 #include <limits>
 #include <sstream>
@@ -152,22 +151,6 @@ void write_head(OutputSink& out, const Spec& spec, Format format, bool first_sha
   } else if (format == Format::kJson) {
     out.write("{\n  \"meta\": " + indented(to_json_text(meta_json(spec, kOptimizeSchema)), 2) +
               ",\n  \"cases\": [");
-  }
-}
-
-// The message of the exception being handled when it fails only its case (the physics or the
-// numerics); anything else (a usage error, out of memory) is rethrown and ends the run.
-std::string case_failure_message() {
-  try {
-    throw;
-  } catch (const SpecError&) {
-    throw;
-  } catch (const UsageError&) {
-    throw;
-  } catch (const std::bad_alloc&) {
-    throw;
-  } catch (const std::exception& e) {
-    return e.what();
   }
 }
 

@@ -169,6 +169,11 @@ CaseResult solve_case(const CaseSpec& spec, const SearchBounds& bounds = {},
 //! columns through the flight model.
 void fill_derived_columns(const FlightModel& model, TimeSeries& series);
 
+//! The message of the exception being handled when it fails only its case (the physics or the
+//! numerics: PhysicsError or any other std::exception); SpecError, UsageError and bad_alloc,
+//! which end the whole run, are rethrown.
+std::string case_failure_message();
+
 //! Rethrows the exception being handled with "case I: " in front of its message: PhysicsError
 //! and any other std::exception as PhysicsError (exit 3); SpecError, UsageError and bad_alloc
 //! unchanged.
