@@ -1,6 +1,6 @@
-// The adaptive integrator (Boost.Odeint Dormand-Prince 5(4), src/adaptive_flight.cpp) against the
+// The adaptive integrator (Boost.Odeint Dormand-Prince 5(4), src/solvers/adaptive_flight.cpp) against the
 // paper's solutions on the paper's model, its convergence as the tolerance is tightened, its
-// failures, and the optimisation under general models (src/general_optimum.cpp).
+// failures, and the optimisation under general models (src/case/general_optimum.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// The optimal program under general models (src/general_optimum.cpp, optimize_general_direct):
+// The optimal program under general models (src/case/general_optimum.cpp, optimize_general_direct):
 // on configs/us1976.json it flies at least as high as both simple strategies, and on a spec
 // whose models reduce to the paper's it matches the semi-analytic optimum (solve_goddard).
 #include <gtest/gtest.h>

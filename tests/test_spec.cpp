@@ -1,4 +1,4 @@
-// Input validation of the rocket spec (src/spec.cpp): every rule rejects its bad spec with the
+// Input validation of the rocket spec (src/io/spec.cpp): every rule rejects its bad spec with the
 // right JSON pointer and a message that says why; the accepted forms mean what the README says.
 #include <gtest/gtest.h>
 

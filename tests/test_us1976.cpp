@@ -1,4 +1,4 @@
-// The U.S. Standard Atmosphere 1976 (src/us1976.cpp) against the standard's Table I, to the
+// The U.S. Standard Atmosphere 1976 (src/models/us1976.cpp) against the standard's Table I, to the
 // table's digits, in every layer and above 86 km; continuity at the layer boundaries.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The case solvers behind make_case_solver() (include/apogee/case_solver.hpp); internal.
+// The case solvers behind make_case_solver() (include/apogee/case/case_solver.hpp); internal.
 
 #include "apogee/case/case_solver.hpp"
 #include "apogee/models/flight_model.hpp"

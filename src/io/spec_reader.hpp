@@ -1,6 +1,6 @@
 #pragma once
-// Internals of the spec reader shared by src/spec.cpp, src/spec_rules.cpp and
-// src/spec_json.cpp; not part of the API (include/apogee/spec.hpp is).
+// Internals of the spec reader shared by src/io/spec.cpp, src/io/spec_rules.cpp and
+// src/io/spec_json.cpp; not part of the API (include/apogee/io/spec.hpp is).
 
 #include <string>
 #include <utility>
