@@ -96,35 +96,55 @@ std::pair<std::size_t, std::size_t> parse_shard(const std::string& text) {
   return {k, n};
 }
 
-// A progress bar on stderr: rate and ETA, redrawn at most 5 times a second.
+// A progress bar on stderr: rate and ETA, redrawn at most 5 times a second. It counts cases as
+// the workers finish them, so a slow sweep shows progress case by case; it appears once the run
+// has taken kProgressAfter (on a terminal), or at once when forced (--progress).
+constexpr std::chrono::seconds kProgressAfter{2};
 class ProgressBar {
  public:
-  explicit ProgressBar(bool enabled) : enabled_(enabled), start_(Clock::now()), last_(start_) {}
-  void update(std::size_t done, std::size_t total) {
+  ProgressBar(bool enabled, bool forced, std::size_t total)
+      : enabled_(enabled), forced_(forced), total_(total), start_(Clock::now()) {}
+  //! One more case done (thread-safe).
+  void tick() {
     if (!enabled_)
       return;
+    const std::lock_guard<std::mutex> lock(mutex_);
+    ++done_;
     const auto now = Clock::now();
-    if (done < total && now - last_ < std::chrono::milliseconds(200))
+    if (!(forced_ || now - start_ >= kProgressAfter) || now - last_ < std::chrono::milliseconds(200))
       return;
     last_ = now;
-    const double elapsed = std::chrono::duration<double>(now - start_).count();
-    const auto d = static_cast<double>(done);
-    const auto t = static_cast<double>(total);
-    const double rate = elapsed > 0 ? d / elapsed : 0.0;
-    const double eta = rate > 0 ? static_cast<double>(total - done) / rate : 0.0;
-    const int width = 30;
-    const int filled = total ? static_cast<int>(width * done / total) : width;
-    std::fprintf(stderr, "\r[%s%s] %5.1f%% %zu/%zu cases  %.0f cases/s  ETA %.0f s ",
-                 std::string(filled, '#').c_str(), std::string(width - filled, ' ').c_str(),
-                 total ? 100.0 * d / t : 100.0, done, total, rate, eta);
-    if (done == total)
+    draw(now);
+  }
+  //! Ends the bar's line, if one was drawn.
+  void finish() {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (enabled_ && (drawn_ || forced_)) {
+      draw(Clock::now());
       std::fprintf(stderr, "\n");
+    }
   }
 
  private:
   using Clock = std::chrono::steady_clock;
-  bool enabled_;
+  void draw(Clock::time_point now) {
+    drawn_ = true;
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    const auto d = static_cast<double>(done_);
+    const double rate = elapsed > 0 ? d / elapsed : 0.0;
+    const double eta = rate > 0 ? static_cast<double>(total_ - done_) / rate : 0.0;
+    const int width = 30;
+    const int filled = total_ ? static_cast<int>(width * done_ / total_) : width;
+    std::fprintf(stderr, "\r[%s%s] %5.1f%% %zu/%zu cases  %.1f cases/s  ETA %.0f s ",
+                 std::string(filled, '#').c_str(), std::string(width - filled, ' ').c_str(),
+                 total_ ? 100.0 * d / static_cast<double>(total_) : 100.0, done_, total_, rate,
+                 eta);
+  }
+  bool enabled_, forced_;
+  std::size_t total_, done_ = 0;
+  bool drawn_ = false;
   Clock::time_point start_, last_;
+  std::mutex mutex_;
 };
 
 // `text` with `spaces` more spaces after every line break (a JSON block nested one level).
@@ -214,13 +234,17 @@ int run_optimize(const OptimizeOptions& o) {
   write_head(out, spec, o.format, shard_k == 1);
   const CaseRequest request{spec, bounds, selection_from(o.strategies), o.format, o.fail_fast};
   FailureLog failures;
-  auto compute = [&](std::size_t i) { return case_text(request, i, failures); };
+  ProgressBar bar(!o.quiet && (o.progress || ::isatty(STDERR_FILENO)), o.progress,
+                  shard.last - shard.first);
+  auto compute = [&](std::size_t i) {
+    std::string text = case_text(request, i, failures);
+    bar.tick();
+    return text;
+  };
   SweepSettings settings;
   settings.threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
-  const bool show = !o.quiet && (o.progress || (::isatty(STDERR_FILENO) && n >= 2000));
-  ProgressBar bar(show);
-  settings.progress = [&bar](std::size_t done, std::size_t total) { bar.update(done, total); };
   run_sweep(shard, settings, compute, [&out](const std::string& text) { out.write(text); });
+  bar.finish();
   if (o.format == Format::kJson) {
     out.write(n ? "\n  ]\n}\n" : "]\n}\n");
   }
@@ -275,7 +299,9 @@ std::function<int()> setup_optimize(CLI::App& app) {
                "it marked \"status\": \"failed\" and exiting 4 at the end");
   app.add_flag("--quiet", o->quiet, "No progress bar");
   app.add_flag("--progress", o->progress,
-               "Progress bar on stderr even when stderr is not a terminal");
+               fmt::format("Progress bar on stderr from the start, even when stderr is not a "
+                           "terminal (default: on a terminal once a run has taken {} s)",
+                           kProgressAfter.count()));
   return [o] { return run_optimize(*o); };
 }
 

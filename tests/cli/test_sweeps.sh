@@ -40,7 +40,7 @@ lines=$(wc -l <"$work/whole.csv")
 check "csv: a header and the same number of rows for each of the 66 cases" test $(((lines - 1) % 66)) -eq 0
 
 if command -v parallel >/dev/null; then
-  (cd "$work" && parallel -j2 "$apogee" optimize "${sweep[@]}" --format csv --shard {}/4 -o part-{}.csv ::: 1 2 3 4)
+  (cd "$work" && parallel -j2 "$apogee" optimize "${sweep[@]}" --format csv --threads 1 --shard {}/4 -o part-{}.csv ::: 1 2 3 4)
   cat "$work"/part-{1..4}.csv >"$work/parallel.csv"
   check "GNU parallel recipe (README) equals the whole run" cmp -s "$work/whole.csv" "$work/parallel.csv"
 else
@@ -58,5 +58,11 @@ for bad in 0/2 3/2 x/2 1/0; do
   "$apogee" optimize --format csv --shard "$bad" >/dev/null 2>&1
   check "--shard $bad is refused (exit 2)" test $? -eq 2
 done
+# Progress by time: --progress draws the bar from the start, case by case, and ends its line;
+# without it (stderr not a terminal here) nothing is drawn.
+"$apogee" optimize --set vehicle.mass_ratio=2:3:0.5 --format csv --progress >/dev/null 2>"$work/err"
+check "--progress draws the bar and its last state" grep -q "100.0% 3/3 cases" "$work/err"
+"$apogee" optimize --set vehicle.mass_ratio=2:3:0.5 --format csv >/dev/null 2>"$work/err"
+check "no progress bar when stderr is not a terminal" test ! -s "$work/err"
 echo "$passed passed, $failed failed"
 [[ $failed -eq 0 ]]

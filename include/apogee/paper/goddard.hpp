@@ -85,7 +85,8 @@ struct GoddardResult {
 };
 
 //! Solves the Goddard problem for the paper's model. Unbounded thrust if max_thrust is empty.
-//! @throw PhysicsError if m_r >= m_o, v_j <= 0, K < 0, or T_max <= m_o g (no lift-off).
+//! @throw PhysicsError if m_r >= m_o, v_j <= 0 or K < 0; LiftoffError (a PhysicsError) if
+//! T_max <= m_o g.
 GoddardResult solve_goddard(const PaperModel& model, std::optional<double> max_thrust = {},
                             const GoddardSettings& settings = {});
 
