@@ -9,6 +9,7 @@
 
 #include "apogee/solvers/adaptive_flight.hpp"
 #include "apogee/core/error.hpp"
+#include "apogee/case/case_solver.hpp"
 #include "apogee/case/general_optimum.hpp"
 #include "apogee/paper/optimum.hpp"
 #include "apogee/io/spec.hpp"
@@ -118,24 +119,27 @@ TEST(AdaptiveFlight, SamplesCoverBurnAndCoast) {
 // optimize on exponential and on us1976 + inverse-square specs: finite apogee, interior optimum,
 // higher than with the paper's constant sea-level air.
 void expect_good_optimum(const CaseSpec& c, const CaseSpec& paper) {
-  const GeneralCaseOptimum g = optimize_general_case(c);
+  const CaseResult g = solve_case(c, {}, {true, true, false});
   const ConstantQOptimum pq = optimize_constant_q(paper.paper_model(), paper.solver);
   const ConstantFlowOptimum pf = optimize_constant_flow(paper.paper_model(), paper.solver);
-  for (const GeneralStrategyOptimum* o : {&g.constant_q, &g.constant_mdot}) {
+  for (const StrategyOptimum* o : {&*g.constant_q, &*g.constant_mdot}) {
+    const ScalarOptimum& search = o->search.result;
     EXPECT_TRUE(std::isfinite(o->trajectory.apogee_m));
-    EXPECT_FALSE(o->search.on_bound()) << o->search.x << " in [" << o->lo << ", " << o->hi << "]";
-    EXPECT_TRUE(o->search.converged()) << o->search.status;
+    EXPECT_FALSE(search.on_bound()) << search.x << " in [" << o->search.lo << ", "
+                                    << o->search.hi << "]";
+    EXPECT_TRUE(search.converged()) << search.status;
     EXPECT_LT(std::abs(o->apogee_error_estimate_m), 1.0);
+    EXPECT_FALSE(o->constant_q_checks || o->approximate);  // the paper's checks do not apply
     // Interior: 5 % either side of the optimum flies lower.
-    auto program = o == &g.constant_q ? BurnProgram::kConstantQ : BurnProgram::kConstantFlow;
+    auto program = o == &*g.constant_q ? BurnProgram::kConstantQ : BurnProgram::kConstantFlow;
     const FlightModel f = flight_model(c);
     for (double k : {0.95, 1.05}) {
-      EXPECT_LT(fly_adaptive(f, program, k * o->search.x, adaptive_settings(c)).apogee_m,
+      EXPECT_LT(fly_adaptive(f, program, k * o->decision, adaptive_settings(c)).apogee_m,
                 o->trajectory.apogee_m);
     }
   }
-  EXPECT_GT(g.constant_q.trajectory.apogee_m, pq.trajectory.apogee_m);
-  EXPECT_GT(g.constant_mdot.trajectory.apogee_m, pf.trajectory.apogee_m);
+  EXPECT_GT(g.constant_q->trajectory.apogee_m, pq.trajectory.apogee_m);
+  EXPECT_GT(g.constant_mdot->trajectory.apogee_m, pf.trajectory.apogee_m);
 }
 
 TEST(GeneralOptimum, ExponentialAtmosphere) {

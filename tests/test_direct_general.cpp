@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "apogee/case/case_solver.hpp"
 #include "apogee/case/general_optimum.hpp"
 #include "apogee/paper/goddard.hpp"
 #include "apogee/io/spec.hpp"
@@ -17,8 +18,9 @@ TEST(DirectGeneral, Us1976OptimumBeatsTheSimpleStrategies) {
   const Spec spec = Spec::from_file(std::string(APOGEE_SOURCE_DIR) + "/configs/us1976.json",
                                     {"vehicle.mass_ratio=4"});
   const CaseSpec c = spec.at(0).spec;
-  const GeneralCaseOptimum g = optimize_general_case(c);
-  const GeneralDirectOptimum& o = g.optimal;
+  const CaseResult g = solve_case(c);
+  ASSERT_TRUE(g.optimal && g.optimal->direct);
+  const GeneralDirectOptimum& o = *g.optimal->direct;
   const double h_opt = o.result.flight.apogee_m;
   ASSERT_TRUE(std::isfinite(h_opt));
   EXPECT_GT(h_opt, 0.0);
@@ -26,7 +28,7 @@ TEST(DirectGeneral, Us1976OptimumBeatsTheSimpleStrategies) {
               1e-9 * c.launch_mass_kg);
   // Tolerance: the direct method's integration error (RK4 at the settings against twice the
   // steps), plus the simple strategies' own error estimates, plus 1 mm.
-  for (const GeneralStrategyOptimum* s : {&g.constant_q, &g.constant_mdot}) {
+  for (const StrategyOptimum* s : {&*g.constant_q, &*g.constant_mdot}) {
     const double tol =
         std::abs(o.apogee_error_estimate_m) + std::abs(s->apogee_error_estimate_m) + 1e-3;
     EXPECT_GE(h_opt, s->trajectory.apogee_m - tol)

@@ -161,11 +161,4 @@ GeneralDirectOptimum optimize_general_direct(const FlightModel& model, const Cas
   return o;
 }
 
-GeneralCaseOptimum optimize_general_case(const CaseSpec& spec, const SearchBounds& bounds) {
-  const FlightModel model = flight_model(spec);
-  return {optimize_general(model, BurnProgram::kConstantQ, spec, bounds),
-          optimize_general(model, BurnProgram::kConstantFlow, spec, bounds),
-          optimize_general_direct(model, spec)};
-}
-
 }  // namespace apogee

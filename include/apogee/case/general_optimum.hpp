@@ -37,11 +37,6 @@ struct GeneralDirectOptimum {
   Trajectory trajectory() const;
 };
 
-struct GeneralCaseOptimum {
-  GeneralStrategyOptimum constant_q;
-  GeneralStrategyOptimum constant_mdot;
-  GeneralDirectOptimum optimal;
-};
 
 //! The model's dynamics for the direct method: D(h, v) = K(h, v) v |v| with
 //! K = Cd(|v| / a(h)) rho(h) S / 2, g(h), c(h) = thrust at the ambient pressure p_a(h); the
@@ -79,6 +74,5 @@ std::pair<double, double> general_mass_flow_bounds(const FlightModel& model);
 //! @throw PhysicsError when the physics fails at the optimum.
 GeneralStrategyOptimum optimize_general(const FlightModel& model, BurnProgram program,
                                         const CaseSpec& spec, const SearchBounds& bounds = {});
-GeneralCaseOptimum optimize_general_case(const CaseSpec& spec, const SearchBounds& bounds = {});
 
 }  // namespace apogee
