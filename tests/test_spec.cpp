@@ -13,7 +13,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include <fmt/format.h>
+#include <unistd.h>
+
 #include "apogee/error.hpp"
+#include "apogee/input_file.hpp"
 #include "apogee/spec.hpp"
 
 namespace apogee {
@@ -799,11 +803,8 @@ TEST(SpecSweep, ChamberPressureRuleHoldsWhenEverySweptCaseIsAboveAmbient) {
 }
 
 TEST(SpecRange, OneExpanderFromPlusIStepWithTheLeafLimit) {
-  const std::vector<double> v = expand_range(1.1, 1.3, 0.1);
-  ASSERT_EQ(v.size(), 3u);
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    EXPECT_EQ(v[i], 1.1 + static_cast<double>(i) * 0.1) << i;
-  }
+  // The decimal grid values: 1.1 + 2 x 0.1 is 1.3000000000000003 in doubles, 1.3 as written.
+  EXPECT_EQ(expand_range(1.1, 1.3, 0.1), (std::vector<double>{1.1, 1.2, 1.3}));
   EXPECT_EQ(expand_range(2, 2, 1), std::vector<double>{2.0});
   EXPECT_EQ(range_problem(0, 1, 0), RangeProblem::kStepNotPositive);
   EXPECT_EQ(range_problem(1, 0, 1), RangeProblem::kToBelowFrom);
@@ -811,6 +812,47 @@ TEST(SpecRange, OneExpanderFromPlusIStepWithTheLeafLimit) {
   EXPECT_EQ(range_problem(0, limit, 1), RangeProblem::kTooManyValues);
   EXPECT_FALSE(range_problem(0, limit - 1, 1));
   EXPECT_THROW(expand_range(0, 1, -1), std::invalid_argument);
+}
+
+TEST(SpecRange, ValuesAreTheDecimalGridValues) {
+  EXPECT_EQ(expand_range(0.1, 0.4, 0.1), (std::vector<double>{0.1, 0.2, 0.3, 0.4}));
+  EXPECT_EQ(expand_range(-0.3, 0.3, 0.1),
+            (std::vector<double>{-0.3, -0.2, -0.1, 0.0, 0.1, 0.2, 0.3}));
+  EXPECT_EQ(expand_range(2, 10, 0.5).at(3), 3.5);  // exact values stay exact
+  EXPECT_EQ(expand_range(1e-7, 3e-7, 1e-7), (std::vector<double>{1e-7, 2e-7, 3e-7}));
+  EXPECT_EQ(expand_range(1500, 4500, 1500), (std::vector<double>{1500, 3000, 4500}));
+  EXPECT_EQ(expand_range(0.95, 1.05, 0.01).at(5), 1.0);
+  // Every value is the double nearest to the decimal FROM + i STEP.
+  const std::vector<double> fine = expand_range(2, 10, 0.01);
+  ASSERT_EQ(fine.size(), 801u);
+  for (std::size_t i = 0; i < fine.size(); ++i) {
+    EXPECT_EQ(fine[i], std::stod(fmt::format("{}.{:02}", 2 + i / 100, i % 100))) << i;
+  }
+  // The count rule is unchanged: TO included when it falls on the grid (within 1e-9 steps).
+  EXPECT_EQ(expand_range(0.1, 0.45, 0.1).size(), 4u);
+  EXPECT_EQ(expand_range(0.1, 0.5, 0.1).size(), 5u);
+  // No short decimal form within reach (10^-30 units): FROM + i STEP in doubles.
+  const std::vector<double> tiny = expand_range(1, 1 + 3e-30, 1e-30);
+  for (std::size_t i = 0; i < tiny.size(); ++i) {
+    EXPECT_EQ(tiny[i], 1 + static_cast<double>(i) * 1e-30) << i;
+  }
+  // Whole numbers beyond 2^53: FROM + i STEP in doubles.
+  const std::vector<double> big = expand_range(1e300, 1.5e300, 1e299);
+  ASSERT_EQ(big.size(), 6u);
+  EXPECT_EQ(big[5], 1e300 + 5 * 1e299);
+}
+
+TEST(SpecRange, SweptValuesArePrintedAsWritten) {
+  Json j = base();
+  j["vehicle"]["drag_coefficient"] = {{"from", 0.1}, {"to", 0.4}, {"step", 0.1}};
+  for (const Spec& spec : {accepted(j), accepted(base(), {"vehicle.drag_coefficient=0.1:0.4:0.1"})}) {
+    ASSERT_EQ(spec.case_count(), 4u);
+    std::vector<std::string> shown;
+    for (std::size_t i = 0; i < spec.case_count(); ++i) {
+      shown.push_back(Json(spec.at(i).parameters[0].second).dump());
+    }
+    EXPECT_EQ(shown, (std::vector<std::string>{"0.1", "0.2", "0.3", "0.4"}));
+  }
 }
 
 TEST(SpecRange, SpecRangesAndSetRangesAreExpandedAlike) {

@@ -151,7 +151,10 @@ enum class RangeProblem {
 std::optional<RangeProblem> range_problem(double from, double to, double step);
 //! The one range expander (spec ranges {"from", "to", "step"}, --set PATH=FROM:TO:STEP and the
 //! CLI's FROM:TO:STEP options): FROM + i STEP, i = 0, 1, ... (not accumulated), TO included
-//! when within 1e-9 steps; at most kMaxValuesPerLeaf values.
+//! when within 1e-9 steps; at most kMaxValuesPerLeaf values. Each value is the decimal grid
+//! value: when FROM and STEP are short decimals (their shortest forms; the whole numbers of
+//! FROM + i STEP in units of their last decimal within 2^53), the double nearest to the decimal
+//! FROM + i STEP (0.1:0.4:0.1 gives 0.1, 0.2, 0.3, 0.4); otherwise FROM + i STEP in doubles.
 //! @throw std::invalid_argument when range_problem() is not empty.
 std::vector<double> expand_range(double from, double to, double step);
 
