@@ -561,6 +561,11 @@ std::string last_component(const std::string& key) {
 }  // namespace
 
 OutputRecords parse_output(std::string_view text, const std::string& source) {
+  // nlohmann's lexer ends a document at a NUL byte: whatever follows would be ignored.
+  if (const auto nul = text.find('\0'); nul != std::string_view::npos) {
+    throw SpecError(source, "", "",
+                    fmt::format("a NUL byte at byte offset {}: an apogee output is text", nul));
+  }
   std::string_view body = text;
   if (body.substr(0, 3) == "\xEF\xBB\xBF") {
     body.remove_prefix(3);
@@ -572,14 +577,14 @@ OutputRecords parse_output(std::string_view text, const std::string& source) {
   if (body[first] == '{') {
     return parse_json_family(text, source);
   }
-  if (body[first] == '[' || body.find('\0') != std::string_view::npos) {
+  if (body[first] == '[') {
     throw SpecError(source, "", "", kNotAnOutput);
   }
   return parse_csv_output(body, source);
 }
 
 OutputRecords read_output(const std::string& path) {
-  return parse_output(read_input_file(path, "an apogee output file"), path);
+  return parse_output(read_input_file(path, "an apogee output file", kMaxOutputFileBytes), path);
 }
 
 namespace {

@@ -394,6 +394,23 @@ struct Assignment {
   std::string path, pointer, section, key, value;
 };
 
+// A path the schema does not know: the closest path it knows (its leaves and `more`).
+[[noreturn]] void throw_unknown_path(const Assignment& a, const std::vector<std::string>& more) {
+  std::vector<std::string> all;
+  for (const auto& d : kLeaves)
+    all.push_back(path_of(d));
+  for (const auto* d : kTextLeaves)
+    all.push_back(fmt::format("{}.{}", d->section, d->key));
+  if (a.section.empty())
+    all.insert(all.end(), more.begin(), more.end());  // after the leaves: they win ties
+  const std::string near = closest_name(a.path, all);
+  throw SpecError(a.where, a.pointer, "",
+                  fmt::format("{}{}",
+                              a.section.empty() || is_section(a.section) ? "unknown key"
+                                                                         : "unknown section",
+                              near.empty() ? "" : fmt::format("; did you mean \"{}\"?", near)));
+}
+
 Assignment parse_assignment(const std::string& assignment) {
   Assignment a;
   a.where = fmt::format("--set {}", assignment);
@@ -409,19 +426,63 @@ Assignment parse_assignment(const std::string& assignment) {
   a.key = dot == std::string::npos ? a.path : a.path.substr(dot + 1);
   a.value = assignment.substr(eq + 1);
   if (!is_leaf(a.section, a.key)) {
-    std::vector<std::string> all;
-    for (const auto& d : kLeaves)
-      all.push_back(path_of(d));
-    for (const auto* d : kTextLeaves)
-      all.push_back(fmt::format("{}.{}", d->section, d->key));
-    const std::string near = closest_name(a.path, all);
-    throw SpecError(a.where, a.pointer, "",
-                    fmt::format("{}{}",
-                                a.section.empty() || is_section(a.section) ? "unknown key"
-                                                                           : "unknown section",
-                                near.empty() ? "" : fmt::format("; did you mean \"{}\"?", near)));
+    throw_unknown_path(a, {});
   }
   return a;
+}
+
+// --unset PATH: a leaf, a section or a top-level text key ("description").
+Assignment parse_removal(const std::string& path) {
+  Assignment a;
+  a.where = quoted_text(fmt::format("--unset {}", path));
+  a.path = path;
+  a.pointer = pointer_of(path);
+  const auto dot = path.find('.');
+  a.section = dot == std::string::npos ? "" : path.substr(0, dot);
+  a.key = dot == std::string::npos ? path : path.substr(dot + 1);
+  const bool top_level =
+      a.section.empty() &&
+      (is_section(a.key) || std::find(std::begin(kTopLevelText), std::end(kTopLevelText),
+                                      a.key) != std::end(kTopLevelText));
+  if (!top_level && !is_leaf(a.section, a.key)) {
+    std::vector<std::string> more(std::begin(kSections), std::end(kSections));
+    more.insert(more.end(), std::begin(kTopLevelText), std::end(kTopLevelText));
+    throw_unknown_path(a, more);
+  }
+  return a;
+}
+
+// Removes the key `a` names from `doc` (--unset PATH, --set PATH=null). @throw SpecError from
+// a.where when the document does not hold it, suggesting the closest key it holds.
+void remove_key(ordered_json& doc, const Assignment& a) {
+  ordered_json* parent = &doc;
+  if (!a.section.empty()) {
+    const auto it = doc.find(a.section);
+    parent = it != doc.end() && it->is_object() ? &*it : nullptr;
+  }
+  if (parent != nullptr && parent->erase(a.key) > 0) {
+    return;
+  }
+  // The keys held where the key was looked for (the top level, or its section).
+  std::vector<std::string> present;
+  if (parent != nullptr) {
+    for (const auto& [key, _] : parent->items())
+      present.push_back(a.section.empty() ? key : fmt::format("{}.{}", a.section, key));
+  }
+  const std::string near = closest_name(a.path, present);
+  const std::string hint =
+      !near.empty()      ? fmt::format("; did you mean \"{}\"?", near)
+      : present.empty() ? ""
+                        : quoted_text(fmt::format(" (it has {})", joined(present)));
+  throw SpecError(a.where, a.pointer, "",
+                  fmt::format("the spec has no such key, nothing to remove{}", hint));
+}
+
+// Applies the --unset removals to `doc`, in order.
+void apply_removals(ordered_json& doc, const std::vector<std::string>& removals) {
+  for (const std::string& path : removals) {
+    remove_key(doc, parse_removal(path));
+  }
 }
 
 // Writes the overrides into `doc`; returns which --set gave each pointer, in order.
@@ -431,6 +492,10 @@ std::vector<std::pair<std::string, std::string>> apply_overrides(
   for (const std::string& assignment : overrides) {
     const Assignment a = parse_assignment(assignment);
     ordered_json value = override_value(a.value, a.where, a.pointer);
+    if (value.is_null()) {  // PATH=null removes the key, as --unset PATH does
+      remove_key(doc, a);
+      continue;
+    }
     if (a.section.empty()) {
       doc[a.key] = std::move(value);
     } else {
@@ -686,13 +751,20 @@ std::optional<double> spec_default(const std::string& path) {
 
 // ---- Spec -------------------------------------------------------------------------------------
 
-Spec Spec::from_file(const std::string& path, const std::vector<std::string>& overrides) {
-  return from_text(read_input_file(path, "a spec file"), path, overrides);
+Spec Spec::from_file(const std::string& path, const std::vector<std::string>& overrides,
+                     const std::vector<std::string>& removals) {
+  if (path == "-") {
+    return from_text(read_standard_input("a spec", kMaxSpecFileBytes), kStandardInputName,
+                     overrides, removals);
+  }
+  return from_text(read_input_file(path, "a spec file", kMaxSpecFileBytes), path, overrides,
+                   removals);
 }
 
 Spec Spec::from_text(const std::string& text, const std::string& source,
-                     const std::vector<std::string>& overrides) {
-  return build(parse_json_strict(text, source), source, overrides);
+                     const std::vector<std::string>& overrides,
+                     const std::vector<std::string>& removals) {
+  return build(parse_json_strict(text, source), source, overrides, removals);
 }
 
 const char* Spec::paper_default_text() {
@@ -708,18 +780,21 @@ const char* Spec::paper_default_text() {
 )";
 }
 
-Spec Spec::paper_default(const std::vector<std::string>& overrides) {
-  return from_text(paper_default_text(), "(embedded paper spec)", overrides);
+Spec Spec::paper_default(const std::vector<std::string>& overrides,
+                         const std::vector<std::string>& removals) {
+  return from_text(paper_default_text(), "(embedded paper spec)", overrides, removals);
 }
 
-// The reader in its steps: --set, structure, shape (models), cross-field rules, leaves and
+// The reader in its steps: --unset, --set, structure, shape (models), cross-field rules, leaves and
 // defaults, the resolved document, the rules between values.
 Spec Spec::build(ordered_json doc, const std::string& source,
-                 const std::vector<std::string>& overrides) {
+                 const std::vector<std::string>& overrides,
+                 const std::vector<std::string>& removals) {
   if (!doc.is_object()) {
     throw SpecError(source, "", show(doc),
                     fmt::format("a spec is a JSON object, got {}", type_name(doc)));
   }
+  apply_removals(doc, removals);
   auto set_sources = apply_overrides(doc, source, overrides);
   const Reader r{std::move(doc), source, std::move(set_sources)};
   check_structure(r);

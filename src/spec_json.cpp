@@ -175,6 +175,12 @@ std::string closest_name(const std::string& name, const std::vector<std::string>
 }
 
 ordered_json parse_json_strict(const std::string& text, const std::string& source) {
+  // nlohmann's lexer ends the document at a NUL byte: whatever follows (garbage, a second spec)
+  // would be ignored.
+  if (const auto nul = text.find('\0'); nul != std::string::npos) {
+    throw SpecError(source, "", "",
+                    fmt::format("a NUL byte at byte offset {}: a spec is JSON text", nul));
+  }
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
     throw SpecError(source, "", "", "the spec is empty (expected a JSON object)");
   }

@@ -4,8 +4,11 @@
 #include <cmath>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "apogee/compare.hpp"
 #include "apogee/error.hpp"
+#include "apogee/input_file.hpp"
 
 namespace apogee {
 namespace {
@@ -430,6 +433,36 @@ TEST(CompareBadInput, UnreadableFileIsNamed) {
     EXPECT_NE(std::string(e.what()).find("no such file"), std::string::npos);
   }
   EXPECT_THROW(read_output(APOGEE_SOURCE_DIR), SpecError);  // a directory
+}
+
+TEST(CompareBadInput, NulByteAnywhereIsRefusedWithItsOffset) {
+  // nlohmann's lexer stops at a NUL: a valid output followed by a NUL and anything was read as
+  // the output alone.
+  const std::string json = kJson;
+  for (const std::string& text : {json + std::string(1, '\0') + "garbage",
+                                  json + std::string(1, '\0') + json,
+                                  std::string(kJsonl) + std::string(1, '\0'),
+                                  std::string(kCsv) + std::string(1, '\0') + "0,4,x,1,2,y\n"}) {
+    const std::string what = parse_error(text, "out.json");
+    const std::size_t nul = text.find('\0');
+    EXPECT_NE(what.find(fmt::format("out.json: a NUL byte at byte offset {}", nul)),
+              std::string::npos)
+        << what;
+  }
+  EXPECT_NE(parse_error(std::string(1, '\0')).find("byte offset 0"), std::string::npos);
+}
+
+TEST(CompareBadInput, EndlessFileIsRefusedAtTheLimit) {
+  // read_output reads at most kMaxOutputFileBytes (64 MiB; tests/cli/test_inputs.sh); the same
+  // reader with a 1 MiB limit here, to stay fast.
+  try {
+    read_input_file("/dev/zero", "an apogee output file", std::size_t{1} << 20);
+    FAIL() << "no SpecError";
+  } catch (const SpecError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "/dev/zero: larger than 1 MiB (1048576 bytes), the limit for an apogee output file");
+  }
+  EXPECT_EQ(kMaxOutputFileBytes, std::size_t{64} << 20);
 }
 
 TEST(CompareRead, RegressionFilesOfThePaperCaseMatchThemselves) {

@@ -624,6 +624,129 @@ TEST(SpecFile, MissingFileAndDirectory) {
   }
 }
 
+// The message of the SpecError Spec::from_file(path) throws (fails the test if none).
+std::string file_error(const std::string& path) {
+  try {
+    Spec::from_file(path);
+    ADD_FAILURE() << "accepted " << path;
+  } catch (const SpecError& e) {
+    EXPECT_EQ(e.source(), quoted_text(path));
+    return e.what();
+  }
+  return "";
+}
+
+TEST(SpecFile, EachReasonAFileCannotBeReadIsReported) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() /
+                       ("apogee-test-read-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string loop = (dir / "loop-a.json").string();
+  fs::create_symlink(dir / "loop-b.json", loop);
+  fs::create_symlink(loop, dir / "loop-b.json");
+  EXPECT_EQ(file_error(loop), loop + ": cannot be read: too many levels of symbolic links");
+  const std::string long_name = (dir / std::string(300, 'x')).string();
+  EXPECT_NE(file_error(long_name).find(": cannot be read: file name too long"), std::string::npos);
+  EXPECT_EQ(file_error("/dev/zero"),
+            "/dev/zero: larger than 16 MiB (16777216 bytes), the limit for a spec file");
+  if (::access("/proc/self/mem", R_OK) == 0) {
+    EXPECT_EQ(file_error("/proc/self/mem"), "/proc/self/mem: cannot be read: input/output error");
+  }
+  fs::remove_all(dir);
+}
+
+TEST(SpecFile, LongNamesAreCutInMessages) {
+  const std::string path = "/nonexistent-apogee-dir/" + std::string(5000, 'y') + ".json";
+  const std::string what = file_error(path);
+  EXPECT_EQ(what, quoted_text(path) + ": cannot be read: file name too long");
+  EXPECT_EQ(quoted_text(path).size(), kMaxQuotedChars);
+  EXPECT_TRUE(quoted_text(path).ends_with("yyy..."));
+  EXPECT_EQ(quoted_text("short"), "short");
+  // A cut never splits a UTF-8 character.
+  std::string accents;
+  for (int i = 0; i < 150; ++i) {
+    accents += "\xC3\xA9";  // e acute
+  }
+  const std::string cut = quoted_text(accents);
+  EXPECT_LE(cut.size(), kMaxQuotedChars);
+  EXPECT_EQ((cut.size() - 3) % 2, 0u);
+}
+
+TEST(SpecJson, NulByteAnywhereIsRefusedWithItsOffset) {
+  // nlohmann's lexer stops at a NUL: a spec followed by a NUL and garbage, or by a second spec,
+  // was read as the first spec alone.
+  const std::string spec = base().dump();
+  Json bad = base();
+  bad["vehicle"]["mass_ratio"] = 0.5;
+  for (const std::string& text :
+       {spec + std::string(1, '\0') + "garbage", spec + std::string(1, '\0') + bad.dump(),
+        std::string(1, '\0') + spec, spec.substr(0, 20) + std::string(1, '\0') + spec.substr(20)}) {
+    expect_rejected(text, "",
+                    fmt::format("a NUL byte at byte offset {}: a spec is JSON text",
+                                text.find('\0')));
+  }
+}
+
+TEST(SpecOverride, UnsetRemovesAKeyBeforeTheSets) {
+  Json j = base();
+  j["vehicle"].erase("mass_ratio");
+  j["vehicle"]["propellant_mass_kg"] = 600;
+  const Spec spec = Spec::from_text(j.dump(), kSource, {"vehicle.mass_ratio=4"},
+                                    {"vehicle.propellant_mass_kg"});
+  EXPECT_DOUBLE_EQ(spec.at(0).spec.launch_mass_kg, 800.0);
+  EXPECT_FALSE(spec.resolved()["vehicle"].contains("propellant_mass_kg"));
+  // --set PATH=null is the same removal, in the order of the sets.
+  const Spec by_null = Spec::from_text(
+      j.dump(), kSource, {"vehicle.propellant_mass_kg=null", "vehicle.mass_ratio=4"});
+  EXPECT_DOUBLE_EQ(by_null.at(0).spec.launch_mass_kg, 800.0);
+  // A defaulted leaf, a section and the description can be removed too.
+  EXPECT_DOUBLE_EQ(
+      Spec::from_text(base().dump(), kSource, {}, {"engine.gamma"}).at(0).spec.chamber->gamma,
+      1.4);
+  Json g = base();
+  g.erase("gravity_m_s2");
+  g["gravity"] = {{"model", "inverse_square"}};
+  EXPECT_EQ(Spec::from_text(g.dump(), kSource, {"gravity_m_s2=9.8"}, {"gravity"})
+                .at(0)
+                .spec.models.gravity,
+            GravityModel::kConstant);
+  EXPECT_EQ(Spec::from_text(base().dump(), kSource, {}, {"description"}).case_count(), 1u);
+}
+
+TEST(SpecOverride, UnsetOfAKeyNotThereIsAnErrorNamingIt) {
+  const std::string text = base().dump();
+  auto expect_unset_rejected = [&](const Sets& sets, const Sets& unsets, const std::string& where,
+                                   const std::string& pointer, const std::string& fragment) {
+    try {
+      Spec::from_text(text, kSource, sets, unsets);
+      ADD_FAILURE() << "accepted";
+    } catch (const SpecError& e) {
+      EXPECT_EQ(e.source(), where);
+      EXPECT_EQ(e.pointer(), pointer);
+      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    }
+  };
+  expect_unset_rejected({}, {"vehicle.propellant_mass_kg"}, "--unset vehicle.propellant_mass_kg",
+                        "/vehicle/propellant_mass_kg",
+                        "the spec has no such key, nothing to remove (it has vehicle.dry_mass_kg, "
+                        "vehicle.mass_ratio, vehicle.diameter_m, vehicle.drag_coefficient)");
+  expect_unset_rejected({}, {"vehicle.mass_ration"}, "--unset vehicle.mass_ration",
+                        "/vehicle/mass_ration", "unknown key; did you mean \"vehicle.mass_ratio\"?");
+  expect_unset_rejected({}, {"vehicel.mass_ratio"}, "--unset vehicel.mass_ratio",
+                        "/vehicel/mass_ratio", "unknown section; did you mean \"vehicle.mass_ratio\"?");
+  expect_unset_rejected({}, {"gravity"}, "--unset gravity", "/gravity",
+                        "nothing to remove; did you mean \"gravity_m_s2\"?");
+  expect_unset_rejected({"engine.jet_velocity_m_s=null"}, {},
+                        "--set engine.jet_velocity_m_s=null", "/engine/jet_velocity_m_s",
+                        "the spec has no such key, nothing to remove");
+  // The unsets come first: a --set PATH=null of an unset key has nothing to remove.
+  expect_unset_rejected({"vehicle.mass_ratio=null"}, {"vehicle.mass_ratio"},
+                        "--set vehicle.mass_ratio=null", "/vehicle/mass_ratio", "nothing to remove");
+  // A removed required key is missing, as if the file lacked it.
+  expect_unset_rejected({}, {"vehicle.mass_ratio"}, kSource, "/vehicle",
+                        "give \"mass_ratio\" or \"propellant_mass_kg\"");
+}
+
 TEST(SpecFile, ErrorsInAFileNameTheFile) {
   const auto path = std::filesystem::temp_directory_path() /
                     ("apogee-test-spec-" +

@@ -97,13 +97,21 @@ struct Case {
 //! first swept leaf varying slowest, each leaf's values in the order written.
 class Spec {
  public:
-  //! Reads and validates a spec file. @throw SpecError naming the file and the pointer.
-  static Spec from_file(const std::string& path, const std::vector<std::string>& overrides = {});
+  //! Reads and validates a spec file; "-" reads standard input, named kStandardInputName
+  //! (input_file.hpp) in messages and source(). At most kMaxSpecFileBytes are read.
+  //! `removals` (--unset PATH: a leaf, a section or "description") are removed first, then
+  //! `overrides` (--set PATH=VALUE; PATH=null removes the key) applied in order.
+  //! @throw SpecError naming the file and the pointer, or the --unset/--set at fault (a key to
+  //! remove that the spec does not hold).
+  static Spec from_file(const std::string& path, const std::vector<std::string>& overrides = {},
+                        const std::vector<std::string>& removals = {});
   //! Validates a spec given as text; `source` names it in messages.
   static Spec from_text(const std::string& text, const std::string& source,
-                        const std::vector<std::string>& overrides = {});
+                        const std::vector<std::string>& overrides = {},
+                        const std::vector<std::string>& removals = {});
   //! The embedded default: the paper's case (section 3.3), identical to configs/paper.json.
-  static Spec paper_default(const std::vector<std::string>& overrides = {});
+  static Spec paper_default(const std::vector<std::string>& overrides = {},
+                            const std::vector<std::string>& removals = {});
   //! The text of the embedded default.
   static const char* paper_default_text();
 
@@ -127,7 +135,8 @@ class Spec {
  private:
   Spec() = default;  // NOLINT(bugprone-exception-escape): members only allocate on use
   static Spec build(nlohmann::ordered_json doc, const std::string& source,
-                    const std::vector<std::string>& overrides);
+                    const std::vector<std::string>& overrides,
+                    const std::vector<std::string>& removals);
   void check_cases() const;
   const Leaf* find(const std::string& path) const;
 

@@ -10,12 +10,18 @@ namespace apogee::cli {
 
 void add_spec_options(CLI::App& app, SpecOptions& o) {
   app.add_option("spec", o.path,
-                 "Rocket spec (JSON, README \"The rocket spec\"); default: the embedded paper "
-                 "case (Lee 2012, section 3.3, mass ratios 4, 6, 8)");
+                 "Rocket spec (JSON, README \"The rocket spec\"); - reads it from standard input; "
+                 "default: the embedded paper case (Lee 2012, section 3.3, mass ratios 4, 6, 8)");
   app.add_option("--set", o.sets,
                  "Override a spec leaf: PATH=VALUE, PATH=FROM:TO:STEP or PATH=A,B,C "
-                 "(e.g. vehicle.mass_ratio=2:10:0.5); repeatable")
+                 "(e.g. vehicle.mass_ratio=2:10:0.5); PATH=null removes the key; repeatable")
       ->type_name("PATH=VALUE")
+      ->allow_extra_args(false);
+  app.add_option("--unset", o.unsets,
+                 "Remove a key (a leaf, a section or description) from the spec before the --set "
+                 "overrides, e.g. --unset vehicle.propellant_mass_kg --set vehicle.mass_ratio=4; "
+                 "repeatable")
+      ->type_name("PATH")
       ->allow_extra_args(false);
   app.add_option("--intervals", o.intervals,
                  "Steps N of the implicit scheme, Eq. 17 (same as --set solver.intervals=N; "
@@ -28,7 +34,8 @@ Spec load_spec(const SpecOptions& o) {
   if (o.intervals) {
     sets.push_back(fmt::format("solver.intervals={}", *o.intervals));
   }
-  return o.path.empty() ? Spec::paper_default(sets) : Spec::from_file(o.path, sets);
+  return o.path.empty() ? Spec::paper_default(sets, o.unsets)
+                        : Spec::from_file(o.path, sets, o.unsets);
 }
 
 void add_format_option(CLI::App& app, Format& format, bool allow_jsonl) {

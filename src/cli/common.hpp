@@ -16,6 +16,7 @@ namespace apogee::cli {
 struct SpecOptions {
   std::string path;               //!< empty: the embedded paper spec
   std::vector<std::string> sets;  //!< --set PATH=VALUE
+  std::vector<std::string> unsets;  //!< --unset PATH, applied before the --set overrides
   std::optional<int> intervals;   //!< --intervals N, shorthand for --set solver.intervals=N
 };
 

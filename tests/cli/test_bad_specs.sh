@@ -6,7 +6,8 @@
 # An entry is NAME.expect (one line: a fragment that must appear on stderr) beside its input
 # NAME.json (or NAME.<ext>), and optionally NAME.args (extra CLI arguments, one per line). For
 # each entry `apogee optimize INPUT ARGS...` must exit 2, print nothing on stdout, and print the
-# fragment (grep -F) on stderr. Also: a missing file and a directory given as the spec.
+# fragment (grep -F) on stderr. Also: a missing file, a directory, an endless or too large file,
+# an I/O error, a symlink loop, a too long name and a path through a file given as the spec.
 set -u
 
 apogee=${1:?usage: test_bad_specs.sh APOGEE SOURCE_ROOT}
@@ -97,8 +98,25 @@ check directory "$work/a-directory.json: is a directory" "$work/a-directory.json
 if [[ $(id -u) -ne 0 ]]; then
   cp "$root/configs/paper.json" "$work/unreadable.json"
   chmod 000 "$work/unreadable.json"
-  check unreadable_file "$work/unreadable.json: cannot be read" "$work/unreadable.json"
+  check unreadable_file "$work/unreadable.json: cannot be read: permission denied" \
+    "$work/unreadable.json"
 fi
+# Each reason a file cannot be read is reported as it is, the file named (README "Hardening").
+check endless_file "/dev/zero: larger than 16 MiB (16777216 bytes), the limit for a spec file" \
+  /dev/zero
+truncate -s 17M "$work/too-large.json"
+check too_large_file "$work/too-large.json: larger than 16 MiB" "$work/too-large.json"
+if [[ -r /proc/self/mem ]]; then
+  check io_error "/proc/self/mem: cannot be read: input/output error" /proc/self/mem
+fi
+ln -s "$work/loop-b.json" "$work/loop-a.json"
+ln -s "$work/loop-a.json" "$work/loop-b.json"
+check symlink_loop "$work/loop-a.json: cannot be read: too many levels of symbolic links" \
+  "$work/loop-a.json"
+long_name=$(printf 'x%.0s' {1..300})
+check name_too_long "cannot be read: file name too long" "$work/$long_name.json"
+check not_a_directory "$work/too-large.json/spec.json: cannot be read: not a directory" \
+  "$work/too-large.json/spec.json"
 
 echo "$passed passed, $failed failed"
 if [[ $failed -ne 0 ]]; then
