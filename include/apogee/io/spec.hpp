@@ -31,13 +31,21 @@ struct Case {
 //! first swept leaf varying slowest, each leaf's values in the order written.
 class Spec {
  public:
-  //! Reads and validates a spec file. @throw SpecError naming the file and the pointer.
-  static Spec from_file(const std::string& path, const std::vector<std::string>& overrides = {});
+  //! Reads and validates a spec file; "-" reads standard input, named kStandardInputName
+  //! (input_file.hpp) in messages and source(). At most kMaxSpecFileBytes are read.
+  //! `removals` (--unset PATH: a leaf, a section or "description") are removed first, then
+  //! `overrides` (--set PATH=VALUE; PATH=null removes the key) applied in order.
+  //! @throw SpecError naming the file and the pointer, or the --unset/--set at fault (a key to
+  //! remove that the spec does not hold).
+  static Spec from_file(const std::string& path, const std::vector<std::string>& overrides = {},
+                        const std::vector<std::string>& removals = {});
   //! Validates a spec given as text; `source` names it in messages.
   static Spec from_text(const std::string& text, const std::string& source,
-                        const std::vector<std::string>& overrides = {});
+                        const std::vector<std::string>& overrides = {},
+                        const std::vector<std::string>& removals = {});
   //! The embedded default: the paper's case (section 3.3), identical to configs/paper.json.
-  static Spec paper_default(const std::vector<std::string>& overrides = {});
+  static Spec paper_default(const std::vector<std::string>& overrides = {},
+                            const std::vector<std::string>& removals = {});
   //! The text of the embedded default.
   static const char* paper_default_text();
 
@@ -61,7 +69,8 @@ class Spec {
  private:
   Spec() = default;  // NOLINT(bugprone-exception-escape): members only allocate on use
   static Spec build(nlohmann::ordered_json doc, const std::string& source,
-                    const std::vector<std::string>& overrides);
+                    const std::vector<std::string>& overrides,
+                    const std::vector<std::string>& removals);
   void check_cases() const;
   const Leaf* find(const std::string& path) const;
 
@@ -85,7 +94,10 @@ enum class RangeProblem {
 std::optional<RangeProblem> range_problem(double from, double to, double step);
 //! The one range expander (spec ranges {"from", "to", "step"}, --set PATH=FROM:TO:STEP and the
 //! CLI's FROM:TO:STEP options): FROM + i STEP, i = 0, 1, ... (not accumulated), TO included
-//! when within 1e-9 steps; at most kMaxValuesPerLeaf values.
+//! when within 1e-9 steps; at most kMaxValuesPerLeaf values. Each value is the decimal grid
+//! value: when FROM and STEP are short decimals (their shortest forms; the whole numbers of
+//! FROM + i STEP in units of their last decimal within 2^53), the double nearest to the decimal
+//! FROM + i STEP (0.1:0.4:0.1 gives 0.1, 0.2, 0.3, 0.4); otherwise FROM + i STEP in doubles.
 //! @throw std::invalid_argument when range_problem() is not empty.
 std::vector<double> expand_range(double from, double to, double step);
 
