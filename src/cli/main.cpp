@@ -1,14 +1,19 @@
 // apogee: the optimal burn for the highest apogee of a sounding rocket.
 // The CLI is a thin layer over the library; it maps exceptions to documented exit codes.
 
+#include <cerrno>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <exception>
 #include <functional>
+#include <new>
 #include <string>
 
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
+#include "apogee/atomic_file.hpp"
 #include "apogee/error.hpp"
 #include "apogee/version.hpp"
 #include "subcommands.hpp"
@@ -17,11 +22,54 @@ namespace {
 
 constexpr const char* kExitCodes =
     "Exit codes: 0 success; 1 `compare` found differences; 2 bad usage or bad spec; "
-    "3 the physics or the numerics failed for a valid spec; 4 `optimize`: some cases failed "
+    "3 the physics or the numerics failed for a valid spec, or the output could not be "
+    "written, or out of memory; 4 `optimize`: some cases failed "
     "(every case is in the output, the failed ones with \"status\": \"failed\").";
 
 void report(const char* kind, const char* what) {
   std::fprintf(stderr, "apogee: %s: %s\n", kind, what);
+}
+
+//! The last resort when an exception cannot be caught (one leaving a destructor or a noexcept
+//! function, as std::bad_alloc may while a large JSON document is freed): no temporary file is
+//! left, out of memory is the documented exit 3, anything else a message and abort().
+[[noreturn]] void on_terminate() noexcept {
+  apogee::remove_pending_output();
+  if (const std::exception_ptr error = std::current_exception()) {
+    try {
+      std::rethrow_exception(error);
+    } catch (const std::bad_alloc&) {
+      report("failed", "out of memory");
+      std::_Exit(apogee::kExitFailure);
+    } catch (const std::exception& e) {
+      report("failed: internal error", e.what());
+    } catch (...) {
+      report("failed: internal error", "unknown exception");
+    }
+  } else {
+    report("failed: internal error", "std::terminate");
+  }
+  std::abort();
+}
+
+//! Data on standard output are only written once flushed: a full disk (`> /dev/full`) or a
+//! closed stdout (`>&-`) turns a success into exit 3 with a message. A run that has already
+//! failed (exit 2 or 3) printed no data and has said why.
+int checked_stdout(int code) {
+  if (code == apogee::kExitBadInput || code == apogee::kExitFailure) {
+    return code;
+  }
+  // A write that already failed (CLI11 flushes --help and --version itself) left its errno.
+  const int earlier = std::ferror(stdout) != 0 ? errno : 0;
+  errno = 0;
+  if (std::fflush(stdout) != 0 || std::ferror(stdout) != 0) {
+    const int reason = errno ? errno : earlier;
+    const std::string what = fmt::format("cannot write standard output: {}",
+                                         reason ? std::strerror(reason) : "I/O error");
+    report("failed", what.c_str());
+    return apogee::kExitFailure;
+  }
+  return code;
 }
 
 //! The CLI; main() only adds a last guard around it.
@@ -109,8 +157,9 @@ int run_cli(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   // Nothing may escape: even building the option parser can throw (std::bad_alloc).
+  std::set_terminate(on_terminate);
   try {
-    return run_cli(argc, argv);
+    return checked_stdout(run_cli(argc, argv));
   } catch (const std::exception& e) {
     report("failed", e.what());
   } catch (...) {
