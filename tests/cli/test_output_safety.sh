@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # `-o FILE` writes atomically: a good run creates FILE; a run that fails (bad spec, or a failure
 # after the output was opened) leaves the previous FILE byte-identical and no `.FILE.tmp-*`
-# behind; `-o DIRECTORY` is refused with exit 2.
+# behind; `-o DIRECTORY` is refused with exit 2. An interrupted run (SIGINT, SIGTERM, SIGHUP)
+# leaves no temporary file and exits 128 + N; a write error (/dev/full, a closed stdout) is exit 3
+# with its reason; `-o LINK` writes through the symlink; a replaced file keeps its mode; out of
+# memory is exit 3 "out of memory".
 #
 #   bash test_output_safety.sh /path/to/apogee /path/to/source_root
 set -u
@@ -160,6 +163,145 @@ else
   fail "a later good run replaces out.json" "exit $rc"
 fi
 no_temp_files "final"
+
+# 8. Interrupted by a signal while the temporary file is being written: no temporary file is left,
+#    the previous file is untouched, the exit status is 128 + N (README "Hardening").
+set -m  # job control: without it a background job of a script ignores SIGINT
+big=(optimize --set vehicle.mass_ratio=2:10:0.0005 --max-cases 100000 --threads 1 --quiet)
+for sig in INT TERM HUP; do
+  cp reference.json big.json
+  "$apogee" "${big[@]}" -o big.json >"$work/stdout" 2>"$work/stderr" </dev/null &
+  pid=$!
+  for _ in $(seq 50); do  # until the temporary file exists (at most 10 s), then about 1 s more
+    [[ -n $(find "$work" -maxdepth 1 -name '.big.json.tmp-*') ]] && break
+    sleep 0.2
+  done
+  sleep 1
+  size=$(find "$work" -maxdepth 1 -name '.big.json.tmp-*' -printf '%s' | head -c 20)
+  kill -"$sig" "$pid"
+  wait "$pid"
+  rc=$?
+  expected=$((128 + $(kill -l "$sig")))
+  if [[ $rc -eq $expected ]]; then
+    pass "SIG$sig during a sweep with -o exits $expected (temporary file of ${size:-?} bytes)"
+  else
+    fail "SIG$sig during a sweep with -o exits $expected" "exit $rc; stderr: $(head -c 300 "$work/stderr")"
+  fi
+  if cmp -s big.json reference.json; then
+    pass "SIG$sig leaves the previous file byte-identical"
+  else
+    fail "SIG$sig leaves the previous file byte-identical" "big.json changed"
+  fi
+  no_temp_files "SIG$sig"
+done
+set +m
+rm -f big.json
+
+# 9. Write errors are failures (exit 3) with their reason, never a silent exit 0: a full disk
+#    (/dev/full), a closed standard output, small outputs (still in stdio's buffer) and large ones.
+# expect_write_error NAME MESSAGE STDOUT COMMAND...: runs COMMAND with stdout to the file STDOUT
+#    (or closed: "-"), stderr to $work/stderr; exit 3 and MESSAGE on stderr.
+expect_write_error() {
+  local name=$1 message=$2 target=$3 rc
+  shift 3
+  if [[ $target == - ]]; then
+    "$@" >&- 2>"$work/stderr" </dev/null
+  else
+    "$@" >"$target" 2>"$work/stderr" </dev/null
+  fi
+  rc=$?
+  if [[ $rc -eq 3 ]] && grep -qF "$message" "$work/stderr"; then
+    pass "$name: exit 3, \"$message\""
+  else
+    fail "$name" "exit $rc; stderr: $(head -c 300 "$work/stderr")"
+  fi
+}
+full="apogee: failed: cannot write standard output: No space left on device"
+closed="apogee: failed: cannot write standard output: Bad file descriptor"
+small=(optimize --set vehicle.mass_ratio=4 --format csv)
+large=(simulate --set vehicle.mass_ratio=2:10:1 --coast-points 2000 --format csv)  # 3.7 MB
+if [[ -w /dev/full ]]; then
+  expect_write_error "small output > /dev/full" "$full" /dev/full timeout 120 "$apogee" "${small[@]}"
+  expect_write_error "large output > /dev/full" "$full" /dev/full timeout 120 "$apogee" "${large[@]}"
+  expect_write_error "--version > /dev/full" "apogee: failed: cannot write standard output" \
+    /dev/full timeout 120 "$apogee" --version
+  expect_write_error "-o /dev/full names the path" \
+    "apogee: failed: /dev/full: cannot write: No space left on device" \
+    "$work/stdout" timeout 120 "$apogee" "${small[@]}" -o /dev/full
+else
+  echo "note: no /dev/full; the full-disk checks are not run"
+fi
+expect_write_error "small output, stdout closed" "$closed" - timeout 120 "$apogee" "${small[@]}"
+expect_write_error "large output, stdout closed" "$closed" - timeout 120 "$apogee" "${large[@]}"
+expect_write_error "--help, stdout closed" "apogee: failed: cannot write standard output" \
+  - timeout 120 "$apogee" --help
+# With -o, a closed stdout does not matter (and the output file cannot land on descriptor 1).
+timeout 120 "$apogee" optimize -o closed.json >&- 2>"$work/stderr" </dev/null
+rc=$?
+if [[ $rc -eq 0 ]] && cmp -s closed.json reference.json; then
+  pass "-o FILE with stdout closed writes FILE"
+else
+  fail "-o FILE with stdout closed writes FILE" "exit $rc; stderr: $(head -c 300 "$work/stderr")"
+fi
+no_temp_files "write errors"
+
+# 10. -o onto a symlink writes through it (the target is replaced atomically in its own folder,
+#     the link stays); a replaced file keeps its mode; a symlink loop is refused (exit 2).
+mkdir -p "$work/data"
+cp reference.json data/real.json
+ln -s data/real.json link.json
+run optimize --set vehicle.mass_ratio=5 -o link.json
+rc=$?
+if [[ $rc -eq 0 && -L link.json ]] && grep -q '"case_count": 1' data/real.json; then
+  pass "-o LINK writes through the symlink"
+else
+  fail "-o LINK writes through the symlink" "exit $rc, link.json $(test -L link.json && echo 'still a link' || echo 'replaced')"
+fi
+no_temp_files "-o LINK"
+cp reference.json private.json
+chmod 600 private.json
+run optimize --set vehicle.mass_ratio=5 -o private.json
+rc=$?
+mode=$(stat -c %a private.json)
+if [[ $rc -eq 0 && $mode == 600 ]] && grep -q '"case_count": 1' private.json; then
+  pass "a replaced 0600 file stays 0600"
+else
+  fail "a replaced 0600 file stays 0600" "exit $rc, mode $mode"
+fi
+chmod 640 data/real.json
+run optimize -o link.json
+mode=$(stat -c %a data/real.json)
+if [[ $mode == 640 ]]; then pass "a symlink's target keeps its mode"; else fail "a symlink's target keeps its mode" "mode $mode"; fi
+(umask 027 && timeout 120 "$apogee" optimize -o fresh.json 2>"$work/stderr")
+mode=$(stat -c %a fresh.json 2>/dev/null)
+if [[ $mode == 640 ]]; then pass "a new file gets the umask's mode"; else fail "a new file gets the umask's mode" "mode $mode"; fi
+ln -s loop1 loop2
+ln -s loop2 loop1
+run optimize -o loop1
+rc=$?
+if [[ $rc -eq 2 ]] && grep -qF "loop1: too many levels of symbolic links" "$work/stderr"; then
+  pass "-o onto a symlink loop exits 2 and says so"
+else
+  fail "-o onto a symlink loop exits 2 and says so" "exit $rc; stderr: $(head -c 300 "$work/stderr")"
+fi
+no_temp_files "symlinks and modes"
+
+# 11. Out of memory (a virtual memory limit) is exit 3 "out of memory", not an abort, and leaves
+#     no temporary file: simulate and curve build their JSON document in memory.
+for cmd in "simulate --coast-points 2000" "curve --phi -50:50:0.01"; do
+  # shellcheck disable=SC2086
+  (ulimit -v 400000 && timeout 120 "$apogee" $cmd --set vehicle.mass_ratio=2:10:0.004 --format json \
+     -o oom.json >"$work/stdout" 2>"$work/stderr" </dev/null)
+  rc=$?
+  name="${cmd%% *} out of memory"
+  if [[ $rc -eq 3 ]] && grep -qx "apogee: failed: out of memory" "$work/stderr"; then
+    pass "$name: exit 3, \"out of memory\""
+  else
+    fail "$name" "exit $rc; stderr: $(head -c 300 "$work/stderr")"
+  fi
+  no_temp_files "$name"
+done
+rm -f oom.json
 
 echo "$passed passed, $failed failed"
 if [[ $failed -ne 0 ]]; then
