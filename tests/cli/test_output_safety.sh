@@ -288,7 +288,12 @@ no_temp_files "symlinks and modes"
 
 # 11. Out of memory (a virtual memory limit) is exit 3 "out of memory", not an abort, and leaves
 #     no temporary file: simulate and curve build their JSON document in memory.
-for cmd in "simulate --coast-points 2000" "curve --phi -50:50:0.01"; do
+# A sanitized binary (scripts/test --sanitize, --tsan) reserves terabytes of address space for
+# its shadow memory and cannot start under ulimit -v: the check needs the plain build.
+sanitized=0
+ldd "$apogee" 2>/dev/null | grep -qE 'lib(a|t|ub)san' && sanitized=1
+((sanitized)) && echo "note: $apogee is sanitized; the out-of-memory checks are not run"
+((sanitized)) || for cmd in "simulate --coast-points 2000" "curve --phi -50:50:0.01"; do
   # shellcheck disable=SC2086
   (ulimit -v 400000 && timeout 120 "$apogee" $cmd --set vehicle.mass_ratio=2:10:0.004 --format json \
      -o oom.json >"$work/stdout" 2>"$work/stderr" </dev/null)
