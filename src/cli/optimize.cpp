@@ -179,8 +179,8 @@ struct CaseRequest {
   const Spec& spec;
   SearchBounds bounds;
   StrategySelection selection;
-  Format format;
-  bool fail_fast;
+  Format format = Format::kJson;
+  bool fail_fast = false;
 };
 
 // One case as text in the output's format (JSON: indented inside the cases array). A case whose
