@@ -2,11 +2,11 @@
 //   scripts/bench            # builds with -DAPOGEE_BUILD_BENCH=ON and runs everything
 #include <benchmark/benchmark.h>
 
-#include "apogee/paper/constant_flow.hpp"
-#include "apogee/paper/implicit_scheme.hpp"
 #include "apogee/io/report.hpp"
 #include "apogee/io/spec.hpp"
 #include "apogee/io/sweep.hpp"
+#include "apogee/paper/constant_flow.hpp"
+#include "apogee/paper/implicit_scheme.hpp"
 
 namespace {
 

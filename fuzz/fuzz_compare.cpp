@@ -19,8 +19,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "apogee/io/compare.hpp"
 #include "apogee/core/error.hpp"
+#include "apogee/io/compare.hpp"
 #include "apogee/io/json_writer.hpp"
 
 namespace {

@@ -1,9 +1,9 @@
 #pragma once
 // Test helper: the paper's case (section 3.3) built directly from the library's formulas.
+#include "apogee/core/units.hpp"
 #include "apogee/models/atmosphere.hpp"
 #include "apogee/models/nozzle.hpp"
 #include "apogee/models/paper_model.hpp"
-#include "apogee/core/units.hpp"
 
 namespace apogee::testing_support {
 

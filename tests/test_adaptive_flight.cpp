@@ -1,18 +1,19 @@
-// The adaptive integrator (Boost.Odeint Dormand-Prince 5(4), src/solvers/adaptive_flight.cpp) against the
-// paper's solutions on the paper's model, its convergence as the tolerance is tightened, its
-// failures, and the optimisation under general models (src/case/general_optimum.cpp).
+// The adaptive integrator (Boost.Odeint Dormand-Prince 5(4), src/solvers/adaptive_flight.cpp)
+// against the paper's solutions on the paper's model, its convergence as the tolerance is
+// tightened, its failures, and the optimisation under general models
+// (src/case/general_optimum.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include <fmt/format.h>
 
-#include "apogee/solvers/adaptive_flight.hpp"
-#include "apogee/core/error.hpp"
 #include "apogee/case/case_solver.hpp"
 #include "apogee/case/general_optimum.hpp"
-#include "apogee/paper/optimum.hpp"
+#include "apogee/core/error.hpp"
 #include "apogee/io/spec.hpp"
+#include "apogee/paper/optimum.hpp"
+#include "apogee/solvers/adaptive_flight.hpp"
 
 namespace apogee {
 namespace {
@@ -125,8 +126,8 @@ void expect_good_optimum(const CaseSpec& c, const CaseSpec& paper) {
   for (const StrategyOptimum* o : {&*g.constant_q, &*g.constant_mdot}) {
     const ScalarOptimum& search = o->search.result;
     EXPECT_TRUE(std::isfinite(o->trajectory.apogee_m));
-    EXPECT_FALSE(search.on_bound()) << search.x << " in [" << o->search.lo << ", "
-                                    << o->search.hi << "]";
+    EXPECT_FALSE(search.on_bound())
+        << search.x << " in [" << o->search.lo << ", " << o->search.hi << "]";
     EXPECT_TRUE(search.converged()) << search.status;
     EXPECT_LT(std::abs(o->apogee_error_estimate_m), 1.0);
     EXPECT_FALSE(o->constant_q_checks || o->approximate);  // the paper's checks do not apply

@@ -13,8 +13,8 @@
 #include <type_traits>
 #include <vector>
 
-#include "apogee/io/atomic_file.hpp"
 #include "apogee/core/error.hpp"
+#include "apogee/io/atomic_file.hpp"
 
 namespace apogee {
 namespace {
@@ -100,8 +100,8 @@ TEST_F(AtomicFile, WritesThroughASymlinkInTheTargetsFolder) {
 TEST_F(AtomicFile, RelativeSymlinksAreFollowedFromTheirFolder) {
   fs::create_directory(dir_ / "a");
   put(path("a/real.json"), "old");
-  fs::create_symlink("real.json", dir_ / "a/link1.json");      // a/link1.json -> a/real.json
-  fs::create_symlink("a/link1.json", dir_ / "link2.json");     // link2.json -> a/link1.json
+  fs::create_symlink("real.json", dir_ / "a/link1.json");   // a/link1.json -> a/real.json
+  fs::create_symlink("a/link1.json", dir_ / "link2.json");  // link2.json -> a/link1.json
   write_file(path("link2.json"), "new");
   EXPECT_TRUE(fs::is_symlink(dir_ / "link2.json"));
   EXPECT_TRUE(fs::is_symlink(dir_ / "a/link1.json"));

@@ -6,8 +6,8 @@
 
 #include <fmt/format.h>
 
-#include "apogee/io/compare.hpp"
 #include "apogee/core/error.hpp"
+#include "apogee/io/compare.hpp"
 #include "apogee/io/input_file.hpp"
 
 namespace apogee {
@@ -345,8 +345,8 @@ TEST(Compare, IgnoreMatchesFullPathPrefixOrLastComponent) {
 
 TEST(Compare, FieldToleranceLongestMatchWins) {
   // apogee_m moved by 1e-6 relative: fails at the default rtol, passes with its own tolerance.
-  const std::string moved = replace(kJson, "\"apogee_m\": 35447.388821233704",
-                                    "\"apogee_m\": 35447.42426862254");
+  const std::string moved =
+      replace(kJson, "\"apogee_m\": 35447.388821233704", "\"apogee_m\": 35447.42426862254");
   EXPECT_EQ(compare_texts(kJson, moved).differences.size(), 1u);
   CompareOptions o;
   o.field_rtol = {{"apogee_m", 2e-6}};
@@ -439,10 +439,10 @@ TEST(CompareBadInput, NulByteAnywhereIsRefusedWithItsOffset) {
   // nlohmann's lexer stops at a NUL: a valid output followed by a NUL and anything was read as
   // the output alone.
   const std::string json = kJson;
-  for (const std::string& text : {json + std::string(1, '\0') + "garbage",
-                                  json + std::string(1, '\0') + json,
-                                  std::string(kJsonl) + std::string(1, '\0'),
-                                  std::string(kCsv) + std::string(1, '\0') + "0,4,x,1,2,y\n"}) {
+  for (const std::string& text :
+       {json + std::string(1, '\0') + "garbage", json + std::string(1, '\0') + json,
+        std::string(kJsonl) + std::string(1, '\0'),
+        std::string(kCsv) + std::string(1, '\0') + "0,4,x,1,2,y\n"}) {
     const std::string what = parse_error(text, "out.json");
     const std::size_t nul = text.find('\0');
     EXPECT_NE(what.find(fmt::format("out.json: a NUL byte at byte offset {}", nul)),

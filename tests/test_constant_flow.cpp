@@ -9,13 +9,13 @@
 #include <iostream>
 #include <string>
 
-#include "apogee/models/atmosphere.hpp"
-#include "apogee/paper/constant_flow.hpp"
 #include "apogee/core/error.hpp"
-#include "apogee/paper/implicit_scheme.hpp"
+#include "apogee/core/units.hpp"
+#include "apogee/models/atmosphere.hpp"
 #include "apogee/models/nozzle.hpp"
 #include "apogee/models/paper_model.hpp"
-#include "apogee/core/units.hpp"
+#include "apogee/paper/constant_flow.hpp"
+#include "apogee/paper/implicit_scheme.hpp"
 
 namespace apogee {
 namespace {

@@ -9,12 +9,12 @@
 #include <cmath>
 #include <vector>
 
-#include "apogee/models/atmosphere.hpp"
-#include "apogee/paper/constant_q.hpp"
 #include "apogee/core/error.hpp"
+#include "apogee/core/units.hpp"
+#include "apogee/models/atmosphere.hpp"
 #include "apogee/models/nozzle.hpp"
 #include "apogee/models/paper_model.hpp"
-#include "apogee/core/units.hpp"
+#include "apogee/paper/constant_q.hpp"
 
 namespace apogee {
 namespace {

@@ -8,8 +8,8 @@
 
 #include "apogee/case/case_solver.hpp"
 #include "apogee/case/general_optimum.hpp"
-#include "apogee/paper/goddard.hpp"
 #include "apogee/io/spec.hpp"
+#include "apogee/paper/goddard.hpp"
 
 namespace apogee {
 namespace {

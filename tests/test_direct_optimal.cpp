@@ -8,11 +8,11 @@
 
 #include <fmt/format.h>
 
-#include "apogee/paper/coast.hpp"
-#include "apogee/solvers/direct_optimal.hpp"
 #include "apogee/core/error.hpp"
+#include "apogee/paper/coast.hpp"
 #include "apogee/paper/goddard.hpp"
 #include "apogee/paper/optimum.hpp"
+#include "apogee/solvers/direct_optimal.hpp"
 
 namespace apogee {
 namespace {

@@ -8,10 +8,10 @@
 
 #include <cmath>
 
+#include "apogee/models/ascent_steppers.hpp"
 #include "apogee/paper/coast.hpp"
 #include "apogee/paper/constant_flow.hpp"
 #include "apogee/paper/constant_q.hpp"
-#include "apogee/models/ascent_steppers.hpp"
 #include "apogee/paper/goddard.hpp"
 #include "apogee/paper/implicit_scheme.hpp"
 
@@ -24,12 +24,13 @@ using testing_support::paper_model;
 // x integrated from t0 to t1 by the controlled Dormand-Prince stepper at rtol = atol = tol.
 template <class Ode>
 AscentState integrate(const Ode& ode, AscentState x, double t0, double t1, double tol = 1e-13) {
-  odeint::integrate_adaptive(make_ascent_controlled(tol, tol), ode, x, t0, t1,
-                             1e-4 * (t1 - t0));
+  odeint::integrate_adaptive(make_ascent_controlled(tol, tol), ode, x, t0, t1, 1e-4 * (t1 - t0));
   return x;
 }
 
-double rel(double a, double b) { return std::abs(a - b) / std::abs(b); }
+double rel(double a, double b) {
+  return std::abs(a - b) / std::abs(b);
+}
 
 TEST(EquationOfMotion, RateIsEq1a) {
   const PaperModel m = paper_model(4.0);
@@ -97,9 +98,8 @@ TEST(EquationOfMotion, CoastEqs14To16) {
   const PaperModel m = paper_model(4.0);
   const double v_r = 503.07;
   const Coast coast(m.k_r(), m.g, v_r);
-  const auto ode = ascent_ode(m, [](const AscentState&, const LocalConditions&) {
-    return coasting();
-  });
+  const auto ode =
+      ascent_ode(m, [](const AscentState&, const LocalConditions&) { return coasting(); });
   const double tau_a = coast.time_to_apogee();
   const AscentState half = integrate(ode, AscentState(0.0, v_r, m.m_r), 0.0, 0.5 * tau_a);
   EXPECT_LT(rel(half[kVelocity], coast.velocity(0.5 * tau_a)), 1e-11);
@@ -122,8 +122,7 @@ TEST(EquationOfMotion, GoddardSingularArc) {
   // the integrated arc converges to the closed form linearly in the tolerance (measured 2.3e-7,
   // 2.5e-9 and 2.7e-10 in v_r at 1e-11, 1e-13 and 1e-14).
   const AscentState x = integrate(ode, AscentState(b.h, b.v, b.m), b.t, r.burnout.t_r, 1e-14);
-  const AscentState coarse =
-      integrate(ode, AscentState(b.h, b.v, b.m), b.t, r.burnout.t_r, 1e-12);
+  const AscentState coarse = integrate(ode, AscentState(b.h, b.v, b.m), b.t, r.burnout.t_r, 1e-12);
   EXPECT_LT(rel(x[kVelocity], r.burnout.v_r), 1e-9);
   EXPECT_LT(rel(x[kAltitude], r.burnout.h_r), 1e-10);
   EXPECT_LT(rel(x[kMass], m.m_r), 1e-9);

@@ -8,12 +8,12 @@
 
 #include <fmt/format.h>
 
-#include "apogee/paper/coast.hpp"
 #include "apogee/core/error.hpp"
-#include "apogee/paper/goddard.hpp"
-#include "apogee/paper/optimum.hpp"
 #include "apogee/core/scalar_search.hpp"
 #include "apogee/core/simpson.hpp"
+#include "apogee/paper/coast.hpp"
+#include "apogee/paper/goddard.hpp"
+#include "apogee/paper/optimum.hpp"
 
 namespace apogee {
 namespace {

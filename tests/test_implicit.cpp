@@ -7,14 +7,14 @@
 #include <cmath>
 #include <iostream>
 
+#include "apogee/core/units.hpp"
 #include "apogee/models/atmosphere.hpp"
+#include "apogee/models/nozzle.hpp"
+#include "apogee/models/paper_model.hpp"
 #include "apogee/paper/constant_flow.hpp"
 #include "apogee/paper/constant_q.hpp"
 #include "apogee/paper/implicit_scheme.hpp"
-#include "apogee/models/nozzle.hpp"
 #include "apogee/paper/optimum.hpp"
-#include "apogee/models/paper_model.hpp"
-#include "apogee/core/units.hpp"
 
 namespace apogee {
 namespace {
@@ -79,9 +79,9 @@ TEST(Implicit, ConstantFlowApogeeConvergesAtSecondOrder) {
       EXPECT_GE(p, 1.9);
       EXPECT_LE(p, 2.1);
     }
-    // The extrapolated apogee agrees with the independent DOP853 apogee (docs/derivation.md §12) at the ODE optimum
-    // (33009.8 / 44762.7 / 53445.5 m, printed to 0.1 m; mdot is given to 1e-3 kg/s, which at a
-    // flat maximum changes the apogee by far less than 0.05 m).
+    // The extrapolated apogee agrees with the independent DOP853 apogee (docs/derivation.md §12) at
+    // the ODE optimum (33009.8 / 44762.7 / 53445.5 m, printed to 0.1 m; mdot is given to 1e-3 kg/s,
+    // which at a flat maximum changes the apogee by far less than 0.05 m).
     const double ode[] = {33009.8, 44762.7, 53445.5};
     const double extrapolated = (4.0 * A[3] - A[2]) / 3.0;
     EXPECT_NEAR(extrapolated, ode[i], 0.1);

@@ -5,13 +5,13 @@
 #include <cmath>
 #include <memory>
 
-#include "apogee/solvers/adaptive_flight.hpp"
+#include "apogee/core/units.hpp"
+#include "apogee/io/spec.hpp"
 #include "apogee/models/drag.hpp"
 #include "apogee/models/flight_model.hpp"
 #include "apogee/models/gravity.hpp"
-#include "apogee/io/spec.hpp"
 #include "apogee/models/thrust.hpp"
-#include "apogee/core/units.hpp"
+#include "apogee/solvers/adaptive_flight.hpp"
 
 namespace apogee {
 namespace {

@@ -1,15 +1,16 @@
 // Nozzle (section 3.3), drag constant (Eq. 1b) and the closed-form coast (Eqs. 14-16) against
-// hand-worked values of docs/derivation.md §1, §2, §6 and an independent RK4 integration of the coast ODE.
+// hand-worked values of docs/derivation.md §1, §2, §6 and an independent RK4 integration of the
+// coast ODE.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <stdexcept>
 
+#include "apogee/core/units.hpp"
 #include "apogee/models/atmosphere.hpp"
-#include "apogee/paper/coast.hpp"
 #include "apogee/models/nozzle.hpp"
 #include "apogee/models/paper_model.hpp"
-#include "apogee/core/units.hpp"
+#include "apogee/paper/coast.hpp"
 
 namespace apogee {
 namespace {
@@ -22,8 +23,8 @@ ChamberState paper_chamber() {
 }
 
 TEST(Nozzle, JetVelocityMatchesDerivation) {
-  // docs/derivation.md §2: |v_j| = 1917.226 m/s, printed to 7 significant digits: half a unit of the
-  // last digit is 5e-4 m/s.
+  // docs/derivation.md §2: |v_j| = 1917.226 m/s, printed to 7 significant digits: half a unit of
+  // the last digit is 5e-4 m/s.
   EXPECT_NEAR(ideal_jet_velocity(paper_chamber(), 1.0 * kAtm), 1917.226, 5e-4);
   // Hand evaluation of the formula, 2 gamma/(gamma-1) = 7, (gamma-1)/gamma = 2/7: only rounding
   // (a few ulp of ~1.9e3) separates the two.

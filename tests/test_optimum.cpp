@@ -8,12 +8,12 @@
 #include <limits>
 #include <vector>
 
+#include "apogee/core/units.hpp"
 #include "apogee/models/atmosphere.hpp"
 #include "apogee/models/nozzle.hpp"
-#include "apogee/paper/optimum.hpp"
 #include "apogee/models/paper_model.hpp"
+#include "apogee/paper/optimum.hpp"
 #include "apogee/paper/stationarity.hpp"
-#include "apogee/core/units.hpp"
 
 namespace apogee {
 namespace {
@@ -191,9 +191,9 @@ TEST(Optimum, ApogeeIncreasesWithMassRatio) {
 }
 
 TEST(Optimum, ConstantQReproducesDerivationTable) {
-  // docs/derivation.md §12 (an independent DOP853 + Gauss-Legendre solution): q_opt to 1e-3 m/s, h_max to 0.1 m;
-  // half a unit of the last printed digit. The implicit scheme extrapolated by Richardson
-  // (N = 100 and 50) matches the closed form within 0.01 m: its own error at N = 100 is
+  // docs/derivation.md §12 (an independent DOP853 + Gauss-Legendre solution): q_opt to 1e-3 m/s,
+  // h_max to 0.1 m; half a unit of the last printed digit. The implicit scheme extrapolated by
+  // Richardson (N = 100 and 50) matches the closed form within 0.01 m: its own error at N = 100 is
   // ~0.1-0.5 m and the O(dt^3) remainder after extrapolation ~1e-3 m.
   const double q_opt[] = {368.545, 407.787, 442.292};
   const double h_max[] = {35447.4, 49829.7, 61111.5};

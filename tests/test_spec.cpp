@@ -638,8 +638,8 @@ std::string file_error(const std::string& path) {
 
 TEST(SpecFile, EachReasonAFileCannotBeReadIsReported) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() /
-                       ("apogee-test-read-" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("apogee-test-read-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const std::string loop = (dir / "loop-a.json").string();
   fs::create_symlink(dir / "loop-b.json", loop);
@@ -681,9 +681,9 @@ TEST(SpecJson, NulByteAnywhereIsRefusedWithItsOffset) {
   for (const std::string& text :
        {spec + std::string(1, '\0') + "garbage", spec + std::string(1, '\0') + bad.dump(),
         std::string(1, '\0') + spec, spec.substr(0, 20) + std::string(1, '\0') + spec.substr(20)}) {
-    expect_rejected(text, "",
-                    fmt::format("a NUL byte at byte offset {}: a spec is JSON text",
-                                text.find('\0')));
+    expect_rejected(
+        text, "",
+        fmt::format("a NUL byte at byte offset {}: a spec is JSON text", text.find('\0')));
   }
 }
 
@@ -691,18 +691,17 @@ TEST(SpecOverride, UnsetRemovesAKeyBeforeTheSets) {
   Json j = base();
   j["vehicle"].erase("mass_ratio");
   j["vehicle"]["propellant_mass_kg"] = 600;
-  const Spec spec = Spec::from_text(j.dump(), kSource, {"vehicle.mass_ratio=4"},
-                                    {"vehicle.propellant_mass_kg"});
+  const Spec spec =
+      Spec::from_text(j.dump(), kSource, {"vehicle.mass_ratio=4"}, {"vehicle.propellant_mass_kg"});
   EXPECT_DOUBLE_EQ(spec.at(0).spec.launch_mass_kg, 800.0);
   EXPECT_FALSE(spec.resolved()["vehicle"].contains("propellant_mass_kg"));
   // --set PATH=null is the same removal, in the order of the sets.
-  const Spec by_null = Spec::from_text(
-      j.dump(), kSource, {"vehicle.propellant_mass_kg=null", "vehicle.mass_ratio=4"});
+  const Spec by_null = Spec::from_text(j.dump(), kSource,
+                                       {"vehicle.propellant_mass_kg=null", "vehicle.mass_ratio=4"});
   EXPECT_DOUBLE_EQ(by_null.at(0).spec.launch_mass_kg, 800.0);
   // A defaulted leaf, a section and the description can be removed too.
   EXPECT_DOUBLE_EQ(
-      Spec::from_text(base().dump(), kSource, {}, {"engine.gamma"}).at(0).spec.chamber->gamma,
-      1.4);
+      Spec::from_text(base().dump(), kSource, {}, {"engine.gamma"}).at(0).spec.chamber->gamma, 1.4);
   Json g = base();
   g.erase("gravity_m_s2");
   g["gravity"] = {{"model", "inverse_square"}};
@@ -731,17 +730,19 @@ TEST(SpecOverride, UnsetOfAKeyNotThereIsAnErrorNamingIt) {
                         "the spec has no such key, nothing to remove (it has vehicle.dry_mass_kg, "
                         "vehicle.mass_ratio, vehicle.diameter_m, vehicle.drag_coefficient)");
   expect_unset_rejected({}, {"vehicle.mass_ration"}, "--unset vehicle.mass_ration",
-                        "/vehicle/mass_ration", "unknown key; did you mean \"vehicle.mass_ratio\"?");
+                        "/vehicle/mass_ration",
+                        "unknown key; did you mean \"vehicle.mass_ratio\"?");
   expect_unset_rejected({}, {"vehicel.mass_ratio"}, "--unset vehicel.mass_ratio",
-                        "/vehicel/mass_ratio", "unknown section; did you mean \"vehicle.mass_ratio\"?");
+                        "/vehicel/mass_ratio",
+                        "unknown section; did you mean \"vehicle.mass_ratio\"?");
   expect_unset_rejected({}, {"gravity"}, "--unset gravity", "/gravity",
                         "nothing to remove; did you mean \"gravity_m_s2\"?");
-  expect_unset_rejected({"engine.jet_velocity_m_s=null"}, {},
-                        "--set engine.jet_velocity_m_s=null", "/engine/jet_velocity_m_s",
-                        "the spec has no such key, nothing to remove");
+  expect_unset_rejected({"engine.jet_velocity_m_s=null"}, {}, "--set engine.jet_velocity_m_s=null",
+                        "/engine/jet_velocity_m_s", "the spec has no such key, nothing to remove");
   // The unsets come first: a --set PATH=null of an unset key has nothing to remove.
   expect_unset_rejected({"vehicle.mass_ratio=null"}, {"vehicle.mass_ratio"},
-                        "--set vehicle.mass_ratio=null", "/vehicle/mass_ratio", "nothing to remove");
+                        "--set vehicle.mass_ratio=null", "/vehicle/mass_ratio",
+                        "nothing to remove");
   // A removed required key is missing, as if the file lacked it.
   expect_unset_rejected({}, {"vehicle.mass_ratio"}, kSource, "/vehicle",
                         "give \"mass_ratio\" or \"propellant_mass_kg\"");
@@ -968,7 +969,8 @@ TEST(SpecRange, ValuesAreTheDecimalGridValues) {
 TEST(SpecRange, SweptValuesArePrintedAsWritten) {
   Json j = base();
   j["vehicle"]["drag_coefficient"] = {{"from", 0.1}, {"to", 0.4}, {"step", 0.1}};
-  for (const Spec& spec : {accepted(j), accepted(base(), {"vehicle.drag_coefficient=0.1:0.4:0.1"})}) {
+  for (const Spec& spec :
+       {accepted(j), accepted(base(), {"vehicle.drag_coefficient=0.1:0.4:0.1"})}) {
     ASSERT_EQ(spec.case_count(), 4u);
     std::vector<std::string> shown;
     for (std::size_t i = 0; i < spec.case_count(); ++i) {

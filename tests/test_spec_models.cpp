@@ -8,9 +8,9 @@
 #include <nlohmann/json.hpp>
 
 #include "apogee/core/error.hpp"
-#include "apogee/models/flight_model.hpp"
-#include "apogee/io/spec.hpp"
 #include "apogee/core/units.hpp"
+#include "apogee/io/spec.hpp"
+#include "apogee/models/flight_model.hpp"
 #include "apogee/models/us1976.hpp"
 
 namespace apogee {

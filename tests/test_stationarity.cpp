@@ -15,15 +15,15 @@
 #include <functional>
 #include <vector>
 
+#include "apogee/core/units.hpp"
 #include "apogee/models/atmosphere.hpp"
+#include "apogee/models/nozzle.hpp"
+#include "apogee/models/paper_model.hpp"
 #include "apogee/paper/coast.hpp"
 #include "apogee/paper/constant_flow.hpp"
 #include "apogee/paper/constant_q.hpp"
-#include "apogee/models/nozzle.hpp"
 #include "apogee/paper/optimum.hpp"
-#include "apogee/models/paper_model.hpp"
 #include "apogee/paper/stationarity.hpp"
-#include "apogee/core/units.hpp"
 
 namespace apogee {
 namespace {

@@ -63,8 +63,8 @@ TEST(Sweep, ProgressIsReportedPerBlockInOrder) {
   settings.progress = [&calls](std::size_t done, std::size_t total) {
     calls += std::to_string(done) + "/" + std::to_string(total) + " ";
   };
-  run_sweep({5, 30}, settings, [](std::size_t) { return std::string("x"); },
-            [](const std::string&) {});
+  run_sweep(
+      {5, 30}, settings, [](std::size_t) { return std::string("x"); }, [](const std::string&) {});
   EXPECT_EQ(calls, "10/25 20/25 25/25 ");
 }
 

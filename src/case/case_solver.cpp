@@ -87,8 +87,7 @@ double decision_at_phi(double optimum, double phi_percent) {
   return x;
 }
 
-std::optional<double> bracketed_root(const std::function<double(double)>& f, double lo,
-                                     double hi) {
+std::optional<double> bracketed_root(const std::function<double(double)>& f, double lo, double hi) {
   const double f_lo = f(lo);
   const double f_hi = f(hi);
   if (bracket_problem(lo, hi, f_lo, f_hi)) {

@@ -6,9 +6,9 @@
 
 #include <fmt/format.h>
 
-#include "apogee/solvers/adaptive_flight.hpp"
-#include "apogee/core/error.hpp"
 #include "apogee/case/general_optimum.hpp"
+#include "apogee/core/error.hpp"
+#include "apogee/solvers/adaptive_flight.hpp"
 #include "paper_case.hpp"
 
 namespace apogee {
@@ -92,14 +92,12 @@ CaseResult GeneralCaseSolver::optimize(const SearchBounds& bounds,
                                        const StrategySelection& selection) const {
   CaseResult r;
   if (selection.constant_q)
-    r.constant_q =
-        from_general(optimize_general(model_, BurnProgram::kConstantQ, spec_, bounds));
+    r.constant_q = from_general(optimize_general(model_, BurnProgram::kConstantQ, spec_, bounds));
   if (selection.constant_mdot) {
     r.constant_mdot =
         from_general(optimize_general(model_, BurnProgram::kConstantFlow, spec_, bounds));
     const PaperModel launch = model_.at_launch();
-    r.thrust_to_weight_at_launch =
-        r.constant_mdot->decision * launch.v_j / (launch.m_o * launch.g);
+    r.thrust_to_weight_at_launch = r.constant_mdot->decision * launch.v_j / (launch.m_o * launch.g);
   }
   if (selection.optimal)
     r.optimal = optimal_program();
@@ -116,9 +114,9 @@ OptimalProgram GeneralCaseSolver::optimal_program() const {
   return o;
 }
 
-Simulation GeneralCaseSolver::simulate(Strategy strategy, std::optional<double> decision,
-                                       int /*coast_points: the integrator's steps are the rows*/)
-    const {
+Simulation GeneralCaseSolver::simulate(
+    Strategy strategy, std::optional<double> decision,
+    int /*coast_points: the integrator's steps are the rows*/) const {
   Simulation sim;
   TimeSeries& out = sim.series;
   if (strategy == Strategy::kOptimal) {
@@ -136,8 +134,7 @@ Simulation GeneralCaseSolver::simulate(Strategy strategy, std::optional<double> 
     out.extras = {std::move(impulse)};
   } else {
     const BurnProgram program = program_of(strategy);
-    const double x =
-        decision ? *decision : optimize_general(model_, program, spec_).search.x;
+    const double x = decision ? *decision : optimize_general(model_, program, spec_).search.x;
     (strategy == Strategy::kConstantQ ? sim.q_m_s : sim.mass_flow_kg_s) = x;
     std::vector<FlightSample> samples;
     sim.summaries.emplace_back(

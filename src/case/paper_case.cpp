@@ -10,10 +10,10 @@
 
 #include <fmt/format.h>
 
+#include "apogee/core/error.hpp"
 #include "apogee/paper/coast.hpp"
 #include "apogee/paper/constant_flow.hpp"
 #include "apogee/paper/constant_q.hpp"
-#include "apogee/core/error.hpp"
 #include "apogee/paper/implicit_scheme.hpp"
 #include "apogee/paper/stationarity.hpp"
 
@@ -40,9 +40,9 @@ StrategyOptimum from_paper(const ConstantFlowOptimum& f) {
   s.apogee_error_estimate_m = f.implicit_error.error;
   s.apogee_extrapolated_m = f.implicit_error.extrapolated;
   s.search = {f.search, f.mass_flow_lo, f.mass_flow_hi};
-  s.approximate = ApproximateFlowCheck{f.approximate_unavailable, f.approximate_root,
-                                       f.approximate_mass_flow, f.approximate,
-                                       f.flown_at_approximate};
+  s.approximate =
+      ApproximateFlowCheck{f.approximate_unavailable, f.approximate_root, f.approximate_mass_flow,
+                           f.approximate, f.flown_at_approximate};
   return s;
 }
 
@@ -60,9 +60,7 @@ std::optional<double> mass_flow_for_implicit_burnout(const PaperModel& model, in
 struct CoastColumn {
   Trajectory t;
   Coast coast;
-  double velocity(double tau) const {
-    return tau >= t.coast_time_s ? 0.0 : coast.velocity(tau);
-  }
+  double velocity(double tau) const { return tau >= t.coast_time_s ? 0.0 : coast.velocity(tau); }
   double altitude(double tau) const {
     return t.burnout_altitude_m +
            (tau >= t.coast_time_s ? t.coast_altitude_m : coast.height_at(tau));
@@ -108,8 +106,7 @@ CaseResult PaperCaseSolver::optimize(const SearchBounds& bounds,
     r.constant_q = from_paper(optimize_constant_q(model_, s, bounds));
   if (selection.constant_mdot) {
     r.constant_mdot = from_paper(optimize_constant_flow(model_, s, bounds));
-    r.thrust_to_weight_at_launch =
-        r.constant_mdot->decision * model_.v_j / (model_.m_o * model_.g);
+    r.thrust_to_weight_at_launch = r.constant_mdot->decision * model_.v_j / (model_.m_o * model_.g);
   }
   if (selection.optimal)
     r.optimal = optimal_program();
@@ -177,8 +174,8 @@ Simulation PaperCaseSolver::simulate_burn(Strategy strategy, std::optional<doubl
   TimeSeries::Extra h_ref{fmt::format("h_{}_m", name), {}};
   for (std::size_t n = 0; n < nodes.t.size(); ++n) {
     const double t = nodes.t[n];
-    out.push("burn", t, nodes.m[n], nodes.mass_flow[n], nodes.mass_flow[n] * model_.v_j,
-             nodes.v[n], nodes.h[n]);
+    out.push("burn", t, nodes.m[n], nodes.mass_flow[n], nodes.mass_flow[n] * model_.v_j, nodes.v[n],
+             nodes.h[n]);
     v_ref.values.push_back(reference ? v_model(t) : kNaN);
     h_ref.values.push_back(reference ? h_model(t) : kNaN);
   }

@@ -14,10 +14,10 @@ namespace apogee::cli {
 
 //! Where the cases come from: a spec file (or the embedded paper spec) and --set overrides.
 struct SpecOptions {
-  std::string path;               //!< empty: the embedded paper spec
-  std::vector<std::string> sets;  //!< --set PATH=VALUE
+  std::string path;                 //!< empty: the embedded paper spec
+  std::vector<std::string> sets;    //!< --set PATH=VALUE
   std::vector<std::string> unsets;  //!< --unset PATH, applied before the --set overrides
-  std::optional<int> intervals;   //!< --intervals N, shorthand for --set solver.intervals=N
+  std::optional<int> intervals;     //!< --intervals N, shorthand for --set solver.intervals=N
 };
 
 void add_spec_options(CLI::App& app, SpecOptions& options);

@@ -8,8 +8,8 @@
 
 #include <fmt/format.h>
 
-#include "apogee/io/compare.hpp"
 #include "apogee/core/error.hpp"
+#include "apogee/io/compare.hpp"
 #include "subcommands.hpp"
 
 namespace apogee::cli {
@@ -31,8 +31,8 @@ std::vector<std::pair<std::string, double>> parse_tolerances(const std::vector<s
     const std::string key = eq == std::string::npos ? "" : item.substr(0, eq);
     const std::string value = eq == std::string::npos ? "" : item.substr(eq + 1);
     if (key.empty() || !finite_non_negative(value).empty()) {
-      throw UsageError(fmt::format("--tol {:.80}: expected KEY=R with R a finite number >= 0",
-                                   item));
+      throw UsageError(
+          fmt::format("--tol {:.80}: expected KEY=R with R a finite number >= 0", item));
     }
     out.emplace_back(key, std::stod(value));
   }

@@ -2,9 +2,9 @@
 
 #include <fmt/format.h>
 
-#include "apogee/io/atomic_file.hpp"
 #include "apogee/case/case_solver.hpp"
 #include "apogee/core/error.hpp"
+#include "apogee/io/atomic_file.hpp"
 #include "apogee/io/json_writer.hpp"
 #include "apogee/io/report.hpp"
 #include "common.hpp"

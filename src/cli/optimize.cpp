@@ -4,17 +4,17 @@
 
 #include <chrono>
 #include <cstdio>
+#include <limits>
 #include <mutex>
 #include <optional>
-#include <limits>
 #include <sstream>
 #include <thread>
 
 #include <fmt/format.h>
 
-#include "apogee/io/atomic_file.hpp"
 #include "apogee/case/general_optimum.hpp"
 #include "apogee/core/error.hpp"
+#include "apogee/io/atomic_file.hpp"
 #include "apogee/io/json_writer.hpp"
 #include "apogee/io/report.hpp"
 #include "apogee/io/sweep.hpp"
@@ -51,9 +51,10 @@ class FailureLog {
   std::size_t count() const { return count_; }
   //! "N of M cases failed (first: case I: message)".
   std::string summary(std::size_t cases) const {
-    return fmt::format("{} of {} cases failed (first: case {}: {}); each is in the output with "
-                       "\"status\": \"failed\"",
-                       count_, cases, first_->first, first_->second);
+    return fmt::format(
+        "{} of {} cases failed (first: case {}: {}); each is in the output with "
+        "\"status\": \"failed\"",
+        count_, cases, first_->first, first_->second);
   }
 
  private:
@@ -111,7 +112,8 @@ class ProgressBar {
     const std::lock_guard<std::mutex> lock(mutex_);
     ++done_;
     const auto now = Clock::now();
-    if (!(forced_ || now - start_ >= kProgressAfter) || now - last_ < std::chrono::milliseconds(200))
+    if (!(forced_ || now - start_ >= kProgressAfter) ||
+        now - last_ < std::chrono::milliseconds(200))
       return;
     last_ = now;
     draw(now);

@@ -121,7 +121,9 @@ std::filesystem::path follow_links(const std::string& path) {
   }
 }
 
-std::string errno_text() { return std::strerror(errno); }
+std::string errno_text() {
+  return std::strerror(errno);
+}
 
 }  // namespace
 

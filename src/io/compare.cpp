@@ -652,8 +652,8 @@ void compare_record(const OutputRecord& e, const OutputRecord& a, const CompareO
           diff <= options.atol + rtol_of(key, options) * std::fabs(ev.number)) {
         continue;
       }
-      const double rel = ev.number != 0.0 ? diff / std::fabs(ev.number)
-                                          : std::numeric_limits<double>::infinity();
+      const double rel =
+          ev.number != 0.0 ? diff / std::fabs(ev.number) : std::numeric_limits<double>::infinity();
       result.differences.push_back({e.label, key, display(ev), display(av), rel});
     } else if (ev.kind != av.kind || ev.text != av.text) {
       result.differences.push_back({e.label, key, display(ev), display(av), {}});

@@ -239,8 +239,7 @@ ordered_json constant_q_json(const StrategyOptimum& q, double optimal_apogee_m) 
   return cq;
 }
 
-ordered_json approximate_json(const std::optional<ApproximateFlowCheck>& a,
-                              double real_apogee_m) {
+ordered_json approximate_json(const std::optional<ApproximateFlowCheck>& a, double real_apogee_m) {
   if (!a) {
     return {{"available", false}, {"message", kNotApplicable}};
   }
@@ -441,9 +440,9 @@ std::string failed_case_csv_row(const Case& c, const std::string& error) {
 // ---- `apogee simulate` -----------------------------------------------------------------------
 namespace {
 
-const char* const kSeriesColumns[] = {"t_s",      "mass_kg", "mass_flow_kg_s", "thrust_N",
-                                      "v_m_s",    "h_m",     "a_m_s2",         "mach",
-                                      "dynamic_pressure_Pa", "drag_N"};
+const char* const kSeriesColumns[] = {
+    "t_s",    "mass_kg", "mass_flow_kg_s",      "thrust_N", "v_m_s", "h_m",
+    "a_m_s2", "mach",    "dynamic_pressure_Pa", "drag_N"};
 
 }  // namespace
 
@@ -551,9 +550,7 @@ std::string curve_csv_header(const Spec& spec, Strategy strategy) {
 std::string curve_csv_rows(const Case& c, Strategy strategy, const Curve& curve) {
   const bool cq = strategy == Strategy::kConstantQ;
   const std::string prefix = csv_prefix(c);
-  auto field = [](const std::optional<double>& x) {
-    return x ? format_number(*x) : std::string();
-  };
+  auto field = [](const std::optional<double>& x) { return x ? format_number(*x) : std::string(); };
   std::string rows;
   for (const auto& p : curve.points) {
     rows += fmt::format("{},{},{},{},{},{}", prefix, strategy_id(strategy),

@@ -8,13 +8,13 @@
 
 #include <fmt/format.h>
 
+#include "apogee/core/error.hpp"
+#include "apogee/core/units.hpp"
+#include "apogee/io/input_file.hpp"
 #include "apogee/models/atmosphere.hpp"
 #include "apogee/models/drag.hpp"
-#include "apogee/core/error.hpp"
 #include "apogee/models/gravity.hpp"
-#include "apogee/io/input_file.hpp"
 #include "apogee/models/thrust.hpp"
-#include "apogee/core/units.hpp"
 #include "apogee/models/us1976.hpp"
 #include "spec_reader.hpp"
 
@@ -53,8 +53,12 @@ struct LeafDef {
   bool (*defaulted)(const Shape&) = nullptr;
 };
 
-bool always(const Shape& /*shape*/) { return true; }
-double int_default(int SolverSettings::*member) { return SolverSettings{}.*member; }
+bool always(const Shape& /*shape*/) {
+  return true;
+}
+double int_default(int SolverSettings::*member) {
+  return SolverSettings{}.*member;
+}
 
 // Schema order = sweep order (README "The rocket spec").
 const LeafDef kLeaves[] = {
@@ -92,8 +96,8 @@ const LeafDef kLeaves[] = {
      [](const Shape& s) { return s.gravity_section; }},
     {"gravity", "radius_m", Rule::kPositive, [] { return ModelSpec{}.planet_radius_m; },
      [](const Shape& s) { return s.inverse_square; }},
-    {"solver", "intervals", Rule::kIntervals, [] { return int_default(&SolverSettings::intervals); },
-     always},
+    {"solver", "intervals", Rule::kIntervals,
+     [] { return int_default(&SolverSettings::intervals); }, always},
     {"solver", "simpson_panels", Rule::kEvenPanels,
      [] { return int_default(&SolverSettings::simpson_panels); }, always},
     {"solver", "phi_r", Rule::kFraction, [] { return SolverSettings{}.correction.phi_r; }, always},
@@ -133,10 +137,9 @@ bool is_leaf(const std::string& section, const std::string& key) {
   const bool numeric = std::any_of(std::begin(kLeaves), std::end(kLeaves), [&](const LeafDef& d) {
     return section == d.section && key == d.key;
   });
-  return numeric || std::any_of(std::begin(kTextLeaves), std::end(kTextLeaves),
-                                [&](const TextLeafDef* d) {
-                                  return section == d->section && key == d->key;
-                                });
+  return numeric ||
+         std::any_of(std::begin(kTextLeaves), std::end(kTextLeaves),
+                     [&](const TextLeafDef* d) { return section == d->section && key == d->key; });
 }
 
 std::string joined(const std::vector<std::string>& names) {
@@ -256,9 +259,8 @@ void check_object_keys(const ordered_json& object, const std::vector<std::string
       continue;
     const std::string near = closest_name(k, valid);
     throw SpecError(source, pointer + "/" + escape_token(k), "",
-                    near.empty()
-                        ? fmt::format("unknown key {} (valid: {})", what, joined(valid))
-                        : fmt::format("unknown key {}; did you mean \"{}\"?", what, near));
+                    near.empty() ? fmt::format("unknown key {} (valid: {})", what, joined(valid))
+                                 : fmt::format("unknown key {}; did you mean \"{}\"?", what, near));
   }
 }
 
@@ -379,11 +381,11 @@ struct Assignment {
   if (a.section.empty())
     all.insert(all.end(), more.begin(), more.end());  // after the leaves: they win ties
   const std::string near = closest_name(a.path, all);
-  throw SpecError(a.where, a.pointer, "",
-                  fmt::format("{}{}",
-                              a.section.empty() || is_section(a.section) ? "unknown key"
-                                                                         : "unknown section",
-                              near.empty() ? "" : fmt::format("; did you mean \"{}\"?", near)));
+  throw SpecError(
+      a.where, a.pointer, "",
+      fmt::format("{}{}",
+                  a.section.empty() || is_section(a.section) ? "unknown key" : "unknown section",
+                  near.empty() ? "" : fmt::format("; did you mean \"{}\"?", near)));
 }
 
 Assignment parse_assignment(const std::string& assignment) {
@@ -417,8 +419,8 @@ Assignment parse_removal(const std::string& path) {
   a.key = dot == std::string::npos ? path : path.substr(dot + 1);
   const bool top_level =
       a.section.empty() &&
-      (is_section(a.key) || std::find(std::begin(kTopLevelText), std::end(kTopLevelText),
-                                      a.key) != std::end(kTopLevelText));
+      (is_section(a.key) || std::find(std::begin(kTopLevelText), std::end(kTopLevelText), a.key) !=
+                                std::end(kTopLevelText));
   if (!top_level && !is_leaf(a.section, a.key)) {
     std::vector<std::string> more(std::begin(kSections), std::end(kSections));
     more.insert(more.end(), std::begin(kTopLevelText), std::end(kTopLevelText));
@@ -445,10 +447,10 @@ void remove_key(ordered_json& doc, const Assignment& a) {
       present.push_back(a.section.empty() ? key : fmt::format("{}.{}", a.section, key));
   }
   const std::string near = closest_name(a.path, present);
-  const std::string hint =
-      !near.empty()      ? fmt::format("; did you mean \"{}\"?", near)
-      : present.empty() ? ""
-                        : quoted_text(fmt::format(" (it has {})", joined(present)));
+  const std::string hint = !near.empty() ? fmt::format("; did you mean \"{}\"?", near)
+                           : present.empty()
+                               ? ""
+                               : quoted_text(fmt::format(" (it has {})", joined(present)));
   throw SpecError(a.where, a.pointer, "",
                   fmt::format("the spec has no such key, nothing to remove{}", hint));
 }
@@ -598,11 +600,10 @@ std::string model_name(const Reader& r, const TextLeafDef& d) {
   std::string name = v->get<std::string>();
   if (std::find(d.choices.begin(), d.choices.end(), name) == d.choices.end()) {
     const std::string near = closest_name(name, d.choices);
-    throw SpecError(
-        r.source_of(at), at, show(*v),
-        fmt::format("unknown {} model{} (valid: {})", d.section,
-                    near.empty() ? "" : fmt::format("; did you mean \"{}\"?", near),
-                    joined(d.choices)));
+    throw SpecError(r.source_of(at), at, show(*v),
+                    fmt::format("unknown {} model{} (valid: {})", d.section,
+                                near.empty() ? "" : fmt::format("; did you mean \"{}\"?", near),
+                                joined(d.choices)));
   }
   return name;
 }
@@ -677,10 +678,9 @@ std::optional<Spec::Leaf> read_leaf(const Reader& r, const Shape& shape, const L
   leaf.values = leaf_values(*v, leaf.source, leaf.pointer);
   for (std::size_t i = 0; i < leaf.values.size(); ++i) {
     if (!satisfies(d.rule, leaf.values[i])) {
-      throw SpecError(leaf.source,
-                      v->is_array() ? fmt::format("{}/{}", leaf.pointer, i) : leaf.pointer,
-                      fmt::format("{}", leaf.values[i]),
-                      fmt::format("{} {}", d.key, rule_text(d.rule)));
+      throw SpecError(
+          leaf.source, v->is_array() ? fmt::format("{}/{}", leaf.pointer, i) : leaf.pointer,
+          fmt::format("{}", leaf.values[i]), fmt::format("{} {}", d.key, rule_text(d.rule)));
     }
   }
   return leaf;
@@ -824,7 +824,9 @@ std::vector<std::string> Spec::swept_paths() const {
   return paths;
 }
 
-void Spec::check_cases() const { spec_reader::check_case_rules(leaves_, models_); }
+void Spec::check_cases() const {
+  spec_reader::check_case_rules(leaves_, models_);
+}
 
 // ---- one case ---------------------------------------------------------------------------------
 namespace {
@@ -933,10 +935,10 @@ void read_gravity(const CaseValues& v, CaseSpec& s) {
   } else if (m.gravity == GravityModel::kInverseSquare) {
     const double z_L = m.atmosphere == AtmosphereModel::kUs1976 ? m.launch_altitude_m : 0.0;
     // A planet no larger than the launch site's depth: the model refuses it when flown.
-    s.gravity_m_s2 = m.planet_radius_m + z_L > 0.0
-                         ? InverseSquareGravity(m.surface_gravity_m_s2, m.planet_radius_m, z_L)
-                               .at(0.0)
-                         : std::nan("");
+    s.gravity_m_s2 =
+        m.planet_radius_m + z_L > 0.0
+            ? InverseSquareGravity(m.surface_gravity_m_s2, m.planet_radius_m, z_L).at(0.0)
+            : std::nan("");
   } else {
     s.gravity_m_s2 = m.surface_gravity_m_s2;
   }

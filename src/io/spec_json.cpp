@@ -293,9 +293,9 @@ std::optional<std::vector<double>> decimal_grid(double from, double step, std::s
 
 std::vector<double> expand_range(double from, double to, double step) {
   if (range_problem(from, to, step)) {
-    throw std::invalid_argument(fmt::format(
-        "expand_range: {}:{}:{} needs step > 0, to >= from and at most {} values", from, to, step,
-        kMaxValuesPerLeaf));
+    throw std::invalid_argument(
+        fmt::format("expand_range: {}:{}:{} needs step > 0, to >= from and at most {} values", from,
+                    to, step, kMaxValuesPerLeaf));
   }
   // `to` is included when within 1e-9 steps.
   const auto count = static_cast<std::size_t>(std::floor((to - from) / step + 1e-9)) + 1;

@@ -24,7 +24,7 @@ std::string show(const ordered_json& v);
 //! The document being read, after the --set overrides, and which --set wrote each pointer.
 struct Reader {
   ordered_json doc;
-  std::string source;                                           //!< the file (or embedded spec)
+  std::string source;                                            //!< the file (or embedded spec)
   std::vector<std::pair<std::string, std::string>> set_sources;  //!< pointer, "--set ..."
 
   //! The value at a dotted path ("gravity_m_s2", "engine.gamma", or a section name), or null.

@@ -37,7 +37,9 @@ struct CrossRule {
   std::vector<std::string> blame = {};  // pointers whose --set is blamed; empty: the fields'
 };
 
-bool always(const Shape& /*shape*/) { return true; }
+bool always(const Shape& /*shape*/) {
+  return true;
+}
 
 const char* const kUs1976DefinesTheAir =
     "the U.S. Standard Atmosphere 1976 defines the air at every altitude; remove it or choose "
@@ -48,65 +50,101 @@ const char* const kOnlyWithChamber =
 
 // In the order checked: the first rule broken is the one reported.
 const CrossRule kCrossRules[] = {
-    {"one gravity", always, Check::kAtMostOne, {"gravity_m_s2", "gravity"},
-     "give exactly one of \"gravity_m_s2\" and the \"gravity\" section, not both", "",
+    {"one gravity",
+     always,
+     Check::kAtMostOne,
+     {"gravity_m_s2", "gravity"},
+     "give exactly one of \"gravity_m_s2\" and the \"gravity\" section, not both",
+     "",
      {"/gravity_m_s2", "/gravity/surface_m_s2"}},
-    {"radius only with inverse-square gravity", [](const Shape& s) { return !s.inverse_square; },
-     Check::kForbid, {"gravity.radius_m"}, "applies only to \"model\": \"inverse_square\""},
+    {"radius only with inverse-square gravity",
+     [](const Shape& s) { return !s.inverse_square; },
+     Check::kForbid,
+     {"gravity.radius_m"},
+     "applies only to \"model\": \"inverse_square\""},
     {"scale height only with the exponential atmosphere",
-     [](const Shape& s) { return !s.exponential; }, Check::kForbid,
-     {"atmosphere.scale_height_m"}, "applies only to \"model\": \"exponential\""},
+     [](const Shape& s) { return !s.exponential; },
+     Check::kForbid,
+     {"atmosphere.scale_height_m"},
+     "applies only to \"model\": \"exponential\""},
     {"launch altitude only with the standard atmosphere",
-     [](const Shape& s) { return !s.us1976; }, Check::kForbid, {"atmosphere.launch_altitude_m"},
+     [](const Shape& s) { return !s.us1976; },
+     Check::kForbid,
+     {"atmosphere.launch_altitude_m"},
      "applies only to \"model\": \"us1976\" (the other atmospheres are given by their state at "
      "the launch site)"},
-    {"the standard atmosphere defines the air", [](const Shape& s) { return s.us1976; },
+    {"the standard atmosphere defines the air",
+     [](const Shape& s) { return s.us1976; },
      Check::kForbid,
      {"atmosphere.density_kg_m3", "atmosphere.temperature_K", "atmosphere.pressure_atm",
       "atmosphere.pressure_Pa", "atmosphere.gas_constant_J_kgK"},
      kUs1976DefinesTheAir},
-    {"one exit pressure", always, Check::kAtMostOne,
-     {"engine.exit_pressure_atm", "engine.exit_pressure_Pa"}, ""},
-    {"required sections", always, Check::kRequireSection, {"vehicle", "engine", "atmosphere"},
+    {"one exit pressure",
+     always,
+     Check::kAtMostOne,
+     {"engine.exit_pressure_atm", "engine.exit_pressure_Pa"},
      ""},
+    {"required sections", always, Check::kRequireSection, {"vehicle", "engine", "atmosphere"}, ""},
     {"dry mass", always, Check::kRequire, {"vehicle.dry_mass_kg"}, ""},
-    {"launch mass", always, Check::kExactlyOne,
-     {"vehicle.mass_ratio", "vehicle.propellant_mass_kg"}, ""},
+    {"launch mass",
+     always,
+     Check::kExactlyOne,
+     {"vehicle.mass_ratio", "vehicle.propellant_mass_kg"},
+     ""},
     {"diameter", always, Check::kRequire, {"vehicle.diameter_m"}, ""},
     {"drag coefficient", always, Check::kRequire, {"vehicle.drag_coefficient"}, ""},
-    {"jet velocity or chamber state", [](const Shape& s) { return s.direct_jet; },
+    {"jet velocity or chamber state",
+     [](const Shape& s) { return s.direct_jet; },
      Check::kForbid,
      {"engine.chamber_temperature_K", "engine.chamber_pressure_atm", "engine.chamber_pressure_Pa",
       "engine.gamma", "engine.gas_constant_J_kgK", "engine.exit_pressure_atm",
       "engine.exit_pressure_Pa"},
      kOnlyWithChamber},
-    {"chamber temperature", [](const Shape& s) { return !s.direct_jet; }, Check::kRequire,
+    {"chamber temperature",
+     [](const Shape& s) { return !s.direct_jet; },
+     Check::kRequire,
      {"engine.chamber_temperature_K"},
      "missing required key: give \"jet_velocity_m_s\" or the chamber state "
      "(\"chamber_temperature_K\" and \"chamber_pressure_atm\" or \"_Pa\")"},
-    {"chamber pressure", [](const Shape& s) { return !s.direct_jet; }, Check::kExactlyOne,
-     {"engine.chamber_pressure_atm", "engine.chamber_pressure_Pa"}, ""},
-    {"one ambient pressure", always, Check::kAtMostOne,
-     {"atmosphere.pressure_atm", "atmosphere.pressure_Pa"}, ""},
-    {"density or temperature", [](const Shape& s) { return !s.us1976; }, Check::kExactlyOne,
-     {"atmosphere.density_kg_m3", "atmosphere.temperature_K"}, ""},
+    {"chamber pressure",
+     [](const Shape& s) { return !s.direct_jet; },
+     Check::kExactlyOne,
+     {"engine.chamber_pressure_atm", "engine.chamber_pressure_Pa"},
+     ""},
+    {"one ambient pressure",
+     always,
+     Check::kAtMostOne,
+     {"atmosphere.pressure_atm", "atmosphere.pressure_Pa"},
+     ""},
+    {"density or temperature",
+     [](const Shape& s) { return !s.us1976; },
+     Check::kExactlyOne,
+     {"atmosphere.density_kg_m3", "atmosphere.temperature_K"},
+     ""},
     {"a Cd table needs the speed of sound",
-     [](const Shape& s) { return !s.us1976 && s.cd_table; }, Check::kAnyOf,
+     [](const Shape& s) { return !s.us1976 && s.cd_table; },
+     Check::kAnyOf,
      {"atmosphere.pressure_atm", "atmosphere.pressure_Pa"},
      "a Cd(Mach) table needs the speed of sound: give the air's pressure "
      "(\"atmosphere.pressure_atm\" or \"pressure_Pa\")",
-     "/vehicle/drag_coefficient", {"/vehicle/drag_coefficient"}},
+     "/vehicle/drag_coefficient",
+     {"/vehicle/drag_coefficient"}},
     {"gas constant only with a temperature",
-     [](const Shape& s) { return !s.us1976 && s.has_density; }, Check::kForbid,
+     [](const Shape& s) { return !s.us1976 && s.has_density; },
+     Check::kForbid,
      {"atmosphere.gas_constant_J_kgK"},
      "applies only to a density computed from temperature and pressure"},
     {"the ideal expansion needs the ambient pressure",
-     [](const Shape& s) { return !s.us1976 && s.has_density && !s.direct_jet; }, Check::kAnyOf,
+     [](const Shape& s) { return !s.us1976 && s.has_density && !s.direct_jet; },
+     Check::kAnyOf,
      {"atmosphere.pressure_atm", "atmosphere.pressure_Pa"},
      "missing required key: the ideal expansion of the jet needs the ambient pressure "
      "(\"pressure_atm\" or \"pressure_Pa\")"},
-    {"the density needs the pressure", [](const Shape& s) { return !s.us1976 && !s.has_density; },
-     Check::kExactlyOne, {"atmosphere.pressure_atm", "atmosphere.pressure_Pa"}, ""},
+    {"the density needs the pressure",
+     [](const Shape& s) { return !s.us1976 && !s.has_density; },
+     Check::kExactlyOne,
+     {"atmosphere.pressure_atm", "atmosphere.pressure_Pa"},
+     ""},
 };
 
 std::string key_of(const std::string& path) {
@@ -124,8 +162,7 @@ struct Violation {
 };
 
 // A check of presence broken by a missing field (`missing`) or by one too many (not `missing`).
-Violation broken(const Reader& r, const CrossRule& rule, bool missing,
-                 const std::string& wording) {
+Violation broken(const Reader& r, const CrossRule& rule, bool missing, const std::string& wording) {
   std::vector<std::string> blamed = rule.blame;
   if (blamed.empty() && !missing) {
     for (const auto& f : rule.fields)
@@ -145,8 +182,7 @@ std::optional<Violation> violation(const Reader& r, const CrossRule& rule) {
     case Check::kRequireSection:
       for (const auto& field : f) {
         if (!r.present(field))
-          return Violation{r.source, "", "",
-                           fmt::format("missing required section \"{}\"", field)};
+          return Violation{r.source, "", "", fmt::format("missing required section \"{}\"", field)};
       }
       return std::nullopt;
     case Check::kRequire:
@@ -167,14 +203,14 @@ std::optional<Violation> violation(const Reader& r, const CrossRule& rule) {
       break;
   }
   if (count > 1 && rule.check != Check::kAnyOf) {
-    return broken(r, rule, false,
-                  fmt::format("give exactly one of \"{}\" and \"{}\", not both", key_of(f[0]),
-                              key_of(f[1])));
+    return broken(
+        r, rule, false,
+        fmt::format("give exactly one of \"{}\" and \"{}\", not both", key_of(f[0]), key_of(f[1])));
   }
   if (count == 0 && rule.check != Check::kAtMostOne) {
-    return broken(r, rule, true,
-                  fmt::format("missing required key: give \"{}\" or \"{}\"", key_of(f[0]),
-                              key_of(f[1])));
+    return broken(
+        r, rule, true,
+        fmt::format("missing required key: give \"{}\" or \"{}\"", key_of(f[0]), key_of(f[1])));
   }
   return std::nullopt;
 }
@@ -226,10 +262,10 @@ std::optional<Violation> exit_below_chamber(const Extremes& x) {
   if (!p_c_min || !p_e_max || *p_e_max < *p_c_min)
     return std::nullopt;
   const Spec::Leaf& leaf = x.first("engine.exit_pressure_atm", "engine.exit_pressure_Pa");
-  return Violation{leaf.source, leaf.pointer, fmt::format("{} Pa", *p_e_max),
-                   fmt::format("the exit pressure must be below the chamber pressure ({} Pa){}",
-                               *p_c_min,
-                               leaf.values.size() > 1 ? " in every case of the sweep" : "")};
+  return Violation{
+      leaf.source, leaf.pointer, fmt::format("{} Pa", *p_e_max),
+      fmt::format("the exit pressure must be below the chamber pressure ({} Pa){}", *p_c_min,
+                  leaf.values.size() > 1 ? " in every case of the sweep" : "")};
 }
 
 std::optional<Violation> chamber_above_ambient(const Extremes& x) {

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-
 namespace apogee {
 
 double FlightModel::drag_constant(const AirState& air, double v_m_s) const {
@@ -18,8 +17,8 @@ double FlightModel::exhaust_velocity(double h_m) const {
 }
 
 LocalConditions local_conditions(const FlightModel& f, const AscentState& x) {
-  const double h = std::clamp(x[kAltitude], f.atmosphere->min_altitude_m(),
-                              f.atmosphere->max_altitude_m());
+  const double h =
+      std::clamp(x[kAltitude], f.atmosphere->min_altitude_m(), f.atmosphere->max_altitude_m());
   const AirState air = f.atmosphere->at(h);
   const double v = x[kVelocity];
   const double K = f.drag_constant(air, v);

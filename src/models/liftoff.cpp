@@ -11,6 +11,8 @@ void check_liftoff(double thrust_N, double weight_N, std::string_view burn) {
   }
 }
 
-double liftoff_mass_flow(const PaperModel& model) { return model.m_o * model.g / model.v_j; }
+double liftoff_mass_flow(const PaperModel& model) {
+  return model.m_o * model.g / model.v_j;
+}
 
 }  // namespace apogee

@@ -5,9 +5,9 @@
 #include <fmt/format.h>
 
 #include "apogee/core/error.hpp"
-#include "apogee/models/liftoff.hpp"
 #include "apogee/core/roots.hpp"
 #include "apogee/core/simpson.hpp"
+#include "apogee/models/liftoff.hpp"
 
 namespace apogee {
 

@@ -6,11 +6,11 @@
 
 #include <fmt/format.h>
 
-#include "apogee/models/ascent_steppers.hpp"
-#include "apogee/paper/coast.hpp"
 #include "apogee/core/error.hpp"
-#include "apogee/models/liftoff.hpp"
 #include "apogee/core/scalar_search.hpp"
+#include "apogee/models/ascent_steppers.hpp"
+#include "apogee/models/liftoff.hpp"
+#include "apogee/paper/coast.hpp"
 
 namespace apogee {
 
@@ -235,8 +235,8 @@ GoddardResult solve_goddard(const PaperModel& model, std::optional<double> max_t
   GoddardResult r;
   r.max_thrust = max_thrust;
   r.settings = settings;
-  const bool arc_follows = max_thrust ? full_thrust_boost(model, *max_thrust, settings, r)
-                                      : impulse_boost(model, r);
+  const bool arc_follows =
+      max_thrust ? full_thrust_boost(model, *max_thrust, settings, r) : impulse_boost(model, r);
   if (!arc_follows) {
     return r;
   }

@@ -5,11 +5,11 @@
 
 #include <fmt/format.h>
 
+#include "apogee/core/error.hpp"
+#include "apogee/models/liftoff.hpp"
 #include "apogee/paper/coast.hpp"
 #include "apogee/paper/constant_q.hpp"
-#include "apogee/core/error.hpp"
 #include "apogee/paper/implicit_scheme.hpp"
-#include "apogee/models/liftoff.hpp"
 #include "apogee/paper/stationarity.hpp"
 
 namespace apogee {

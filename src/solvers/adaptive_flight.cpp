@@ -5,9 +5,9 @@
 
 #include <fmt/format.h>
 
-#include "apogee/models/ascent_steppers.hpp"
 #include "apogee/core/error.hpp"
 #include "apogee/core/roots.hpp"
+#include "apogee/models/ascent_steppers.hpp"
 
 namespace apogee {
 namespace {

@@ -5,14 +5,14 @@
 #include <numeric>
 #include <stdexcept>
 
-#include <Eigen/Core>
 #include <fmt/format.h>
+#include <Eigen/Core>
 #include <nlopt.hpp>
 
-#include "apogee/models/ascent_steppers.hpp"
 #include "apogee/core/error.hpp"
-#include "apogee/models/liftoff.hpp"
 #include "apogee/core/scalar_search.hpp"
+#include "apogee/models/ascent_steppers.hpp"
+#include "apogee/models/liftoff.hpp"
 
 namespace apogee {
 
@@ -109,9 +109,10 @@ AscentState fly_burn(const DirectProblem& problem, const std::vector<DirectSegme
   for (const DirectSegment& seg : program) {
     const double mdot = seg.mass_flow_kg_s;
     const double dt = seg.duration_s / sub;
-    const auto rhs = ascent_ode(problem.dynamics, [mdot](const AscentState&, const LocalConditions& c) {
-      return constant_mass_flow(mdot, c);
-    });
+    const auto rhs =
+        ascent_ode(problem.dynamics, [mdot](const AscentState&, const LocalConditions& c) {
+          return constant_mass_flow(mdot, c);
+        });
     for (int k = 0; k < sub; ++k) {
       rk4.do_step(rhs, x, t + dt * k, dt);
       record(GoddardPhase::kBurn, t + dt * (k + 1), x, mdot);
@@ -131,8 +132,8 @@ AscentState fly_burn(const DirectProblem& problem, const std::vector<DirectSegme
 // The coast in the velocity: d(h, t)/dv = (v, 1) / a with a = dv/dt of the one equation of
 // motion (no thrust, a < 0 for v >= 0), RK4 from v_r down to exactly 0 in `steps` steps, so
 // that the apogee is a smooth function of the burnout state.
-void fly_coast(const DirectProblem& problem, AscentState x, int steps,
-               const DirectRecorder& record, DirectFlight& f) {
+void fly_coast(const DirectProblem& problem, AscentState x, int steps, const DirectRecorder& record,
+               DirectFlight& f) {
   const double m_r = problem.m_o - f.propellant_kg;
   x[kMass] = m_r;
   const auto in_velocity = [&](const Eigen::Vector2d& y, Eigen::Vector2d& dydv, double v) {

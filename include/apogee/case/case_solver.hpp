@@ -11,10 +11,10 @@
 #include <utility>
 #include <vector>
 
+#include "apogee/case/case_spec.hpp"
 #include "apogee/case/general_optimum.hpp"
 #include "apogee/paper/goddard.hpp"
 #include "apogee/paper/optimum.hpp"
-#include "apogee/case/case_spec.hpp"
 
 namespace apogee {
 

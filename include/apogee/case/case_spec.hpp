@@ -5,12 +5,12 @@
 #include <optional>
 #include <vector>
 
-#include "apogee/models/flight_model.hpp"
-#include "apogee/solvers/adaptive_flight.hpp"
-#include "apogee/models/nozzle.hpp"
-#include "apogee/paper/optimum.hpp"
-#include "apogee/models/paper_model.hpp"
 #include "apogee/core/units.hpp"
+#include "apogee/models/flight_model.hpp"
+#include "apogee/models/nozzle.hpp"
+#include "apogee/models/paper_model.hpp"
+#include "apogee/paper/optimum.hpp"
+#include "apogee/solvers/adaptive_flight.hpp"
 
 namespace apogee {
 
@@ -26,17 +26,17 @@ struct ModelSpec {
   double launch_altitude_m = 0.0;  //!< us1976: launch site's geometric altitude
   GravityModel gravity = GravityModel::kConstant;
   double surface_gravity_m_s2 = units::kStandardGravity;  //!< inverse_square: g_s
-  double planet_radius_m = 6371000.0;  //!< inverse_square: R, the mean Earth radius (IUGG)
+  double planet_radius_m = 6371000.0;      //!< inverse_square: R, the mean Earth radius (IUGG)
   std::optional<double> exit_pressure_Pa;  //!< nozzle of fixed design exit pressure
   std::vector<double> cd_mach, cd_table;   //!< Cd(Mach) table; empty: constant Cd
-  double rtol = AdaptiveSettings{}.rtol;  //!< adaptive integrator, relative (solver.rtol)
-  double atol = AdaptiveSettings{}.atol;  //!< adaptive integrator, absolute, SI (solver.atol_m)
+  double rtol = AdaptiveSettings{}.rtol;   //!< adaptive integrator, relative (solver.rtol)
+  double atol = AdaptiveSettings{}.atol;   //!< adaptive integrator, absolute, SI (solver.atol_m)
 };
 
 //! The spec's defaults of the paper model's leaves that no solver or model struct holds
 //! (README "The rocket spec"); the others are SolverSettings' and ModelSpec's.
 struct PaperDefaults {
-  double gamma = 1.4;  //!< engine.gamma, with the chamber state
+  double gamma = 1.4;                                      //!< engine.gamma, with the chamber state
   double jet_gas_constant_J_kgK = units::kAirGasConstant;  //!< engine.gas_constant_J_kgK
   //! atmosphere.gas_constant_J_kgK, with the air's temperature
   double air_gas_constant_J_kgK = units::kAirGasConstant;

@@ -8,12 +8,12 @@
 
 #include <optional>
 
-#include "apogee/solvers/adaptive_flight.hpp"
-#include "apogee/solvers/direct_optimal.hpp"
 #include "apogee/case/case_spec.hpp"
+#include "apogee/core/scalar_search.hpp"
 #include "apogee/models/flight_model.hpp"
 #include "apogee/paper/optimum.hpp"
-#include "apogee/core/scalar_search.hpp"
+#include "apogee/solvers/adaptive_flight.hpp"
+#include "apogee/solvers/direct_optimal.hpp"
 
 namespace apogee {
 
@@ -36,7 +36,6 @@ struct GeneralDirectOptimum {
   //! The flight as a Trajectory (coast_altitude_m = apogee - burnout altitude).
   Trajectory trajectory() const;
 };
-
 
 //! The model's dynamics for the direct method: D(h, v) = K(h, v) v |v| with
 //! K = Cd(|v| / a(h)) rho(h) S / 2, g(h), c(h) = thrust at the ambient pressure p_a(h); the

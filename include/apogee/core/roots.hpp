@@ -47,8 +47,9 @@ struct RootBracket {
 //! A zero at an end counts as a bracket.
 inline std::optional<std::string> bracket_problem(double lo, double hi, double f_lo, double f_hi) {
   if (!(std::isfinite(f_lo) && std::isfinite(f_hi))) {
-    return fmt::format("the function is not finite at an end of the bracket [{}, {}] (f = {} and {})",
-                       lo, hi, f_lo, f_hi);
+    return fmt::format(
+        "the function is not finite at an end of the bracket [{}, {}] (f = {} and {})", lo, hi,
+        f_lo, f_hi);
   }
   if (f_lo != 0.0 && f_hi != 0.0 && (f_lo > 0.0) == (f_hi > 0.0)) {
     return fmt::format("no sign change in [{}, {}] (f = {} and {})", lo, hi, f_lo, f_hi);

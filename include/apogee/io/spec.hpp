@@ -15,7 +15,6 @@
 
 namespace apogee {
 
-
 //! A swept leaf: its dotted path (as --set writes it) and the value of one case.
 using CaseParameters = std::vector<std::pair<std::string, double>>;
 

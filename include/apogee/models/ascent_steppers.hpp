@@ -19,8 +19,7 @@ using AscentDopri5 =
                                                boost::numeric::odeint::vector_space_algebra>;
 
 //! The controlled, dense-output Dormand-Prince stepper at the tolerances atol and rtol.
-using AscentDenseDopri5 =
-    boost::numeric::odeint::result_of::make_dense_output<AscentDopri5>::type;
+using AscentDenseDopri5 = boost::numeric::odeint::result_of::make_dense_output<AscentDopri5>::type;
 AscentDenseDopri5 make_ascent_dense_output(double atol, double rtol);
 //! The controlled Dormand-Prince stepper (no dense output) at the tolerances atol and rtol.
 using AscentControlledDopri5 =

@@ -12,11 +12,11 @@
 //    flow, constant q throttle, constant thrust, coast);
 //  * ascent_rate() combines them: the equation above, written once.
 // ascent_ode(model, law) is the system for Boost.Odeint; AscentRk4 and AscentDopri5
-// (ascent_steppers.hpp) are its steppers (vector_space_algebra on Eigen). Users: the adaptive flight (fly_adaptive), the
-// direct method (fly_program), the Goddard full-thrust boost. The paper's closed forms
-// (constant q, Eqs. 5-9; coast, Eqs. 14-16; the singular arc) and the implicit scheme (Eq. 17)
-// are exact or faster specialisations of the same equation; tests/test_equation_of_motion.cpp
-// checks each of them against ascent_ode integrated by odeint.
+// (ascent_steppers.hpp) are its steppers (vector_space_algebra on Eigen). Users: the adaptive
+// flight (fly_adaptive), the direct method (fly_program), the Goddard full-thrust boost. The
+// paper's closed forms (constant q, Eqs. 5-9; coast, Eqs. 14-16; the singular arc) and the implicit
+// scheme (Eq. 17) are exact or faster specialisations of the same equation;
+// tests/test_equation_of_motion.cpp checks each of them against ascent_ode integrated by odeint.
 
 #include <cmath>
 
@@ -62,7 +62,9 @@ inline LocalConditions local_conditions(const PaperModel& model, const AscentSta
 // Burn laws: thrust and mass flow at a state.
 
 //! No thrust (the coast).
-inline Propulsion coasting() { return {}; }
+inline Propulsion coasting() {
+  return {};
+}
 //! A constant mass flow (kg/s): T = mdot c.
 inline Propulsion constant_mass_flow(double mdot, const LocalConditions& c) {
   return {mdot * c.exhaust_velocity_m_s, mdot};

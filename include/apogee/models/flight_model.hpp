@@ -43,5 +43,4 @@ struct FlightModel {
 //! D = K(h, v) v |v| with K at the local Mach number, c at the local pressure.
 LocalConditions local_conditions(const FlightModel& f, const AscentState& x);
 
-
 }  // namespace apogee

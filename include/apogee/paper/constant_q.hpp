@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "apogee/models/paper_model.hpp"
 #include "apogee/core/simpson.hpp"
+#include "apogee/models/paper_model.hpp"
 
 namespace apogee {
 

@@ -16,8 +16,8 @@
 #include <optional>
 #include <vector>
 
-#include "apogee/paper/optimum.hpp"
 #include "apogee/models/paper_model.hpp"
+#include "apogee/paper/optimum.hpp"
 
 namespace apogee {
 

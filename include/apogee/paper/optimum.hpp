@@ -5,9 +5,9 @@
 #include <optional>
 #include <string>
 
-#include "apogee/paper/constant_flow.hpp"
-#include "apogee/models/paper_model.hpp"
 #include "apogee/core/scalar_search.hpp"
+#include "apogee/models/paper_model.hpp"
+#include "apogee/paper/constant_flow.hpp"
 
 namespace apogee {
 
@@ -88,9 +88,9 @@ inline constexpr double kQUpperBound = 20.0;
 inline constexpr double kMassFlowLowerMargin = 1e-6;
 inline constexpr double kMassFlowUpperFactor = 100.0;
 
-//! Default search bounds for q: (kQLowerBound, kQUpperBound) x v_j ln r. The burnout velocity v_r = q tanh(L_r/2)
-//! never exceeds the impulsive limit v_j ln r, but q itself can: for light drag the optimum q
-//! lies several times above it (e.g. r = 2, Cd 0.9, d 0.1 m: q_opt ~ 4.5 v_j ln r).
+//! Default search bounds for q: (kQLowerBound, kQUpperBound) x v_j ln r. The burnout velocity v_r =
+//! q tanh(L_r/2) never exceeds the impulsive limit v_j ln r, but q itself can: for light drag the
+//! optimum q lies several times above it (e.g. r = 2, Cd 0.9, d 0.1 m: q_opt ~ 4.5 v_j ln r).
 std::pair<double, double> default_q_bounds(const PaperModel& model);
 //! Default bounds for the constant mass flow: from just above the lift-off flow m_o g / v_j to
 //! the larger of 100 lift-off flows and the flow whose Eq. 13 burnout velocity is 2 v_j ln r.

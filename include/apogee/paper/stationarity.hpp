@@ -3,8 +3,8 @@
 // Eqs. 20-28 (docs/derivation.md §7-§10). The printed Eqs. 21, 23b, 24, 26a, 26b and 27
 // are wrong; each correction is marked where it is implemented in stationarity.cpp.
 
-#include "apogee/paper/constant_flow.hpp"
 #include "apogee/models/paper_model.hpp"
+#include "apogee/paper/constant_flow.hpp"
 
 namespace apogee {
 

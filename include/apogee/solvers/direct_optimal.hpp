@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "apogee/models/equation_of_motion.hpp"
-#include "apogee/paper/goddard.hpp"
 #include "apogee/models/paper_model.hpp"
+#include "apogee/paper/goddard.hpp"
 
 namespace apogee {
 
