@@ -93,8 +93,7 @@ std::vector<std::string> model_assumptions() {
 
 }  // namespace
 
-PaperCaseSolver::PaperCaseSolver(const CaseSpec& spec)
-    : spec_(spec), model_(spec.paper_model()), flight_(flight_model(spec)) {
+PaperCaseSolver::PaperCaseSolver(const CaseSpec& spec) : spec_(spec), model_(spec.paper_model()) {
   check_model(model_);
 }
 
@@ -125,7 +124,7 @@ Simulation PaperCaseSolver::simulate(Strategy strategy, std::optional<double> de
                                      int coast_points) const {
   Simulation sim = strategy == Strategy::kOptimal ? simulate_optimal(coast_points)
                                                   : simulate_burn(strategy, decision, coast_points);
-  fill_derived_columns(flight_, sim.series);
+  fill_derived_columns(flight_model(spec_), sim.series);  // only simulate needs the model
   return sim;
 }
 

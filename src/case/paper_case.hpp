@@ -27,7 +27,6 @@ class PaperCaseSolver final : public CaseSolver {
 
   CaseSpec spec_;
   PaperModel model_;
-  FlightModel flight_;
 };
 
 //! Every other model: the adaptive integrator and the direct method on the flight model.
