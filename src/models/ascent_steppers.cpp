@@ -15,4 +15,8 @@ AscentControlledDopri5 make_ascent_controlled(double atol, double rtol) {
   return boost::numeric::odeint::make_controlled(atol, rtol, AscentDopri5());
 }
 
+AdjointControlledDopri5 make_adjoint_controlled(double atol, double rtol) {
+  return boost::numeric::odeint::make_controlled(atol, rtol, AdjointDopri5());
+}
+
 }  // namespace apogee

@@ -55,9 +55,7 @@ DirectProblem cops_goddard_problem() {
   return p;
 }
 
-namespace {
-
-void validate(const DirectProblem& p) {
+void check_problem(const DirectProblem& p) {
   if (!(p.m_o > p.m_r && p.m_r > 0.0 && std::isfinite(p.m_o) && std::isfinite(p.h_o))) {
     throw PhysicsError(
         fmt::format("direct Goddard problem needs m_o > m_r > 0 (m_o {}, m_r {})", p.m_o, p.m_r));
@@ -71,8 +69,6 @@ void validate(const DirectProblem& p) {
                   fmt::format("the mass-flow bound {}", *p.max_mass_flow));
   }
 }
-
-}  // namespace
 
 namespace {
 
@@ -375,7 +371,7 @@ nlopt::result run(nlopt::opt& opt, std::vector<double>& x) {
 
 DirectResult solve_direct(const DirectProblem& problem, const DirectSettings& settings,
                           const std::vector<DirectSegment>& warm_start) {
-  validate(problem);
+  check_problem(problem);
   const std::vector<DirectSegment> warm = warm_program(problem, settings, warm_start);
   const int n = static_cast<int>(warm.size());
   const double m_p = problem.m_o - problem.m_r;

@@ -26,4 +26,15 @@ using AscentControlledDopri5 =
     boost::numeric::odeint::result_of::make_controlled<AscentDopri5>::type;
 AscentControlledDopri5 make_ascent_controlled(double atol, double rtol);
 
+//! The state with its costates (h, v, m, lambda_h, lambda_v, lambda_m), for the necessary
+//! conditions of the optimal program (indirect_optimal.hpp).
+using AdjointState = Eigen::Matrix<double, 6, 1>;
+using AdjointDopri5 =
+    boost::numeric::odeint::runge_kutta_dopri5<AdjointState, double, AdjointState, double,
+                                               boost::numeric::odeint::vector_space_algebra>;
+//! The controlled Dormand-Prince stepper on the state with its costates.
+using AdjointControlledDopri5 =
+    boost::numeric::odeint::result_of::make_controlled<AdjointDopri5>::type;
+AdjointControlledDopri5 make_adjoint_controlled(double atol, double rtol);
+
 }  // namespace apogee

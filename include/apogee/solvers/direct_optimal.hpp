@@ -46,6 +46,10 @@ struct DirectProblem {
   std::optional<double> max_mass_flow;  //!< bound on mdot (kg/s); empty: unbounded (impulses)
 };
 
+//! @throw PhysicsError unless m_o > m_r > 0 and h_o is finite; LiftoffError if the mass-flow
+//! bound does not lift the rocket off; std::invalid_argument if a dynamics function is unset.
+void check_problem(const DirectProblem& p);
+
 //! The paper's model as a direct problem; a thrust bound T_max (N) becomes mdot <= T_max / v_j.
 DirectProblem paper_direct_problem(const PaperModel& model, std::optional<double> max_thrust = {});
 

@@ -1,0 +1,573 @@
+#include "apogee/solvers/indirect_optimal.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <tuple>
+#include <utility>
+
+#include <fmt/format.h>
+
+#include "apogee/core/error.hpp"
+#include "apogee/core/roots.hpp"
+#include "apogee/core/scalar_search.hpp"
+#include "apogee/models/ascent_steppers.hpp"
+
+namespace apogee {
+
+DynamicsPartials partials_by_differences(const AscentDynamics& d, double h, double v, double dh,
+                                         double dv) {
+  DynamicsPartials p;
+  const double d0 = d.drag(h, v);
+  const double d_hp = d.drag(h + dh, v), d_hm = d.drag(h - dh, v);
+  const double d_vp = d.drag(h, v + dv), d_vm = d.drag(h, v - dv);
+  p.D = d0;
+  p.D_h = (d_hp - d_hm) / (2.0 * dh);
+  p.D_v = (d_vp - d_vm) / (2.0 * dv);
+  p.D_vv = (d_vp - 2.0 * d0 + d_vm) / (dv * dv);
+  p.D_hv = (d.drag(h + dh, v + dv) - d.drag(h + dh, v - dv) - d.drag(h - dh, v + dv) +
+            d.drag(h - dh, v - dv)) /
+           (4.0 * dh * dv);
+  p.g = d.gravity(h);
+  p.g_h = (d.gravity(h + dh) - d.gravity(h - dh)) / (2.0 * dh);
+  const double c_p = d.exhaust_velocity(h + dh), c_m = d.exhaust_velocity(h - dh);
+  p.c = d.exhaust_velocity(h);
+  p.c_h = (c_p - c_m) / (2.0 * dh);
+  p.c_hh = (c_p - 2.0 * p.c + c_m) / (dh * dh);
+  return p;
+}
+
+// docs/goddard.md, Eq. G1 and its gradient: S = m A(h, v) + B(h, v).
+SurfacePoint singular_surface(const DynamicsPartials& p, double v, double m) {
+  const double A = p.g - v * v * p.c_h / p.c;
+  const double B = p.D - v * p.D_v - v * p.D / p.c;
+  const double A_h = p.g_h - v * v * (p.c_hh / p.c - p.c_h * p.c_h / (p.c * p.c));
+  const double A_v = -2.0 * v * p.c_h / p.c;
+  const double B_h = p.D_h - v * p.D_hv - v * p.D_h / p.c + v * p.D * p.c_h / (p.c * p.c);
+  const double B_v = -v * p.D_vv - p.D / p.c - v * p.D_v / p.c;
+  return {m * A + B, m * A_h + B_h, m * A_v + B_v, A};
+}
+
+// docs/goddard.md, Eq. G2: dS/dt = S_h v + S_v (u c - D - m g) / m - S_m u = -S / tau.
+double singular_mass_flow(const DynamicsPartials& p, const SurfacePoint& s, double v, double m,
+                          double tau) {
+  const double relax = tau > 0.0 ? s.S / tau : 0.0;
+  return (s.S_v * (p.D + m * p.g) / m - s.S_h * v - relax) / (s.S_v * p.c / m - s.S_m);
+}
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The problem with its scales: finite-difference steps and the relaxation time.
+struct Context {
+  const DirectProblem& problem;
+  const IndirectSettings& settings;
+  double dh = 0, dv = 0, tau = 0;
+  double u_max = kInf;  // mass-flow bound
+  mutable int evaluations = 0;
+
+  Context(const DirectProblem& p, const IndirectSettings& s) : problem(p), settings(s) {
+    const double c = p.dynamics.exhaust_velocity(p.h_o), g = p.dynamics.gravity(p.h_o);
+    dh = s.fd_length * c * c / g;
+    dv = s.fd_speed * c;
+    tau = s.relaxation * c / g;
+    u_max = p.max_mass_flow.value_or(kInf);
+  }
+  DynamicsPartials partials(const AscentState& x) const {
+    ++evaluations;
+    return partials_by_differences(problem.dynamics, x[kAltitude], x[kVelocity], dh, dv);
+  }
+  SurfacePoint surface(const AscentState& x) const {
+    return singular_surface(partials(x), x[kVelocity], x[kMass]);
+  }
+  // The arc's feedback flow, clipped to [0, u_max].
+  double arc_flow(const DynamicsPartials& p, const AscentState& x) const {
+    const SurfacePoint s = singular_surface(p, x[kVelocity], x[kMass]);
+    return std::clamp(singular_mass_flow(p, s, x[kVelocity], x[kMass], tau), 0.0, u_max);
+  }
+};
+
+// The mass flow of a phase at a state.
+double phase_flow(const Context& ctx, GoddardPhase phase, const DynamicsPartials& p,
+                  const AscentState& x) {
+  switch (phase) {
+    case GoddardPhase::kBoost:
+      return ctx.u_max;
+    case GoddardPhase::kArc:
+      return ctx.arc_flow(p, x);
+    default:
+      return 0.0;
+  }
+}
+
+AscentState phase_rate(const Context& ctx, GoddardPhase phase, const AscentState& x) {
+  if (phase != GoddardPhase::kArc) {
+    ++ctx.evaluations;
+    const LocalConditions c = local_conditions(ctx.problem.dynamics, x);
+    return ascent_rate(x, c, constant_mass_flow(phase_flow(ctx, phase, {}, x), c));
+  }
+  const DynamicsPartials p = ctx.partials(x);
+  const double u = ctx.arc_flow(p, x);
+  return ascent_rate(x, {p.c, std::nan(""), p.D, p.g}, {u * p.c, u});
+}
+
+// An event of a phase: the phase ends where f(state) falls to 0 or below.
+using Event = std::function<double(const AscentState&, double)>;
+
+// The end of one phase: the state, its time, and which event ended it.
+struct PhaseEnd {
+  AscentState x;
+  double t = 0;
+  std::size_t event = 0;
+};
+
+void record(const Context& ctx, std::vector<IndirectSample>* samples, GoddardPhase phase, double t,
+            const AscentState& x) {
+  if (samples == nullptr)
+    return;
+  const DynamicsPartials p = ctx.partials(x);
+  const double u = phase_flow(ctx, phase, p, x);
+  samples->push_back({phase, t, x[kAltitude], x[kVelocity], x[kMass], u, u * p.c, 0.0});
+}
+
+// Time in the last step where event f crosses 0 (f > 0 at the step's start).
+template <class Stepper>
+double locate_event(const Stepper& stepper, const Event& f) {
+  AscentState x;
+  auto at = [&](double t) {
+    stepper.calc_state(t, x);
+    return f(x, t);
+  };
+  const double t0 = stepper.previous_time(), t1 = stepper.current_time();
+  const double f0 = at(t0), f1 = at(t1);
+  if (f1 == 0.0 || f0 <= 0.0 || f1 > 0.0)
+    return f0 <= 0.0 ? t0 : t1;
+  return solve_bracketed(at, t0, t1, f0, f1).root();
+}
+
+// Integrates a phase from (t0, x0) until one of the events fires; every accepted step is
+// recorded. An event that is not positive at the start (a switch just taken) is armed only once
+// it has been positive. `dt0` is the first trial step.
+PhaseEnd run_phase(const Context& ctx, GoddardPhase phase, const AscentState& x0, double t0,
+                   double dt0, const std::vector<Event>& events,
+                   std::vector<IndirectSample>* samples) {
+  auto rhs = [&](const AscentState& x, AscentState& dxdt, double) {
+    dxdt = phase_rate(ctx, phase, x);
+  };
+  auto stepper = make_ascent_dense_output(ctx.settings.atol, ctx.settings.rtol);
+  stepper.initialize(x0, t0, dt0);
+  record(ctx, samples, phase, t0, x0);
+  std::vector<bool> armed;
+  for (const Event& e : events)
+    armed.push_back(e(x0, t0) > 0.0);
+  for (int steps = 1;; ++steps) {
+    stepper.do_step(rhs);
+    const AscentState& x = stepper.current_state();
+    if (!x.allFinite() || steps > ctx.settings.max_steps) {
+      throw PhysicsError(fmt::format("the {} phase of the optimal program failed at t = {} s ({})",
+                                     to_string(phase), stepper.current_time(),
+                                     x.allFinite() ? "too many steps" : "non-finite state"));
+    }
+    // The earliest armed event that fired in this step ends the phase.
+    PhaseEnd end{x, kInf, events.size()};
+    for (std::size_t i = 0; i < events.size(); ++i) {
+      const double f = events[i](x, stepper.current_time());
+      if (armed[i] && f <= 0.0) {
+        const double t = locate_event(stepper, events[i]);
+        if (t < end.t)
+          end = {x, t, i};
+      }
+      armed[i] = armed[i] || f > 0.0;
+    }
+    if (end.event < events.size()) {
+      stepper.calc_state(end.t, end.x);
+      record(ctx, samples, phase, end.t, end.x);
+      return end;
+    }
+    if (phase != GoddardPhase::kCoast && x[kVelocity] < 0.0) {
+      throw PhysicsError(fmt::format(
+          "the rocket falls back during the {} phase of the optimal program at t = {} s",
+          to_string(phase), stepper.current_time()));
+    }
+    record(ctx, samples, phase, stepper.current_time(), x);
+  }
+}
+
+// The impulse at t = 0 onto the surface: v_0 = c ln(m_o / m_1) with S(h_o, v_0, m_1) = 0, or
+// the whole propellant (pure impulse) when the surface lies beyond c ln(m_o / m_r).
+AscentState impulse(const Context& ctx, bool& reaches_surface) {
+  const DirectProblem& p = ctx.problem;
+  const double c = p.dynamics.exhaust_velocity(p.h_o);
+  auto state = [&](double v0) { return AscentState(p.h_o, v0, p.m_o * std::exp(-v0 / c)); };
+  auto G = [&](double v0) { return ctx.surface(state(v0)).S; };
+  const double v_max = c * std::log(p.m_o / p.m_r);
+  reaches_surface = G(v_max) < 0.0;
+  if (!reaches_surface) {
+    return {p.h_o, v_max, p.m_r};
+  }
+  AscentState x = state(solve_bracketed(G, 0.0, v_max).root());
+  return x;
+}
+
+std::string structure_of(const std::vector<IndirectPhase>& phases) {
+  std::string s;
+  for (const IndirectPhase& ph : phases) {
+    if (!s.empty())
+      s += '_';
+    s += ph.kind == GoddardPhase::kBoost ? "full_thrust" : to_string(ph.kind);
+  }
+  return s;
+}
+
+}  // namespace
+
+namespace {
+
+// State and costates (h, v, m, lambda_h, lambda_v, lambda_m) for the checks and the junction.
+using Augmented = AdjointState;
+
+// The costates on the singular arc at x, scaled to lambda_h = 1 (docs/goddard.md, Eq. G3: from
+// H = 0 and the switching function = 0).
+Augmented with_arc_costates(const Context& ctx, const AscentState& x) {
+  const DynamicsPartials p = ctx.partials(x);
+  const double m = x[kMass];
+  const double lambda_v = x[kVelocity] / (p.D / m + p.g);
+  Augmented y;
+  y << x, 1.0, lambda_v, lambda_v * p.c / m;
+  return y;
+}
+
+// The switching function dH/du and H, both relative to lambda_h v at the arc's start (`scale`;
+// lambda_v c / m equals lambda_h v / (D + m g) * c there, of the same order).
+struct Conditions {
+  double switching = 0, hamiltonian = 0;
+};
+struct Scales {
+  double switching = 1, hamiltonian = 1;
+};
+// The scales at a state on the arc with its costates (with_arc_costates).
+Scales scales_at(const Context& ctx, const Augmented& y) {
+  return {y[4] * ctx.problem.dynamics.exhaust_velocity(y[kAltitude]) / y[kMass],
+          y[3] * y[kVelocity]};
+}
+Conditions conditions_at(const Context& ctx, GoddardPhase phase, const Augmented& y,
+                         const Scales& scale) {
+  const AscentState x = y.head<3>();
+  const DynamicsPartials p = ctx.partials(x);
+  const double u = phase_flow(ctx, phase, p, x);
+  const double m = x[kMass], v = x[kVelocity];
+  const double lh = y[3], lv = y[4], lm = y[5];
+  const double phi = lv * p.c / m - lm;
+  const double a = (u * p.c - p.D) / m - p.g;
+  const double H = lh * v + lv * a - lm * u;
+  return {phi / scale.switching, H / scale.hamiltonian};
+}
+
+// d/dt of the state and the costates under the phase's law (docs/goddard.md, Eq. G4).
+Augmented augmented_rate(const Context& ctx, GoddardPhase phase, const Augmented& y) {
+  const AscentState x = y.head<3>();
+  const DynamicsPartials p = ctx.partials(x);
+  const double u = phase_flow(ctx, phase, p, x);
+  const double m = x[kMass];
+  const double lh = y[3], lv = y[4];
+  Augmented dy;
+  dy.head<3>() = ascent_rate(x, {p.c, std::nan(""), p.D, p.g}, {u * p.c, u});
+  dy[3] = -lv * ((u * p.c_h - p.D_h) / m - p.g_h);
+  dy[4] = -lh + lv * p.D_v / m;
+  dy[5] = lv * (u * p.c - p.D) / (m * m);
+  return dy;
+}
+
+// State and costates over [t0, t1] (t1 < t0 integrates backwards) by the controlled
+// Dormand-Prince stepper at the solve's tolerances; `observe(y)` sees every accepted step.
+template <class Observe>
+Augmented integrate_costates(const Context& ctx, GoddardPhase phase, Augmented y, double t0,
+                             double t1, Observe&& observe) {
+  if (t1 == t0)
+    return y;
+  auto rhs = [&](const Augmented& z, Augmented& dz, double) { dz = augmented_rate(ctx, phase, z); };
+  boost::numeric::odeint::integrate_adaptive(
+      make_adjoint_controlled(ctx.settings.atol, ctx.settings.rtol), rhs, y, t0, t1,
+      1e-3 * (t1 - t0), [&](const Augmented& z, double) { observe(z); });
+  return y;
+}
+
+// The burn from the surface (the boost's end or the impulse) to burnout. The arc runs to
+// burnout unless its flow would exceed the bound first; then the arc ends earlier, at the time
+// t_e that maximises the apogee of "arc until t_e, full flow to burnout, coast" (the junction of
+// docs/goddard.md, "Bounded arcs": the switching function returns to 0 at burnout).
+void burn_along_surface(const Context& ctx, IndirectResult& r, AscentState& x, double& t,
+                        std::vector<IndirectSample>* samples) {
+  const double m_r = ctx.problem.m_r;
+  const double dt0 = 1e-6 * ctx.tau / ctx.settings.relaxation;
+  const Event burnt_out = [m_r](const AscentState& y, double) { return y[kMass] - m_r; };
+  const Event below_bound = [&ctx](const AscentState& y, double) {
+    const DynamicsPartials p = ctx.partials(y);
+    const SurfacePoint s = singular_surface(p, y[kVelocity], y[kMass]);
+    return ctx.u_max - singular_mass_flow(p, s, y[kVelocity], y[kMass], ctx.tau);
+  };
+  const AscentState x_1 = x;
+  const double t_1 = t;
+  if (!std::isfinite(ctx.u_max)) {  // unbounded: the arc runs to burnout
+    const PhaseEnd arc = run_phase(ctx, GoddardPhase::kArc, x_1, t_1, dt0, {burnt_out}, samples);
+    r.phases.push_back({GoddardPhase::kArc, t_1, arc.t, x_1, arc.x});
+    x = arc.x;
+    t = arc.t;
+    return;
+  }
+  const PhaseEnd arc =
+      run_phase(ctx, GoddardPhase::kArc, x_1, t_1, dt0, {burnt_out, below_bound}, nullptr);
+  // Arc until t_e, then full flow to burnout: the phases and the end state.
+  auto burn = [&](double t_e, std::vector<IndirectSample>* out, std::vector<IndirectPhase>* phases) {
+    if (t_e <= t_1) {  // no arc: full flow on to burnout
+      const PhaseEnd b = run_phase(ctx, GoddardPhase::kBoost, x_1, t_1, dt0, {burnt_out}, out);
+      if (phases)
+        phases->push_back({GoddardPhase::kBoost, t_1, b.t, x_1, b.x});
+      return b;
+    }
+    const Event until = [t_e](const AscentState&, double tt) { return t_e - tt; };
+    const PhaseEnd e = run_phase(ctx, GoddardPhase::kArc, x_1, t_1, dt0, {burnt_out, until}, out);
+    if (phases)
+      phases->push_back({GoddardPhase::kArc, t_1, e.t, x_1, e.x});
+    if (e.event == 0)
+      return e;
+    const PhaseEnd b = run_phase(ctx, GoddardPhase::kBoost, e.x, e.t, dt0, {burnt_out}, out);
+    if (phases)
+      phases->push_back({GoddardPhase::kBoost, e.t, b.t, e.x, b.x});
+    return b;
+  };
+  // The switching function at burnout after an arc exit at te (0 at the junction).
+  auto switching_at_burnout = [&](double te) {
+    const Event until = [te](const AscentState&, double tt) { return te - tt; };
+    const PhaseEnd exit = run_phase(ctx, GoddardPhase::kArc, x_1, t_1, dt0, {burnt_out, until},
+                                    nullptr);
+    const double t_r = exit.t + (exit.x[kMass] - m_r) / ctx.u_max;  // full flow: m linear in t
+    const Augmented y0 = with_arc_costates(ctx, exit.x);
+    const Augmented y = integrate_costates(ctx, GoddardPhase::kBoost, y0, exit.t, t_r,
+                                           [](const Augmented&) {});
+    return conditions_at(ctx, GoddardPhase::kBoost, y, scales_at(ctx, y0)).switching;
+  };
+  double t_e = 2.0 * arc.t + 1.0;  // no exit: the arc reaches burnout
+  if (arc.event == 1) {
+    const double f_lo = switching_at_burnout(t_1);
+    const double f_hi = switching_at_burnout(arc.t);
+    // No sign change: the switching function at burnout keeps one sign for every exit, so the
+    // exit is at an end: at once (full flow throughout) or where the bound is reached.
+    if (bracket_problem(t_1, arc.t, f_lo, f_hi)) {
+      t_e = f_hi < 0.0 ? t_1 : arc.t;
+    } else {
+      t_e = solve_bracketed(switching_at_burnout, t_1, arc.t, f_lo, f_hi).root();
+    }
+    r.arc_exit_time = t_e;
+  }
+  const PhaseEnd end = burn(t_e, samples, &r.phases);
+  x = end.x;
+  t = end.t;
+}
+
+// Thrust and mass flow of the arc's feedback law at x.
+std::pair<double, double> arc_flow_and_thrust(const Context& ctx, const AscentState& x) {
+  const DynamicsPartials p = ctx.partials(x);
+  const double u = ctx.arc_flow(p, x);
+  return {u, u * p.c};
+}
+
+bool is_arc(const IndirectPhase& p) {
+  return p.kind == GoddardPhase::kArc;
+}
+
+// Joins consecutive phases of one kind (a boost continued past a zero-length arc).
+void merge_phases(std::vector<IndirectPhase>& phases) {
+  std::vector<IndirectPhase> out;
+  for (const IndirectPhase& p : phases) {
+    if (!out.empty() && out.back().kind == p.kind) {
+      out.back().t_end = p.t_end;
+      out.back().x_end = p.x_end;
+    } else {
+      out.push_back(p);
+    }
+  }
+  phases = std::move(out);
+}
+
+}  // namespace
+
+IndirectResult solve_indirect(const DirectProblem& problem, const IndirectSettings& settings,
+                              std::vector<IndirectSample>* samples) {
+  check_problem(problem);
+  const Context ctx(problem, settings);
+  const double m_r = problem.m_r;
+  const double dt0 = 1e-6 * ctx.tau / settings.relaxation;
+  const Event burnt_out = [m_r](const AscentState& x, double) { return x[kMass] - m_r; };
+  const Event on_surface = [&ctx](const AscentState& x, double) { return ctx.surface(x).S; };
+  const Event apogee = [](const AscentState& x, double) { return x[kVelocity]; };
+
+  IndirectResult r;
+  AscentState x(problem.h_o, 0.0, problem.m_o);
+  double t = 0.0;
+  bool arc_next = true;
+  if (!problem.max_mass_flow) {
+    x = impulse(ctx, arc_next);
+    r.impulse_mass = problem.m_o - x[kMass];
+    r.phases.push_back({GoddardPhase::kImpulse, 0.0, 0.0, AscentState(problem.h_o, 0.0, problem.m_o), x});
+    if (samples) {
+      samples->push_back({GoddardPhase::kImpulse, 0.0, problem.h_o, 0.0, problem.m_o, 0.0, 0.0,
+                          r.impulse_mass});
+    }
+  } else {
+    const PhaseEnd boost =
+        run_phase(ctx, GoddardPhase::kBoost, x, 0.0, dt0, {on_surface, burnt_out}, samples);
+    r.phases.push_back({GoddardPhase::kBoost, 0.0, boost.t, x, boost.x});
+    x = boost.x;
+    t = boost.t;
+    arc_next = boost.event == 0;
+  }
+  if (arc_next) {
+    burn_along_surface(ctx, r, x, t, samples);
+    merge_phases(r.phases);
+  }
+  r.boost_end = r.phases.front().x_end;
+  r.boost_end_time = r.phases.front().t_end;
+  const auto first_arc = std::find_if(r.phases.begin(), r.phases.end(), is_arc);
+  r.has_arc = first_arc != r.phases.end();
+  if (r.has_arc) {
+    std::tie(r.arc_mass_flow_start, r.arc_thrust_start) =
+        arc_flow_and_thrust(ctx, first_arc->x_start);
+    const auto last_arc = std::find_if(r.phases.rbegin(), r.phases.rend(), is_arc);
+    std::tie(r.arc_mass_flow_end, r.arc_thrust_end) = arc_flow_and_thrust(ctx, last_arc->x_end);
+  }
+  x[kMass] = m_r;
+  r.flight.burn_time_s = t;
+  r.flight.burnout_velocity_m_s = x[kVelocity];
+  r.flight.burnout_altitude_m = x[kAltitude];
+  r.flight.propellant_kg = problem.m_o - m_r;
+  const PhaseEnd top = run_phase(ctx, GoddardPhase::kCoast, x, t, dt0, {apogee}, samples);
+  r.phases.push_back({GoddardPhase::kCoast, t, top.t, x, top.x});
+  r.flight.coast_time_s = top.t - t;
+  r.flight.apogee_m = top.x[kAltitude];
+  r.structure = structure_of(r.phases);
+  r.rhs_evaluations = ctx.evaluations;
+  r.checks = check_optimality(problem, r, settings);
+  return r;
+}
+
+}  // namespace apogee
+
+namespace apogee {
+namespace {
+
+// The extremes of the conditions over one phase, accumulated into `c`.
+void observe_phase(const Context& ctx, GoddardPhase phase, const Augmented& y, bool after_arc,
+                   const Scales& scale, OptimalityChecks& c) {
+  const Conditions k = conditions_at(ctx, phase, y, scale);
+  c.max_hamiltonian = std::max(c.max_hamiltonian, std::abs(k.hamiltonian));
+  if (phase == GoddardPhase::kArc) {
+    const AscentState x = y.head<3>();
+    const DynamicsPartials p = ctx.partials(x);
+    const SurfacePoint s = singular_surface(p, x[kVelocity], x[kMass]);
+    c.max_arc_switching = std::max(c.max_arc_switching, std::abs(k.switching));
+    c.max_surface_residual = std::max(c.max_surface_residual, std::abs(s.S) / (x[kMass] * p.g));
+    c.min_legendre_clebsch =
+        std::min(c.min_legendre_clebsch, -(s.S_v * p.c / x[kMass] - s.S_m) / p.g);
+  } else if (phase == GoddardPhase::kBoost) {
+    c.min_boost_switching = std::min(c.min_boost_switching, k.switching);
+  } else if (phase == GoddardPhase::kCoast && after_arc) {
+    c.max_coast_switching = std::max(c.max_coast_switching, k.switching);
+  }
+}
+
+// The first condition that fails, in words, or nothing.
+std::string first_failure(const OptimalityChecks& c, bool has_arc, double tol) {
+  if (c.max_surface_residual > tol)
+    return fmt::format("surface residual {:.3g} on the singular arc", c.max_surface_residual);
+  if (has_arc && !(c.min_legendre_clebsch > 0.0))
+    return fmt::format("generalized Legendre-Clebsch condition fails ({:.3g})",
+                       c.min_legendre_clebsch);
+  if (c.max_arc_switching > tol)
+    return fmt::format("switching function {:.3g} on the singular arc", c.max_arc_switching);
+  if (c.min_boost_switching < -tol)
+    return fmt::format("switching function {:.3g} < 0 at full thrust", c.min_boost_switching);
+  if (c.max_coast_switching > tol)
+    return fmt::format("switching function {:.3g} > 0 on the coast", c.max_coast_switching);
+  if (c.max_hamiltonian > tol)
+    return fmt::format("Hamiltonian {:.3g}, not 0", c.max_hamiltonian);
+  if (c.apogee_costate > tol)
+    return fmt::format("costate lambda_v {:.3g} at the apogee, not 0", c.apogee_costate);
+  return {};
+}
+
+// Without an arc (full flow or an impulse, then the coast): the costates from the apogee
+// (lambda_h = 1, lambda_v = 0) backwards; at burnout lambda_m makes the switching function 0
+// (H continuous); it must be <= 0 on the coast and >= 0 at full flow.
+void check_without_arc(const Context& ctx, const IndirectResult& result, OptimalityChecks& c) {
+  const IndirectPhase& coast = result.phases.back();
+  Augmented y;
+  y << coast.x_end, 1.0, 0.0, 0.0;
+  const double c_r = ctx.problem.dynamics.exhaust_velocity(coast.x_start[kAltitude]);
+  // The scales at burnout: lambda_v c / m and lambda_h v there (from a first pass).
+  Augmented at_burnout = integrate_costates(ctx, GoddardPhase::kCoast, y, coast.t_end,
+                                            coast.t_start, [](const Augmented&) {});
+  const Scales scale{std::abs(at_burnout[4]) * c_r / ctx.problem.m_r,
+                     at_burnout[3] * coast.x_start[kVelocity]};
+  const double lambda_m_shift = at_burnout[4] * c_r / ctx.problem.m_r - at_burnout[5];
+  y[5] = lambda_m_shift;  // lambda_m' does not involve lambda_m: a constant shift
+  at_burnout = integrate_costates(ctx, GoddardPhase::kCoast, y, coast.t_end, coast.t_start,
+                                  [&](const Augmented& z) {
+                                    observe_phase(ctx, GoddardPhase::kCoast, z, true, scale, c);
+                                  });
+  for (auto ph = result.phases.rbegin() + 1; ph != result.phases.rend(); ++ph) {
+    if (ph->kind == GoddardPhase::kBoost) {
+      at_burnout.head<3>() = ph->x_end;
+      integrate_costates(ctx, ph->kind, at_burnout, ph->t_end, ph->t_start,
+                         [&](const Augmented& z) { observe_phase(ctx, ph->kind, z, false, scale, c); });
+    }
+  }
+}
+
+}  // namespace
+
+OptimalityChecks check_optimality(const DirectProblem& problem, const IndirectResult& result,
+                                  const IndirectSettings& settings) {
+  const Context ctx(problem, settings);
+  OptimalityChecks c;
+  c.min_legendre_clebsch = result.has_arc ? kInf : 0.0;
+  const auto first_arc = std::find_if(result.phases.begin(), result.phases.end(),
+                                      [](const IndirectPhase& p) { return p.kind == GoddardPhase::kArc; });
+  if (first_arc == result.phases.end()) {
+    check_without_arc(ctx, result, c);
+    c.failure = first_failure(c, result.has_arc, settings.condition_tolerance);
+    c.satisfied = c.failure.empty();
+    return c;
+  }
+  const Augmented at_arc = with_arc_costates(ctx, first_arc->x_start);
+  const Scales scale = scales_at(ctx, at_arc);
+  // Backwards through the boost before the arc (bounded thrust).
+  for (auto ph = std::make_reverse_iterator(first_arc); ph != result.phases.rend(); ++ph) {
+    if (ph->kind == GoddardPhase::kBoost && ph->t_end > ph->t_start) {
+      integrate_costates(ctx, ph->kind, at_arc, ph->t_end, ph->t_start, [&](const Augmented& y) {
+        observe_phase(ctx, ph->kind, y, false, scale, c);
+      });
+    }
+  }
+  // Forwards from the arc's start, the state reset to the solution's at each phase start.
+  Augmented y = at_arc;
+  double lambda_v_burnout = 0.0;
+  for (auto ph = first_arc; ph != result.phases.end(); ++ph) {
+    y.head<3>() = ph->x_start;
+    if (ph->kind == GoddardPhase::kCoast)
+      lambda_v_burnout = std::abs(y[4]);
+    observe_phase(ctx, ph->kind, y, true, scale, c);
+    y = integrate_costates(ctx, ph->kind, y, ph->t_start, ph->t_end, [&](const Augmented& z) {
+      observe_phase(ctx, ph->kind, z, true, scale, c);
+    });
+  }
+  c.apogee_costate = lambda_v_burnout > 0.0 ? std::abs(y[4]) / lambda_v_burnout : 0.0;
+  c.failure = first_failure(c, result.has_arc, settings.condition_tolerance);
+  c.satisfied = c.failure.empty();
+  return c;
+}
+
+}  // namespace apogee
