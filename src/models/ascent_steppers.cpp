@@ -7,8 +7,8 @@ namespace apogee {
 // -W(maybe-)uninitialized (a pragma does not reach it: the copy is inlined from Eigen's header).
 // So the stepper is built here, out of line, in the one file compiled without those warnings
 // (CMakeLists.txt).
-AscentDenseDopri5 make_ascent_dense_output(double atol, double rtol) {
-  return boost::numeric::odeint::make_dense_output(atol, rtol, AscentDopri5());
+AscentDenseDopri5 make_ascent_dense_output(double atol, double rtol, double max_dt) {
+  return boost::numeric::odeint::make_dense_output(atol, rtol, max_dt, AscentDopri5());
 }
 
 AscentControlledDopri5 make_ascent_controlled(double atol, double rtol) {

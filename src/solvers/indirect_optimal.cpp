@@ -157,7 +157,11 @@ PhaseEnd run_phase(const Context& ctx, GoddardPhase phase, const AscentState& x0
   auto rhs = [&](const AscentState& x, AscentState& dxdt, double) {
     dxdt = phase_rate(ctx, phase, x);
   };
-  auto stepper = make_ascent_dense_output(ctx.settings.atol, ctx.settings.rtol);
+  const double max_dt =
+      phase == GoddardPhase::kCoast
+          ? coast_max_step(x0[kVelocity], ctx.problem.dynamics.gravity(x0[kAltitude]))
+          : 0.0;
+  auto stepper = make_ascent_dense_output(ctx.settings.atol, ctx.settings.rtol, max_dt);
   stepper.initialize(x0, t0, dt0);
   record(ctx, samples, phase, t0, x0);
   std::vector<bool> armed;

@@ -18,9 +18,17 @@ using AscentDopri5 =
     boost::numeric::odeint::runge_kutta_dopri5<AscentState, double, AscentState, double,
                                                boost::numeric::odeint::vector_space_algebra>;
 
-//! The controlled, dense-output Dormand-Prince stepper at the tolerances atol and rtol.
+//! The controlled, dense-output Dormand-Prince stepper at the tolerances atol and rtol, its steps
+//! at most max_dt long (0: unlimited). A coast needs the limit: far past the apogee a trial step
+//! can reach altitudes where exp(-h / H) overflows, and a non-finite error estimate does not
+//! reject the step.
 using AscentDenseDopri5 = boost::numeric::odeint::result_of::make_dense_output<AscentDopri5>::type;
-AscentDenseDopri5 make_ascent_dense_output(double atol, double rtol);
+AscentDenseDopri5 make_ascent_dense_output(double atol, double rtol, double max_dt = 0.0);
+
+//! The longest coast step: a tenth of the time to the apogee in vacuum, v / g (s).
+inline double coast_max_step(double v_m_s, double g_m_s2) {
+  return 0.1 * v_m_s / g_m_s2;
+}
 //! The controlled Dormand-Prince stepper (no dense output) at the tolerances atol and rtol.
 using AscentControlledDopri5 =
     boost::numeric::odeint::result_of::make_controlled<AscentDopri5>::type;
