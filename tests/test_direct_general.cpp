@@ -16,7 +16,7 @@ namespace {
 
 TEST(DirectGeneral, Us1976OptimumBeatsTheSimpleStrategies) {
   const Spec spec = Spec::from_file(std::string(APOGEE_SOURCE_DIR) + "/configs/us1976.json",
-                                    {"vehicle.mass_ratio=4"});
+                                    {"vehicle.mass_ratio=4", "solver.optimal_method=direct"});
   const CaseSpec c = spec.at(0).spec;
   const CaseResult g = solve_case(c);
   ASSERT_TRUE(g.optimal && g.optimal->direct);

@@ -8,6 +8,7 @@
 
 #include "apogee/case/general_optimum.hpp"
 #include "apogee/core/error.hpp"
+#include "apogee/models/liftoff.hpp"
 #include "apogee/solvers/adaptive_flight.hpp"
 #include "paper_case.hpp"
 
@@ -70,6 +71,17 @@ std::string tolerance_text(double x) {
   return t;
 }
 
+// meta.solver.optimal of the indirect method.
+constexpr const char* kIndirectMethodText =
+    "Goddard problem from the necessary conditions (docs/goddard.md, \"General models\"): an "
+    "impulse, or full thrust when engine.max_thrust_to_weight bounds it, onto the singular "
+    "surface S(h, v, m) = 0, the singular arc with the mass flow that holds dS/dt = 0, full "
+    "thrust from where the bound cuts the arc short (the exit at which the switching function "
+    "returns to 0 at burnout) to burnout, then the coast; Boost.Odeint runge_kutta_dopri5 at "
+    "solver.rtol and solver.atol_m, switches by TOMS 748 on the dense output; the conditions "
+    "checked along the costates (optimal.conditions); the direct method when they fail "
+    "(optimal.indirect_failure)";
+
 // meta.solver.optimal: the direct method and the settings it runs with.
 std::string direct_method_text(const DirectSettings& s) {
   return fmt::format(
@@ -84,6 +96,19 @@ std::string direct_method_text(const DirectSettings& s) {
 }
 
 }  // namespace
+
+std::string optimal_method_text(OptimalMethod method, const std::string& exact) {
+  const std::string direct = direct_method_text(general_direct_settings());
+  switch (method) {
+    case OptimalMethod::kDirect:
+      return direct;
+    case OptimalMethod::kBoth:
+      return exact + "; checked by the " + direct + " (optimal.direct_check)";
+    case OptimalMethod::kIndirect:
+      break;
+  }
+  return exact;
+}
 
 GeneralCaseSolver::GeneralCaseSolver(const CaseSpec& spec)
     : spec_(spec), model_(flight_model(spec)) {}
@@ -107,11 +132,68 @@ CaseResult GeneralCaseSolver::optimize(const SearchBounds& bounds,
 
 OptimalProgram GeneralCaseSolver::optimal_program() const {
   OptimalProgram o;
-  o.direct = optimize_general_direct(model_, spec_);
-  o.trajectory = o.direct->trajectory();
-  o.apogee_error_estimate_m = o.direct->apogee_error_estimate_m;
   o.dry_mass_kg = model_.m_r;
+  const OptimalMethod method = spec_.models.optimal_method;
+  if (method != OptimalMethod::kDirect) {
+    try {
+      GeneralIndirectOptimum ind = optimize_general_indirect(model_, spec_);
+      if (ind.result.checks.satisfied) {
+        o.indirect = std::move(ind);
+      } else {
+        o.fallback_reason = "the necessary conditions do not hold: " + ind.result.checks.failure;
+      }
+    } catch (const LiftoffError&) {
+      throw;  // the direct method would fail the same way
+    } catch (const PhysicsError& e) {
+      o.fallback_reason = std::string("the indirect solve failed: ") + e.what();
+    }
+  }
+  if (method != OptimalMethod::kIndirect || !o.indirect)
+    attach_direct(o, model_, spec_);
+  if (o.indirect) {
+    o.method = "indirect";
+    o.trajectory = o.indirect->trajectory();
+    o.apogee_error_estimate_m = o.indirect->apogee_error_estimate_m;
+  } else {
+    o.method = "direct";
+    o.trajectory = o.direct->trajectory();
+    o.apogee_error_estimate_m = o.direct->apogee_error_estimate_m;
+  }
   return o;
+}
+
+void optimal_series(const OptimalProgram& o, const FlightModel& model, const CaseSpec& spec,
+                    Simulation& sim) {
+  TimeSeries& out = sim.series;
+  TimeSeries::Extra impulse{"impulse_propellant_kg", {}};
+  if (o.indirect) {
+    // The accepted steps of the indirect solve, its events included.
+    sim.summaries.emplace_back("indirect", o.trajectory);
+    std::vector<IndirectSample> samples;
+    IndirectSettings settings = indirect_settings(spec);
+    settings.arc_exit_time = o.indirect->result.arc_exit_time;
+    settings.check = false;
+    solve_indirect(general_direct_problem(model, spec), settings, &samples);
+    for (const IndirectSample& s : samples) {
+      out.push(to_string(s.phase), s.t, s.m, s.mass_flow, s.thrust, s.v, s.h);
+      impulse.values.push_back(s.impulse_mass);
+    }
+  } else {
+    // The direct method's RK4 steps (the coast is integrated in v).
+    sim.summaries.emplace_back("direct", o.trajectory);
+    std::vector<GoddardSample> samples;
+    fly_program(general_direct_problem(model, spec), o.direct->result.program,
+                o.direct->settings, &samples);
+    for (const GoddardSample& s : samples) {
+      out.push(to_string(s.phase), s.t, s.m, s.mass_flow, s.thrust, s.v, s.h);
+      impulse.values.push_back(s.impulse_mass);
+    }
+  }
+  out.extras = {std::move(impulse)};
+}
+
+void attach_direct(OptimalProgram& o, const FlightModel& model, const CaseSpec& spec) {
+  o.direct = optimize_general_direct(model, spec);
 }
 
 Simulation GeneralCaseSolver::simulate(
@@ -120,18 +202,8 @@ Simulation GeneralCaseSolver::simulate(
   Simulation sim;
   TimeSeries& out = sim.series;
   if (strategy == Strategy::kOptimal) {
-    // The direct method's RK4 steps are the series (the coast is integrated in v).
     sim.optimal = optimal_program();
-    sim.summaries.emplace_back("direct", sim.optimal->trajectory);
-    std::vector<GoddardSample> samples;
-    fly_program(general_direct_problem(model_, spec_), sim.optimal->direct->result.program,
-                sim.optimal->direct->settings, &samples);
-    TimeSeries::Extra impulse{"impulse_propellant_kg", {}};
-    for (const GoddardSample& s : samples) {
-      out.push(to_string(s.phase), s.t, s.m, s.mass_flow, s.thrust, s.v, s.h);
-      impulse.values.push_back(s.impulse_mass);
-    }
-    out.extras = {std::move(impulse)};
+    optimal_series(*sim.optimal, model_, spec_, sim);
   } else {
     const BurnProgram program = program_of(strategy);
     const double x = decision ? *decision : optimize_general(model_, program, spec_).search.x;
@@ -223,7 +295,7 @@ SolverDescription GeneralCaseSolver::describe() const {
       {"events", "TOMS 748 (Boost.Math) on the dense-output interpolant"},
       {"root_finder", kNotApplicable},
       {"implicit_scheme", kNotApplicable},
-      {"optimal", direct_method_text(general_direct_settings())},
+      {"optimal", optimal_method_text(spec_.models.optimal_method, kIndirectMethodText)},
   };
   d.assumptions = general_model_assumptions(model_);
   d.models = model_.description();

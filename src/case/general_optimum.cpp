@@ -102,6 +102,42 @@ Trajectory GeneralDirectOptimum::trajectory() const {
   return t;
 }
 
+Trajectory GeneralIndirectOptimum::trajectory() const {
+  const DirectFlight& f = result.flight;
+  Trajectory t;
+  t.burn_time_s = f.burn_time_s;
+  t.burnout_velocity_m_s = f.burnout_velocity_m_s;
+  t.burnout_altitude_m = f.burnout_altitude_m;
+  t.coast_altitude_m = f.apogee_m - f.burnout_altitude_m;
+  t.coast_time_s = f.coast_time_s;
+  t.apogee_m = f.apogee_m;
+  return t;
+}
+
+IndirectSettings indirect_settings(const CaseSpec& spec) {
+  IndirectSettings s;
+  s.rtol = spec.models.rtol;
+  s.atol = spec.models.atol;
+  return s;
+}
+
+GeneralIndirectOptimum optimize_general_indirect(const FlightModel& model, const CaseSpec& spec) {
+  GeneralIndirectOptimum o;
+  o.max_thrust = spec.max_thrust_N();
+  const DirectProblem problem = general_direct_problem(model, spec);
+  o.max_mass_flow = problem.max_mass_flow;
+  const IndirectSettings settings = indirect_settings(spec);
+  o.result = solve_indirect(problem, settings);
+  // The same program (arc exit held) flown at tolerances / 100, without the checks.
+  IndirectSettings fine = settings;
+  fine.rtol = std::max(settings.rtol / 100.0, 1e-15);
+  fine.atol = settings.atol / 100.0;
+  fine.arc_exit_time = o.result.arc_exit_time;
+  fine.check = false;
+  o.apogee_error_estimate_m = o.result.flight.apogee_m - solve_indirect(problem, fine).flight.apogee_m;
+  return o;
+}
+
 AscentDynamics flight_dynamics(const FlightModel& model) {
   const auto m = std::make_shared<const FlightModel>(model);
   const double h_lo = model.atmosphere->min_altitude_m();

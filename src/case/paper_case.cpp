@@ -112,11 +112,23 @@ CaseResult PaperCaseSolver::optimize(const SearchBounds& bounds,
   return r;
 }
 
+// The semi-analytic optimum is the indirect solution in closed form; solver.optimal_method
+// "direct" replaces it by the direct method, "both" adds the direct method as a check.
 OptimalProgram PaperCaseSolver::optimal_program() const {
   OptimalProgram o;
-  o.semi_analytic = solve_goddard(model_, spec_.max_thrust_N());
-  o.trajectory = o.semi_analytic->trajectory;
   o.dry_mass_kg = model_.m_r;
+  const OptimalMethod method = spec_.models.optimal_method;
+  if (method != OptimalMethod::kIndirect)
+    attach_direct(o, flight_model(spec_), spec_);
+  if (method == OptimalMethod::kDirect) {
+    o.method = "direct";
+    o.trajectory = o.direct->trajectory();
+    o.apogee_error_estimate_m = o.direct->apogee_error_estimate_m;
+    return o;
+  }
+  o.semi_analytic = solve_goddard(model_, spec_.max_thrust_N());
+  o.method = "semi_analytic";
+  o.trajectory = o.semi_analytic->trajectory;
   return o;
 }
 
@@ -199,6 +211,12 @@ Simulation PaperCaseSolver::simulate_burn(Strategy strategy, std::optional<doubl
 Simulation PaperCaseSolver::simulate_optimal(int coast_points) const {
   Simulation sim;
   sim.optimal = optimal_program();
+  if (!sim.optimal->semi_analytic) {  // solver.optimal_method "direct"
+    const FlightModel flight = flight_model(spec_);
+    optimal_series(*sim.optimal, flight, spec_, sim);
+    fill_derived_columns(flight, sim.series);
+    return sim;
+  }
   const GoddardResult& g = *sim.optimal->semi_analytic;
   sim.summaries.emplace_back("semi_analytic", g.trajectory);
   TimeSeries& out = sim.series;
@@ -270,9 +288,11 @@ SolverDescription PaperCaseSolver::describe() const {
       {"implicit_scheme", "Eq. 17, N = solver.intervals equal steps"},
       {"quadrature", "composite Simpson, P = solver.simpson_panels panels"},
       {"optimal",
-       "Goddard problem, semi-analytic (docs/goddard.md): impulse or full thrust onto the "
-       "singular arc m g = K v^2 (1 + v/v_j), the arc in closed form, coast Eqs. 14-16; thrust "
-       "bound engine.max_thrust_to_weight (unbounded when absent)"},
+       optimal_method_text(
+           spec_.models.optimal_method,
+           "Goddard problem, semi-analytic (docs/goddard.md): impulse or full thrust onto the "
+           "singular arc m g = K v^2 (1 + v/v_j), the arc in closed form, coast Eqs. 14-16; "
+           "thrust bound engine.max_thrust_to_weight (unbounded when absent)")},
   };
   d.assumptions = model_assumptions();
   return d;

@@ -48,6 +48,18 @@ class GeneralCaseSolver final : public CaseSolver {
   FlightModel model_;
 };
 
+//! Runs the direct method on the case's flight model into o.direct (a check of the optimum
+//! found, or the result). @throw PhysicsError as solve_direct.
+void attach_direct(OptimalProgram& o, const FlightModel& model, const CaseSpec& spec);
+
+//! meta.solver.optimal for a method: `exact` (the indirect method's text), the direct method's,
+//! or both.
+std::string optimal_method_text(OptimalMethod method, const std::string& exact);
+
+//! The series and summary of a general (indirect or direct) optimal program into `sim`.
+void optimal_series(const OptimalProgram& o, const FlightModel& model, const CaseSpec& spec,
+                    Simulation& sim);
+
 //! @throw PhysicsError unless every constant of the model is finite and m_o > m_r, v_j > 0
 //! (extreme but legal specs can overflow, e.g. a diameter of 1e200 m).
 void check_model(const PaperModel& model);

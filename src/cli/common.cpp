@@ -28,12 +28,22 @@ void add_spec_options(CLI::App& app, SpecOptions& o) {
                              "solver.intervals=N; default {} as in the paper)",
                              SolverSettings{}.intervals))
       ->type_name("N");
+  app.add_option("--optimal-method", o.optimal_method,
+                 "How the optimal program is found (same as --set solver.optimal_method=M): "
+                 "indirect (default: the necessary conditions, the direct method where they "
+                 "fail), direct (the 12-segment direct method) or both (the direct method as a "
+                 "check, optimal.direct_check)")
+      ->check(CLI::IsMember({"indirect", "direct", "both"}))
+      ->type_name("METHOD");
 }
 
 Spec load_spec(const SpecOptions& o) {
   std::vector<std::string> sets = o.sets;
   if (o.intervals) {
     sets.push_back(fmt::format("solver.intervals={}", *o.intervals));
+  }
+  if (!o.optimal_method.empty()) {
+    sets.push_back("solver.optimal_method=" + o.optimal_method);
   }
   return o.path.empty() ? Spec::paper_default(sets, o.unsets)
                         : Spec::from_file(o.path, sets, o.unsets);

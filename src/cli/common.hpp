@@ -18,6 +18,7 @@ struct SpecOptions {
   std::vector<std::string> sets;    //!< --set PATH=VALUE
   std::vector<std::string> unsets;  //!< --unset PATH, applied before the --set overrides
   std::optional<int> intervals;     //!< --intervals N, shorthand for --set solver.intervals=N
+  std::string optimal_method;       //!< --optimal-method M: --set solver.optimal_method=M
 };
 
 void add_spec_options(CLI::App& app, SpecOptions& options);

@@ -167,6 +167,7 @@ namespace {
 
 ordered_json semi_analytic_json(const GoddardResult& g, double dry_mass_kg) {
   ordered_json j;
+  j["method"] = "semi_analytic";
   j["structure"] = structure_id(g.structure);
   j["max_thrust_N"] = g.max_thrust ? ordered_json(*g.max_thrust) : ordered_json(nullptr);
   j["boost_end_time_s"] = g.boost_end.t;
@@ -187,8 +188,8 @@ ordered_json semi_analytic_json(const GoddardResult& g, double dry_mass_kg) {
 ordered_json direct_json(const GeneralDirectOptimum& o) {
   const DirectResult& d = o.result;
   ordered_json j;
-  j["structure"] = "direct_segments";
   j["method"] = "direct";
+  j["structure"] = "direct_segments";
   j["segments"] = o.settings.segments;
   j["max_thrust_N"] = o.max_thrust ? ordered_json(*o.max_thrust) : ordered_json(nullptr);
   j["max_mass_flow_kg_s"] =
@@ -207,6 +208,54 @@ ordered_json direct_json(const GeneralDirectOptimum& o) {
     flows.push_back(s.mass_flow_kg_s);
   }
   j["program"] = {{"duration_s", durations}, {"mass_flow_kg_s", flows}};
+  return j;
+}
+
+ordered_json optional_number(const std::optional<double>& x) {
+  return x ? ordered_json(*x) : ordered_json(nullptr);
+}
+
+ordered_json conditions_json(const OptimalityChecks& c) {
+  return {{"satisfied", c.satisfied},
+          {"failure", c.failure.empty() ? ordered_json(nullptr) : ordered_json(c.failure)},
+          {"surface_residual_max", c.max_surface_residual},
+          {"legendre_clebsch_min", c.min_legendre_clebsch},
+          {"arc_switching_max", c.max_arc_switching},
+          {"full_thrust_switching_min", c.min_boost_switching},
+          {"coast_switching_max", c.max_coast_switching},
+          {"hamiltonian_max", c.max_hamiltonian},
+          {"apogee_costate", c.apogee_costate}};
+}
+
+ordered_json indirect_json(const GeneralIndirectOptimum& o) {
+  const IndirectResult& r = o.result;
+  ordered_json j;
+  j["method"] = "indirect";
+  j["structure"] = r.structure;
+  j["max_thrust_N"] = optional_number(o.max_thrust);
+  j["max_mass_flow_kg_s"] = optional_number(o.max_mass_flow);
+  j["boost_end_time_s"] = r.boost_end_time;
+  j["boost_end_velocity_m_s"] = r.boost_end[kVelocity];
+  j["boost_end_mass_kg"] = r.boost_end[kMass];
+  j["boost_end_altitude_m"] = r.boost_end[kAltitude];
+  j["impulse_propellant_kg"] = r.impulse_mass;
+  put_trajectory(j, o.trajectory());
+  j["apogee_error_estimate_m"] = o.apogee_error_estimate_m;
+  j["singular_arc"] = r.has_arc;
+  if (r.has_arc) {
+    j["arc_thrust_start_N"] = r.arc_thrust_start;
+    j["arc_thrust_end_N"] = r.arc_thrust_end;
+    j["arc_exit_time_s"] = optional_number(r.arc_exit_time);
+  }
+  ordered_json phases = ordered_json::array();
+  for (const IndirectPhase& p : r.phases) {
+    phases.push_back({{"phase", p.kind == GoddardPhase::kBoost ? "full_thrust" : to_string(p.kind)},
+                      {"start_time_s", p.t_start},
+                      {"end_time_s", p.t_end},
+                      {"propellant_kg", p.x_start[kMass] - p.x_end[kMass]}});
+  }
+  j["phases"] = phases;
+  j["conditions"] = conditions_json(r.checks);
   return j;
 }
 
@@ -279,9 +328,23 @@ ordered_json constant_mdot_json(const StrategyOptimum& f, double thrust_to_weigh
 
 }  // namespace
 
+// The method that gives the result, then the direct method as a check of it, or the reason
+// the direct method stands in for the indirect one.
 ordered_json optimal_json(const OptimalProgram& o) {
-  return o.semi_analytic ? semi_analytic_json(*o.semi_analytic, o.dry_mass_kg)
-                         : direct_json(*o.direct);
+  ordered_json j = o.method == "semi_analytic" ? semi_analytic_json(*o.semi_analytic, o.dry_mass_kg)
+                   : o.method == "indirect"    ? indirect_json(*o.indirect)
+                                               : direct_json(*o.direct);
+  if (o.method != "direct" && o.direct) {
+    const double direct_apogee = o.direct->result.flight.apogee_m;
+    j["direct_check"] = {{"segments", o.direct->settings.segments},
+                         {"apogee_m", direct_apogee},
+                         {"apogee_error_estimate_m", o.direct->apogee_error_estimate_m},
+                         {"gap_m", o.trajectory.apogee_m - direct_apogee},
+                         {"gap_relative", (o.trajectory.apogee_m - direct_apogee) / o.trajectory.apogee_m}};
+  }
+  if (o.fallback_reason)
+    j["indirect_failure"] = *o.fallback_reason;
+  return j;
 }
 
 ordered_json optimum_json(const Case& c, const CaseResult& r) {
@@ -390,7 +453,10 @@ CsvTail optimal_tail(const OptimalProgram& o) {
   CsvTail t;
   if (o.apogee_error_estimate_m)
     t.error = format_number(*o.apogee_error_estimate_m);
-  if (o.direct) {
+  if (o.method == "indirect") {
+    t.evaluations = fmt::format("{}", o.indirect->result.rhs_evaluations);
+    t.status = "necessary conditions hold";
+  } else if (o.method == "direct") {
     t.evaluations = fmt::format("{}", o.direct->result.evaluations);
     t.status = csv_field(o.direct->result.status);
   }

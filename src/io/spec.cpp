@@ -118,7 +118,10 @@ struct TextLeafDef {
 };
 const TextLeafDef kAtmosphereModel{"atmosphere", "model", {"constant", "exponential", "us1976"}};
 const TextLeafDef kGravityModel{"gravity", "model", {"constant", "inverse_square"}};
-const TextLeafDef* const kTextLeaves[] = {&kAtmosphereModel, &kGravityModel};
+// How the optimal program is found (README "The optimal program"): the necessary conditions,
+// the direct method, or both (the direct one as a check).
+const TextLeafDef kOptimalMethod{"solver", "optimal_method", {"indirect", "direct", "both"}};
+const TextLeafDef* const kTextLeaves[] = {&kAtmosphereModel, &kGravityModel, &kOptimalMethod};
 
 const char* const kSections[] = {"vehicle", "engine", "atmosphere", "gravity", "solver"};
 // Top-level keys that are not numeric leaves.
@@ -601,7 +604,8 @@ std::string model_name(const Reader& r, const TextLeafDef& d) {
   if (std::find(d.choices.begin(), d.choices.end(), name) == d.choices.end()) {
     const std::string near = closest_name(name, d.choices);
     throw SpecError(r.source_of(at), at, show(*v),
-                    fmt::format("unknown {} model{} (valid: {})", d.section,
+                    fmt::format("unknown {} {}{} (valid: {})", d.section,
+                                d.key == std::string("model") ? "model" : d.key,
                                 near.empty() ? "" : fmt::format("; did you mean \"{}\"?", near),
                                 joined(d.choices)));
   }
@@ -612,6 +616,8 @@ Shape read_shape(const Reader& r) {
   Shape s;
   s.atmosphere_model = model_name(r, kAtmosphereModel);
   s.gravity_model = model_name(r, kGravityModel);
+  s.optimal_method = model_name(r, kOptimalMethod);
+  s.optimal_method_given = r.present("solver.optimal_method");
   s.us1976 = s.atmosphere_model == "us1976";
   s.exponential = s.atmosphere_model == "exponential";
   s.gravity_section = r.present("gravity");
@@ -708,6 +714,9 @@ ordered_json resolved_document(const std::vector<Spec::Leaf>& leaves, const Read
   if (shape.gravity_section) {
     resolved["gravity"]["model"] = shape.gravity_model;
   }
+  if (shape.optimal_method_given || !shape.paper) {
+    resolved["solver"]["optimal_method"] = shape.optimal_method;
+  }
   if (shape.cd_table) {
     resolved["vehicle"]["drag_coefficient"] = {{"mach", models.cd_mach}, {"cd", models.cd_table}};
   }
@@ -792,6 +801,9 @@ Spec Spec::build(ordered_json doc, const std::string& source,
                                                 : AtmosphereModel::kConstant;
   spec.models_.gravity =
       shape.inverse_square ? GravityModel::kInverseSquare : GravityModel::kConstant;
+  spec.models_.optimal_method = shape.optimal_method == "direct" ? OptimalMethod::kDirect
+                                : shape.optimal_method == "both" ? OptimalMethod::kBoth
+                                                                 : OptimalMethod::kIndirect;
   spec.resolved_ = resolved_document(spec.leaves_, r, shape, spec.models_);
   spec.check_cases();
   return spec;

@@ -41,6 +41,8 @@ struct Reader {
 struct Shape {
   std::string atmosphere_model;  //!< "constant", "exponential" or "us1976"
   std::string gravity_model;     //!< "constant" or "inverse_square"
+  std::string optimal_method;    //!< solver.optimal_method: "indirect", "direct" or "both"
+  bool optimal_method_given = false;
   bool us1976 = false;
   bool exponential = false;
   bool gravity_section = false;  //!< a "gravity" section (instead of "gravity_m_s2")

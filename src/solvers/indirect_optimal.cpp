@@ -355,7 +355,10 @@ void burn_along_surface(const Context& ctx, IndirectResult& r, AscentState& x, d
     return conditions_at(ctx, GoddardPhase::kBoost, y, scales_at(ctx, y0)).switching;
   };
   double t_e = 2.0 * arc.t + 1.0;  // no exit: the arc reaches burnout
-  if (arc.event == 1) {
+  if (ctx.settings.arc_exit_time) {
+    t_e = *ctx.settings.arc_exit_time;
+    r.arc_exit_time = t_e;
+  } else if (arc.event == 1) {
     const double f_lo = switching_at_burnout(t_1);
     const double f_hi = switching_at_burnout(arc.t);
     // No sign change: the switching function at burnout keeps one sign for every exit, so the
@@ -452,9 +455,12 @@ IndirectResult solve_indirect(const DirectProblem& problem, const IndirectSettin
   r.phases.push_back({GoddardPhase::kCoast, t, top.t, x, top.x});
   r.flight.coast_time_s = top.t - t;
   r.flight.apogee_m = top.x[kAltitude];
+  if (samples)
+    samples->back().v = 0.0;  // the event: v(t_a) = 0
   r.structure = structure_of(r.phases);
   r.rhs_evaluations = ctx.evaluations;
-  r.checks = check_optimality(problem, r, settings);
+  if (settings.check)
+    r.checks = check_optimality(problem, r, settings);
   return r;
 }
 

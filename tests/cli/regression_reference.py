@@ -109,11 +109,20 @@ def optimum_beats(case, name, p, strategies=("constant_q", "constant_mdot")):
 
 
 def program_propellant(case, p):
-    prog = p["optimal"]["program"]
-    burnt = sum(d * q for d, q in zip(prog["duration_s"], prog["mass_flow_kg_s"]))
+    o = p["optimal"]
     prop = p["derived"]["propellant_mass_kg"]
-    # The transcription spends exactly the propellant by construction (round-off only).
-    check(f"{case} case {p['case']}: sum(duration x mass flow) of the program vs propellant",
+    if o["method"] == "direct":
+        prog = o["program"]
+        burnt = sum(d * q for d, q in zip(prog["duration_s"], prog["mass_flow_kg_s"]))
+        # The transcription spends exactly the propellant by construction (round-off only).
+        check(f"{case} case {p['case']}: sum(duration x mass flow) of the program vs propellant",
+              burnt, prop, 1e-9 * prop)
+        return
+    # The indirect solution: each phase's propellant is the mass it starts with minus the mass
+    # it ends with; burnout is located at m = m_r by TOMS 748 (50 bits) on an interpolant of
+    # rtol 1e-10, so 1e-9 of the propellant covers it.
+    burnt = sum(ph["propellant_kg"] for ph in o["phases"])
+    check(f"{case} case {p['case']}: propellant of the optimal program's phases vs propellant",
           burnt, prop, 1e-9 * prop)
 
 
@@ -170,6 +179,8 @@ def fly(model, m_o, m_r, strategy, n):
             return [dt_dm, y[2] * dt_dm, (k * q * q - k * y[2] * abs(y[2])) / m * dt_dm]
 
         t_r, h_r, v_r = rk4(rhs, [0.0, 0.0, 0.0], m_o, m_r, n)
+    elif kind == "singular":  # the indirect program, written here from docs/goddard.md
+        t_r, h_r, v_r = singular_flight(model, m_o, m_r, n)
     else:  # the direct program: segments (duration, mass flow); y = (h, v)
         y, m, t_r = [0.0, 0.0], m_o, 0.0
         for d, mdot in zip(*x):
@@ -186,6 +197,38 @@ def fly(model, m_o, m_r, strategy, n):
     return t_r, v_r, h_r, coast[0]
 
 
+def singular_flight(model, m_o, m_r, n):
+    """The unbounded optimal program in the exponential atmosphere, constant g and c: an impulse
+    onto the singular surface S = m g - K(h) v^2 (1 + v/c) = 0 (docs/goddard.md, Eq. G1 with
+    c_h = 0), then the arc with the mass flow that keeps dS/dt = 0 (Eq. G2), written with the
+    analytic partials of K = k0 exp(-h/H): S_h = K v^2 (1 + v/c) / H, S_v = -2 K v - 3 K v^2 / c,
+    S_m = g. The impulse velocity v0 solves m_o g exp(-v0/c) = k0 v0^2 (1 + v0/c) (bisection);
+    the arc is integrated in the mass m from m_1 to m_r (y = (t, h, v), dt/dm = -1/mdot), so
+    burnout needs no event. Returns (t_r, h_r, v_r)."""
+    c, k0, H, g = model["c"], model["k0"], model["H"], model["g"]
+    lo, hi = 0.0, c * math.log(m_o / m_r)
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if m_o * g * math.exp(-mid / c) - k0 * mid * mid * (1 + mid / c) > 0:
+            lo = mid
+        else:
+            hi = mid
+    v0 = 0.5 * (lo + hi)
+    m_1 = m_o * math.exp(-v0 / c)
+
+    def rhs(m, y):
+        t, h, v = y
+        K = k0 * math.exp(-h / H)
+        D = K * v * v
+        s_h, s_v, s_m = K * v * v * (1 + v / c) / H, -2 * K * v - 3 * K * v * v / c, g
+        mdot = (s_v * (D + m * g) / m - s_h * v) / (s_v * c / m - s_m)
+        dt_dm = -1.0 / mdot
+        return [dt_dm, v * dt_dm, ((mdot * c - D) / m - g) * dt_dm]
+
+    t_r, h_r, v_r = rk4(rhs, [0.0, 0.0, v0], m_1, m_r, n)
+    return t_r, h_r, v_r
+
+
 def independent_flight_check(case):
     spec = spec_of(case)
     model = exponential_model(spec)
@@ -196,11 +239,11 @@ def independent_flight_check(case):
         check(f"{case} case {p['case']}: drag constant K at launch from p/(R T)",
               dv["drag_constant_kg_m"], model["k0"], 1e-12 * model["k0"])
         m_o, m_r = dv["launch_mass_kg"], dv["dry_mass_kg"]
-        prog = p["optimal"]["program"]
+        assert p["optimal"]["method"] == "indirect", p["optimal"]["method"]
         for s, strat in (("constant_q", ("q", p["constant_q"]["q_m_s"])),
                          ("constant_mdot", ("mdot", p["constant_mdot"]["mass_flow_kg_s"])),
-                         ("optimal", ("program", (prog["duration_s"], prog["mass_flow_kg_s"])))):
-            n = 4000 if s != "optimal" else 1000  # per phase (per segment for the program)
+                         ("optimal", ("singular", None))):
+            n = 4000  # per phase
             coarse, fine = fly(model, m_o, m_r, strat, n), fly(model, m_o, m_r, strat, 2 * n)
             own = [abs(f - c) * 16 / 15 for f, c in zip(fine, coarse)]
             pin = p[s]
@@ -208,8 +251,10 @@ def independent_flight_check(case):
             for i, key in enumerate(names):
                 # The pinned flight's integration error is stated for the apogee only; the burn
                 # quantities are located by TOMS 748 to 50 bits on an interpolant of rtol 1e-10
-                # accuracy, so 1e-8 relative covers them; the apogee gets 3 x its stated error
-                # (the direct method's: fixed-step RK4, flown again with twice the steps).
+                # accuracy, so 1e-8 relative covers them; the apogee gets 3 x its stated error.
+                # The optimal program here is computed from the conditions with analytic
+                # partials, the code's with finite differences (Eq. G2 to ~1e-9): the program
+                # differs to that order and the apogee, stationary in it, far less.
                 tol = (3 * err(pin) if key == "apogee_m" else 1e-8 * abs(fine[i])) \
                     + 3 * own[i] + 1e-9 * abs(fine[i])
                 check(f"{case} case {p['case']} {s}.{key} vs independent RK4 (2 x {n} steps)",
@@ -229,11 +274,15 @@ def independent_flight_check(case):
 #  - constant flow: the general apogee against the paper's apogee_extrapolated_m (Richardson from
 #    N = 100 and 50 removes the N^-2 term; the remainder is of order 1/N = 1 % of it), tolerance
 #    3 x the general estimate + 0.01 x the paper's estimate + the same;
-#  - optimal: gap = semi-analytic - direct (12 segments). The direct program is a restriction of
-#    the continuous one, so the gap is >= 0 up to the direct flight's integration error, and
-#    docs/goddard.md measured it falling monotonically with N: 1.029 / 3.664 m at N = 8 and
-#    0.0503 / 0.181 m at N = 16 for r = 4 / 6 (bounded r = 6, 5 m_o g: 3.08 and 0.152 m), so N = 12
-#    must lie between (an optimiser stopping early could only widen the gap, but not beyond N=8's).
+#  - optimal (indirect, the default): the same optimum as the semi-analytic one, both exact, so
+#    equal within 3 x the indirect's error estimate + 1e-9 relative (the finite-difference
+#    partials of Eq. G2 move the program to ~1e-9, the apogee to second order) + 1e-7 m;
+#  - optimal, direct method (run as optimal.direct_check): gap = semi-analytic - direct (12
+#    segments). The direct program is a restriction of the continuous one, so the gap is >= 0 up
+#    to the direct flight's integration error, and docs/goddard.md measured it falling
+#    monotonically with N: 1.029 / 3.664 m at N = 8 and 0.0503 / 0.181 m at N = 16 for r = 4 / 6
+#    (bounded r = 6, 5 m_o g: 3.08 and 0.152 m), so N = 12 must lie between (an optimiser
+#    stopping early could only widen the gap, but not beyond N=8's).
 HUGE_H = 1e18
 GAPS = {  # docs/goddard.md: (gap at N = 16, gap at N = 8), metres
     (4.0, None): (5.03e-2, 1.029), (6.0, None): (0.181, 3.664), (8.0, None): (0.373, 7.465),
@@ -255,10 +304,16 @@ def cross_path(name, general, paper, bound=None):
         ref = b["apogee_extrapolated_m"]
         check(f"{name} r={r}: constant_mdot.apogee_m, exponential H={HUGE_H:g} vs paper's extrapolated implicit scheme",
               a["apogee_m"], ref, 3 * err(a) + 0.01 * err(b) + 1e-7 + 1e-9 * ref)
+        exact = p["optimal"]["apogee_m"]
+        check(f"{name} r={r}: optimal.apogee_m (indirect) vs the semi-analytic optimum",
+              g["optimal"]["apogee_m"], exact, 3 * err(g["optimal"]) + 1e-9 * exact + 1e-7)
+        check(f"{name} r={r}: optimal.structure (indirect) vs the semi-analytic one",
+              float(g["optimal"]["structure"] == p["optimal"]["structure"]), 1.0, 0)
         lo, hi = GAPS[(r, bound)]
-        slack = 3 * err(g["optimal"]) + 1e-7
+        d = g["optimal"]["direct_check"]
+        slack = 3 * abs(d["apogee_error_estimate_m"]) + 1e-7
         check_range(f"{name} r={r}: optimal gap semi-analytic - direct (N = 12) within docs' N = 16 ... 8 gaps",
-                    p["optimal"]["apogee_m"] - g["optimal"]["apogee_m"], lo - slack, hi + slack)
+                    exact - d["apogee_m"], lo - slack, hi + slack)
 
 
 def as_huge_exponential(spec):
@@ -289,7 +344,7 @@ for p in exp_cases:
 independent_flight_check("exponential")
 print(f"== exponential with H = {HUGE_H:g} m against the paper's case (paper/expected.json)")
 paper = pinned("paper")
-general = run(as_huge_exponential(spec_of("exponential")))
+general = run(as_huge_exponential(spec_of("exponential")), "--optimal-method", "both")
 cross_path("exponential~paper", general, [p for p in paper if p["derived"]["mass_ratio"] in (4, 6)])
 
 print("== cd_mach_nozzle: Cd(Mach), nozzle p_e = 0.3 atm, launch at 1500 m (U.S. 1976)")
@@ -308,8 +363,14 @@ check("goddard_cops optimal final height 1 + apogee_m vs COPS 3.0's 1.01283",
 # spread of 2.4e-9); N = 12 with the CLI's looser optimiser settings (xtol_rel 1e-6): 1e-7.
 check("goddard_cops optimal final height vs docs/goddard.md's converged 1.0128369 (N = 8 ... 64)",
       1 + cops["optimal"]["apogee_m"], 1.0128369165, 1e-7)
-check_range("goddard_cops: the program's mass flows within the bound T_max / c = 3.5 / 0.5",
-            max(cops["optimal"]["program"]["mass_flow_kg_s"]), 0.0, 7.0 * (1 + 1e-9))
+check("goddard_cops: the mass-flow bound T_max / c = 3.5 / 0.5", cops["optimal"]["max_mass_flow_kg_s"],
+      7.0, 1e-12)
+# The structure COPS's solutions show (Bryson 1999): full thrust, singular arc, coast; the arc's
+# thrust starts within the bound (T_s <= T_max where the boost meets the surface).
+check("goddard_cops optimal.structure is full thrust, arc, coast",
+      float(cops["optimal"]["structure"] == "full_thrust_arc_coast"), 1.0, 0)
+check_range("goddard_cops: arc thrust at its start / T_max", cops["optimal"]["arc_thrust_start_N"] / 3.5,
+            0.0, 1 + 1e-9)
 program_propellant("goddard_cops", cops)
 tight_check("goddard_cops")
 
@@ -327,11 +388,12 @@ check("thrust_bounded_paper max_thrust_N = 5 m_o g",
 for s in ("constant_q", "constant_mdot"):  # the bound applies to the optimal program only
     check(f"thrust_bounded_paper {s}.apogee_m equals the paper case's (r = 6)",
           tbp[s]["apogee_m"], unb[s]["apogee_m"], 1e-12 * unb[s]["apogee_m"])
-print(f"== thrust_bounded_paper by the direct method (exponential, H = {HUGE_H:g} m)")
-cross_path("thrust_bounded_paper~direct", run(as_huge_exponential(spec_of("thrust_bounded_paper"))),
+print(f"== thrust_bounded_paper by the general path (exponential, H = {HUGE_H:g} m)")
+cross_path("thrust_bounded_paper~general",
+           run(as_huge_exponential(spec_of("thrust_bounded_paper")), "--optimal-method", "both"),
            [tbp], bound=5.0)
 
-print("== thrust_bounded_us1976: U.S. 1976, r = 4, T_max = 3 m_o g (direct method)")
+print("== thrust_bounded_us1976: U.S. 1976, r = 4, T_max = 3 m_o g (indirect)")
 tbu = pinned("thrust_bounded_us1976")[0]
 for s in ("constant_q", "constant_mdot"):  # the bound applies to the optimal program only
     check(f"thrust_bounded_us1976 {s}.apogee_m equals the unbounded us1976 case's",
@@ -343,8 +405,10 @@ def bounded_program_checks(name, p, ratio):
     mdot_max = ratio * p["derived"]["launch_mass_kg"] * 9.80665 / c0
     check(f"{name} max_mass_flow_kg_s = {ratio} m_o g / c", p["optimal"]["max_mass_flow_kg_s"],
           mdot_max, 1e-12 * mdot_max)
-    check_range(f"{name}: the program's mass flows within the bound",
-                max(p["optimal"]["program"]["mass_flow_kg_s"]), 0.0, mdot_max * (1 + 1e-9))
+    o = p["optimal"]
+    if o["singular_arc"]:  # the arc's thrust within the bound at both ends
+        for end in ("arc_thrust_start_N", "arc_thrust_end_N"):
+            check_range(f"{name}: {end} / T_max", o[end] / (mdot_max * c0), 0.0, 1 + 1e-9)
     program_propellant(name, p)
     # Bounding the thrust can only lower the optimum: below the unbounded us1976 optimum.
     slack = 3 * (err(p["optimal"]) + err(us[0]["optimal"]))
@@ -363,7 +427,7 @@ optimum_beats("thrust_bounded_us1976", "case 0", tbu, ("constant_mdot",))
 # A sharper, two-sided reference at a bound of 2 launch weights (not pinned; run here): there the
 # unbounded constant-flow optimum (2.7 weights) is infeasible and the optimal program is full
 # thrust throughout (every burning segment at the bound), i.e. the constant flow at the bound.
-# So the direct method (RK4) must reproduce the best constant flow within the bound (adaptive
+# So the optimal program must reproduce the best constant flow within the bound (adaptive
 # integrator, a search limited to the bound) to within both stated errors, from both sides.
 spec2 = spec_of("thrust_bounded_us1976")
 spec2["engine"]["max_thrust_to_weight"] = 2
@@ -371,13 +435,11 @@ lo = 1.001 * tbu["derived"]["liftoff_mass_flow_kg_s"]
 mdot2 = 2 * tbu["derived"]["launch_mass_kg"] * 9.80665 / tbu["derived"]["jet_velocity_m_s"]
 b2 = run(spec2, "--mass-flow-bounds", f"{lo!r}:{mdot2!r}")[0]
 bounded_program_checks("bound 2", b2, 2)
-prog = b2["optimal"]["program"]
-burning = [q for d, q in zip(prog["duration_s"], prog["mass_flow_kg_s"]) if d * q > 1e-9]
-check_range("bound 2: smallest mass flow of a burning segment / the bound (full thrust throughout)",
-            min(burning) / mdot2, 1 - 1e-9, 1 + 1e-9)
+check("bound 2: optimal.structure is full thrust throughout, then the coast",
+      float(b2["optimal"]["structure"] == "full_thrust_coast"), 1.0, 0)
 check("bound 2: the limited constant-flow search sits on the bound", b2["constant_mdot"]["mass_flow_kg_s"],
       mdot2, 1e-6 * mdot2)
-check("bound 2: optimal.apogee_m (direct, RK4) vs the constant flow at the bound (adaptive)",
+check("bound 2: optimal.apogee_m (indirect) vs the constant flow at the bound (adaptive)",
       b2["optimal"]["apogee_m"], b2["constant_mdot"]["apogee_m"],
       3 * (err(b2["optimal"]) + err(b2["constant_mdot"])))
 

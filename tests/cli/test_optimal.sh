@@ -123,14 +123,38 @@ sim = json.load(open(sys.argv[1]))["cases"][0]
 opt = json.load(open(sys.argv[2]))["cases"][0]
 s = sim["series"]
 h_opt = opt["optimal"]["apogee_m"]
-assert s["phase"][0] == "burn" and s["phase"][-1] == "coast", (s["phase"][0], s["phase"][-1])
+assert opt["optimal"]["method"] == "indirect", opt["optimal"]["method"]
+assert opt["optimal"]["structure"] == "impulse_arc_coast", opt["optimal"]["structure"]
+assert opt["optimal"]["conditions"]["satisfied"] is True
+assert s["phase"][0] == "impulse" and s["phase"][1] == "arc" and s["phase"][-1] == "coast", \
+    (s["phase"][0], s["phase"][-1])
 assert all(b >= a for a, b in zip(s["t_s"], s["t_s"][1:])), "time must not decrease"
 assert abs(s["h_m"][-1] - h_opt) < 1e-9 * h_opt, (s["h_m"][-1], h_opt)
 assert abs(s["v_m_s"][-1]) == 0.0
-assert sim["summary"]["direct"]["apogee_m"] == h_opt
-# the propellant is spent: the mass at burnout is the dry mass
-burn = [i for i, p in enumerate(s["phase"]) if p == "burn"]
-assert abs(s["mass_kg"][burn[-1]] - 200.0) < 1e-6, s["mass_kg"][burn[-1]]
+assert sim["summary"]["indirect"]["apogee_m"] == h_opt
+# the propellant is spent: the impulse, then the arc down to the dry mass
+assert abs(s["impulse_propellant_kg"][0] - opt["optimal"]["impulse_propellant_kg"]) < 1e-9
+arc = [i for i, p in enumerate(s["phase"]) if p == "arc"]
+assert abs(s["mass_kg"][arc[-1]] - 200.0) < 1e-6, s["mass_kg"][arc[-1]]
+PY
+
+# --set solver.optimal_method: the direct method instead, or as a check of the indirect optimum.
+"$APOGEE" optimize "$ROOT/configs/us1976.json" --set vehicle.mass_ratio=4 --quiet \
+  --set solver.optimal_method=both -o "$WORK/us_both.json" || fail "optimal_method both"
+"$APOGEE" optimize "$ROOT/configs/us1976.json" --set vehicle.mass_ratio=4 --quiet \
+  --optimal-method direct -o "$WORK/us_direct.json" || fail "--optimal-method direct"
+python3 - "$WORK/us_both.json" "$WORK/us_direct.json" <<'PY' || fail "optimal_method direct / both"
+import json, sys
+both = json.load(open(sys.argv[1]))
+direct = json.load(open(sys.argv[2]))
+o, d = both["cases"][0]["optimal"], direct["cases"][0]["optimal"]
+assert both["meta"]["resolved_spec"]["solver"]["optimal_method"] == "both"
+assert "checked by the Goddard problem, direct method" in both["meta"]["solver"]["optimal"]
+assert o["method"] == "indirect" and d["method"] == "direct", (o["method"], d["method"])
+check = o["direct_check"]
+assert check["apogee_m"] == d["apogee_m"], (check, d["apogee_m"])
+# The direct method (12 segments) is a lower bound, 1e-6 to 4e-6 below (docs/goddard.md).
+assert -abs(check["apogee_error_estimate_m"]) < check["gap_m"] < 5e-6 * o["apogee_m"], check
 PY
 
 if [ "$failures" -ne 0 ]; then

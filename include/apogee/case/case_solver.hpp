@@ -76,11 +76,17 @@ struct StrategyOptimum {
 
 //! The optimal program over all burns (the Goddard problem, docs/goddard.md).
 struct OptimalProgram {
-  Trajectory trajectory;
-  std::optional<double> apogee_error_estimate_m;  //!< known for the direct method
+  Trajectory trajectory;                          //!< of the method that gives the result
+  std::optional<double> apogee_error_estimate_m;  //!< known for the indirect and direct methods
   std::optional<GoddardResult> semi_analytic;     //!< the paper's model
-  std::optional<GeneralDirectOptimum> direct;     //!< every other model
-  double dry_mass_kg = 0;                         //!< m_r, for the arc's propellant
+  std::optional<GeneralIndirectOptimum> indirect;  //!< from the necessary conditions
+  std::optional<GeneralDirectOptimum> direct;      //!< the direct method (result or check)
+  //! Which of them gives the result: "semi_analytic", "indirect" or "direct".
+  std::string method;
+  //! Why the direct method gives the result instead of the indirect one, when it does because
+  //! the indirect solve failed or its conditions did not hold.
+  std::optional<std::string> fallback_reason;
+  double dry_mass_kg = 0;  //!< m_r, for the arc's propellant
 };
 
 //! The strategies of one case at their optimum (those selected; the others empty).

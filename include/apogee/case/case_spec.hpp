@@ -20,6 +20,11 @@ enum class GravityModel { kConstant, kInverseSquare };
 
 //! The models' choices and parameters. The member initializers are the spec's defaults of
 //! their leaves (the reader reads them from here; spec_default() reports them).
+//! How the optimal program is found (solver.optimal_method): from the necessary conditions
+//! (solve_indirect, falling back to the direct method when they fail), by the direct method, or
+//! both (the direct method as a check of the indirect optimum).
+enum class OptimalMethod { kIndirect, kDirect, kBoth };
+
 struct ModelSpec {
   AtmosphereModel atmosphere = AtmosphereModel::kConstant;
   double scale_height_m = 7200.0;  //!< exponential: H (atmosphere.scale_height_m)
@@ -31,6 +36,7 @@ struct ModelSpec {
   std::vector<double> cd_mach, cd_table;   //!< Cd(Mach) table; empty: constant Cd
   double rtol = AdaptiveSettings{}.rtol;   //!< adaptive integrator, relative (solver.rtol)
   double atol = AdaptiveSettings{}.atol;   //!< adaptive integrator, absolute, SI (solver.atol_m)
+  OptimalMethod optimal_method = OptimalMethod::kIndirect;  //!< solver.optimal_method
 };
 
 //! The spec's defaults of the paper model's leaves that no solver or model struct holds

@@ -3,8 +3,8 @@
 // mass flow (search over the flow) and constant q as a throttle law (search over q), each by
 // NLopt's bounded search on the apogee of the adaptive integrator. The paper's closed-form,
 // approximate and implicit solvers and the Eq. 19 roots do not apply to these models. The
-// optimal program (the Goddard problem) is found by the direct method of direct_optimal.hpp on
-// the model's dynamics.
+// optimal program (the Goddard problem) is found from the necessary conditions
+// (indirect_optimal.hpp) or by the direct method of direct_optimal.hpp, on the model's dynamics.
 
 #include <optional>
 
@@ -14,6 +14,7 @@
 #include "apogee/paper/optimum.hpp"
 #include "apogee/solvers/adaptive_flight.hpp"
 #include "apogee/solvers/direct_optimal.hpp"
+#include "apogee/solvers/indirect_optimal.hpp"
 
 namespace apogee {
 
@@ -36,6 +37,25 @@ struct GeneralDirectOptimum {
   //! The flight as a Trajectory (coast_altitude_m = apogee - burnout altitude).
   Trajectory trajectory() const;
 };
+
+//! The optimal program (Goddard problem) under a general model, from the necessary conditions.
+struct GeneralIndirectOptimum {
+  std::optional<double> max_thrust;     //!< thrust bound (N), CaseSpec::max_thrust_N; empty: none
+  std::optional<double> max_mass_flow;  //!< the bound as a mass flow, max_thrust / c(0) (kg/s)
+  IndirectResult result;                //!< result.flight.apogee_m is the optimum
+  //! Apogee minus that of the same program (the same arc exit) at tolerances / 100.
+  double apogee_error_estimate_m = 0;
+  //! The flight as a Trajectory (coast_altitude_m = apogee - burnout altitude).
+  Trajectory trajectory() const;
+};
+
+//! The indirect solver's settings of a case: the integrator's tolerances solver.rtol and
+//! solver.atol_m, the rest IndirectSettings' defaults.
+IndirectSettings indirect_settings(const CaseSpec& spec);
+
+//! Solves the Goddard problem of a case from the necessary conditions (solve_indirect), with
+//! the checks of the conditions and the error estimate. @throw PhysicsError as solve_indirect.
+GeneralIndirectOptimum optimize_general_indirect(const FlightModel& model, const CaseSpec& spec);
 
 //! The model's dynamics for the direct method: D(h, v) = K(h, v) v |v| with
 //! K = Cd(|v| / a(h)) rho(h) S / 2, g(h), c(h) = thrust at the ambient pressure p_a(h); the

@@ -57,6 +57,10 @@ struct IndirectSettings {
   //! Relative tolerance of the conditions (|switching function| on the arc, |H|, the
   //! transversality residual) before a case is reported as failing them.
   double condition_tolerance = 1e-4;
+  bool check = true;  //!< check the conditions (check_optimality) after the solve
+  //! Where the bound cuts the arc short: the exit time (s) instead of the junction search (to
+  //! re-fly a solution's program); empty: searched.
+  std::optional<double> arc_exit_time;
 };
 
 //! One phase of the program: kImpulse (at t = 0), kBoost (full mass flow: at launch, or where
