@@ -23,6 +23,40 @@ void BM_OptimizeCase(benchmark::State& state) {
 }
 BENCHMARK(BM_OptimizeCase)->Arg(4)->Arg(6)->Arg(8)->Unit(benchmark::kMicrosecond);
 
+apogee::CaseSpec us1976_case(double mass_ratio, const char* strategy_free = nullptr) {
+  std::vector<std::string> sets = {fmt::format("vehicle.mass_ratio={}", mass_ratio)};
+  if (strategy_free)
+    sets.emplace_back(strategy_free);
+  return apogee::Spec::from_file(APOGEE_SOURCE_DIR "/configs/us1976.json", sets).at(0).spec;
+}
+
+// One case in U.S. 1976 air with inverse-square gravity, all three strategies (the real-air
+// counterpart of BM_OptimizeCase; bench/peer_scipy_us1976.py is the peer).
+void BM_OptimizeCaseUs1976(benchmark::State& state) {
+  const apogee::CaseSpec spec = us1976_case(static_cast<double>(state.range(0)));
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(apogee::solve_case(spec));
+  }
+}
+BENCHMARK(BM_OptimizeCaseUs1976)->Arg(4)->Arg(6)->Arg(8)->Unit(benchmark::kMillisecond);
+
+// Each strategy alone in U.S. 1976 air (r = 6): where the case's time goes.
+void BM_StrategyUs1976(benchmark::State& state) {
+  const apogee::CaseSpec spec = us1976_case(6, state.range(1) ? "engine.max_thrust_to_weight=3"
+                                                              : nullptr);
+  apogee::StrategySelection only{false, false, false};
+  (state.range(0) == 0 ? only.constant_q : state.range(0) == 1 ? only.constant_mdot : only.optimal) =
+      true;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(apogee::solve_case(spec, {}, only));
+  }
+}
+BENCHMARK(BM_StrategyUs1976)
+    ->ArgNames({"strategy", "bounded"})
+    ->ArgsProduct({{0, 1, 2}, {0}})
+    ->Args({2, 1})
+    ->Unit(benchmark::kMillisecond);
+
 void BM_ConstantQ(benchmark::State& state) {
   const apogee::CaseSpec spec = paper_case(4);
   const apogee::PaperModel model = spec.paper_model();

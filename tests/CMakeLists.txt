@@ -12,6 +12,7 @@ set(APOGEE_SLOW_TESTS
     DirectOptimal.PerturbedBenchmarkProgramIsWorse
     DirectOptimal.BoundedThrustMatchesTheSemiAnalyticOptimum
     DirectGeneral.*
+    IndirectOptimal.AgreesWithTheDirectMethodOnTheSyntheticModel
     Goddard.ScaledOrShapedArcThrustLowersTheApogee)
 list(JOIN APOGEE_SLOW_TESTS ":" APOGEE_SLOW_FILTER)
 

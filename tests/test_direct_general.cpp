@@ -58,3 +58,35 @@ TEST(DirectGeneral, ReducesToThePaperOptimum) {
 
 }  // namespace
 }  // namespace apogee
+
+namespace apogee {
+namespace {
+
+TEST(DirectGeneral, IndirectOptimumAgreesWithTheDirectMethodInUs1976) {
+  // solver.optimal_method = both: the indirect optimum with the direct method (12 segments) as
+  // its check, unbounded and with the bound cutting the arc short (3 launch weights). The direct
+  // program is a restriction of the continuous one: below the indirect optimum by its
+  // discretisation gap (measured at N = 12: 1.1e-6 and 2.0e-6 of the apogee; docs/goddard.md:
+  // 4.3e-8 at N = 24, 5.4e-9 at N = 48 unbounded), never above it by more than the two stated
+  // integration errors.
+  for (const char* bound : {"vehicle.mass_ratio=4", "engine.max_thrust_to_weight=3"}) {
+    const CaseSpec c =
+        Spec::from_file(std::string(APOGEE_SOURCE_DIR) + "/configs/us1976.json",
+                        {"vehicle.mass_ratio=4", "solver.optimal_method=both", bound})
+            .at(0)
+            .spec;
+    const CaseResult r = solve_case(c);
+    ASSERT_TRUE(r.optimal && r.optimal->indirect && r.optimal->direct) << bound;
+    EXPECT_EQ(r.optimal->method, "indirect");
+    EXPECT_TRUE(r.optimal->indirect->result.checks.satisfied);
+    const double h = r.optimal->trajectory.apogee_m;
+    const double gap = h - r.optimal->direct->result.flight.apogee_m;
+    const double errors = 3 * (std::abs(r.optimal->indirect->apogee_error_estimate_m) +
+                               std::abs(r.optimal->direct->apogee_error_estimate_m));
+    EXPECT_GT(gap, -errors) << bound;
+    EXPECT_LT(gap, 5e-6 * h) << bound;
+  }
+}
+
+}  // namespace
+}  // namespace apogee

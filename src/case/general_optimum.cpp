@@ -148,6 +148,38 @@ AscentDynamics flight_dynamics(const FlightModel& model) {
     return m->drag_constant(air, v) * v * std::abs(v);
   };
   d.gravity = [m](double h) { return m->gravity->at(h); };
+  if (model.drag->is_constant()) {
+    // D = K(h) v |v| with K = Cd rho(h) S / 2: the v-derivatives exact, the h-derivatives by
+    // central differences on the air at h - dh, h, h + dh (three evaluations for D, c and
+    // their partials; partials_by_differences needs thirteen).
+    d.partials = [m, h_lo, h_hi](double h, double v, double dh, double dv) {
+      (void)dv;
+      auto air = [&](double z) { return m->atmosphere->at(std::clamp(z, h_lo, h_hi)); };
+      const AirState a0 = air(h), ap = air(h + dh), am = air(h - dh);
+      const double k0 = m->drag_constant(a0, v), kp = m->drag_constant(ap, v),
+                   km = m->drag_constant(am, v);
+      const double k_h = (kp - km) / (2.0 * dh);
+      DynamicsPartials p;
+      p.D = k0 * v * std::abs(v);
+      p.D_v = 2.0 * k0 * std::abs(v);
+      p.D_vv = 2.0 * k0 * (v < 0.0 ? -1.0 : 1.0);
+      p.D_h = k_h * v * std::abs(v);
+      p.D_hv = 2.0 * k_h * std::abs(v);
+      p.g = m->gravity->at(h);
+      p.g_h = (m->gravity->at(h + dh) - m->gravity->at(h - dh)) / (2.0 * dh);
+      if (m->thrust->is_constant()) {
+        p.c = m->thrust->exhaust_velocity(0.0);
+      } else {
+        const double c0 = m->thrust->exhaust_velocity(a0.pressure_Pa);
+        const double cp = m->thrust->exhaust_velocity(ap.pressure_Pa);
+        const double cm = m->thrust->exhaust_velocity(am.pressure_Pa);
+        p.c = c0;
+        p.c_h = (cp - cm) / (2.0 * dh);
+        p.c_hh = (cp - 2.0 * c0 + cm) / (dh * dh);
+      }
+      return p;
+    };
+  }
   d.exhaust_velocity = [m, h_lo, h_hi](double h) {
     return m->thrust->is_constant() ? m->thrust->exhaust_velocity(0.0)
                                     : m->thrust->exhaust_velocity(

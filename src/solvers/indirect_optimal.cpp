@@ -78,7 +78,9 @@ struct Context {
   }
   DynamicsPartials partials(const AscentState& x) const {
     ++evaluations;
-    return partials_by_differences(problem.dynamics, x[kAltitude], x[kVelocity], dh, dv);
+    const AscentDynamics& d = problem.dynamics;
+    return d.partials ? d.partials(x[kAltitude], x[kVelocity], dh, dv)
+                      : partials_by_differences(d, x[kAltitude], x[kVelocity], dh, dv);
   }
   SurfacePoint surface(const AscentState& x) const {
     return singular_surface(partials(x), x[kVelocity], x[kMass]);
@@ -343,11 +345,16 @@ void burn_along_surface(const Context& ctx, IndirectResult& r, AscentState& x, d
       phases->push_back({GoddardPhase::kBoost, e.t, b.t, e.x, b.x});
     return b;
   };
+  // The state where the arc is left at te (te <= t_1: at once).
+  auto arc_exit = [&](double te) {
+    if (te <= t_1)
+      return PhaseEnd{x_1, t_1, 0};
+    const Event until = [te](const AscentState&, double tt) { return te - tt; };
+    return run_phase(ctx, GoddardPhase::kArc, x_1, t_1, dt0, {burnt_out, until}, nullptr);
+  };
   // The switching function at burnout after an arc exit at te (0 at the junction).
   auto switching_at_burnout = [&](double te) {
-    const Event until = [te](const AscentState&, double tt) { return te - tt; };
-    const PhaseEnd exit = run_phase(ctx, GoddardPhase::kArc, x_1, t_1, dt0, {burnt_out, until},
-                                    nullptr);
+    const PhaseEnd exit = arc_exit(te);
     const double t_r = exit.t + (exit.x[kMass] - m_r) / ctx.u_max;  // full flow: m linear in t
     const Augmented y0 = with_arc_costates(ctx, exit.x);
     const Augmented y = integrate_costates(ctx, GoddardPhase::kBoost, y0, exit.t, t_r,

@@ -19,6 +19,14 @@
 
 namespace apogee {
 
+//! The model's functions and their partial derivatives at (h, v), SI units (or any consistent
+//! units). Subscripts are partial derivatives: D_v = dD/dv, c_hh = d2c/dh2.
+struct DynamicsPartials {
+  double D = 0, D_h = 0, D_v = 0, D_hv = 0, D_vv = 0;
+  double g = 0, g_h = 0;
+  double c = 0, c_h = 0, c_hh = 0;
+};
+
 //! The physics of a vertical ascent, pluggable: any altitude-dependent atmosphere, gravity or
 //! nozzle fits (SI units, or any consistent normalised units).
 struct AscentDynamics {
@@ -28,6 +36,11 @@ struct AscentDynamics {
   std::function<double(double h)> gravity;
   //! Effective exhaust velocity c(h) (m/s), > 0: thrust = mdot c(h).
   std::function<double(double h)> exhaust_velocity;
+  //! Optional: the partials at (h, v) given altitude and speed steps (dh, dv) for the
+  //! differences a model cannot avoid; empty: central differences of the three functions
+  //! (partials_by_differences, indirect_optimal.hpp). A model gives it to be faster (sharing
+  //! one evaluation of the air between D, D_h and c), not different.
+  std::function<DynamicsPartials(double h, double v, double dh, double dv)> partials;
 };
 
 //! The local conditions of the one equation of motion (equation_of_motion.hpp) at the state x:

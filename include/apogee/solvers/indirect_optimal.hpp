@@ -19,14 +19,6 @@
 
 namespace apogee {
 
-//! The model's functions and their partial derivatives at (h, v), SI units (or any consistent
-//! units). Subscripts are partial derivatives: D_v = dD/dv, c_hh = d2c/dh2.
-struct DynamicsPartials {
-  double D = 0, D_h = 0, D_v = 0, D_hv = 0, D_vv = 0;
-  double g = 0, g_h = 0;
-  double c = 0, c_h = 0, c_hh = 0;
-};
-
 //! Central differences of the dynamics at (h, v) with steps dh and dv (exact for a drag
 //! quadratic in v).
 DynamicsPartials partials_by_differences(const AscentDynamics& d, double h, double v, double dh,
