@@ -324,8 +324,9 @@ void burn_along_surface(const Context& ctx, IndirectResult& r, AscentState& x, d
     t = arc.t;
     return;
   }
+  std::vector<IndirectSample> arc_steps;  // checkpoints for the exit search
   const PhaseEnd arc =
-      run_phase(ctx, GoddardPhase::kArc, x_1, t_1, dt0, {burnt_out, below_bound}, nullptr);
+      run_phase(ctx, GoddardPhase::kArc, x_1, t_1, dt0, {burnt_out, below_bound}, &arc_steps);
   // Arc until t_e, then full flow to burnout: the phases and the end state.
   auto burn = [&](double t_e, std::vector<IndirectSample>* out, std::vector<IndirectPhase>* phases) {
     if (t_e <= t_1) {  // no arc: full flow on to burnout
@@ -345,12 +346,20 @@ void burn_along_surface(const Context& ctx, IndirectResult& r, AscentState& x, d
       phases->push_back({GoddardPhase::kBoost, e.t, b.t, e.x, b.x});
     return b;
   };
-  // The state where the arc is left at te (te <= t_1: at once).
+  // The state where the arc is left at te (te <= t_1: at once), integrated from the last
+  // accepted step of the first arc flight before te.
   auto arc_exit = [&](double te) {
     if (te <= t_1)
       return PhaseEnd{x_1, t_1, 0};
+    // The first step at or after te; te at a step is that step's state.
+    const auto at = std::lower_bound(arc_steps.begin(), arc_steps.end(), te,
+                                     [](const IndirectSample& s, double tt) { return s.t < tt; });
+    if (at != arc_steps.end() && at->t == te)
+      return PhaseEnd{AscentState(at->h, at->v, at->m), te, 1};
+    const IndirectSample& from = *std::prev(at);
     const Event until = [te](const AscentState&, double tt) { return te - tt; };
-    return run_phase(ctx, GoddardPhase::kArc, x_1, t_1, dt0, {burnt_out, until}, nullptr);
+    return run_phase(ctx, GoddardPhase::kArc, AscentState(from.h, from.v, from.m), from.t, dt0,
+                     {burnt_out, until}, nullptr);
   };
   // The switching function at burnout after an arc exit at te (0 at the junction).
   auto switching_at_burnout = [&](double te) {
