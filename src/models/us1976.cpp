@@ -5,6 +5,7 @@
 #include <cmath>
 #include <iterator>
 #include <stdexcept>
+#include <vector>
 
 #include <fmt/format.h>
 #include <boost/math/quadrature/gauss.hpp>
@@ -109,6 +110,35 @@ double upper_temperature(double z_km) {
   return 1000.0 - (1000.0 - 360.0) * std::exp(-0.01875 * xi);
 }
 
+// Hydrostatic balance of the gas, d ln p / dz = -g(z) M / (R* T) with g = g_0 (r_0/(r_0+z))^2,
+// the closed-form T and M linear between rows a and b: its integrand (1/m) at z_km.
+double hydrostatic_rate(const UpperRow& a, const UpperRow& b, double z_km) {
+  const double u = (z_km - a.z_km) / (b.z_km - a.z_km);
+  const double M = ((1.0 - u) * a.M + u * b.M) * 1e-3;  // kg/mol, linear between the rows
+  const double x = kEarthRadius / (kEarthRadius + z_km * 1000.0);
+  return kG0 * x * x * M / (kGasConstant * upper_temperature(z_km));
+}
+
+// The integral of hydrostatic_rate from row a's altitude to z_km (dimensionless: a ln p drop).
+// Quadrature: 7-point Gauss-Legendre (Boost.Math), exact to degree 13; the integrand is smooth
+// between rows (T's formulas change at rows), so it agrees with a 30-point rule to 4e-15 in p.
+double hydrostatic_drop(const UpperRow& a, const UpperRow& b, double z_km) {
+  return boost::math::quadrature::gauss<double, 7>::integrate(
+             [&](double zk) { return hydrostatic_rate(a, b, zk); }, a.z_km, z_km) *
+         1000.0;
+}
+
+// The drop across each whole row interval, computed once.
+const std::vector<double>& row_drops() {
+  static const std::vector<double> drops = [] {
+    std::vector<double> d;
+    for (std::size_t i = 0; i + 1 < std::size(kUpper); ++i)
+      d.push_back(hydrostatic_drop(kUpper[i], kUpper[i + 1], kUpper[i + 1].z_km));
+    return d;
+  }();
+  return drops;
+}
+
 AirState upper_air(double z_m) {
   const double z_km = z_m / 1000.0;
   const auto* end = std::end(kUpper);
@@ -120,26 +150,17 @@ AirState upper_air(double z_m) {
   const UpperRow& a = *(hi - 1);
   const UpperRow& b = *hi;
   const double w = (z_km - a.z_km) / (b.z_km - a.z_km);
+  // ln p integrated up from the row below (ln p_a - I(a, z)) and down from the row above
+  // (ln p_b + I(z, b) = ln p_b + I(a, b) - I(a, z)), blended linearly in ln p so that the
+  // table's rows are met exactly.
+  const double drop = hydrostatic_drop(a, b, z_km);
+  const double across = row_drops()[static_cast<std::size_t>(hi - std::begin(kUpper)) - 1];
+  const double p =
+      std::exp((1.0 - w) * std::log(a.p_Pa) + w * (std::log(b.p_Pa) + across) - drop);
   auto molar_mass = [&](double zk) {  // kg/mol, linear between the rows
     const double u = (zk - a.z_km) / (b.z_km - a.z_km);
     return ((1.0 - u) * a.M + u * b.M) * 1e-3;
   };
-  // Hydrostatic balance of the gas, d ln p / dz = -g(z) M / (R* T) with g = g_0 (r_0/(r_0+z))^2,
-  // the closed-form T and M linear between the rows: integrated up from the row below and down
-  // from the row above and the two blended linearly in ln p, so that the table's rows are met
-  // exactly. Quadrature: 7-point Gauss-Legendre (Boost.Math), exact to degree 13; the integrand
-  // is smooth between rows (T's formulas change at rows), so it agrees with a 16-panel Simpson
-  // rule to ~1e-12 in ln p at two-fifths of the evaluations.
-  auto integral = [&](double from_km, double to_km) {
-    auto f = [&](double zk) {
-      const double x = kEarthRadius / (kEarthRadius + zk * 1000.0);
-      return kG0 * x * x * molar_mass(zk) / (kGasConstant * upper_temperature(zk));  // 1/m
-    };
-    return boost::math::quadrature::gauss<double, 7>::integrate(f, from_km, to_km) * 1000.0;
-  };
-  const double ln_up = std::log(a.p_Pa) - integral(a.z_km, z_km);
-  const double ln_down = std::log(b.p_Pa) + integral(z_km, b.z_km);
-  const double p = std::exp((1.0 - w) * ln_up + w * ln_down);
   const double M = molar_mass(z_km);
   const double T = upper_temperature(z_km);
   AirState s{};
