@@ -42,11 +42,12 @@ BENCHMARK(BM_OptimizeCaseUs1976)->Arg(4)->Arg(6)->Arg(8)->Unit(benchmark::kMilli
 
 // Each strategy alone in U.S. 1976 air (r = 6): where the case's time goes.
 void BM_StrategyUs1976(benchmark::State& state) {
-  const apogee::CaseSpec spec = us1976_case(6, state.range(1) ? "engine.max_thrust_to_weight=3"
-                                                              : nullptr);
+  const apogee::CaseSpec spec =
+      us1976_case(6, state.range(1) ? "engine.max_thrust_to_weight=3" : nullptr);
   apogee::StrategySelection only{false, false, false};
-  (state.range(0) == 0 ? only.constant_q : state.range(0) == 1 ? only.constant_mdot : only.optimal) =
-      true;
+  (state.range(0) == 0   ? only.constant_q
+   : state.range(0) == 1 ? only.constant_mdot
+                         : only.optimal) = true;
   for (auto _ : state) {
     benchmark::DoNotOptimize(apogee::solve_case(spec, {}, only));
   }

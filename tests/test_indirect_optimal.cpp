@@ -100,12 +100,15 @@ TEST(IndirectOptimal, PartialsByDifferencesMatchTheClosedForms) {
     for (double v : {300.0, 1500.0}) {
       const DynamicsPartials a = partials_by_differences(synthetic_dynamics(), h, v, dh, dv);
       const DynamicsPartials e = synthetic_partials(h, v);
-      for (auto [x, y] : {std::pair{a.D, e.D}, {a.D_v, e.D_v}, {a.D_vv, e.D_vv}, {a.g, e.g},
-                          {a.c, e.c}}) {
+      for (auto [x, y] :
+           {std::pair{a.D, e.D}, {a.D_v, e.D_v}, {a.D_vv, e.D_vv}, {a.g, e.g}, {a.c, e.c}}) {
         EXPECT_NEAR(x, y, 1e-10 * std::abs(y));
       }
-      for (auto [x, y] : {std::pair{a.D_h, e.D_h}, {a.D_hv, e.D_hv}, {a.g_h, e.g_h},
-                          {a.c_h, e.c_h}, {a.c_hh, e.c_hh}}) {
+      for (auto [x, y] : {std::pair{a.D_h, e.D_h},
+                          {a.D_hv, e.D_hv},
+                          {a.g_h, e.g_h},
+                          {a.c_h, e.c_h},
+                          {a.c_hh, e.c_hh}}) {
         EXPECT_NEAR(x, y, 2e-6 * std::abs(y)) << "h " << h << " v " << v;
       }
     }

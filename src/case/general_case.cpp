@@ -98,7 +98,7 @@ std::string direct_method_text(const DirectSettings& s) {
 }  // namespace
 
 std::string optimal_method_text(OptimalMethod method, const std::string& exact) {
-  const std::string direct = direct_method_text(general_direct_settings());
+  std::string direct = direct_method_text(general_direct_settings());
   switch (method) {
     case OptimalMethod::kDirect:
       return direct;
@@ -182,8 +182,8 @@ void optimal_series(const OptimalProgram& o, const FlightModel& model, const Cas
     // The direct method's RK4 steps (the coast is integrated in v).
     sim.summaries.emplace_back("direct", o.trajectory);
     std::vector<GoddardSample> samples;
-    fly_program(general_direct_problem(model, spec), o.direct->result.program,
-                o.direct->settings, &samples);
+    fly_program(general_direct_problem(model, spec), o.direct->result.program, o.direct->settings,
+                &samples);
     for (const GoddardSample& s : samples) {
       out.push(to_string(s.phase), s.t, s.m, s.mass_flow, s.thrust, s.v, s.h);
       impulse.values.push_back(s.impulse_mass);

@@ -134,7 +134,8 @@ GeneralIndirectOptimum optimize_general_indirect(const FlightModel& model, const
   fine.atol = settings.atol / 100.0;
   fine.arc_exit_time = o.result.arc_exit_time;
   fine.check = false;
-  o.apogee_error_estimate_m = o.result.flight.apogee_m - solve_indirect(problem, fine).flight.apogee_m;
+  o.apogee_error_estimate_m =
+      o.result.flight.apogee_m - solve_indirect(problem, fine).flight.apogee_m;
   return o;
 }
 

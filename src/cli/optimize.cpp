@@ -294,6 +294,7 @@ std::function<int()> setup_optimize(CLI::App& app) {
   app.add_option(
          "--max-cases", o->max_cases,
          fmt::format("Refuse sweeps with more cases than this (default {})", kDefaultMaxCases))
+      ->check(CLI::Range(std::size_t{1}, std::numeric_limits<std::size_t>::max() / 2))
       ->type_name("N");
   add_strategies_option(app, o->strategies);
   app.add_flag("--fail-fast", o->fail_fast,

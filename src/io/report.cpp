@@ -336,11 +336,12 @@ ordered_json optimal_json(const OptimalProgram& o) {
                                                : direct_json(*o.direct);
   if (o.method != "direct" && o.direct) {
     const double direct_apogee = o.direct->result.flight.apogee_m;
-    j["direct_check"] = {{"segments", o.direct->settings.segments},
-                         {"apogee_m", direct_apogee},
-                         {"apogee_error_estimate_m", o.direct->apogee_error_estimate_m},
-                         {"gap_m", o.trajectory.apogee_m - direct_apogee},
-                         {"gap_relative", (o.trajectory.apogee_m - direct_apogee) / o.trajectory.apogee_m}};
+    j["direct_check"] = {
+        {"segments", o.direct->settings.segments},
+        {"apogee_m", direct_apogee},
+        {"apogee_error_estimate_m", o.direct->apogee_error_estimate_m},
+        {"gap_m", o.trajectory.apogee_m - direct_apogee},
+        {"gap_relative", (o.trajectory.apogee_m - direct_apogee) / o.trajectory.apogee_m}};
   }
   if (o.fallback_reason)
     j["indirect_failure"] = *o.fallback_reason;

@@ -337,10 +337,11 @@ std::vector<std::string> split(const std::string& s, char sep) {
 ordered_json override_value(const std::string& text, const std::string& source,
                             const std::string& pointer) {
   if (!text.empty() && (text.front() == '[' || text.front() == '{' || text.front() == '"')) {
+    // The rules of a file's JSON: no duplicate keys, no NUL, finite numbers.
     try {
-      return ordered_json::parse(text);
-    } catch (const ordered_json::exception& e) {
-      throw SpecError(source, pointer, text, fmt::format("not valid JSON: {}", e.what()));
+      return parse_json_strict(text, source);
+    } catch (const SpecError& e) {
+      throw SpecError(source, pointer + e.pointer(), text, e.rule());
     }
   }
   if (text.find(':') != std::string::npos) {

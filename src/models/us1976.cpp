@@ -155,8 +155,7 @@ AirState upper_air(double z_m) {
   // table's rows are met exactly.
   const double drop = hydrostatic_drop(a, b, z_km);
   const double across = row_drops()[static_cast<std::size_t>(hi - std::begin(kUpper)) - 1];
-  const double p =
-      std::exp((1.0 - w) * std::log(a.p_Pa) + w * (std::log(b.p_Pa) + across) - drop);
+  const double p = std::exp((1.0 - w) * std::log(a.p_Pa) + w * (std::log(b.p_Pa) + across) - drop);
   auto molar_mass = [&](double zk) {  // kg/mol, linear between the rows
     const double u = (zk - a.z_km) / (b.z_km - a.z_km);
     return ((1.0 - u) * a.M + u * b.M) * 1e-3;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string_view>
 
 #include <fmt/format.h>
 
@@ -15,14 +16,18 @@
 namespace apogee {
 
 Trajectory with_coast(const PaperModel& model, const BurnoutState& b) {
-  const Coast coast(model.k_r(), model.g, b.v_r);
+  // A rocket that lifts off never sinks below its pad nor falls during the burn; for a mass
+  // ratio within ~1e-7 of 1 the closed form's cancelling terms leave h_r and v_r at -1e-17 m and
+  // -1e-13 m/s, which is round-off, not a state.
+  const double v_r = std::max(0.0, b.v_r);
+  const Coast coast(model.k_r(), model.g, v_r);
   Trajectory t;
   t.burn_time_s = b.t_r;
-  t.burnout_velocity_m_s = b.v_r;
-  t.burnout_altitude_m = b.h_r;
+  t.burnout_velocity_m_s = v_r;
+  t.burnout_altitude_m = std::max(0.0, b.h_r);
   t.coast_altitude_m = coast.height();
   t.coast_time_s = coast.time_to_apogee();
-  t.apogee_m = b.h_r + t.coast_altitude_m;  // Eq. 18
+  t.apogee_m = t.burnout_altitude_m + t.coast_altitude_m;  // Eq. 18
   return t;
 }
 
@@ -68,11 +73,20 @@ ErrorEstimate implicit_estimate(const std::function<double(int)>& apogee_at, int
   return {e.extrapolated, fine - e.extrapolated};
 }
 
-void check_bounds(double lo, double hi, const char* what) {
-  if (!(lo > 0.0 && hi > lo && std::isfinite(hi))) {
+// Bounds the user gave (--q-bounds, --mass-flow-bounds) that are no interval are a usage
+// error; default bounds that are none come from an extreme model (a dry mass of 5e-324 kg
+// makes the lift-off flow 0, a Cd of 1e308 the fast flow infinite): the case fails, saying so.
+void check_bounds(double lo, double hi, const char* what, bool given) {
+  if (lo > 0.0 && hi > lo && std::isfinite(hi))
+    return;
+  if (given) {
     throw UsageError(
         fmt::format("{} bounds must satisfy 0 < low < high, got [{}, {}]", what, lo, hi));
   }
+  throw PhysicsError(fmt::format(
+      "the default {} bounds [{:.6g}, {:.6g}] {} of this case are no interval (0 < low < high, "
+      "finite): the model is too extreme for a search; give the bounds on the command line",
+      what, lo, hi, std::string_view(what) == "q" ? "m/s" : "kg/s"));
 }
 
 }  // namespace
@@ -101,7 +115,7 @@ ConstantQOptimum optimize_constant_q(const PaperModel& model, const SolverSettin
   const auto [lo, hi] = default_q_bounds(model);
   out.q_lo = bounds.q_lo.value_or(lo);
   out.q_hi = bounds.q_hi.value_or(hi);
-  check_bounds(out.q_lo, out.q_hi, "q");
+  check_bounds(out.q_lo, out.q_hi, "q", bounds.q_lo || bounds.q_hi);
   // Start near the optimum: (1 + 0.44 ln r) x the dry vehicle's terminal speed sqrt(g / k_r),
   // a fit to the paper's cases (within 1 % for r = 4, 6, 8); the search is local but converges
   // from far away too, only with more evaluations.
@@ -145,7 +159,8 @@ ConstantFlowOptimum optimize_constant_flow(const PaperModel& model, const Solver
   const auto [lo, hi] = default_mass_flow_bounds(model, s);
   out.mass_flow_lo = bounds.mass_flow_lo.value_or(lo);
   out.mass_flow_hi = bounds.mass_flow_hi.value_or(hi);
-  check_bounds(out.mass_flow_lo, out.mass_flow_hi, "mass flow");
+  check_bounds(out.mass_flow_lo, out.mass_flow_hi, "mass flow",
+               bounds.mass_flow_lo || bounds.mass_flow_hi);
   const double liftoff = liftoff_mass_flow(model);
   if (!(out.mass_flow_lo > liftoff)) {
     throw UsageError(fmt::format(

@@ -117,8 +117,7 @@ AscentState Flight::burn(double mass_flow_0, double& t_r) const {
 AscentState Flight::coast(const AscentState& burnout, double t_r, double& t_a) const {
   const auto rhs = flight_ode(f, false, program, parameter);
   const double g0 = f.gravity->at(burnout[kAltitude]);
-  auto stepper =
-      make_ascent_dense_output(s.atol, s.rtol, coast_max_step(burnout[kVelocity], g0));
+  auto stepper = make_ascent_dense_output(s.atol, s.rtol, coast_max_step(burnout[kVelocity], g0));
   stepper.initialize(burnout, t_r, 1e-4 * std::max(burnout[kVelocity] / g0, 1e-3));
   AscentState apogee = burnout;
   t_a = t_r;

@@ -69,12 +69,12 @@ struct Context {
   double u_max = kInf;  // mass-flow bound
   mutable int evaluations = 0;
 
-  Context(const DirectProblem& p, const IndirectSettings& s) : problem(p), settings(s) {
+  Context(const DirectProblem& p, const IndirectSettings& s)
+      : problem(p), settings(s), u_max(p.max_mass_flow.value_or(kInf)) {
     const double c = p.dynamics.exhaust_velocity(p.h_o), g = p.dynamics.gravity(p.h_o);
     dh = s.fd_length * c * c / g;
     dv = s.fd_speed * c;
     tau = s.relaxation * c / g;
-    u_max = p.max_mass_flow.value_or(kInf);
   }
   DynamicsPartials partials(const AscentState& x) const {
     ++evaluations;
@@ -167,6 +167,7 @@ PhaseEnd run_phase(const Context& ctx, GoddardPhase phase, const AscentState& x0
   stepper.initialize(x0, t0, dt0);
   record(ctx, samples, phase, t0, x0);
   std::vector<bool> armed;
+  armed.reserve(events.size());
   for (const Event& e : events)
     armed.push_back(e(x0, t0) > 0.0);
   for (int steps = 1;; ++steps) {
@@ -301,92 +302,110 @@ Augmented integrate_costates(const Context& ctx, GoddardPhase phase, Augmented y
   return y;
 }
 
+// The arc from (t_1, x_1) under a bound: where it is left (t_e) for full flow to burnout.
+class ArcExit {
+ public:
+  ArcExit(const Context& ctx, const AscentState& x_1, double t_1)
+      : ctx_(ctx), x_1_(x_1), t_1_(t_1), dt0_(1e-6 * ctx.tau / ctx.settings.relaxation) {}
+
+  //! Flies the arc until burnout or the bound (keeping its steps): event 0 burnout, 1 bound.
+  PhaseEnd fly_to_bound() {
+    const Context& ctx = ctx_;
+    const Event below_bound = [&ctx](const AscentState& y, double) {
+      const DynamicsPartials p = ctx.partials(y);
+      const SurfacePoint s = singular_surface(p, y[kVelocity], y[kMass]);
+      return ctx.u_max - singular_mass_flow(p, s, y[kVelocity], y[kMass], ctx.tau);
+    };
+    return run_phase(ctx_, GoddardPhase::kArc, x_1_, t_1_, dt0_, {burnt_out(), below_bound},
+                     &steps_);
+  }
+  //! The exit: the root in [t_1, t_hit] of the switching function at burnout, or an end of
+  //! the interval where it keeps one sign (at once: full flow throughout; at t_hit).
+  double search(double t_hit) const {
+    auto f = [this](double te) { return switching_at_burnout(te); };
+    const double f_lo = f(t_1_), f_hi = f(t_hit);
+    if (bracket_problem(t_1_, t_hit, f_lo, f_hi))
+      return f_hi < 0.0 ? t_1_ : t_hit;
+    return solve_bracketed(f, t_1_, t_hit, f_lo, f_hi).root();
+  }
+  //! Arc until t_e, then full flow to burnout, recording phases and samples: the end state.
+  PhaseEnd burn(double t_e, std::vector<IndirectSample>* samples,
+                std::vector<IndirectPhase>& phases) const {
+    PhaseEnd e{x_1_, t_1_, 1};
+    if (t_e > t_1_) {
+      e = run_phase(ctx_, GoddardPhase::kArc, x_1_, t_1_, dt0_, {burnt_out(), until(t_e)}, samples);
+      phases.push_back({GoddardPhase::kArc, t_1_, e.t, x_1_, e.x});
+      if (e.event == 0)
+        return e;
+    }
+    PhaseEnd b = run_phase(ctx_, GoddardPhase::kBoost, e.x, e.t, dt0_, {burnt_out()}, samples);
+    phases.push_back({GoddardPhase::kBoost, e.t, b.t, e.x, b.x});
+    return b;
+  }
+
+ private:
+  Event burnt_out() const {
+    return [m_r = ctx_.problem.m_r](const AscentState& y, double) { return y[kMass] - m_r; };
+  }
+  static Event until(double te) {
+    return [te](const AscentState&, double tt) { return te - tt; };
+  }
+  // The state where the arc is left at te (te <= t_1: at once), integrated from the last kept
+  // step of fly_to_bound before te.
+  PhaseEnd exit_state(double te) const {
+    if (te <= t_1_)
+      return {x_1_, t_1_, 0};
+    const auto at = std::lower_bound(steps_.begin(), steps_.end(), te,
+                                     [](const IndirectSample& s, double tt) { return s.t < tt; });
+    if (at != steps_.end() && at->t == te)
+      return {AscentState(at->h, at->v, at->m), te, 1};
+    const IndirectSample& from = *std::prev(at);
+    return run_phase(ctx_, GoddardPhase::kArc, AscentState(from.h, from.v, from.m), from.t, dt0_,
+                     {burnt_out(), until(te)}, nullptr);
+  }
+  // The switching function at burnout after an arc exit at te (0 at the junction).
+  double switching_at_burnout(double te) const {
+    const PhaseEnd exit = exit_state(te);
+    const double t_r = exit.t + (exit.x[kMass] - ctx_.problem.m_r) / ctx_.u_max;  // m linear
+    const Augmented y0 = with_arc_costates(ctx_, exit.x);
+    const Augmented y =
+        integrate_costates(ctx_, GoddardPhase::kBoost, y0, exit.t, t_r, [](const Augmented&) {});
+    return conditions_at(ctx_, GoddardPhase::kBoost, y, scales_at(ctx_, y0)).switching;
+  }
+
+  const Context& ctx_;
+  AscentState x_1_;
+  double t_1_, dt0_;
+  std::vector<IndirectSample> steps_;
+};
+
 // The burn from the surface (the boost's end or the impulse) to burnout. The arc runs to
-// burnout unless its flow would exceed the bound first; then the arc ends earlier, at the time
-// t_e that maximises the apogee of "arc until t_e, full flow to burnout, coast" (the junction of
-// docs/goddard.md, "Bounded arcs": the switching function returns to 0 at burnout).
+// burnout unless its flow would exceed the bound first; then the arc ends earlier, at the exit
+// where the switching function returns to 0 at burnout (docs/goddard.md, "General models",
+// bounded arcs), and full flow follows to burnout.
 void burn_along_surface(const Context& ctx, IndirectResult& r, AscentState& x, double& t,
                         std::vector<IndirectSample>* samples) {
   const double m_r = ctx.problem.m_r;
-  const double dt0 = 1e-6 * ctx.tau / ctx.settings.relaxation;
-  const Event burnt_out = [m_r](const AscentState& y, double) { return y[kMass] - m_r; };
-  const Event below_bound = [&ctx](const AscentState& y, double) {
-    const DynamicsPartials p = ctx.partials(y);
-    const SurfacePoint s = singular_surface(p, y[kVelocity], y[kMass]);
-    return ctx.u_max - singular_mass_flow(p, s, y[kVelocity], y[kMass], ctx.tau);
-  };
-  const AscentState x_1 = x;
-  const double t_1 = t;
   if (!std::isfinite(ctx.u_max)) {  // unbounded: the arc runs to burnout
-    const PhaseEnd arc = run_phase(ctx, GoddardPhase::kArc, x_1, t_1, dt0, {burnt_out}, samples);
-    r.phases.push_back({GoddardPhase::kArc, t_1, arc.t, x_1, arc.x});
+    const Event burnt_out = [m_r](const AscentState& y, double) { return y[kMass] - m_r; };
+    const PhaseEnd arc = run_phase(ctx, GoddardPhase::kArc, x, t,
+                                   1e-6 * ctx.tau / ctx.settings.relaxation, {burnt_out}, samples);
+    r.phases.push_back({GoddardPhase::kArc, t, arc.t, x, arc.x});
     x = arc.x;
     t = arc.t;
     return;
   }
-  std::vector<IndirectSample> arc_steps;  // checkpoints for the exit search
-  const PhaseEnd arc =
-      run_phase(ctx, GoddardPhase::kArc, x_1, t_1, dt0, {burnt_out, below_bound}, &arc_steps);
-  // Arc until t_e, then full flow to burnout: the phases and the end state.
-  auto burn = [&](double t_e, std::vector<IndirectSample>* out, std::vector<IndirectPhase>* phases) {
-    if (t_e <= t_1) {  // no arc: full flow on to burnout
-      const PhaseEnd b = run_phase(ctx, GoddardPhase::kBoost, x_1, t_1, dt0, {burnt_out}, out);
-      if (phases)
-        phases->push_back({GoddardPhase::kBoost, t_1, b.t, x_1, b.x});
-      return b;
-    }
-    const Event until = [t_e](const AscentState&, double tt) { return t_e - tt; };
-    const PhaseEnd e = run_phase(ctx, GoddardPhase::kArc, x_1, t_1, dt0, {burnt_out, until}, out);
-    if (phases)
-      phases->push_back({GoddardPhase::kArc, t_1, e.t, x_1, e.x});
-    if (e.event == 0)
-      return e;
-    const PhaseEnd b = run_phase(ctx, GoddardPhase::kBoost, e.x, e.t, dt0, {burnt_out}, out);
-    if (phases)
-      phases->push_back({GoddardPhase::kBoost, e.t, b.t, e.x, b.x});
-    return b;
-  };
-  // The state where the arc is left at te (te <= t_1: at once), integrated from the last
-  // accepted step of the first arc flight before te.
-  auto arc_exit = [&](double te) {
-    if (te <= t_1)
-      return PhaseEnd{x_1, t_1, 0};
-    // The first step at or after te; te at a step is that step's state.
-    const auto at = std::lower_bound(arc_steps.begin(), arc_steps.end(), te,
-                                     [](const IndirectSample& s, double tt) { return s.t < tt; });
-    if (at != arc_steps.end() && at->t == te)
-      return PhaseEnd{AscentState(at->h, at->v, at->m), te, 1};
-    const IndirectSample& from = *std::prev(at);
-    const Event until = [te](const AscentState&, double tt) { return te - tt; };
-    return run_phase(ctx, GoddardPhase::kArc, AscentState(from.h, from.v, from.m), from.t, dt0,
-                     {burnt_out, until}, nullptr);
-  };
-  // The switching function at burnout after an arc exit at te (0 at the junction).
-  auto switching_at_burnout = [&](double te) {
-    const PhaseEnd exit = arc_exit(te);
-    const double t_r = exit.t + (exit.x[kMass] - m_r) / ctx.u_max;  // full flow: m linear in t
-    const Augmented y0 = with_arc_costates(ctx, exit.x);
-    const Augmented y = integrate_costates(ctx, GoddardPhase::kBoost, y0, exit.t, t_r,
-                                           [](const Augmented&) {});
-    return conditions_at(ctx, GoddardPhase::kBoost, y, scales_at(ctx, y0)).switching;
-  };
+  ArcExit exit(ctx, x, t);
+  const PhaseEnd arc = exit.fly_to_bound();
   double t_e = 2.0 * arc.t + 1.0;  // no exit: the arc reaches burnout
   if (ctx.settings.arc_exit_time) {
     t_e = *ctx.settings.arc_exit_time;
     r.arc_exit_time = t_e;
   } else if (arc.event == 1) {
-    const double f_lo = switching_at_burnout(t_1);
-    const double f_hi = switching_at_burnout(arc.t);
-    // No sign change: the switching function at burnout keeps one sign for every exit, so the
-    // exit is at an end: at once (full flow throughout) or where the bound is reached.
-    if (bracket_problem(t_1, arc.t, f_lo, f_hi)) {
-      t_e = f_hi < 0.0 ? t_1 : arc.t;
-    } else {
-      t_e = solve_bracketed(switching_at_burnout, t_1, arc.t, f_lo, f_hi).root();
-    }
+    t_e = exit.search(arc.t);
     r.arc_exit_time = t_e;
   }
-  const PhaseEnd end = burn(t_e, samples, &r.phases);
+  const PhaseEnd end = exit.burn(t_e, samples, r.phases);
   x = end.x;
   t = end.t;
 }
@@ -435,10 +454,11 @@ IndirectResult solve_indirect(const DirectProblem& problem, const IndirectSettin
   if (!problem.max_mass_flow) {
     x = impulse(ctx, arc_next);
     r.impulse_mass = problem.m_o - x[kMass];
-    r.phases.push_back({GoddardPhase::kImpulse, 0.0, 0.0, AscentState(problem.h_o, 0.0, problem.m_o), x});
+    r.phases.push_back(
+        {GoddardPhase::kImpulse, 0.0, 0.0, AscentState(problem.h_o, 0.0, problem.m_o), x});
     if (samples) {
-      samples->push_back({GoddardPhase::kImpulse, 0.0, problem.h_o, 0.0, problem.m_o, 0.0, 0.0,
-                          r.impulse_mass});
+      samples->push_back(
+          {GoddardPhase::kImpulse, 0.0, problem.h_o, 0.0, problem.m_o, 0.0, 0.0, r.impulse_mass});
     }
   } else {
     const PhaseEnd boost =
@@ -540,15 +560,15 @@ void check_without_arc(const Context& ctx, const IndirectResult& result, Optimal
                      at_burnout[3] * coast.x_start[kVelocity]};
   const double lambda_m_shift = at_burnout[4] * c_r / ctx.problem.m_r - at_burnout[5];
   y[5] = lambda_m_shift;  // lambda_m' does not involve lambda_m: a constant shift
-  at_burnout = integrate_costates(ctx, GoddardPhase::kCoast, y, coast.t_end, coast.t_start,
-                                  [&](const Augmented& z) {
-                                    observe_phase(ctx, GoddardPhase::kCoast, z, true, scale, c);
-                                  });
+  at_burnout = integrate_costates(
+      ctx, GoddardPhase::kCoast, y, coast.t_end, coast.t_start,
+      [&](const Augmented& z) { observe_phase(ctx, GoddardPhase::kCoast, z, true, scale, c); });
   for (auto ph = result.phases.rbegin() + 1; ph != result.phases.rend(); ++ph) {
     if (ph->kind == GoddardPhase::kBoost) {
       at_burnout.head<3>() = ph->x_end;
-      integrate_costates(ctx, ph->kind, at_burnout, ph->t_end, ph->t_start,
-                         [&](const Augmented& z) { observe_phase(ctx, ph->kind, z, false, scale, c); });
+      integrate_costates(
+          ctx, ph->kind, at_burnout, ph->t_end, ph->t_start,
+          [&](const Augmented& z) { observe_phase(ctx, ph->kind, z, false, scale, c); });
     }
   }
 }
@@ -560,8 +580,9 @@ OptimalityChecks check_optimality(const DirectProblem& problem, const IndirectRe
   const Context ctx(problem, settings);
   OptimalityChecks c;
   c.min_legendre_clebsch = result.has_arc ? kInf : 0.0;
-  const auto first_arc = std::find_if(result.phases.begin(), result.phases.end(),
-                                      [](const IndirectPhase& p) { return p.kind == GoddardPhase::kArc; });
+  const auto first_arc =
+      std::find_if(result.phases.begin(), result.phases.end(),
+                   [](const IndirectPhase& p) { return p.kind == GoddardPhase::kArc; });
   if (first_arc == result.phases.end()) {
     check_without_arc(ctx, result, c);
     c.failure = first_failure(c, result.has_arc, settings.condition_tolerance);

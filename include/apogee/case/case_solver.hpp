@@ -76,9 +76,9 @@ struct StrategyOptimum {
 
 //! The optimal program over all burns (the Goddard problem, docs/goddard.md).
 struct OptimalProgram {
-  Trajectory trajectory;                          //!< of the method that gives the result
-  std::optional<double> apogee_error_estimate_m;  //!< known for the indirect and direct methods
-  std::optional<GoddardResult> semi_analytic;     //!< the paper's model
+  Trajectory trajectory;                           //!< of the method that gives the result
+  std::optional<double> apogee_error_estimate_m;   //!< known for the indirect and direct methods
+  std::optional<GoddardResult> semi_analytic;      //!< the paper's model
   std::optional<GeneralIndirectOptimum> indirect;  //!< from the necessary conditions
   std::optional<GeneralDirectOptimum> direct;      //!< the direct method (result or check)
   //! Which of them gives the result: "semi_analytic", "indirect" or "direct".
