@@ -1,10 +1,12 @@
 #include "common.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
 #include "apogee/core/error.hpp"
+#include "apogee/io/json_writer.hpp"
 
 namespace apogee::cli {
 
@@ -130,6 +132,48 @@ std::vector<double> parse_range(const std::string& text, const std::string& opti
                                  option, text, kMaxValuesPerLeaf));
   }
   return expand_range(from, to, step);  // the spec's ranges' expander
+}
+
+void add_max_cases_option(CLI::App& app, std::size_t& max_cases) {
+  app.add_option(
+         "--max-cases", max_cases,
+         fmt::format("Refuse sweeps with more cases than this (default {})", kDefaultMaxCases))
+      ->check(CLI::Range(std::size_t{1}, std::numeric_limits<std::size_t>::max() / 2))
+      ->type_name("N");
+}
+
+void check_case_count(const Spec& spec, std::size_t max_cases) {
+  const std::size_t n = spec.case_count();
+  if (n > max_cases) {
+    throw UsageError(fmt::format(
+        "the sweep has {} cases, more than the limit of {}; raise it with --max-cases {} if you "
+        "mean it",
+        n == std::numeric_limits<std::size_t>::max() ? std::string("more than 1.8e19")
+                                                     : std::to_string(n),
+        max_cases, n));
+  }
+}
+
+std::string indented(const std::string& text, int spaces) {
+  std::string out;
+  for (char ch : text) {
+    out += ch;
+    if (ch == '\n')
+      out.append(static_cast<std::size_t>(spaces), ' ');
+  }
+  return out;
+}
+
+JsonCasesWriter::JsonCasesWriter(OutputSink& out, const nlohmann::ordered_json& meta) : out_(out) {
+  out_.write("{\n  \"meta\": " + indented(to_json_text(meta), 2) + ",\n  \"cases\": [");
+}
+
+void JsonCasesWriter::add(const nlohmann::ordered_json& one_case) {
+  out_.write((count_++ == 0 ? "\n    " : ",\n    ") + indented(to_json_text(one_case), 4));
+}
+
+void JsonCasesWriter::finish() {
+  out_.write(count_ ? "\n  ]\n}\n" : "]\n}\n");
 }
 
 }  // namespace apogee::cli

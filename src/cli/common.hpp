@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apogee/case/case_solver.hpp"
+#include "apogee/io/atomic_file.hpp"
 #include "apogee/io/spec.hpp"
 
 namespace apogee::cli {
@@ -34,6 +35,30 @@ void add_strategies_option(CLI::App& app, std::vector<Strategy>& strategies);
 
 //! Parses "LO:HI" (two numbers). @throw UsageError naming `option`.
 std::pair<double, double> parse_bounds(const std::string& text, const std::string& option);
+
+//! Default of --max-cases: sweeps with more cases are refused unless raised.
+inline constexpr std::size_t kDefaultMaxCases = 1'000'000;
+//! --max-cases N (a positive count) into `max_cases`.
+void add_max_cases_option(CLI::App& app, std::size_t& max_cases);
+//! @throw UsageError when the spec has more than `max_cases` cases.
+void check_case_count(const Spec& spec, std::size_t max_cases);
+
+//! `text` with `spaces` more spaces after every line break (a JSON block nested one level).
+std::string indented(const std::string& text, int spaces);
+
+//! A JSON document {"meta": ..., "cases": [...]} written case by case, so that a sweep never
+//! holds more than one case's JSON: the same bytes as to_json_text of the whole document.
+class JsonCasesWriter {
+ public:
+  JsonCasesWriter(OutputSink& out, const nlohmann::ordered_json& meta);
+  void add(const nlohmann::ordered_json& one_case);
+  //! The closing brackets (before out.commit()).
+  void finish();
+
+ private:
+  OutputSink& out_;
+  std::size_t count_ = 0;
+};
 //! Parses "FROM:TO:STEP" into its values. @throw UsageError naming `option`.
 std::vector<double> parse_range(const std::string& text, const std::string& option);
 

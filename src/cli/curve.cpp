@@ -19,16 +19,17 @@ struct CurveOptions {
   std::string phi = "-50:50:1";
   Format format = Format::kCsv;
   std::string output;
+  std::size_t max_cases = kDefaultMaxCases;
 };
 
 int run_curve(const CurveOptions& o) {
   const std::vector<double> phis = parse_range(o.phi, "--phi");
   const Spec spec = load_spec(o.spec);
+  check_case_count(spec, o.max_cases);
   OutputSink out(o.output);
-  nlohmann::ordered_json doc;
+  std::optional<JsonCasesWriter> json;  // streamed: one case in memory at a time
   if (o.format == Format::kJson) {
-    doc["meta"] = meta_json(spec, kCurveSchema);
-    doc["cases"] = nlohmann::ordered_json::array();
+    json.emplace(out, meta_json(spec, kCurveSchema));
   } else {
     out.write(curve_csv_header(spec, o.strategy));
   }
@@ -40,15 +41,14 @@ int run_curve(const CurveOptions& o) {
     } catch (...) {
       rethrow_for_case(i);
     }
-    if (o.format == Format::kJson) {
-      doc["cases"].push_back(curve_json(c, o.strategy, curve));
+    if (json) {
+      json->add(curve_json(c, o.strategy, curve));
     } else {
       out.write(curve_csv_rows(c, o.strategy, curve));
     }
   }
-  if (o.format == Format::kJson) {
-    out.write(to_json_text(doc) + "\n");
-  }
+  if (json)
+    json->finish();
   out.commit();
   return kExitSuccess;
 }
@@ -63,6 +63,7 @@ std::function<int()> setup_curve(CLI::App& app) {
                  fmt::format("Offsets phi in percent, FROM:TO:STEP (default {})", o->phi))
       ->type_name("FROM:TO:STEP");
   add_format_option(app, o->format, false);
+  add_max_cases_option(app, o->max_cases);
   app.add_option("-o,--output", o->output, "Write to FILE atomically instead of standard output")
       ->type_name("FILE");
   return [o] { return run_curve(*o); };

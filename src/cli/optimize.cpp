@@ -24,8 +24,6 @@
 namespace apogee::cli {
 namespace {
 
-constexpr std::size_t kDefaultMaxCases = 1'000'000;
-
 struct OptimizeOptions {
   SpecOptions spec;
   Format format = Format::kJson;
@@ -149,17 +147,6 @@ class ProgressBar {
   std::mutex mutex_;
 };
 
-// `text` with `spaces` more spaces after every line break (a JSON block nested one level).
-std::string indented(const std::string& text, int spaces) {
-  std::string out;
-  for (char ch : text) {
-    out += ch;
-    if (ch == '\n')
-      out.append(static_cast<std::size_t>(spaces), ' ');
-  }
-  return out;
-}
-
 // The text before the cases: the CSV header or the JSONL meta line, only in the first shard
 // (`cat` of the shards in order is then byte for byte the unsharded output), or the opening of
 // the JSON document with its meta block.
@@ -223,14 +210,7 @@ int run_optimize(const OptimizeOptions& o) {
   }
   const Spec spec = load_spec(o.spec);
   const std::size_t n = spec.case_count();
-  if (n > o.max_cases) {
-    throw UsageError(fmt::format(
-        "the sweep has {} cases, more than the limit of {}; raise it with --max-cases {} if you "
-        "mean it",
-        n == std::numeric_limits<std::size_t>::max() ? std::string("more than 1.8e19")
-                                                     : std::to_string(n),
-        o.max_cases, n));
-  }
+  check_case_count(spec, o.max_cases);
   const Shard shard = shard_of(n, shard_k, shard_n);
   OutputSink out(o.output);
   write_head(out, spec, o.format, shard_k == 1);
@@ -291,11 +271,7 @@ std::function<int()> setup_optimize(CLI::App& app) {
                  "Run only the K-th of N contiguous slices of the cases (jsonl/csv; the first "
                  "shard carries the header, so the shards concatenate to the whole run)")
       ->type_name("K/N");
-  app.add_option(
-         "--max-cases", o->max_cases,
-         fmt::format("Refuse sweeps with more cases than this (default {})", kDefaultMaxCases))
-      ->check(CLI::Range(std::size_t{1}, std::numeric_limits<std::size_t>::max() / 2))
-      ->type_name("N");
+  add_max_cases_option(app, o->max_cases);
   add_strategies_option(app, o->strategies);
   app.add_flag("--fail-fast", o->fail_fast,
                "Stop at the first case that fails (exit 3, nothing written) instead of writing "

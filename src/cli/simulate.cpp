@@ -26,6 +26,7 @@ struct SimulateOptions {
   std::string output;
   int coast_points = kDefaultCoastPoints;
   bool summary_only = false;
+  std::size_t max_cases = kDefaultMaxCases;
 };
 
 int run_simulate(const SimulateOptions& o) {
@@ -36,13 +37,12 @@ int run_simulate(const SimulateOptions& o) {
     throw UsageError("--mass-flow applies to --strategy constant-mdot only");
   }
   const Spec spec = load_spec(o.spec);
+  check_case_count(spec, o.max_cases);
   const std::optional<double> decision = o.q ? o.q : o.mass_flow;
   OutputSink out(o.output);
-  nlohmann::ordered_json doc;
-  if (o.format == Format::kJson) {
-    doc["meta"] = meta_json(spec, kSimulateSchema);
-    doc["cases"] = nlohmann::ordered_json::array();
-  }
+  std::optional<JsonCasesWriter> json;  // streamed: one case in memory at a time
+  if (o.format == Format::kJson)
+    json.emplace(out, meta_json(spec, kSimulateSchema));
   for (std::size_t i = 0; i < spec.case_count(); ++i) {
     const Case c = spec.at(i);
     Simulation sim;
@@ -51,17 +51,16 @@ int run_simulate(const SimulateOptions& o) {
     } catch (...) {
       rethrow_for_case(i);
     }
-    if (o.format == Format::kJson) {
-      doc["cases"].push_back(simulation_json(c, o.strategy, sim, o.summary_only));
+    if (json) {
+      json->add(simulation_json(c, o.strategy, sim, o.summary_only));
       continue;
     }
     if (i == 0)
       out.write(simulation_csv_header(spec, sim, o.summary_only));
     out.write(simulation_csv_rows(c, o.strategy, sim, o.summary_only));
   }
-  if (o.format == Format::kJson) {
-    out.write(to_json_text(doc) + "\n");
-  }
+  if (json)
+    json->finish();
   out.commit();
   return kExitSuccess;
 }
@@ -88,6 +87,7 @@ std::function<int()> setup_simulate(CLI::App& app) {
                              kDefaultCoastPoints))
       ->check(CLI::Range(1, 1000000))
       ->type_name("N");
+  add_max_cases_option(app, o->max_cases);
   app.add_flag("--summary", o->summary_only,
                "Print only the summary (burn time, burnout velocity and altitude, coast, apogee), "
                "one row per solution");

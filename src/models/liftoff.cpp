@@ -5,6 +5,11 @@
 namespace apogee {
 
 void check_liftoff(double thrust_N, double weight_N, std::string_view burn) {
+  if (thrust_N == weight_N) {
+    throw LiftoffError(
+        fmt::format("{} gives a thrust at lift-off equal to the weight, {} N: it must exceed it",
+                    burn, weight_N));
+  }
   if (!(thrust_N > weight_N)) {
     throw LiftoffError(fmt::format("{} gives thrust {} N at lift-off, not above the weight {} N",
                                    burn, thrust_N, weight_N));

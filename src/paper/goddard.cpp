@@ -32,7 +32,9 @@ double goddard_surface_velocity(const PaperModel& model, double m) {
   const auto f = [&](double v) { return goddard_surface_residual(model, v, m); };
   const ScalarRoot root = find_root_bracketed(f, 0.0, hi);
   if (!root.found) {
-    throw PhysicsError(fmt::format("goddard_surface_velocity: {}", root.message));
+    throw PhysicsError(fmt::format(
+        "the speed on the singular surface m g = K v^2 (1 + v/v_j) at mass {} kg was not found: {}",
+        m, root.message));
   }
   double v = root.x;
   for (int i = 0; i < 2; ++i) {  // Newton polish to round-off: dS/dv = -K v (2 + 3 v/c)

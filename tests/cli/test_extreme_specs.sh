@@ -63,6 +63,15 @@ for v in -1 0 1e3; do
   [ -e "$WORK/m.json" ] && fail "--max-cases $v: wrote an output"
 done
 
+# simulate and curve are bounded like optimize.
+for cmd in simulate curve; do
+  "$APOGEE" $cmd --set vehicle.mass_ratio=2:10:0.5 --max-cases 10 -o "$WORK/c.out" 2>"$WORK/c.err"
+  rc=$?
+  [ "$rc" = 2 ] || fail "$cmd --max-cases 10 on 17 cases: exit $rc, expected 2"
+  grep -q "the sweep has 17 cases" "$WORK/c.err" || fail "$cmd --max-cases: $(head -c 300 "$WORK/c.err")"
+  [ -e "$WORK/c.out" ] && fail "$cmd --max-cases: wrote an output"
+done
+
 # --set JSON values obey the rules of files: a duplicate key is refused (it used to win last).
 "$APOGEE" optimize --set 'vehicle.mass_ratio={"from":2,"to":3,"to":4,"step":1}' --quiet \
   -o "$WORK/d.json" 2>"$WORK/d.err"

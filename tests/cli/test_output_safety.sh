@@ -286,16 +286,31 @@ else
 fi
 no_temp_files "symlinks and modes"
 
-# 11. Out of memory (a virtual memory limit) is exit 3 "out of memory", not an abort, and leaves
-#     no temporary file: simulate and curve build their JSON document in memory.
+# 11. simulate and curve stream their JSON case by case (like optimize): a 501-case sweep of 65 MB
+#     runs in 150 MB of address space (the whole document in memory took ~8x its text). Out of
+#     memory (a virtual memory limit; here one case of a million rows) is exit 3 "out of
+#     memory", not an abort, and leaves no temporary file.
 # A sanitized binary (scripts/test --sanitize, --tsan) reserves terabytes of address space for
 # its shadow memory and cannot start under ulimit -v: the check needs the plain build.
 sanitized=0
 ldd "$apogee" 2>/dev/null | grep -qE 'lib(a|t|ub)san' && sanitized=1
-((sanitized)) && echo "note: $apogee is sanitized; the out-of-memory checks are not run"
-((sanitized)) || for cmd in "simulate --coast-points 2000" "curve --phi -50:50:0.01"; do
+((sanitized)) && echo "note: $apogee is sanitized; the memory checks are not run"
+if ((sanitized == 0)); then
+  (ulimit -v 150000 && timeout 120 "$apogee" simulate --coast-points 500 \
+     --set vehicle.mass_ratio=2:10:0.016 --format json -o stream.json >"$work/stdout" \
+     2>"$work/stderr" </dev/null)
+  rc=$?
+  if [[ $rc -eq 0 ]] && [[ $(grep -c '"case": ' stream.json) -eq 501 ]] &&
+     [[ "$(tail -c 4 stream.json | od -An -c | tr -d ' ')" == ']\n}\n' ]]; then
+    pass "simulate streams 501 cases in 150 MB"
+  else
+    fail "simulate streams 501 cases in 150 MB" "exit $rc; stderr: $(head -c 300 "$work/stderr")"
+  fi
+  rm -f stream.json
+fi
+((sanitized)) || for cmd in "simulate --coast-points 1000000" "curve --phi=-50:50:0.00005"; do
   # shellcheck disable=SC2086
-  (ulimit -v 400000 && timeout 120 "$apogee" $cmd --set vehicle.mass_ratio=2:10:0.004 --format json \
+  (ulimit -v 400000 && timeout 120 "$apogee" $cmd --set vehicle.mass_ratio=4 --format json \
      -o oom.json >"$work/stdout" 2>"$work/stderr" </dev/null)
   rc=$?
   name="${cmd%% *} out of memory"

@@ -54,6 +54,12 @@ BurnoutState integrate_implicit(const PaperModel& model, const Program& program,
     const double B = 2.0 * m_k / dt + K * v;  // Eq. 17c
     const double C = 4.0 * (m_k * v / dt + mdot_k * model.v_j - m_k * model.g) - K * v * v;  // 17d
     const double v_next = C / (B + std::sqrt(B * B + K * C));  // Eq. 17b
+    if (!std::isfinite(C)) {
+      throw PhysicsError(fmt::format(
+          "the implicit scheme overflows at t = {} s (mass {} kg, mass flow {} kg/s, thrust {} "
+          "N): the burn is beyond the range of doubles",
+          t_next, m_next, mdot_next, mdot_k * model.v_j));
+    }
     if (!(v_next >= 0.0)) {
       throw PhysicsError(fmt::format(
           "thrust below weight at t = {} s (mass {} kg, mass flow {} kg/s): the rocket cannot rise",
