@@ -48,8 +48,16 @@ std::string replace(std::string text, const std::string& from, const std::string
   return text;
 }
 
+// The machinery's tests compare every field (bookkeeping included); the default, which ignores
+// the declared bookkeeping, has its own test (BookkeepingIsIgnoredByDefault).
+CompareOptions all_fields() {
+  CompareOptions o;
+  o.ignore_bookkeeping = false;
+  return o;
+}
+
 CompareResult compare_texts(const std::string& expected, const std::string& actual,
-                            const CompareOptions& options = {}) {
+                            const CompareOptions& options = all_fields()) {
   return compare_outputs(parse_output(expected, "expected"), parse_output(actual, "actual"),
                          options);
 }
@@ -67,7 +75,7 @@ std::string parse_error(const std::string& text, const std::string& source = "ou
 }
 
 CompareOptions ignoring(std::vector<std::string> keys) {
-  CompareOptions o;
+  CompareOptions o = all_fields();
   o.ignore = std::move(keys);
   return o;
 }
@@ -204,7 +212,7 @@ TEST(Compare, NumbersWithinRelativeToleranceMatch) {
   EXPECT_EQ(format_difference(d),
             "case 0  constant_q.apogee_m  expected 35447.388821233704  actual 35482.83621  rel "
             "1.0e-03");
-  CompareOptions loose;
+  CompareOptions loose = all_fields();
   loose.rtol = 1e-2;
   EXPECT_TRUE(compare_texts(kJson, moved, loose).match());
 }
@@ -212,7 +220,7 @@ TEST(Compare, NumbersWithinRelativeToleranceMatch) {
 TEST(Compare, AbsoluteToleranceAddsToRelative) {
   const std::string moved = replace(kJson, "\"evaluations\": 19", "\"evaluations\": 20");
   EXPECT_FALSE(compare_texts(kJson, moved).match());
-  CompareOptions o;
+  CompareOptions o = all_fields();
   o.atol = 1.0;
   EXPECT_TRUE(compare_texts(kJson, moved, o).match());
   o.atol = 0.5;
@@ -222,7 +230,7 @@ TEST(Compare, AbsoluteToleranceAddsToRelative) {
 TEST(Compare, ToleranceIsRelativeToTheExpectedValue) {
   // |a - b| <= rtol |a|: 100 -> 110 is 10% of a; 110 -> 100 is 9.1% of a.
   const std::string a = "case,x\n0,100\n", b = "case,x\n0,110\n";
-  CompareOptions o;
+  CompareOptions o = all_fields();
   o.rtol = 0.095;
   EXPECT_FALSE(compare_texts(a, b, o).match());
   EXPECT_TRUE(compare_texts(b, a, o).match());
@@ -234,13 +242,13 @@ TEST(Compare, ZeroExpectedHasInfiniteRelativeDifference) {
   ASSERT_TRUE(r.differences[0].relative.has_value());
   EXPECT_TRUE(std::isinf(*r.differences[0].relative));
   EXPECT_NE(format_difference(r.differences[0]).find("rel inf"), std::string::npos);
-  CompareOptions o;
+  CompareOptions o = all_fields();
   o.atol = 1e-200;
   EXPECT_TRUE(compare_texts("case,x\n0,0\n", "case,x\n0,1e-300\n", o).match());
 }
 
 TEST(Compare, StringsAndBooleansMustMatchExactly) {
-  CompareOptions loose;
+  CompareOptions loose = all_fields();
   loose.rtol = 1.0;
   CompareResult r = compare_texts(
       kJson, replace(kJson, "\"status\": \"success\"", "\"status\": \"Success\""), loose);
@@ -308,6 +316,27 @@ TEST(Compare, MissingAndExtraFieldsAreDifferences) {
   EXPECT_EQ(r.differences[0].key, "meta.swept[1]");
 }
 
+TEST(Compare, BookkeepingIsIgnoredByDefault) {
+  // The output declares its bookkeeping in meta.bookkeeping; by default compare ignores those
+  // fields (and, for an output without the list, kBookkeepingFields), not the results.
+  const std::string diary =
+      replace(replace(kJson, "\"evaluations\": 19", "\"evaluations\": 25"),
+              "\"status\": \"success\"", "\"status\": \"converged (x tolerance reached)\"");
+  EXPECT_EQ(compare_texts(kJson, diary).differences.size(), 2u);  // all fields
+  EXPECT_TRUE(compare_texts(kJson, diary, CompareOptions{}).match());
+  const std::string result = replace(kJson, "35447.388821233704", "35447.5");
+  EXPECT_FALSE(compare_texts(kJson, result, CompareOptions{}).match());
+  // A declared list replaces the built-in one.
+  const std::string declared =
+      replace(kJson, "\"swept\":", "\"bookkeeping\": [\"apogee_m\"], \"swept\":");
+  EXPECT_TRUE(compare_texts(declared, replace(declared, "35447.388821233704", "35447.5"),
+                            CompareOptions{})
+                  .match());
+  EXPECT_FALSE(compare_texts(declared, replace(declared, "\"evaluations\": 19", "\"evaluations\": 25"),
+                             CompareOptions{})
+                   .match());
+}
+
 TEST(Compare, ToolVersionIsIgnored) {
   const std::string newer = replace(kJson, "\"0.1.0\"", "\"0.2.0\"");
   EXPECT_TRUE(compare_texts(kJson, newer).match());
@@ -320,14 +349,16 @@ TEST(Compare, IgnoreMatchesFullPathPrefixOrLastComponent) {
       replace(replace(kJson, "\"evaluations\": 19", "\"evaluations\": 25"),
               "\"schema\": \"apogee.optimize\"", "\"schema\": \"apogee.other\"");
   EXPECT_EQ(compare_texts(kJson, changed).differences.size(), 2u);
-  CompareOptions o;
+  CompareOptions o = all_fields();
   o.ignore = {"evaluations", "meta.schema"};
   EXPECT_TRUE(compare_texts(kJson, changed, o).match());
   o.ignore = {"constant_q.search.evaluations", "schema"};
   EXPECT_TRUE(compare_texts(kJson, changed, o).match());
   o.ignore = {"constant_q.search", "meta"};
   EXPECT_TRUE(compare_texts(kJson, changed, o).match());
-  o.ignore = {"search.evaluations"};  // neither the full path nor the last component
+  o.ignore = {"search.evaluations"};  // the last components
+  EXPECT_EQ(compare_texts(kJson, changed, o).differences.size(), 1u);
+  o.ignore = {"q.search.evaluations"};  // not at a component boundary
   EXPECT_EQ(compare_texts(kJson, changed, o).differences.size(), 2u);
   // Ignoring also hides a missing or extra field.
   o.ignore = {"apogee_time_s"};
@@ -348,7 +379,7 @@ TEST(Compare, FieldToleranceLongestMatchWins) {
   const std::string moved =
       replace(kJson, "\"apogee_m\": 35447.388821233704", "\"apogee_m\": 35447.42426862254");
   EXPECT_EQ(compare_texts(kJson, moved).differences.size(), 1u);
-  CompareOptions o;
+  CompareOptions o = all_fields();
   o.field_rtol = {{"apogee_m", 2e-6}};
   EXPECT_TRUE(compare_texts(kJson, moved, o).match());
   o.field_rtol = {{"constant_q", 2e-6}, {"constant_q.apogee_m", 1e-9}};  // the longer key wins

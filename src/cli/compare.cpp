@@ -1,5 +1,6 @@
 // apogee compare: the regression check of one apogee output against another.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -10,6 +11,7 @@
 
 #include "apogee/core/error.hpp"
 #include "apogee/io/compare.hpp"
+#include "apogee/io/input_file.hpp"
 #include "subcommands.hpp"
 
 namespace apogee::cli {
@@ -19,7 +21,38 @@ struct CompareCliOptions {
   std::string expected, actual;
   CompareOptions compare;
   std::vector<std::string> tolerances;  // --tol KEY=R
+  bool all_fields = false, strict = false;
 };
+
+// The text of an input: a file, or standard input for "-".
+std::string input_text(const std::string& path) {
+  return path == "-" ? read_standard_input("an apogee output", kMaxOutputFileBytes)
+                     : read_input_file(path, "an apogee output file", kMaxOutputFileBytes);
+}
+
+std::string input_name(const std::string& path) {
+  return path == "-" ? kStandardInputName : path;
+}
+
+// --strict: the two files byte for byte; the first difference by byte offset, line and column.
+int compare_bytes(const CompareCliOptions& o, const std::string& e, const std::string& a) {
+  if (e == a) {
+    fmt::print(stderr, "apogee compare: identical ({} bytes)\n", e.size());
+    return kExitSuccess;
+  }
+  std::size_t i = 0;
+  while (i < e.size() && i < a.size() && e[i] == a[i])
+    ++i;
+  const std::size_t line = 1 + static_cast<std::size_t>(std::count(e.begin(), e.begin() + i, '\n'));
+  const std::size_t line_start = e.rfind('\n', i == 0 ? 0 : i - 1);
+  const std::size_t column = i - (line_start == std::string::npos || i == 0 ? 0 : line_start + 1) + 1;
+  fmt::print(stderr,
+             "apogee compare: {} and {} differ at byte {} (line {}, column {}; sizes {} and {} "
+             "bytes)\n",
+             quoted_text(input_name(o.expected)), quoted_text(input_name(o.actual)), i, line,
+             column, e.size(), a.size());
+  return kExitDifferences;
+}
 
 std::string finite_non_negative(const std::string& text);
 
@@ -40,10 +73,17 @@ std::vector<std::pair<std::string, double>> parse_tolerances(const std::vector<s
 }
 
 int run_compare(const CompareCliOptions& o) {
+  if (o.expected == "-" && o.actual == "-")
+    throw UsageError("only one of EXPECTED and ACTUAL can be standard input (-)");
   CompareOptions options = o.compare;
   options.field_rtol = parse_tolerances(o.tolerances);
-  const OutputRecords expected = read_output(o.expected);
-  const OutputRecords actual = read_output(o.actual);
+  options.ignore_bookkeeping = !o.all_fields;
+  const std::string expected_text = input_text(o.expected);
+  const std::string actual_text = input_text(o.actual);
+  if (o.strict)
+    return compare_bytes(o, expected_text, actual_text);
+  const OutputRecords expected = parse_output(expected_text, input_name(o.expected));
+  const OutputRecords actual = parse_output(actual_text, input_name(o.actual));
   const CompareResult result = compare_outputs(expected, actual, options);
   const std::string tolerance = fmt::format("rtol {}, atol {}", o.compare.rtol, o.compare.atol);
   if (result.match()) {
@@ -61,8 +101,9 @@ int run_compare(const CompareCliOptions& o) {
   fmt::print(stderr,
              "apogee compare: {} difference{} between {} and {} ({} fields in {} cases compared; "
              "{})\n",
-             result.differences.size(), result.differences.size() == 1 ? "" : "s", o.expected,
-             o.actual, result.fields_compared, result.cases_compared, tolerance);
+             result.differences.size(), result.differences.size() == 1 ? "" : "s",
+             quoted_text(input_name(o.expected)), quoted_text(input_name(o.actual)),
+             result.fields_compared, result.cases_compared, tolerance);
   return kExitDifferences;
 }
 
@@ -84,10 +125,10 @@ std::function<int()> setup_compare(CLI::App& app) {
   auto o = std::make_shared<CompareCliOptions>();
   app.add_option("expected", o->expected,
                  "The reference output (JSON, JSON Lines or CSV of apogee optimize, simulate or "
-                 "curve; told apart by content)")
+                 "curve; told apart by content); - reads standard input")
       ->required()
       ->type_name("EXPECTED");
-  app.add_option("actual", o->actual, "The output to check, of the same format")
+  app.add_option("actual", o->actual, "The output to check, of the same format; - reads standard input")
       ->required()
       ->type_name("ACTUAL");
   app.add_option("--rtol", o->compare.rtol,
@@ -112,6 +153,13 @@ std::function<int()> setup_compare(CLI::App& app) {
       ->type_name("KEY=R")
       ->delimiter(',')
       ->allow_extra_args(false);
+  app.add_flag("--all-fields", o->all_fields,
+               "Compare the solver's bookkeeping too (by default ignored: the fields the "
+               "expected output lists in meta.bookkeeping, e.g. evaluation counts, status words, "
+               "NLopt codes, the spec's path, the solver settings)");
+  app.add_flag("--strict", o->strict,
+               "Byte-level check: the two files must be identical (no tolerance, nothing "
+               "ignored)");
   app.footer(
       "Strings and booleans must match exactly; a missing or extra case or field is a "
       "difference. Each difference is one line on standard output: `case 3  "

@@ -588,8 +588,8 @@ OutputRecords read_output(const std::string& path) {
 }
 
 namespace {
-// `pattern` names `key`: the same path, a path above it (followed by '.' or '['), or its last
-// component.
+// `pattern` names `key`: the same path, a path above it (followed by '.' or '['), its last
+// component, or its last components (`search.status` names `constant_q.search.status`).
 bool key_matches(const std::string& key, const std::string& pattern) {
   if (pattern.empty()) {
     return false;
@@ -599,6 +599,11 @@ bool key_matches(const std::string& key, const std::string& pattern) {
   }
   if (key.size() > pattern.size() && key.compare(0, pattern.size(), pattern) == 0 &&
       (key[pattern.size()] == '.' || key[pattern.size()] == '[')) {
+    return true;
+  }
+  const std::size_t tail = key.size() - pattern.size();
+  if (key.size() > pattern.size() && key.compare(tail, pattern.size(), pattern) == 0 &&
+      key[tail - 1] == '.') {
     return true;
   }
   return last_component(key) == pattern;
@@ -668,8 +673,37 @@ void compare_record(const OutputRecord& e, const OutputRecord& a, const CompareO
 
 }  // namespace
 
+namespace {
+
+// The bookkeeping fields of an output: its meta.bookkeeping list ("meta.bookkeeping[i]"
+// fields), or kBookkeepingFields when it has none (CSV, outputs older than the list).
+std::vector<std::string> bookkeeping_of(const OutputRecords& output) {
+  std::vector<std::string> declared;
+  bool found = false;
+  for (const auto& r : output.records) {
+    if (r.label != "meta")
+      continue;
+    for (const auto& [key, value] : r.fields) {
+      if (key.rfind("meta.bookkeeping[", 0) == 0 && value.kind == FieldValue::Kind::kString) {
+        declared.push_back(value.text);
+        found = true;
+      }
+    }
+  }
+  if (!found)
+    declared.assign(std::begin(kBookkeepingFields), std::end(kBookkeepingFields));
+  return declared;
+}
+
+}  // namespace
+
 CompareResult compare_outputs(const OutputRecords& expected, const OutputRecords& actual,
-                              const CompareOptions& options) {
+                              const CompareOptions& given) {
+  CompareOptions options = given;
+  if (options.ignore_bookkeeping) {
+    const std::vector<std::string> b = bookkeeping_of(expected);
+    options.ignore.insert(options.ignore.end(), b.begin(), b.end());
+  }
   const bool expected_csv = expected.format == OutputFormat::kCsv;
   if (expected_csv != (actual.format == OutputFormat::kCsv)) {
     throw SpecError(actual.source, "", "",

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "apogee/core/error.hpp"
+#include "apogee/io/compare.hpp"
 #include "apogee/io/json_writer.hpp"
 #include "apogee/version.hpp"
 
@@ -95,6 +96,8 @@ ordered_json meta_json(const Spec& spec, const std::string& schema) {
   meta["resolved_spec"] = spec.resolved();
   if (!d.models.empty())
     meta["models"] = models_json(d.models);
+  meta["bookkeeping"] = std::vector<std::string>(std::begin(kBookkeepingFields),
+                                                 std::end(kBookkeepingFields));
   return meta;
 }
 
