@@ -90,8 +90,10 @@ GeneralStrategyOptimum optimize_general(const FlightModel& model, BurnProgram pr
   return r;
 }
 
-Trajectory GeneralDirectOptimum::trajectory() const {
-  const DirectFlight& f = result.flight;
+namespace {
+
+// A flight of the direct or indirect method as a Trajectory.
+Trajectory trajectory_of(const DirectFlight& f) {
   Trajectory t;
   t.burn_time_s = f.burn_time_s;
   t.burnout_velocity_m_s = f.burnout_velocity_m_s;
@@ -102,16 +104,14 @@ Trajectory GeneralDirectOptimum::trajectory() const {
   return t;
 }
 
+}  // namespace
+
+Trajectory GeneralDirectOptimum::trajectory() const {
+  return trajectory_of(result.flight);
+}
+
 Trajectory GeneralIndirectOptimum::trajectory() const {
-  const DirectFlight& f = result.flight;
-  Trajectory t;
-  t.burn_time_s = f.burn_time_s;
-  t.burnout_velocity_m_s = f.burnout_velocity_m_s;
-  t.burnout_altitude_m = f.burnout_altitude_m;
-  t.coast_altitude_m = f.apogee_m - f.burnout_altitude_m;
-  t.coast_time_s = f.coast_time_s;
-  t.apogee_m = f.apogee_m;
-  return t;
+  return trajectory_of(result.flight);
 }
 
 IndirectSettings indirect_settings(const CaseSpec& spec) {

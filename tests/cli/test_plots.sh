@@ -94,5 +94,32 @@ else
   bad "a missing apogee binary: unexpected message:"; cat "$tmp/log"
 fi
 
+# scripts/plot_output.py draws any output: apogee against one and two swept parameters (U.S.
+# 1976 air, the optimal program from the conditions among the strategies), and a simulate series.
+"$apogee" optimize "$root/configs/us1976.json" --set vehicle.mass_ratio=2:8:2 --quiet \
+  -o "$tmp/one.json" || bad "optimize for plot_output (one swept parameter)"
+"$apogee" optimize "$root/configs/us1976.json" --set vehicle.mass_ratio=2:8:3 \
+  --set vehicle.diameter_m=0.2,0.4 --strategy constant-mdot,optimal --format jsonl --quiet \
+  -o "$tmp/two.jsonl" || bad "optimize for plot_output (two swept parameters)"
+"$apogee" simulate "$root/configs/us1976.json" --strategy optimal --set vehicle.mass_ratio=4,6 \
+  --format json -o "$tmp/sim.json" || bad "simulate for plot_output"
+for input in one.json two.jsonl sim.json; do
+  if "$python" "$root/scripts/plot_output.py" "$tmp/$input" -o "$tmp/$input.png" >"$tmp/log" 2>&1 &&
+     "$python" - "$tmp/$input.png" <<'PY' >>"$tmp/log" 2>&1
+import sys
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.image as mpimg
+img = mpimg.imread(sys.argv[1])[..., :3]
+coloured = float((img.max(axis=2) - img.min(axis=2) > 0.3).mean())
+assert img.shape[0] >= 200 and img.std() > 0.05 and coloured > 0.002, (img.shape, coloured)
+PY
+  then
+    ok "plot_output.py draws $input"
+  else
+    bad "plot_output.py on $input:"; cat "$tmp/log"
+  fi
+done
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
