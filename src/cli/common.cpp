@@ -1,5 +1,6 @@
 #include "common.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <limits>
 
@@ -66,6 +67,28 @@ void add_format_option(CLI::App& app, Format& format, bool allow_jsonl) {
       ->type_name("FORMAT");
 }
 
+namespace {
+// A strategy name as the CLI spells it (constant-q) or as outputs do (constant_q), any case,
+// into the enum's number for CLI11; anything else is refused naming the valid names.
+CLI::Validator strategy_names(const std::map<std::string, Strategy>& names) {
+  std::string listed;
+  for (const auto& [name, value] : names)
+    listed += (listed.empty() ? "" : ", ") + name;
+  return CLI::Validator(
+      [names, listed](std::string& input) {
+        std::string key = input;
+        for (char& ch : key)
+          ch = ch == '_' ? '-' : static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+        const auto found = names.find(key);
+        if (found == names.end())
+          return fmt::format("\"{:.40}\" is not a strategy (valid: {})", input, listed);
+        input = std::to_string(static_cast<int>(found->second));
+        return std::string();
+      },
+      "");
+}
+}  // namespace
+
 void add_strategy_option(CLI::App& app, Strategy& strategy, bool allow_optimal) {
   std::map<std::string, Strategy> names{{"constant-q", Strategy::kConstantQ},
                                         {"constant-mdot", Strategy::kConstantMdot}};
@@ -75,7 +98,7 @@ void add_strategy_option(CLI::App& app, Strategy& strategy, bool allow_optimal) 
     help = "constant-q (default), constant-mdot or optimal (the Goddard program)";
   }
   app.add_option("--strategy", strategy, help)
-      ->transform(CLI::CheckedTransformer(names, CLI::ignore_case))
+      ->transform(strategy_names(names))
       ->type_name("STRATEGY");
 }
 
@@ -87,7 +110,7 @@ void add_strategies_option(CLI::App& app, std::vector<Strategy>& strategies) {
                  "Strategies to compute, a comma list of constant-q, constant-mdot and optimal "
                  "(default: all three); the output holds only those")
       ->delimiter(',')
-      ->transform(CLI::CheckedTransformer(names, CLI::ignore_case))
+      ->transform(strategy_names(names))
       ->type_name("LIST");
 }
 
