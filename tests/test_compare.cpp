@@ -329,10 +329,11 @@ TEST(Compare, BookkeepingIsIgnoredByDefault) {
   // A declared list replaces the built-in one.
   const std::string declared =
       replace(kJson, "\"swept\":", "\"bookkeeping\": [\"apogee_m\"], \"swept\":");
-  EXPECT_TRUE(compare_texts(declared, replace(declared, "35447.388821233704", "35447.5"),
-                            CompareOptions{})
-                  .match());
-  EXPECT_FALSE(compare_texts(declared, replace(declared, "\"evaluations\": 19", "\"evaluations\": 25"),
+  EXPECT_TRUE(
+      compare_texts(declared, replace(declared, "35447.388821233704", "35447.5"), CompareOptions{})
+          .match());
+  EXPECT_FALSE(compare_texts(declared,
+                             replace(declared, "\"evaluations\": 19", "\"evaluations\": 25"),
                              CompareOptions{})
                    .match());
 }

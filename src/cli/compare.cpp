@@ -45,7 +45,8 @@ int compare_bytes(const CompareCliOptions& o, const std::string& e, const std::s
     ++i;
   const std::size_t line = 1 + static_cast<std::size_t>(std::count(e.begin(), e.begin() + i, '\n'));
   const std::size_t line_start = e.rfind('\n', i == 0 ? 0 : i - 1);
-  const std::size_t column = i - (line_start == std::string::npos || i == 0 ? 0 : line_start + 1) + 1;
+  const std::size_t column =
+      i - (line_start == std::string::npos || i == 0 ? 0 : line_start + 1) + 1;
   fmt::print(stderr,
              "apogee compare: {} and {} differ at byte {} (line {}, column {}; sizes {} and {} "
              "bytes)\n",
@@ -128,7 +129,8 @@ std::function<int()> setup_compare(CLI::App& app) {
                  "curve; told apart by content); - reads standard input")
       ->required()
       ->type_name("EXPECTED");
-  app.add_option("actual", o->actual, "The output to check, of the same format; - reads standard input")
+  app.add_option("actual", o->actual,
+                 "The output to check, of the same format; - reads standard input")
       ->required()
       ->type_name("ACTUAL");
   app.add_option("--rtol", o->compare.rtol,

@@ -96,8 +96,8 @@ ordered_json meta_json(const Spec& spec, const std::string& schema) {
   meta["resolved_spec"] = spec.resolved();
   if (!d.models.empty())
     meta["models"] = models_json(d.models);
-  meta["bookkeeping"] = std::vector<std::string>(std::begin(kBookkeepingFields),
-                                                 std::end(kBookkeepingFields));
+  meta["bookkeeping"] =
+      std::vector<std::string>(std::begin(kBookkeepingFields), std::end(kBookkeepingFields));
   return meta;
 }
 

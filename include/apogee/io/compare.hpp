@@ -51,18 +51,28 @@ OutputRecords read_output(const std::string& path);
 //! version, the spec's path, the solver settings and their descriptions). Patterns as
 //! CompareOptions::ignore matches them. Every JSON output declares them in meta.bookkeeping;
 //! compare ignores them unless told to compare all fields.
-inline constexpr const char* kBookkeepingFields[] = {
-    "meta.tool_version",        "meta.spec",
-    "meta.solver",              "meta.resolved_spec.solver",
-    "meta.bookkeeping",         "evaluations",
-    "nlopt_code",               "search.status",
-    "search_evaluations",       "search_status",
-    "root_evaluations",         "optimizer",
-    "surface_residual_max",     "legendre_clebsch_min",
-    "arc_switching_max",        "full_thrust_switching_min",
-    "coast_switching_max",      "hamiltonian_max",
-    "apogee_costate",           "stationarity_root.relative_gap_q",
-    "stationarity_root.apogee_gap_m", "direct_check"};
+inline constexpr const char* kBookkeepingFields[] = {"meta.tool_version",
+                                                     "meta.spec",
+                                                     "meta.solver",
+                                                     "meta.resolved_spec.solver",
+                                                     "meta.bookkeeping",
+                                                     "evaluations",
+                                                     "nlopt_code",
+                                                     "search.status",
+                                                     "search_evaluations",
+                                                     "search_status",
+                                                     "root_evaluations",
+                                                     "optimizer",
+                                                     "surface_residual_max",
+                                                     "legendre_clebsch_min",
+                                                     "arc_switching_max",
+                                                     "full_thrust_switching_min",
+                                                     "coast_switching_max",
+                                                     "hamiltonian_max",
+                                                     "apogee_costate",
+                                                     "stationarity_root.relative_gap_q",
+                                                     "stationarity_root.apogee_gap_m",
+                                                     "direct_check"};
 
 struct CompareOptions {
   double rtol = 1e-9;  //!< numbers match when |a - b| <= atol + rtol |a|, a the expected value
