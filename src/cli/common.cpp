@@ -157,6 +157,12 @@ std::vector<double> parse_range(const std::string& text, const std::string& opti
   return expand_range(from, to, step);  // the spec's ranges' expander
 }
 
+void add_fail_fast_option(CLI::App& app, bool& fail_fast) {
+  app.add_flag("--fail-fast", fail_fast,
+               "Stop at the first case that fails (exit 3, nothing written) instead of writing "
+               "it marked \"status\": \"failed\" and exiting 4 at the end");
+}
+
 void add_max_cases_option(CLI::App& app, std::size_t& max_cases) {
   app.add_option(
          "--max-cases", max_cases,

@@ -1,10 +1,12 @@
 #pragma once
 // Options and helpers shared by the subcommands of the apogee CLI.
 
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
 #include "apogee/case/case_solver.hpp"
@@ -35,6 +37,33 @@ void add_strategies_option(CLI::App& app, std::vector<Strategy>& strategies);
 
 //! Parses "LO:HI" (two numbers). @throw UsageError naming `option`.
 std::pair<double, double> parse_bounds(const std::string& text, const std::string& option);
+
+//! The failed cases of a sweep, filled from the worker threads.
+class FailureLog {
+ public:
+  void add(std::size_t index, const std::string& message) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    ++count_;
+    if (!first_ || index < first_->first)
+      first_ = {index, message};
+  }
+  std::size_t count() const { return count_; }
+  //! "N of M cases failed (first: case I: message)".
+  std::string summary(std::size_t cases) const {
+    return fmt::format(
+        "{} of {} cases failed (first: case {}: {}); each is in the output with "
+        "\"status\": \"failed\"",
+        count_, cases, first_->first, first_->second);
+  }
+
+ private:
+  std::mutex mutex_;
+  std::size_t count_ = 0;
+  std::optional<std::pair<std::size_t, std::string>> first_;
+};
+
+//! --fail-fast into `fail_fast`.
+void add_fail_fast_option(CLI::App& app, bool& fail_fast);
 
 //! Default of --max-cases: sweeps with more cases are refused unless raised.
 inline constexpr std::size_t kDefaultMaxCases = 1'000'000;

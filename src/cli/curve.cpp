@@ -1,5 +1,7 @@
 // apogee curve: apogee against the offset phi from the optimum (Eqs. 30-31; Figs. 2 and 4).
 
+#include <cstdio>
+
 #include <fmt/format.h>
 
 #include "apogee/case/case_solver.hpp"
@@ -20,6 +22,7 @@ struct CurveOptions {
   Format format = Format::kCsv;
   std::string output;
   std::size_t max_cases = kDefaultMaxCases;
+  bool fail_fast = false;
 };
 
 int run_curve(const CurveOptions& o) {
@@ -28,18 +31,28 @@ int run_curve(const CurveOptions& o) {
   check_case_count(spec, o.max_cases);
   OutputSink out(o.output);
   std::optional<JsonCasesWriter> json;  // streamed: one case in memory at a time
+  const std::string header = curve_csv_header(spec, o.strategy);
   if (o.format == Format::kJson) {
     json.emplace(out, meta_json(spec, kCurveSchema));
   } else {
-    out.write(curve_csv_header(spec, o.strategy));
+    out.write(header);
   }
+  FailureLog failures;
   for (std::size_t i = 0; i < spec.case_count(); ++i) {
     const Case c = spec.at(i);
     Curve curve;
     try {
       curve = make_case_solver(c.spec)->curve(o.strategy, phis);
     } catch (...) {
-      rethrow_for_case(i);
+      if (o.fail_fast)
+        rethrow_for_case(i);
+      const std::string message = case_failure_message();
+      failures.add(i, message);
+      if (json)
+        json->add(failed_case_json(c, message));
+      else
+        out.write(failed_rows_csv(c, o.strategy, header, message));
+      continue;
     }
     if (json) {
       json->add(curve_json(c, o.strategy, curve));
@@ -50,6 +63,10 @@ int run_curve(const CurveOptions& o) {
   if (json)
     json->finish();
   out.commit();
+  if (failures.count()) {
+    std::fprintf(stderr, "apogee: %s\n", failures.summary(spec.case_count()).c_str());
+    return kExitCasesFailed;
+  }
   return kExitSuccess;
 }
 
@@ -64,6 +81,7 @@ std::function<int()> setup_curve(CLI::App& app) {
       ->type_name("FROM:TO:STEP");
   add_format_option(app, o->format, false);
   add_max_cases_option(app, o->max_cases);
+  add_fail_fast_option(app, o->fail_fast);
   app.add_option("-o,--output", o->output, "Write to FILE atomically instead of standard output")
       ->type_name("FILE");
   return [o] { return run_curve(*o); };

@@ -37,30 +37,6 @@ struct OptimizeOptions {
   bool fail_fast = false;
 };
 
-// The failed cases of a sweep, filled from the worker threads.
-class FailureLog {
- public:
-  void add(std::size_t index, const std::string& message) {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    ++count_;
-    if (!first_ || index < first_->first)
-      first_ = {index, message};
-  }
-  std::size_t count() const { return count_; }
-  //! "N of M cases failed (first: case I: message)".
-  std::string summary(std::size_t cases) const {
-    return fmt::format(
-        "{} of {} cases failed (first: case {}: {}); each is in the output with "
-        "\"status\": \"failed\"",
-        count_, cases, first_->first, first_->second);
-  }
-
- private:
-  std::mutex mutex_;
-  std::size_t count_ = 0;
-  std::optional<std::pair<std::size_t, std::string>> first_;
-};
-
 StrategySelection selection_from(const std::vector<Strategy>& strategies) {
   if (strategies.empty())
     return {};
@@ -273,9 +249,7 @@ std::function<int()> setup_optimize(CLI::App& app) {
       ->type_name("K/N");
   add_max_cases_option(app, o->max_cases);
   add_strategies_option(app, o->strategies);
-  app.add_flag("--fail-fast", o->fail_fast,
-               "Stop at the first case that fails (exit 3, nothing written) instead of writing "
-               "it marked \"status\": \"failed\" and exiting 4 at the end");
+  add_fail_fast_option(app, o->fail_fast);
   app.add_flag("--quiet", o->quiet, "No progress bar");
   app.add_flag("--progress", o->progress,
                fmt::format("Progress bar on stderr from the start, even when stderr is not a "

@@ -1,7 +1,10 @@
 // apogee simulate: the time series of one burn and its coast, the same columns for every
 // strategy and model (README "Using it").
 
+#include <cstdio>
 #include <optional>
+#include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -27,6 +30,7 @@ struct SimulateOptions {
   int coast_points = kDefaultCoastPoints;
   bool summary_only = false;
   std::size_t max_cases = kDefaultMaxCases;
+  bool fail_fast = false;
 };
 
 int run_simulate(const SimulateOptions& o) {
@@ -43,25 +47,53 @@ int run_simulate(const SimulateOptions& o) {
   std::optional<JsonCasesWriter> json;  // streamed: one case in memory at a time
   if (o.format == Format::kJson)
     json.emplace(out, meta_json(spec, kSimulateSchema));
+  // CSV: the header needs a simulated case (its series' extra columns); failed cases before the
+  // first success wait for it.
+  std::string header;
+  std::vector<std::pair<Case, std::string>> waiting;
+  auto write_header = [&](const Simulation& first) {
+    header = simulation_csv_header(spec, first, o.summary_only);
+    out.write(header);
+    for (const auto& [c, message] : waiting)
+      out.write(failed_rows_csv(c, o.strategy, header, message));
+    waiting.clear();
+  };
+  FailureLog failures;
   for (std::size_t i = 0; i < spec.case_count(); ++i) {
     const Case c = spec.at(i);
     Simulation sim;
     try {
       sim = make_case_solver(c.spec)->simulate(o.strategy, decision, o.coast_points);
     } catch (...) {
-      rethrow_for_case(i);
+      if (o.fail_fast)
+        rethrow_for_case(i);
+      const std::string message = case_failure_message();
+      failures.add(i, message);
+      if (json)
+        json->add(failed_case_json(c, message));
+      else if (header.empty())
+        waiting.emplace_back(c, message);
+      else
+        out.write(failed_rows_csv(c, o.strategy, header, message));
+      continue;
     }
     if (json) {
       json->add(simulation_json(c, o.strategy, sim, o.summary_only));
       continue;
     }
-    if (i == 0)
-      out.write(simulation_csv_header(spec, sim, o.summary_only));
+    if (header.empty())
+      write_header(sim);
     out.write(simulation_csv_rows(c, o.strategy, sim, o.summary_only));
   }
   if (json)
     json->finish();
+  else if (header.empty())
+    write_header(Simulation{});  // every case failed: the columns without model extras
   out.commit();
+  if (failures.count()) {
+    std::fprintf(stderr, "apogee: %s\n", failures.summary(spec.case_count()).c_str());
+    return kExitCasesFailed;
+  }
   return kExitSuccess;
 }
 
@@ -88,6 +120,7 @@ std::function<int()> setup_simulate(CLI::App& app) {
       ->check(CLI::Range(1, 1000000))
       ->type_name("N");
   add_max_cases_option(app, o->max_cases);
+  add_fail_fast_option(app, o->fail_fast);
   app.add_flag("--summary", o->summary_only,
                "Print only the summary (burn time, burnout velocity and altitude, coast, apogee), "
                "one row per solution");

@@ -698,8 +698,8 @@ std::vector<std::string> bookkeeping_of(const OutputRecords& output) {
 }  // namespace
 
 CompareResult compare_outputs(const OutputRecords& expected, const OutputRecords& actual,
-                              const CompareOptions& given) {
-  CompareOptions options = given;
+                              const CompareOptions& options_given) {
+  CompareOptions options = options_given;
   if (options.ignore_bookkeeping) {
     const std::vector<std::string> b = bookkeeping_of(expected);
     options.ignore.insert(options.ignore.end(), b.begin(), b.end());

@@ -1,5 +1,6 @@
 #include "apogee/io/report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iterator>
 #include <limits>
@@ -66,14 +67,17 @@ ordered_json case_head(const Case& c, const std::vector<std::string>& models) {
   ordered_json j;
   j["case"] = c.index;
   j["parameters"] = parameters_json(c);
+  j["status"] = "ok";
   j["derived"] = derived_json(c.spec, models);
   return j;
 }
 
 }  // namespace
 
+// simulate 3 and curve 2: a case's "status" (and the CSV's status, error columns), failed
+// cases written in place.
 int schema_version(const std::string& schema) {
-  return schema == kSimulateSchema ? 2 : 1;
+  return schema == kSimulateSchema ? 3 : schema == kCurveSchema ? 2 : 1;
 }
 
 ordered_json meta_json(const Spec& spec, const std::string& schema) {
@@ -521,14 +525,14 @@ std::string simulation_csv_header(const Spec& spec, const Simulation& first, boo
   if (summary) {
     return h +
            ",solution,q_m_s,mass_flow_kg_s,burn_time_s,burnout_velocity_m_s,burnout_altitude_m,"
-           "coast_altitude_m,apogee_m,apogee_time_s\n";
+           "coast_altitude_m,apogee_m,apogee_time_s,status,error\n";
   }
   for (const char* c : kSeriesColumns)
     h += fmt::format(",{}", c);
   h += ",phase";
   for (const auto& e : first.series.extras)
     h += "," + csv_field(e.name);
-  return h + "\n";
+  return h + ",status,error\n";
 }
 
 std::string simulation_csv_rows(const Case& c, Strategy strategy, const Simulation& sim,
@@ -539,7 +543,7 @@ std::string simulation_csv_rows(const Case& c, Strategy strategy, const Simulati
     const std::string q = sim.q_m_s ? format_number(*sim.q_m_s) : "";
     const std::string mdot = sim.mass_flow_kg_s ? format_number(*sim.mass_flow_kg_s) : "";
     for (const auto& [solution, t] : sim.summaries) {
-      rows += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", prefix, solution, q, mdot,
+      rows += fmt::format("{},{},{},{},{},{},{},{},{},{},ok,\n", prefix, solution, q, mdot,
                           format_number(t.burn_time_s), format_number(t.burnout_velocity_m_s),
                           format_number(t.burnout_altitude_m), format_number(t.coast_altitude_m),
                           format_number(t.apogee_m), format_number(t.apogee_time_s()));
@@ -557,9 +561,20 @@ std::string simulation_csv_rows(const Case& c, Strategy strategy, const Simulati
                         s.phase[k]);
     for (const auto& e : s.extras)
       rows += "," + number_or_empty(e.values[k]);
-    rows += "\n";
+    rows += ",ok,\n";
   }
   return rows;
+}
+
+std::string failed_rows_csv(const Case& c, Strategy strategy, const std::string& header,
+                            const std::string& error) {
+  // Every column empty but the case, its parameters, the strategy, status and error: as many
+  // as the header has between the strategy and the status.
+  const auto columns = static_cast<std::size_t>(std::count(header.begin(), header.end(), ',')) + 1;
+  const std::size_t before = 2 + c.parameters.size();  // case, parameters, strategy
+  const std::size_t empty = columns - before - 2;
+  return fmt::format("{},{}{},failed,{}\n", csv_prefix(c), strategy_id(strategy),
+                     std::string(empty, ','), csv_field(error));
 }
 
 ordered_json simulation_json(const Case& c, Strategy strategy, const Simulation& sim,
@@ -612,9 +627,9 @@ const char* decision_key(Strategy s) {
 
 std::string curve_csv_header(const Spec& spec, Strategy strategy) {
   const bool cq = strategy == Strategy::kConstantQ;
-  return fmt::format("case{},strategy,phi_percent,{},burnout_velocity_m_s,apogee_m{}\n",
-                     csv_parameter_names(spec), decision_key(strategy),
-                     cq ? "" : ",approximate_apogee_m");
+  return fmt::format(
+      "case{},strategy,phi_percent,{},burnout_velocity_m_s,apogee_m{},status,error\n",
+      csv_parameter_names(spec), decision_key(strategy), cq ? "" : ",approximate_apogee_m");
 }
 
 std::string curve_csv_rows(const Case& c, Strategy strategy, const Curve& curve) {
@@ -628,7 +643,7 @@ std::string curve_csv_rows(const Case& c, Strategy strategy, const Curve& curve)
                         field(p.burnout_velocity_m_s), field(p.apogee_m));
     if (!cq)
       rows += "," + field(p.approximate_apogee_m);
-    rows += "\n";
+    rows += ",ok,\n";
   }
   return rows;
 }
@@ -641,6 +656,7 @@ ordered_json curve_json(const Case& c, Strategy strategy, const Curve& curve) {
   ordered_json j;
   j["case"] = c.index;
   j["parameters"] = parameters_json(c);
+  j["status"] = "ok";
   j["strategy"] = strategy_id(strategy);
   j[cq ? "optimum_q_m_s" : "optimum_burnout_velocity_m_s"] = curve.optimum;
   ordered_json rows = ordered_json::array();

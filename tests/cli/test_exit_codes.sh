@@ -82,14 +82,18 @@ expect "bad --set exits 2" 2 empty "--set vehicle.nope=3" -- optimize --set vehi
 expect "--intervals 1 exits 2" 2 empty "/solver/intervals" -- simulate --intervals 1
 
 # 3: valid input, but the physics or numerics fail.
-expect "thrust below weight exits 3" 3 empty "" -- simulate --strategy constant-mdot --mass-flow 0.1
-expect "thrust below weight is explained" 3 empty "thrust below weight" -- simulate --strategy constant-mdot --mass-flow 0.1
-expect "constant-q without drag exits 3" 3 empty "" -- simulate --strategy constant-q --set vehicle.drag_coefficient=0
-expect "constant-q without drag names the case" 3 empty "case 0" -- simulate --strategy constant-q --set vehicle.drag_coefficient=0
+expect "thrust below weight exits 3" 3 empty "" -- simulate --fail-fast --strategy constant-mdot --mass-flow 0.1
+expect "thrust below weight is explained" 3 empty "thrust below weight" -- simulate --fail-fast --strategy constant-mdot --mass-flow 0.1
+expect "constant-q without drag exits 3" 3 empty "" -- simulate --fail-fast --strategy constant-q --set vehicle.drag_coefficient=0
+expect "constant-q without drag names the case" 3 empty "case 0" -- simulate --fail-fast --strategy constant-q --set vehicle.drag_coefficient=0
+expect "curve --fail-fast without drag exits 3" 3 empty "case 0" -- curve --fail-fast --strategy constant-q --set vehicle.drag_coefficient=0
 expect "optimize --fail-fast without drag exits 3" 3 empty "" -- optimize --fail-fast --set vehicle.drag_coefficient=0
 
 # 4: some cases failed; every case is in the output, the failed ones marked.
 expect "optimize without drag exits 4" 4 nonempty '"status": "failed"' -- optimize --set vehicle.drag_coefficient=0
+expect "simulate below the weight exits 4, the cases marked" 4 nonempty ',failed,' -- simulate --strategy constant-mdot --mass-flow 0.1
+expect "simulate JSON without drag exits 4" 4 nonempty '"status": "failed"' -- simulate --format json --set vehicle.drag_coefficient=0
+expect "curve without drag exits 4, the cases marked" 4 nonempty ',failed,' -- curve --set vehicle.drag_coefficient=0
 expect "optimize without drag says how many failed" 4 nonempty "3 of 3 cases failed (first: case 0" -- optimize --set vehicle.drag_coefficient=0
 
 echo "$passed passed, $failed failed"

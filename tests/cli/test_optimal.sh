@@ -74,7 +74,7 @@ grep -q "max_thrust_to_weight must be > 1" "$WORK/err" || fail "bound error mess
 # simulate --strategy optimal, CSV.
 "$APOGEE" simulate --strategy optimal --set vehicle.mass_ratio=4 -o "$WORK/sim.csv" \
   || fail "simulate --strategy optimal"
-[ "$(head -1 "$WORK/sim.csv")" = "case,strategy,t_s,mass_kg,mass_flow_kg_s,thrust_N,v_m_s,h_m,a_m_s2,mach,dynamic_pressure_Pa,drag_N,phase,impulse_propellant_kg" ] \
+[ "$(head -1 "$WORK/sim.csv")" = "case,strategy,t_s,mass_kg,mass_flow_kg_s,thrust_N,v_m_s,h_m,a_m_s2,mach,dynamic_pressure_Pa,drag_N,phase,impulse_propellant_kg,status,error" ] \
   || fail "simulate optimal header: $(head -1 "$WORK/sim.csv")"
 python3 - "$WORK/sim.csv" <<'PY' || fail "simulate optimal CSV content"
 import csv, sys

@@ -115,7 +115,7 @@ if cmp -s partial.jsonl reference.json; then
 else
   fail "failure mid-run leaves the previous file byte-identical" "partial.jsonl changed"
 fi
-run simulate --strategy constant-mdot --mass-flow 0.1 -o out.json
+run simulate --strategy constant-mdot --mass-flow 0.1 --fail-fast -o out.json
 rc=$?
 if [[ $rc -eq 3 ]] && cmp -s out.json reference.json; then
   pass "simulate failure leaves out.json byte-identical"

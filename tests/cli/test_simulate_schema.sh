@@ -40,12 +40,14 @@ common = ["t_s", "mass_kg", "mass_flow_kg_s", "thrust_N", "v_m_s", "h_m", "a_m_s
 header = open(csv_path).readline().strip().split(",")
 assert header[:2] == ["case", "strategy"], header
 assert header[2:2 + len(common)] == common, header
-extras = header[2 + len(common):]
+assert header[-2:] == ["status", "error"], header  # schema 3: each row's case status
+extras = header[2 + len(common):-2]
 doc = json.load(open(json_path))
 series = doc["cases"][0]["series"]
 assert list(series)[:len(common)] == common, list(series)
 assert list(series)[len(common):] == extras, (list(series), extras)
-assert doc["meta"]["schema_version"] == 2
+assert doc["meta"]["schema_version"] == 3
+assert doc["cases"][0]["status"] == "ok", doc["cases"][0].get("status")
 
 rows = list(csv.DictReader(open(csv_path)))
 f = lambda r, k: float(r[k])

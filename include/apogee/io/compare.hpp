@@ -115,7 +115,7 @@ struct CompareResult {
 //! Compares two outputs. JSON and JSON Lines compare with each other (they flatten alike);
 //! CSV only with CSV. @throw SpecError if one is CSV and the other is not.
 CompareResult compare_outputs(const OutputRecords& expected, const OutputRecords& actual,
-                              const CompareOptions& options = {});
+                              const CompareOptions& options_given = {});
 
 //! One line for a difference: `case 3  constant_q.apogee_m  expected 35447.38  actual
 //! 35448.1  rel 2.0e-05` (`meta  ...` for the meta record, `rel -` when not two numbers).

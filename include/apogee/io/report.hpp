@@ -62,6 +62,11 @@ std::string simulation_csv_rows(const Case& c, Strategy strategy, const Simulati
 nlohmann::ordered_json simulation_json(const Case& c, Strategy strategy, const Simulation& sim,
                                        bool summary);
 
+//! The CSV row of a failed case of `simulate` or `curve` under `header`: the case, its
+//! parameters, the strategy, empty columns, status "failed" and the error.
+std::string failed_rows_csv(const Case& c, Strategy strategy, const std::string& header,
+                            const std::string& error);
+
 //! `apogee curve` as CSV (header and the rows of one case) and one case as JSON.
 std::string curve_csv_header(const Spec& spec, Strategy strategy);
 std::string curve_csv_rows(const Case& c, Strategy strategy, const Curve& curve);
