@@ -3,7 +3,9 @@
 // smooth vertical-ascent dynamics D(h, v), g(h), c(h) (docs/goddard.md, "General models: the
 // singular surface"): the boost (an impulse, or full mass flow when it is bounded) onto the
 // singular surface S(h, v, m) = 0, the singular arc along it with the feedback mass flow that
-// keeps dS/dt = 0 (full flow again wherever that would exceed the bound), then the coast.
+// keeps dS/dt = 0, then the coast. Where the arc's flow would exceed a bound before burnout,
+// the arc ends earlier, where the switching function returns to 0 at burnout, and full flow
+// follows to burnout.
 // Every phase is integrated by Boost.Odeint's controlled Dormand-Prince 5(4) with dense output;
 // the switches (S = 0, m = m_r, v = 0) are located on the interpolant by TOMS 748.
 //
