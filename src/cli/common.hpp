@@ -1,6 +1,7 @@
 #pragma once
 // Options and helpers shared by the subcommands of the apogee CLI.
 
+#include <cstdio>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -10,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apogee/case/case_solver.hpp"
+#include "apogee/core/error.hpp"
 #include "apogee/io/atomic_file.hpp"
 #include "apogee/io/spec.hpp"
 
@@ -48,6 +50,23 @@ class FailureLog {
       first_ = {index, message};
   }
   std::size_t count() const { return count_; }
+  //! Inside a catch block for case `index`: with `fail_fast`, rethrows it as the case's failure
+  //! (rethrow_for_case, exit 3); otherwise records its message (case_failure_message) and
+  //! returns it, for the case's place in the output.
+  std::string record_current(std::size_t index, bool fail_fast) {
+    if (fail_fast)
+      rethrow_for_case(index);
+    std::string message = case_failure_message();
+    add(index, message);
+    return message;
+  }
+  //! The run's exit code: kExitCasesFailed, with the summary on stderr, when a case failed.
+  int exit_code(std::size_t cases) const {
+    if (!count_)
+      return kExitSuccess;
+    std::fprintf(stderr, "apogee: %s\n", summary(cases).c_str());
+    return kExitCasesFailed;
+  }
   //! "N of M cases failed (first: case I: message)".
   std::string summary(std::size_t cases) const {
     return fmt::format(

@@ -44,10 +44,7 @@ int run_curve(const CurveOptions& o) {
     try {
       curve = make_case_solver(c.spec)->curve(o.strategy, phis);
     } catch (...) {
-      if (o.fail_fast)
-        rethrow_for_case(i);
-      const std::string message = case_failure_message();
-      failures.add(i, message);
+      const std::string message = failures.record_current(i, o.fail_fast);
       if (json)
         json->add(failed_case_json(c, message));
       else
@@ -63,11 +60,7 @@ int run_curve(const CurveOptions& o) {
   if (json)
     json->finish();
   out.commit();
-  if (failures.count()) {
-    std::fprintf(stderr, "apogee: %s\n", failures.summary(spec.case_count()).c_str());
-    return kExitCasesFailed;
-  }
-  return kExitSuccess;
+  return failures.exit_code(spec.case_count());
 }
 
 }  // namespace

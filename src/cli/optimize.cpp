@@ -160,10 +160,7 @@ std::string case_text(const CaseRequest& q, std::size_t i, FailureLog& failures)
       return optimum_csv_rows(c, r);
     j = optimum_json(c, r);
   } catch (...) {
-    if (q.fail_fast)
-      rethrow_for_case(i);
-    const std::string message = case_failure_message();
-    failures.add(i, message);
+    const std::string message = failures.record_current(i, q.fail_fast);
     if (q.format == Format::kCsv)
       return failed_case_csv_row(c, message);
     j = failed_case_json(c, message);
@@ -207,11 +204,7 @@ int run_optimize(const OptimizeOptions& o) {
     out.write(n ? "\n  ]\n}\n" : "]\n}\n");
   }
   out.commit();
-  if (failures.count()) {
-    std::fprintf(stderr, "apogee: %s\n", failures.summary(shard.last - shard.first).c_str());
-    return kExitCasesFailed;
-  }
-  return kExitSuccess;
+  return failures.exit_code(shard.last - shard.first);
 }
 
 }  // namespace

@@ -65,10 +65,7 @@ int run_simulate(const SimulateOptions& o) {
     try {
       sim = make_case_solver(c.spec)->simulate(o.strategy, decision, o.coast_points);
     } catch (...) {
-      if (o.fail_fast)
-        rethrow_for_case(i);
-      const std::string message = case_failure_message();
-      failures.add(i, message);
+      const std::string message = failures.record_current(i, o.fail_fast);
       if (json)
         json->add(failed_case_json(c, message));
       else if (header.empty())
@@ -90,11 +87,7 @@ int run_simulate(const SimulateOptions& o) {
   else if (header.empty())
     write_header(Simulation{});  // every case failed: the columns without model extras
   out.commit();
-  if (failures.count()) {
-    std::fprintf(stderr, "apogee: %s\n", failures.summary(spec.case_count()).c_str());
-    return kExitCasesFailed;
-  }
-  return kExitSuccess;
+  return failures.exit_code(spec.case_count());
 }
 
 }  // namespace
