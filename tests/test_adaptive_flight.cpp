@@ -108,8 +108,8 @@ TEST(AdaptiveFlight, SamplesCoverBurnAndCoast) {
   const Trajectory t = fly_adaptive(f, BurnProgram::kConstantFlow, 6.18, {}, &samples);
   ASSERT_GT(samples.size(), 10u);
   EXPECT_EQ(samples.front().t_s, 0.0);
-  EXPECT_TRUE(samples.front().burn);
-  EXPECT_FALSE(samples.back().burn);
+  EXPECT_STREQ(samples.front().phase, "burn");
+  EXPECT_STREQ(samples.back().phase, "coast");
   EXPECT_DOUBLE_EQ(samples.back().h_m, t.apogee_m);
   EXPECT_EQ(samples.back().v_m_s, 0.0);
   for (std::size_t i = 1; i < samples.size(); ++i) {

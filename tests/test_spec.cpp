@@ -328,7 +328,7 @@ const BadSpec kBadSpecs[] = {
     {"MissingMassRatioAndPropellant", [](Json& j) { j["vehicle"].erase("mass_ratio"); }, "/vehicle",
      "give \"mass_ratio\" or \"propellant_mass_kg\""},
     {"MissingChamberTemperature", [](Json& j) { j["engine"].erase("chamber_temperature_K"); },
-     "/engine", "give \"jet_velocity_m_s\" or the chamber state"},
+     "/engine", "give \"jet_velocity_m_s\", \"isp_s\", a \"thrust_curve\" or the chamber state"},
     {"MissingChamberPressure", [](Json& j) { j["engine"].erase("chamber_pressure_atm"); },
      "/engine", "give \"chamber_pressure_atm\" or \"chamber_pressure_Pa\""},
     {"EmptyEngine", [](Json& j) { j["engine"] = Json::object(); }, "/engine",

@@ -22,6 +22,8 @@ const char* strategy_id(Strategy s) {
       return "constant_mdot";
     case Strategy::kOptimal:
       return "optimal";
+    case Strategy::kThrustCurve:
+      return "thrust_curve";
   }
   return "?";
 }

@@ -55,7 +55,8 @@ FlightModel flight_model(const CaseSpec& s) {
   if (m.exit_pressure_Pa) {
     f.thrust = std::make_shared<DesignExitNozzle>(*s.chamber, *m.exit_pressure_Pa);
   } else {
-    f.thrust = std::make_shared<ConstantJet>(s.jet_velocity_m_s);
+    f.thrust = s.motor ? std::shared_ptr<const Thrust>(std::make_shared<MotorExhaust>(*s.motor))
+                       : std::make_shared<ConstantJet>(s.jet_velocity_m_s);
   }
   if (m.cd_mach.empty()) {
     f.drag = std::make_shared<ConstantDragCoefficient>(s.drag_coefficient);

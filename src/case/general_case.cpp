@@ -127,6 +127,8 @@ CaseResult GeneralCaseSolver::optimize(const SearchBounds& bounds,
   if (selection.optimal)
     r.optimal = optimal_program();
   r.models = model_.description();
+  if (selection.thrust_curve && spec_.motor)
+    r.thrust_curve = optimize_motor(spec_);
   return r;
 }
 
@@ -199,6 +201,8 @@ void attach_direct(OptimalProgram& o, const FlightModel& model, const CaseSpec& 
 Simulation GeneralCaseSolver::simulate(
     Strategy strategy, std::optional<double> decision,
     int /*coast_points: the integrator's steps are the rows*/) const {
+  if (strategy == Strategy::kThrustCurve)
+    return simulate_motor(spec_, decision);
   Simulation sim;
   TimeSeries& out = sim.series;
   if (strategy == Strategy::kOptimal) {
@@ -212,8 +216,7 @@ Simulation GeneralCaseSolver::simulate(
     sim.summaries.emplace_back(
         "adaptive", fly_adaptive(model_, program, x, adaptive_settings(spec_), &samples));
     for (const FlightSample& s : samples) {
-      out.push(s.burn ? "burn" : "coast", s.t_s, s.m_kg, s.mass_flow_kg_s, s.thrust_N, s.v_m_s,
-               s.h_m);
+      out.push(s.phase, s.t_s, s.m_kg, s.mass_flow_kg_s, s.thrust_N, s.v_m_s, s.h_m);
     }
   }
   fill_derived_columns(model_, out);
@@ -299,6 +302,8 @@ SolverDescription GeneralCaseSolver::describe() const {
   };
   d.assumptions = general_model_assumptions(model_);
   d.models = model_.description();
+  if (spec_.motor)
+    d.methods.emplace_back("thrust_curve", kMotorMethodText);
   return d;
 }
 

@@ -28,6 +28,45 @@ std::pair<double, double> general_mass_flow_bounds(const FlightModel& model) {
   return {kGeneralMassFlowLower * liftoff, kGeneralMassFlowUpper * liftoff};
 }
 
+AdaptiveSettings refined(const AdaptiveSettings& s) {
+  AdaptiveSettings fine = s;
+  fine.rtol = std::max(s.rtol / 100.0, 1e-15);
+  fine.atol = s.atol / 100.0;
+  return fine;
+}
+
+ScalarOptimum maximize_flight_apogee(const std::function<double(double)>& apogee_m, double lo,
+                                     double hi, double x0, const SearchSettings& settings) {
+  // A parameter whose rocket cannot lift off, or falls back during the burn, scores 0 m (below
+  // every flight), so the search moves away from it; any other failure is an error. The first other
+  // failure is kept, so that the case fails with its own message rather than NLopt's.
+  std::exception_ptr failure;
+  auto objective = [&](double x) {
+    try {
+      return apogee_m(x);
+    } catch (const LiftoffError&) {
+      return 0.0;
+    } catch (const FallBackError&) {
+      return 0.0;
+    } catch (...) {
+      if (!failure)
+        failure = std::current_exception();
+      throw;
+    }
+  };
+  ScalarOptimum best;
+  try {
+    best = maximize_bounded(objective, lo, hi, x0, settings);
+  } catch (...) {
+    if (failure)
+      std::rethrow_exception(failure);
+    throw;
+  }
+  if (failure)
+    std::rethrow_exception(failure);
+  return best;
+}
+
 GeneralStrategyOptimum optimize_general(const FlightModel& model, BurnProgram program,
                                         const CaseSpec& spec, const SearchBounds& bounds) {
   const bool cq = program == BurnProgram::kConstantQ;
@@ -53,40 +92,15 @@ GeneralStrategyOptimum optimize_general(const FlightModel& model, BurnProgram pr
   } catch (const std::exception&) {
     x0 = std::sqrt(lo * hi);  // the geometric mean of the bounds
   }
-  // A parameter whose rocket cannot lift off scores 0 m (below every flight), so the search
-  // moves away from it; any other failure is an error.
-  // The first other failure is kept, so that the case fails with its own message rather than
-  // NLopt's.
-  std::exception_ptr failure;
-  auto apogee = [&](double x) {
-    try {
-      return fly_adaptive(model, program, x, settings).apogee_m;
-    } catch (const LiftoffError&) {
-      return 0.0;
-    } catch (...) {
-      if (!failure)
-        failure = std::current_exception();
-      throw;
-    }
-  };
   GeneralStrategyOptimum r;
   r.lo = lo;
   r.hi = hi;
-  try {
-    r.search = maximize_bounded(apogee, lo, hi, std::clamp(x0, lo, hi), spec.solver.search);
-  } catch (...) {
-    if (failure)
-      std::rethrow_exception(failure);
-    throw;
-  }
-  if (failure)
-    std::rethrow_exception(failure);
+  r.search = maximize_flight_apogee(
+      [&](double x) { return fly_adaptive(model, program, x, settings).apogee_m; }, lo, hi,
+      std::clamp(x0, lo, hi), spec.solver.search);
   r.trajectory = fly_adaptive(model, program, r.search.x, settings);
-  AdaptiveSettings fine = settings;
-  fine.rtol = std::max(settings.rtol / 100.0, 1e-15);
-  fine.atol = settings.atol / 100.0;
   r.apogee_error_estimate_m =
-      r.trajectory.apogee_m - fly_adaptive(model, program, r.search.x, fine).apogee_m;
+      r.trajectory.apogee_m - fly_adaptive(model, program, r.search.x, refined(settings)).apogee_m;
   return r;
 }
 

@@ -109,6 +109,8 @@ CaseResult PaperCaseSolver::optimize(const SearchBounds& bounds,
   }
   if (selection.optimal)
     r.optimal = optimal_program();
+  if (selection.thrust_curve && spec_.motor)
+    r.thrust_curve = optimize_motor(spec_);
   return r;
 }
 
@@ -134,6 +136,8 @@ OptimalProgram PaperCaseSolver::optimal_program() const {
 
 Simulation PaperCaseSolver::simulate(Strategy strategy, std::optional<double> decision,
                                      int coast_points) const {
+  if (strategy == Strategy::kThrustCurve)
+    return simulate_motor(spec_, decision);
   Simulation sim = strategy == Strategy::kOptimal ? simulate_optimal(coast_points)
                                                   : simulate_burn(strategy, decision, coast_points);
   fill_derived_columns(flight_model(spec_), sim.series);  // only simulate needs the model
@@ -295,6 +299,8 @@ SolverDescription PaperCaseSolver::describe() const {
            "thrust bound engine.max_thrust_to_weight (unbounded when absent)")},
   };
   d.assumptions = model_assumptions();
+  if (spec_.motor)
+    d.methods.emplace_back("thrust_curve", kMotorMethodText);
   return d;
 }
 

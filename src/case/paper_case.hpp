@@ -60,6 +60,26 @@ std::string optimal_method_text(OptimalMethod method, const std::string& exact);
 void optimal_series(const OptimalProgram& o, const FlightModel& model, const CaseSpec& spec,
                     Simulation& sim);
 
+//! Search bounds of the motor's time scale s (the upper one lowered to where the motor still
+//! lifts the rocket off, motor_max_time_scale).
+inline constexpr double kMotorTimeScaleLower = 0.01;
+inline constexpr double kMotorTimeScaleUpper = 100.0;
+
+//! The motor of a case as it is and at its best time scale. @throw PhysicsError without a motor,
+//! LiftoffError when it cannot lift the rocket off as it is, PhysicsError as fly_motor.
+MotorResult optimize_motor(const CaseSpec& spec);
+
+//! The flight of the case's motor at `time_scale` (empty: 1, the motor as it is), with the
+//! phases pad, burn and coast. @throw as optimize_motor.
+Simulation simulate_motor(const CaseSpec& spec, std::optional<double> time_scale);
+
+//! What meta.solver.thrust_curve says of the motor strategy.
+inline constexpr const char* kMotorMethodText =
+    "the motor's thrust curve, linear between its rows, mass flow T / c with c = total impulse / "
+    "propellant mass; held on the pad until the thrust exceeds the weight; Boost.Odeint "
+    "runge_kutta_dopri5 between the rows at solver.rtol and solver.atol_m, then the coast; best "
+    "time scale s of T(t / s) / s by NLopt LN_BOBYQA on ln(s)";
+
 //! @throw PhysicsError unless every constant of the model is finite and m_o > m_r, v_j > 0
 //! (extreme but legal specs can overflow, e.g. a diameter of 1e200 m).
 void check_model(const PaperModel& model);

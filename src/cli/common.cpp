@@ -48,8 +48,19 @@ Spec load_spec(const SpecOptions& o) {
   if (!o.optimal_method.empty()) {
     sets.push_back("solver.optimal_method=" + o.optimal_method);
   }
-  return o.path.empty() ? Spec::paper_default(sets, o.unsets)
-                        : Spec::from_file(o.path, sets, o.unsets);
+  Spec spec = o.path.empty() ? Spec::paper_default(sets, o.unsets)
+                             : Spec::from_file(o.path, sets, o.unsets);
+  for (const std::string& note : spec.notes())
+    fmt::print(stderr, "apogee: note: {}\n", note);
+  return spec;
+}
+
+void check_motor_strategy(const Spec& spec, bool requested) {
+  if (requested && !spec.has_motor()) {
+    throw UsageError(
+        "--strategy thrust-curve needs a motor: give \"engine.thrust_curve\" (a .eng or .csv "
+        "file) in the spec");
+  }
 }
 
 void add_format_option(CLI::App& app, Format& format, bool allow_jsonl) {
@@ -95,7 +106,10 @@ void add_strategy_option(CLI::App& app, Strategy& strategy, bool allow_optimal) 
   std::string help = "constant-q (default; Eq. 30 for curve) or constant-mdot (Eq. 31)";
   if (allow_optimal) {
     names["optimal"] = Strategy::kOptimal;
-    help = "constant-q (default), constant-mdot or optimal (the Goddard program)";
+    names["thrust-curve"] = Strategy::kThrustCurve;
+    help =
+        "constant-q (default), constant-mdot, optimal (the Goddard program) or thrust-curve (the "
+        "motor of engine.thrust_curve)";
   }
   app.add_option("--strategy", strategy, help)
       ->transform(strategy_names(names))
@@ -105,10 +119,12 @@ void add_strategy_option(CLI::App& app, Strategy& strategy, bool allow_optimal) 
 void add_strategies_option(CLI::App& app, std::vector<Strategy>& strategies) {
   const std::map<std::string, Strategy> names{{"constant-q", Strategy::kConstantQ},
                                               {"constant-mdot", Strategy::kConstantMdot},
-                                              {"optimal", Strategy::kOptimal}};
+                                              {"optimal", Strategy::kOptimal},
+                                              {"thrust-curve", Strategy::kThrustCurve}};
   app.add_option("--strategy", strategies,
-                 "Strategies to compute, a comma list of constant-q, constant-mdot and optimal "
-                 "(default: all three); the output holds only those")
+                 "Strategies to compute, a comma list of constant-q, constant-mdot, optimal and "
+                 "thrust-curve (default: all; thrust-curve when the spec gives a motor); the "
+                 "output holds only those")
       ->delimiter(',')
       ->transform(strategy_names(names))
       ->type_name("LIST");

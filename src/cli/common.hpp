@@ -28,6 +28,8 @@ struct SpecOptions {
 
 void add_spec_options(CLI::App& app, SpecOptions& options);
 Spec load_spec(const SpecOptions& options);
+//! @throw UsageError when the thrust_curve strategy is `requested` but the spec has no motor.
+void check_motor_strategy(const Spec& spec, bool requested);
 
 enum class Format { kJson, kCsv, kJsonl };
 //! --format: json, csv and, with allow_jsonl, jsonl; `format` holds the default.

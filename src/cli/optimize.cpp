@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <limits>
@@ -40,11 +41,22 @@ struct OptimizeOptions {
 StrategySelection selection_from(const std::vector<Strategy>& strategies) {
   if (strategies.empty())
     return {};
-  StrategySelection s{false, false, false};
+  StrategySelection s{false, false, false, false};
   for (Strategy x : strategies) {
-    (x == Strategy::kConstantQ ? s.constant_q
-                               : (x == Strategy::kConstantMdot ? s.constant_mdot : s.optimal)) =
-        true;
+    switch (x) {
+      case Strategy::kConstantQ:
+        s.constant_q = true;
+        break;
+      case Strategy::kConstantMdot:
+        s.constant_mdot = true;
+        break;
+      case Strategy::kOptimal:
+        s.optimal = true;
+        break;
+      case Strategy::kThrustCurve:
+        s.thrust_curve = true;
+        break;
+    }
   }
   return s;
 }
@@ -182,6 +194,8 @@ int run_optimize(const OptimizeOptions& o) {
     }
   }
   const Spec spec = load_spec(o.spec);
+  check_motor_strategy(spec, std::find(o.strategies.begin(), o.strategies.end(),
+                                       Strategy::kThrustCurve) != o.strategies.end());
   const std::size_t n = spec.case_count();
   check_case_count(spec, o.max_cases);
   const Shard shard = shard_of(n, shard_k, shard_n);

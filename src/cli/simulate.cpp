@@ -24,7 +24,7 @@ constexpr int kDefaultCoastPoints = 50;
 struct SimulateOptions {
   SpecOptions spec;
   Strategy strategy = Strategy::kConstantQ;
-  std::optional<double> q, mass_flow;
+  std::optional<double> q, mass_flow, time_scale;
   Format format = Format::kCsv;
   std::string output;
   int coast_points = kDefaultCoastPoints;
@@ -40,9 +40,13 @@ int run_simulate(const SimulateOptions& o) {
   if (o.mass_flow && o.strategy != Strategy::kConstantMdot) {
     throw UsageError("--mass-flow applies to --strategy constant-mdot only");
   }
+  if (o.time_scale && o.strategy != Strategy::kThrustCurve) {
+    throw UsageError("--time-scale applies to --strategy thrust-curve only");
+  }
   const Spec spec = load_spec(o.spec);
+  check_motor_strategy(spec, o.strategy == Strategy::kThrustCurve);
   check_case_count(spec, o.max_cases);
-  const std::optional<double> decision = o.q ? o.q : o.mass_flow;
+  const std::optional<double> decision = o.q ? o.q : (o.mass_flow ? o.mass_flow : o.time_scale);
   OutputSink out(o.output);
   std::optional<JsonCasesWriter> json;  // streamed: one case in memory at a time
   if (o.format == Format::kJson)
@@ -103,6 +107,11 @@ std::function<int()> setup_simulate(CLI::App& app) {
                  "Constant mass flow, kg/s (default: each case's numerical optimum)")
       ->check(CLI::PositiveNumber)
       ->type_name("KG_S");
+  app.add_option("--time-scale", o->time_scale,
+                 "Time scale s of the motor's thrust curve, flown as T(t / s) / s (the same "
+                 "impulse burnt s times slower); default 1, the motor as it is")
+      ->check(CLI::PositiveNumber)
+      ->type_name("S");
   add_format_option(app, o->format, false);
   app.add_option("-o,--output", o->output, "Write to FILE atomically instead of standard output")
       ->type_name("FILE");

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "apogee/core/error.hpp"
+#include "apogee/core/units.hpp"
 #include "apogee/io/compare.hpp"
 #include "apogee/io/json_writer.hpp"
 #include "apogee/version.hpp"
@@ -98,6 +99,8 @@ ordered_json meta_json(const Spec& spec, const std::string& schema) {
   meta["solver"] = std::move(solver);
   meta["assumptions"] = d.assumptions;
   meta["resolved_spec"] = spec.resolved();
+  if (!spec.notes().empty())
+    meta["notes"] = spec.notes();
   if (!d.models.empty())
     meta["models"] = models_json(d.models);
   meta["bookkeeping"] =
@@ -333,6 +336,38 @@ ordered_json constant_mdot_json(const StrategyOptimum& f, double thrust_to_weigh
   return cf;
 }
 
+// The motor as it is, its best time scale, and each one's fraction of the optimal program.
+ordered_json thrust_curve_json(const MotorResult& r, double optimal_apogee_m) {
+  const Motor& m = r.motor;
+  const ThrustCurve& c = m.curve;
+  ordered_json j;
+  j["motor"] = m.name;
+  j["total_impulse_Ns"] = c.total_impulse_Ns();
+  j["propellant_mass_kg"] = m.propellant_mass_kg;
+  j["motor_mass_kg"] = m.total_mass_kg;
+  j["exhaust_velocity_m_s"] = m.exhaust_velocity_m_s();
+  j["isp_s"] = m.exhaust_velocity_m_s() / units::kStandardGravity;
+  j["curve_burn_time_s"] = c.burn_time_s();
+  j["peak_thrust_N"] = c.peak_thrust_N();
+  j["average_thrust_N"] = c.total_impulse_Ns() / c.burn_time_s();
+  j["time_scale"] = 1.0;
+  j["liftoff_time_s"] = r.as_is.liftoff_time_s;
+  put_trajectory(j, r.as_is.trajectory);
+  j["apogee_error_estimate_m"] = r.apogee_error_estimate_m;
+  ordered_json best;
+  best["time_scale"] = r.search.result.x;
+  best["liftoff_time_s"] = r.best.liftoff_time_s;
+  put_trajectory(best, r.best.trajectory);
+  best["apogee_gain_m"] = r.best.trajectory.apogee_m - r.as_is.trajectory.apogee_m;
+  best["search"] = search_json(r.search, "time_scale");
+  if (!std::isnan(optimal_apogee_m))
+    best["apogee_fraction_of_optimal"] = r.best.trajectory.apogee_m / optimal_apogee_m;
+  j["best_time_scale"] = std::move(best);
+  if (!std::isnan(optimal_apogee_m))
+    j["apogee_fraction_of_optimal"] = r.as_is.trajectory.apogee_m / optimal_apogee_m;
+  return j;
+}
+
 }  // namespace
 
 // The method that gives the result, then the direct method as a check of it, or the reason
@@ -370,6 +405,8 @@ ordered_json optimum_json(const Case& c, const CaseResult& r) {
     j["constant_mdot"] = constant_mdot_json(*r.constant_mdot, r.thrust_to_weight_at_launch, h_opt);
   if (r.optimal)
     j["optimal"] = optimal_json(*r.optimal);
+  if (r.thrust_curve)
+    j["thrust_curve"] = thrust_curve_json(*r.thrust_curve, h_opt);
   return j;
 }
 
@@ -388,6 +425,7 @@ namespace {
 const char* const kCsvColumns[] = {"strategy",
                                    "q_m_s",
                                    "mass_flow_kg_s",
+                                   "time_scale",
                                    "burnout_velocity_m_s",
                                    "burn_time_s",
                                    "burnout_altitude_m",
@@ -471,15 +509,20 @@ CsvTail optimal_tail(const OptimalProgram& o) {
   return t;
 }
 
-std::string csv_row(const std::string& prefix, const char* strategy, const std::string& q,
-                    const std::string& mdot, const Trajectory& tr, const CsvTail& t) {
-  auto num = [](double x) { return format_number(x); };
-  return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},ok,\n", prefix,
-                     strategy, q, mdot, num(tr.burnout_velocity_m_s), num(tr.burn_time_s),
-                     num(tr.burnout_altitude_m), num(tr.coast_altitude_m), num(tr.apogee_m),
-                     num(tr.apogee_time_s()), t.error, t.evaluations, t.on_bound, t.status,
-                     t.root_found, t.root_evaluations, t.root_v, t.root_mdot, t.root_apogee,
-                     t.flown);
+// The decision columns of a row: q, mass flow, time scale (one of them given).
+struct CsvDecision {
+  std::string q, mdot, time_scale;
+};
+
+std::string csv_row(const std::string& prefix, const char* strategy, const CsvDecision& x,
+                    const Trajectory& tr, const CsvTail& t) {
+  auto num = [](double v) { return format_number(v); };
+  return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},ok,\n", prefix,
+                     strategy, x.q, x.mdot, x.time_scale, num(tr.burnout_velocity_m_s),
+                     num(tr.burn_time_s), num(tr.burnout_altitude_m), num(tr.coast_altitude_m),
+                     num(tr.apogee_m), num(tr.apogee_time_s()), t.error, t.evaluations, t.on_bound,
+                     t.status, t.root_found, t.root_evaluations, t.root_v, t.root_mdot,
+                     t.root_apogee, t.flown);
 }
 
 }  // namespace
@@ -495,13 +538,25 @@ std::string optimum_csv_rows(const Case& c, const CaseResult& r) {
   const std::string prefix = csv_prefix(c);
   std::string rows;
   if (const auto& q = r.constant_q)
-    rows += csv_row(prefix, "constant_q", format_number(q->decision), "", q->trajectory,
+    rows += csv_row(prefix, "constant_q", {format_number(q->decision), "", ""}, q->trajectory,
                     constant_q_tail(*q));
   if (const auto& f = r.constant_mdot)
-    rows += csv_row(prefix, "constant_mdot", "", format_number(f->decision), f->trajectory,
+    rows += csv_row(prefix, "constant_mdot", {"", format_number(f->decision), ""}, f->trajectory,
                     constant_mdot_tail(*f));
   if (const auto& o = r.optimal)
-    rows += csv_row(prefix, "optimal", "", "", o->trajectory, optimal_tail(*o));
+    rows += csv_row(prefix, "optimal", {}, o->trajectory, optimal_tail(*o));
+  if (const auto& m = r.thrust_curve) {
+    CsvTail as_is;
+    as_is.error = format_number(m->apogee_error_estimate_m);
+    rows += csv_row(prefix, "thrust_curve", {"", "", "1"}, m->as_is.trajectory, as_is);
+    StrategyOptimum best;  // the search columns of the best time scale
+    best.search = m->search;
+    CsvTail tail = search_tail(best);
+    tail.error.clear();
+    tail.root_found.clear();
+    rows += csv_row(prefix, "thrust_curve_best_time_scale",
+                    {"", "", format_number(m->search.result.x)}, m->best.trajectory, tail);
+  }
   return rows;
 }
 
@@ -524,7 +579,8 @@ std::string simulation_csv_header(const Spec& spec, const Simulation& first, boo
   std::string h = "case" + csv_parameter_names(spec) + ",strategy";
   if (summary) {
     return h +
-           ",solution,q_m_s,mass_flow_kg_s,burn_time_s,burnout_velocity_m_s,burnout_altitude_m,"
+           ",solution,q_m_s,mass_flow_kg_s,time_scale,burn_time_s,burnout_velocity_m_s,burnout_"
+           "altitude_m,"
            "coast_altitude_m,apogee_m,apogee_time_s,status,error\n";
   }
   for (const char* c : kSeriesColumns)
@@ -542,11 +598,13 @@ std::string simulation_csv_rows(const Case& c, Strategy strategy, const Simulati
   if (summary) {
     const std::string q = sim.q_m_s ? format_number(*sim.q_m_s) : "";
     const std::string mdot = sim.mass_flow_kg_s ? format_number(*sim.mass_flow_kg_s) : "";
+    const std::string scale = sim.time_scale ? format_number(*sim.time_scale) : "";
     for (const auto& [solution, t] : sim.summaries) {
-      rows += fmt::format("{},{},{},{},{},{},{},{},{},{},ok,\n", prefix, solution, q, mdot,
-                          format_number(t.burn_time_s), format_number(t.burnout_velocity_m_s),
-                          format_number(t.burnout_altitude_m), format_number(t.coast_altitude_m),
-                          format_number(t.apogee_m), format_number(t.apogee_time_s()));
+      rows +=
+          fmt::format("{},{},{},{},{},{},{},{},{},{},{},ok,\n", prefix, solution, q, mdot, scale,
+                      format_number(t.burn_time_s), format_number(t.burnout_velocity_m_s),
+                      format_number(t.burnout_altitude_m), format_number(t.coast_altitude_m),
+                      format_number(t.apogee_m), format_number(t.apogee_time_s()));
     }
     return rows;
   }
@@ -585,6 +643,8 @@ ordered_json simulation_json(const Case& c, Strategy strategy, const Simulation&
     j["q_m_s"] = *sim.q_m_s;
   if (sim.mass_flow_kg_s)
     j["mass_flow_kg_s"] = *sim.mass_flow_kg_s;
+  if (sim.time_scale)
+    j["time_scale"] = *sim.time_scale;
   if (sim.optimal)
     j["optimal"] = optimal_json(*sim.optimal);
   ordered_json summaries = ordered_json::object();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <iterator>
 #include <limits>
 #include <sstream>
@@ -11,6 +12,7 @@
 #include "apogee/core/error.hpp"
 #include "apogee/core/units.hpp"
 #include "apogee/io/input_file.hpp"
+#include "apogee/io/motor_file.hpp"
 #include "apogee/models/atmosphere.hpp"
 #include "apogee/models/drag.hpp"
 #include "apogee/models/gravity.hpp"
@@ -68,6 +70,7 @@ const LeafDef kLeaves[] = {
     {"vehicle", "diameter_m", Rule::kPositive},
     {"vehicle", "drag_coefficient", Rule::kNonNegative},
     {"engine", "jet_velocity_m_s", Rule::kPositive},
+    {"engine", "isp_s", Rule::kPositive},
     {"engine", "chamber_temperature_K", Rule::kPositive},
     {"engine", "chamber_pressure_atm", Rule::kPositive},
     {"engine", "chamber_pressure_Pa", Rule::kPositive},
@@ -75,8 +78,11 @@ const LeafDef kLeaves[] = {
      [](const Shape& s) { return !s.direct_jet; }},
     {"engine", "gas_constant_J_kgK", Rule::kPositive,
      [] { return PaperDefaults{}.jet_gas_constant_J_kgK; },
-     [](const Shape& s) { return !s.direct_jet; }},
+     [](const Shape& s) { return !s.direct_jet && !s.has_molar_mass; }},
+    {"engine", "molar_mass_kg_kmol", Rule::kPositive},
     {"engine", "max_thrust_to_weight", Rule::kGreaterThanOne},
+    {"engine", "propellant_mass_kg", Rule::kPositive},
+    {"engine", "motor_mass_kg", Rule::kPositive},
     {"atmosphere", "density_kg_m3", Rule::kPositive},
     {"atmosphere", "temperature_K", Rule::kPositive},
     {"atmosphere", "pressure_atm", Rule::kPositive},
@@ -105,9 +111,9 @@ const LeafDef kLeaves[] = {
     {"solver", "xtol_rel", Rule::kTolerance, [] { return SolverSettings{}.search.xtol_rel; },
      always},
     {"solver", "rtol", Rule::kOdeRtol, [] { return ModelSpec{}.rtol; },
-     [](const Shape& s) { return !s.paper; }},
+     [](const Shape& s) { return !s.paper || s.thrust_curve; }},
     {"solver", "atol_m", Rule::kOdeAtol, [] { return ModelSpec{}.atol; },
-     [](const Shape& s) { return !s.paper; }},
+     [](const Shape& s) { return !s.paper || s.thrust_curve; }},
 };
 
 // String leaves: model names (README "Beyond constant air"); the first choice is the default.
@@ -115,6 +121,7 @@ struct TextLeafDef {
   const char* section;
   const char* key;
   std::vector<std::string> choices;
+  std::string path() const { return fmt::format("{}.{}", section, key); }
 };
 const TextLeafDef kAtmosphereModel{"atmosphere", "model", {"constant", "exponential", "us1976"}};
 const TextLeafDef kGravityModel{"gravity", "model", {"constant", "inverse_square"}};
@@ -122,6 +129,9 @@ const TextLeafDef kGravityModel{"gravity", "model", {"constant", "inverse_square
 // the direct method, or both (the direct one as a check).
 const TextLeafDef kOptimalMethod{"solver", "optimal_method", {"indirect", "direct", "both"}};
 const TextLeafDef* const kTextLeaves[] = {&kAtmosphereModel, &kGravityModel, &kOptimalMethod};
+// File leaves: a path, relative to the spec file's folder (README "Real motors").
+const TextLeafDef kThrustCurve{"engine", "thrust_curve", {}};
+const TextLeafDef* const kFileLeaves[] = {&kThrustCurve};
 
 const char* const kSections[] = {"vehicle", "engine", "atmosphere", "gravity", "solver"};
 // Top-level keys that are not numeric leaves.
@@ -140,9 +150,9 @@ bool is_leaf(const std::string& section, const std::string& key) {
   const bool numeric = std::any_of(std::begin(kLeaves), std::end(kLeaves), [&](const LeafDef& d) {
     return section == d.section && key == d.key;
   });
-  return numeric ||
-         std::any_of(std::begin(kTextLeaves), std::end(kTextLeaves),
-                     [&](const TextLeafDef* d) { return section == d->section && key == d->key; });
+  auto named = [&](const TextLeafDef* d) { return section == d->section && key == d->key; };
+  return numeric || std::any_of(std::begin(kTextLeaves), std::end(kTextLeaves), named) ||
+         std::any_of(std::begin(kFileLeaves), std::end(kFileLeaves), named);
 }
 
 std::string joined(const std::vector<std::string>& names) {
@@ -382,6 +392,8 @@ struct Assignment {
     all.push_back(path_of(d));
   for (const auto* d : kTextLeaves)
     all.push_back(fmt::format("{}.{}", d->section, d->key));
+  for (const auto* d : kFileLeaves)
+    all.push_back(fmt::format("{}.{}", d->section, d->key));
   if (a.section.empty())
     all.insert(all.end(), more.begin(), more.end());  // after the leaves: they win ties
   const std::string near = closest_name(a.path, all);
@@ -542,6 +554,10 @@ std::vector<std::string> section_keys(const std::string& section) {
     if (section == d->section)
       keys.emplace_back(d->key);
   }
+  for (const auto* d : kFileLeaves) {
+    if (section == d->section)
+      keys.emplace_back(d->key);
+  }
   if (section.empty()) {
     keys.insert(keys.end(), std::begin(kSections), std::end(kSections));
     keys.insert(keys.end(), std::begin(kTopLevelText), std::end(kTopLevelText));
@@ -613,6 +629,24 @@ std::string model_name(const Reader& r, const TextLeafDef& d) {
   return name;
 }
 
+// engine.thrust_curve: a string naming a .eng or .csv file; its format ("eng" or "csv").
+std::string motor_format(const Reader& r) {
+  const std::string at = pointer_of(kThrustCurve.path());
+  const ordered_json& v = *r.find(kThrustCurve.path());
+  if (!v.is_string() || v.get<std::string>().empty()) {
+    throw SpecError(r.source_of(at), at, show(v),
+                    fmt::format("expected the path of a motor file (a non-empty string), got {}",
+                                type_name(v)));
+  }
+  auto format = motor_file_format(v.get<std::string>());
+  if (!format) {
+    throw SpecError(r.source_of(at), at, show(v),
+                    "a motor file is a RASP .eng file or a .csv of time_s,thrust_N (named by its "
+                    "extension)");
+  }
+  return *format;
+}
+
 Shape read_shape(const Reader& r) {
   Shape s;
   s.atmosphere_model = model_name(r, kAtmosphereModel);
@@ -625,7 +659,12 @@ Shape read_shape(const Reader& r) {
   s.inverse_square = s.gravity_model == "inverse_square";
   const ordered_json* cd = r.find("vehicle.drag_coefficient");
   s.cd_table = cd != nullptr && cd->is_object() && (cd->contains("mach") || cd->contains("cd"));
-  s.direct_jet = r.present("engine.jet_velocity_m_s");
+  s.thrust_curve = r.present("engine.thrust_curve");
+  s.isp = r.present("engine.isp_s");
+  s.direct_jet = r.present("engine.jet_velocity_m_s") || s.isp || s.thrust_curve;
+  s.has_molar_mass = r.present("engine.molar_mass_kg_kmol");
+  if (s.thrust_curve)
+    s.eng_motor = motor_format(r) == "eng";
   s.has_density = r.present("atmosphere.density_kg_m3");
   s.has_temperature = r.present("atmosphere.temperature_K");
   const bool has_exit_pressure =
@@ -670,6 +709,45 @@ void read_cd_table(const Reader& r, ModelSpec& models) {
   }
 }
 
+// The path of engine.thrust_curve as opened: relative to the spec file's folder when the file
+// gives it, to the current directory when a --set, standard input or the embedded spec does.
+std::string motor_path(const Reader& r) {
+  const std::string path = r.find(kThrustCurve.path())->get<std::string>();
+  const bool from_file = r.source_of(pointer_of(kThrustCurve.path())) == r.source &&
+                         r.source != kStandardInputName && r.source != kEmbeddedSpecName;
+  if (!from_file || std::filesystem::path(path).is_absolute())
+    return path;
+  return (std::filesystem::path(r.source).parent_path() / path).lexically_normal().string();
+}
+
+// Reads the motor file of engine.thrust_curve into `models`; a .eng file's masses become the
+// leaves engine.propellant_mass_kg and engine.motor_mass_kg, their source the file.
+void read_motor(const Reader& r, ModelSpec& models, std::vector<Spec::Leaf>& leaves) {
+  const std::string at = pointer_of(kThrustCurve.path());
+  const std::string path = motor_path(r);
+  std::string text;
+  try {
+    text = read_input_file(path, "a motor file", kMaxMotorFileBytes);
+  } catch (const SpecError& e) {
+    throw SpecError(r.source_of(at), at, show(*r.find(kThrustCurve.path())),
+                    fmt::format("the motor file {}: {}", e.source(), e.rule()));
+  }
+  const std::string shown = quoted_text(path);
+  MotorFile m = parse_motor_file(text, *motor_file_format(path), shown);
+  models.thrust_curve = std::make_shared<const ThrustCurve>(std::move(m.curve));
+  models.motor_name = m.name;
+  models.motor_file = shown;
+  if (m.is_eng()) {
+    leaves.push_back({"engine.propellant_mass_kg",
+                      "/engine/propellant_mass_kg",
+                      shown,
+                      {*m.propellant_mass_kg},
+                      {}});
+    leaves.push_back(
+        {"engine.motor_mass_kg", "/engine/motor_mass_kg", shown, {*m.total_mass_kg}, {}});
+  }
+}
+
 // A leaf given in the spec (its values checked against its rule), or defaulted, or absent.
 std::optional<Spec::Leaf> read_leaf(const Reader& r, const Shape& shape, const LeafDef& d) {
   const std::string path = path_of(d);
@@ -691,6 +769,23 @@ std::optional<Spec::Leaf> read_leaf(const Reader& r, const Shape& shape, const L
     }
   }
   return leaf;
+}
+
+// The notes on what was assumed: air's gas properties for an exhaust given by its chamber state
+// without its own.
+std::vector<std::string> reader_notes(const Reader& r, const Shape& shape) {
+  const bool gamma = r.present("engine.gamma");
+  const bool gas = r.present("engine.gas_constant_J_kgK") || shape.has_molar_mass;
+  if (shape.direct_jet || (gamma && gas))
+    return {};
+  return {
+      fmt::format("the exhaust gas was assumed to be air ({}): give engine.gamma and "
+                  "engine.molar_mass_kg_kmol (or gas_constant_J_kgK) of the propellant's products, "
+                  "typically gamma 1.2 and 22-26 kg/kmol",
+                  !gamma && !gas ? fmt::format("gamma {}, R {} J/(kg K)", PaperDefaults{}.gamma,
+                                               PaperDefaults{}.jet_gas_constant_J_kgK)
+                  : !gamma       ? fmt::format("gamma {}", PaperDefaults{}.gamma)
+                           : fmt::format("R {} J/(kg K)", PaperDefaults{}.jet_gas_constant_J_kgK))};
 }
 
 // The resolved document: every leaf with its values, defaults included.
@@ -720,6 +815,9 @@ ordered_json resolved_document(const std::vector<Spec::Leaf>& leaves, const Read
   }
   if (shape.cd_table) {
     resolved["vehicle"]["drag_coefficient"] = {{"mach", models.cd_mach}, {"cd", models.cd_table}};
+  }
+  if (shape.thrust_curve) {
+    resolved["engine"]["thrust_curve"] = *r.find(kThrustCurve.path());
   }
   return resolved;
 }
@@ -767,7 +865,7 @@ const char* Spec::paper_default_text() {
 
 Spec Spec::paper_default(const std::vector<std::string>& overrides,
                          const std::vector<std::string>& removals) {
-  return from_text(paper_default_text(), "(embedded paper spec)", overrides, removals);
+  return from_text(paper_default_text(), kEmbeddedSpecName, overrides, removals);
 }
 
 // The reader in its steps: --unset, --set, structure, shape (models), cross-field rules, leaves and
@@ -797,6 +895,8 @@ Spec Spec::build(ordered_json doc, const std::string& source,
       spec.leaves_.push_back(std::move(*leaf));
     }
   }
+  if (shape.thrust_curve)
+    read_motor(r, spec.models_, spec.leaves_);
   spec.models_.atmosphere = shape.us1976        ? AtmosphereModel::kUs1976
                             : shape.exponential ? AtmosphereModel::kExponential
                                                 : AtmosphereModel::kConstant;
@@ -806,6 +906,7 @@ Spec Spec::build(ordered_json doc, const std::string& source,
                                 : shape.optimal_method == "both" ? OptimalMethod::kBoth
                                                                  : OptimalMethod::kIndirect;
   spec.resolved_ = resolved_document(spec.leaves_, r, shape, spec.models_);
+  spec.notes_ = reader_notes(r, shape);
   spec.check_cases();
   return spec;
 }
@@ -866,7 +967,13 @@ std::optional<double> in_pascal(std::optional<double> atm, std::optional<double>
 
 void read_vehicle(const CaseValues& v, CaseSpec& s) {
   s.dry_mass_kg = *v.get("vehicle.dry_mass_kg");
-  if (auto r = v.get("vehicle.mass_ratio")) {
+  if (const auto& curve = s.models.thrust_curve) {
+    // The rocket without its motor, plus the motor: loaded at launch, empty at burnout.
+    s.motor = Motor{s.models.motor_name, *curve, *v.get("engine.propellant_mass_kg"),
+                    *v.get("engine.motor_mass_kg")};
+    s.launch_mass_kg = s.dry_mass_kg + s.motor->total_mass_kg;
+    s.dry_mass_kg += s.motor->empty_mass_kg();
+  } else if (auto r = v.get("vehicle.mass_ratio")) {
     s.launch_mass_kg = s.dry_mass_kg * *r;  // Eq. 29a
   } else {
     s.launch_mass_kg = s.dry_mass_kg + *v.get("vehicle.propellant_mass_kg");  // Eq. 29b
@@ -924,12 +1031,22 @@ void read_engine(const CaseValues& v, CaseSpec& s) {
     s.jet_velocity_m_s = *vj;
     return;
   }
+  if (auto isp = v.get("engine.isp_s")) {
+    s.jet_velocity_m_s = *isp * units::kStandardGravity;  // c = Isp g0
+    return;
+  }
+  if (s.motor) {
+    s.jet_velocity_m_s = s.motor->exhaust_velocity_m_s();  // c = I / m_p
+    return;
+  }
   ChamberState ch{};
   ch.temperature_K = *v.get("engine.chamber_temperature_K");
   ch.pressure_Pa =
       *in_pascal(v.get("engine.chamber_pressure_atm"), v.get("engine.chamber_pressure_Pa"));
   ch.gamma = *v.get("engine.gamma");
-  ch.gas_constant_J_kgK = *v.get("engine.gas_constant_J_kgK");
+  const auto molar_mass = v.get("engine.molar_mass_kg_kmol");
+  ch.gas_constant_J_kgK =
+      molar_mass ? units::kMolarGasConstant / *molar_mass : *v.get("engine.gas_constant_J_kgK");
   s.chamber = ch;
   if (ch.pressure_Pa > *s.air_pressure_Pa) {
     s.jet_velocity_m_s = ideal_jet_velocity(ch, *s.air_pressure_Pa);

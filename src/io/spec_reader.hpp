@@ -47,8 +47,13 @@ struct Shape {
   bool exponential = false;
   bool gravity_section = false;  //!< a "gravity" section (instead of "gravity_m_s2")
   bool inverse_square = false;
-  bool cd_table = false;         //!< vehicle.drag_coefficient is a Cd(Mach) table
-  bool direct_jet = false;       //!< engine.jet_velocity_m_s given (no chamber state)
+  bool cd_table = false;  //!< vehicle.drag_coefficient is a Cd(Mach) table
+  //! No chamber state: engine.jet_velocity_m_s, engine.isp_s or engine.thrust_curve given
+  bool direct_jet = false;
+  bool isp = false;              //!< engine.isp_s given
+  bool thrust_curve = false;     //!< engine.thrust_curve given (a motor file)
+  bool eng_motor = false;        //!< ... and it names a RASP .eng file (it gives the masses)
+  bool has_molar_mass = false;   //!< engine.molar_mass_kg_kmol given
   bool has_density = false;      //!< atmosphere.density_kg_m3 given
   bool has_temperature = false;  //!< atmosphere.temperature_K given
   bool paper = false;            //!< every model the paper's

@@ -46,7 +46,10 @@ const char* const kUs1976DefinesTheAir =
     "another atmosphere \"model\"";
 const char* const kOnlyWithChamber =
     "applies only to a jet velocity computed from the chamber state; remove it or remove "
-    "\"jet_velocity_m_s\"";
+    "\"jet_velocity_m_s\" (or \"isp_s\")";
+const char* const kMotorGivesTheJet =
+    "the thrust curve gives the exhaust velocity (c = total impulse / propellant mass); remove "
+    "it or remove \"thrust_curve\"";
 
 // In the order checked: the first rule broken is the one reported.
 const CrossRule kCrossRules[] = {
@@ -85,9 +88,50 @@ const CrossRule kCrossRules[] = {
      {"engine.exit_pressure_atm", "engine.exit_pressure_Pa"},
      ""},
     {"required sections", always, Check::kRequireSection, {"vehicle", "engine", "atmosphere"}, ""},
+    {"a motor gives the propellant",
+     [](const Shape& s) { return s.thrust_curve; },
+     Check::kForbid,
+     {"vehicle.mass_ratio", "vehicle.propellant_mass_kg"},
+     "the motor gives the propellant (dry_mass_kg is the rocket without its motor); remove it or "
+     "remove \"engine.thrust_curve\""},
+    {"a motor gives the exhaust velocity",
+     [](const Shape& s) { return s.thrust_curve; },
+     Check::kForbid,
+     {"engine.jet_velocity_m_s", "engine.isp_s", "engine.chamber_temperature_K",
+      "engine.chamber_pressure_atm", "engine.chamber_pressure_Pa", "engine.gamma",
+      "engine.gas_constant_J_kgK", "engine.molar_mass_kg_kmol", "engine.exit_pressure_atm",
+      "engine.exit_pressure_Pa"},
+     kMotorGivesTheJet},
+    {"a .eng file gives the motor's masses",
+     [](const Shape& s) { return s.eng_motor; },
+     Check::kForbid,
+     {"engine.propellant_mass_kg", "engine.motor_mass_kg"},
+     "the .eng file's header gives the motor's masses; remove it (or give the curve as a CSV)"},
+    {"a thrust-curve CSV needs the motor's masses",
+     [](const Shape& s) { return s.thrust_curve && !s.eng_motor; },
+     Check::kRequire,
+     {"engine.propellant_mass_kg", "engine.motor_mass_kg"},
+     "missing required key: a thrust-curve CSV needs the motor's \"propellant_mass_kg\" and "
+     "\"motor_mass_kg\" (loaded) in \"engine\""},
+    {"motor masses only with a thrust curve",
+     [](const Shape& s) { return !s.thrust_curve; },
+     Check::kForbid,
+     {"engine.propellant_mass_kg", "engine.motor_mass_kg"},
+     "applies only to a motor given as a thrust-curve CSV (\"thrust_curve\"); the rocket's "
+     "propellant is \"vehicle.propellant_mass_kg\" or \"mass_ratio\""},
+    {"one jet velocity",
+     always,
+     Check::kAtMostOne,
+     {"engine.jet_velocity_m_s", "engine.isp_s"},
+     ""},
+    {"one exhaust gas constant",
+     always,
+     Check::kAtMostOne,
+     {"engine.gas_constant_J_kgK", "engine.molar_mass_kg_kmol"},
+     ""},
     {"dry mass", always, Check::kRequire, {"vehicle.dry_mass_kg"}, ""},
     {"launch mass",
-     always,
+     [](const Shape& s) { return !s.thrust_curve; },
      Check::kExactlyOne,
      {"vehicle.mass_ratio", "vehicle.propellant_mass_kg"},
      ""},
@@ -97,15 +141,15 @@ const CrossRule kCrossRules[] = {
      [](const Shape& s) { return s.direct_jet; },
      Check::kForbid,
      {"engine.chamber_temperature_K", "engine.chamber_pressure_atm", "engine.chamber_pressure_Pa",
-      "engine.gamma", "engine.gas_constant_J_kgK", "engine.exit_pressure_atm",
-      "engine.exit_pressure_Pa"},
+      "engine.gamma", "engine.gas_constant_J_kgK", "engine.molar_mass_kg_kmol",
+      "engine.exit_pressure_atm", "engine.exit_pressure_Pa"},
      kOnlyWithChamber},
     {"chamber temperature",
      [](const Shape& s) { return !s.direct_jet; },
      Check::kRequire,
      {"engine.chamber_temperature_K"},
-     "missing required key: give \"jet_velocity_m_s\" or the chamber state "
-     "(\"chamber_temperature_K\" and \"chamber_pressure_atm\" or \"_Pa\")"},
+     "missing required key: give \"jet_velocity_m_s\", \"isp_s\", a \"thrust_curve\" or the "
+     "chamber state (\"chamber_temperature_K\" and \"chamber_pressure_atm\" or \"_Pa\")"},
     {"chamber pressure",
      [](const Shape& s) { return !s.direct_jet; },
      Check::kExactlyOne,
@@ -300,7 +344,22 @@ std::optional<Violation> c_a_below_phi_r(const Extremes& x) {
       fmt::format("c_a must be below phi_r = {} so that phi of Eq. 11b stays > 0", *phi_r_min)};
 }
 
+std::optional<Violation> propellant_below_motor_mass(const Extremes& x) {
+  const auto m_p_max = x.of("engine.propellant_mass_kg", true);
+  const auto m_total_min = x.of("engine.motor_mass_kg", false);
+  if (!m_p_max || !m_total_min || *m_p_max < *m_total_min)
+    return std::nullopt;
+  const Spec::Leaf& leaf = *find_leaf(x.leaves, "engine.propellant_mass_kg");
+  return Violation{leaf.source, leaf.pointer, fmt::format("{}", *m_p_max),
+                   fmt::format("the propellant must weigh less than the loaded motor "
+                               "(motor_mass_kg = {}){}",
+                               *m_total_min, leaf.values.size() > 1 ? " in every case" : "")};
+}
+
 const CaseRule kCaseRules[] = {
+    {"motor propellant below the motor mass",
+     {"engine.propellant_mass_kg", "engine.motor_mass_kg"},
+     propellant_below_motor_mass},
     {"exit pressure below chamber pressure",
      {"engine.exit_pressure_atm", "engine.exit_pressure_Pa", "engine.chamber_pressure_atm",
       "engine.chamber_pressure_Pa"},

@@ -61,28 +61,12 @@ struct Flight {
     if (samples) {
       const LocalConditions c = local_conditions(f, x);
       const Propulsion p = propulsion(burn, program, parameter, x, c);
-      samples->push_back(
-          {burn, t, x[kAltitude], x[kVelocity], x[kMass], p.mass_flow_kg_s, p.thrust_N});
-    }
-  }
-  void check(const AscentState& x, double t, int steps, const char* phase) const {
-    if (!x.allFinite()) {
-      throw PhysicsError(fmt::format("the {} became non-finite at t = {} s", phase, t));
-    }
-    const double h = x[kAltitude];
-    if (h > f.atmosphere->max_altitude_m() || h < f.atmosphere->min_altitude_m()) {
-      f.atmosphere->at(h);  // throws the model's own message
-      throw PhysicsError(fmt::format("the {} left the atmosphere model at h = {} m", phase, h));
-    }
-    if (steps > s.max_steps) {
-      throw PhysicsError(fmt::format("the {} needs more than {} steps of the adaptive integrator",
-                                     phase, s.max_steps));
+      samples->push_back({burn ? "burn" : "coast", t, x[kAltitude], x[kVelocity], x[kMass],
+                          p.mass_flow_kg_s, p.thrust_N});
     }
   }
   // Burn from rest at h = 0 until m = m_r: the burnout state, its time in t_r.
   AscentState burn(double mass_flow_0, double& t_r) const;
-  // Coast at m = m_r from the burnout state until v = 0: the apogee state, its time in t_a.
-  AscentState coast(const AscentState& burnout, double t_r, double& t_a) const;
 };
 
 AscentState Flight::burn(double mass_flow_0, double& t_r) const {
@@ -96,7 +80,7 @@ AscentState Flight::burn(double mass_flow_0, double& t_r) const {
   for (int steps = 1;; ++steps) {
     stepper.do_step(rhs);
     const AscentState& xc = stepper.current_state();
-    check(xc, stepper.current_time(), steps, "burn");
+    check_flight_state(f, s, xc, stepper.current_time(), steps, "burn");
     if (xc[kMass] <= f.m_r) {
       t_r = locate(stepper, kMass, f.m_r);
       stepper.calc_state(t_r, burnout);
@@ -114,8 +98,33 @@ AscentState Flight::burn(double mass_flow_0, double& t_r) const {
   return burnout;
 }
 
-AscentState Flight::coast(const AscentState& burnout, double t_r, double& t_a) const {
-  const auto rhs = flight_ode(f, false, program, parameter);
+}  // namespace
+
+void check_flight_state(const FlightModel& f, const AdaptiveSettings& s, const AscentState& x,
+                        double t, int steps, const char* phase) {
+  if (!x.allFinite()) {
+    throw PhysicsError(fmt::format("the {} became non-finite at t = {} s", phase, t));
+  }
+  const double h = x[kAltitude];
+  if (h > f.atmosphere->max_altitude_m() || h < f.atmosphere->min_altitude_m()) {
+    f.atmosphere->at(h);  // throws the model's own message
+    throw PhysicsError(fmt::format("the {} left the atmosphere model at h = {} m", phase, h));
+  }
+  if (steps > s.max_steps) {
+    throw PhysicsError(fmt::format("the {} needs more than {} steps of the adaptive integrator",
+                                   phase, s.max_steps));
+  }
+}
+
+AscentState coast_adaptive(const FlightModel& f, const AdaptiveSettings& s,
+                           const AscentState& burnout, double t_r, double& t_a,
+                           std::vector<FlightSample>* samples) {
+  const auto rhs =
+      ascent_ode(f, [](const AscentState&, const LocalConditions&) { return coasting(); });
+  auto record = [&](double t, const AscentState& x) {
+    if (samples)
+      samples->push_back({"coast", t, x[kAltitude], x[kVelocity], x[kMass], 0.0, 0.0});
+  };
   const double g0 = f.gravity->at(burnout[kAltitude]);
   auto stepper = make_ascent_dense_output(s.atol, s.rtol, coast_max_step(burnout[kVelocity], g0));
   stepper.initialize(burnout, t_r, 1e-4 * std::max(burnout[kVelocity] / g0, 1e-3));
@@ -124,18 +133,20 @@ AscentState Flight::coast(const AscentState& burnout, double t_r, double& t_a) c
   for (int steps = 1; burnout[kVelocity] > 0.0; ++steps) {
     stepper.do_step(rhs);
     const AscentState& xc = stepper.current_state();
-    check(xc, stepper.current_time(), steps, "coast");
+    check_flight_state(f, s, xc, stepper.current_time(), steps, "coast");
     if (xc[kVelocity] <= 0.0) {
       t_a = locate(stepper, kVelocity, 0.0);
       stepper.calc_state(t_a, apogee);
       apogee[kVelocity] = 0.0;
       break;
     }
-    record(false, stepper.current_time(), xc);
+    record(stepper.current_time(), xc);
   }
-  record(false, t_a, apogee);
+  record(t_a, apogee);
   return apogee;
 }
+
+namespace {
 
 const char* program_name(BurnProgram program) {
   return program == BurnProgram::kConstantFlow ? "constant mass flow (kg/s)" : "constant q (m/s)";
@@ -165,7 +176,7 @@ Trajectory fly_adaptive(const FlightModel& f, BurnProgram program, double parame
   double t_r = 0.0;
   const AscentState burnout = flight.burn(p0.mass_flow_kg_s, t_r);
   double t_a = t_r;
-  const AscentState apogee = flight.coast(burnout, t_r, t_a);
+  const AscentState apogee = coast_adaptive(f, s, burnout, t_r, t_a, samples);
   Trajectory traj;
   traj.burn_time_s = t_r;
   traj.burnout_velocity_m_s = burnout[kVelocity];

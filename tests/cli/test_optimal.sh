@@ -45,13 +45,13 @@ for c in cases:
 assert "optimal" in doc["meta"]["solver"]
 PY
 
-# optimize, CSV: same header as before, a third row per case.
+# optimize, CSV: the header (time_scale: the motor strategy's decision), a third row per case.
 "$APOGEE" optimize --format csv -o "$WORK/opt.csv" || fail "optimize --format csv"
 header=$(head -1 "$WORK/opt.csv")
-[ "$header" = "case,vehicle.mass_ratio,strategy,q_m_s,mass_flow_kg_s,burnout_velocity_m_s,burn_time_s,burnout_altitude_m,coast_altitude_m,apogee_m,apogee_time_s,apogee_error_estimate_m,search_evaluations,on_bound,search_status,root_found,root_evaluations,root_burnout_velocity_m_s,root_mass_flow_kg_s,root_apogee_m,apogee_flown_at_root_m,status,error" ] \
+[ "$header" = "case,vehicle.mass_ratio,strategy,q_m_s,mass_flow_kg_s,time_scale,burnout_velocity_m_s,burn_time_s,burnout_altitude_m,coast_altitude_m,apogee_m,apogee_time_s,apogee_error_estimate_m,search_evaluations,on_bound,search_status,root_found,root_evaluations,root_burnout_velocity_m_s,root_mass_flow_kg_s,root_apogee_m,apogee_flown_at_root_m,status,error" ] \
   || fail "optimize CSV header changed: $header"
 [ "$(grep -c ',optimal,' "$WORK/opt.csv")" = 3 ] || fail "optimize CSV: expected 3 optimal rows"
-[ "$(awk -F, '{print NF}' "$WORK/opt.csv" | sort -u)" = 23 ] || fail "optimize CSV: ragged rows"
+[ "$(awk -F, '{print NF}' "$WORK/opt.csv" | sort -u)" = 24 ] || fail "optimize CSV: ragged rows"
 
 # A thrust bound: full thrust onto the arc, a lower apogee.
 "$APOGEE" optimize --set engine.max_thrust_to_weight=5 --format json -o "$WORK/bounded.json" \

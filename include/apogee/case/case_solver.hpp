@@ -15,6 +15,7 @@
 #include "apogee/case/general_optimum.hpp"
 #include "apogee/paper/goddard.hpp"
 #include "apogee/paper/optimum.hpp"
+#include "apogee/solvers/motor_flight.hpp"
 
 namespace apogee {
 
@@ -24,17 +25,28 @@ inline constexpr const char* kNotApplicable =
     "not applicable: the paper's closed-form, approximate and implicit solvers and the Eq. 19 "
     "roots assume constant air, gravity, jet velocity and Cd";
 
-//! The burn strategies.
-enum class Strategy { kConstantQ, kConstantMdot, kOptimal };
-//! Identifier in outputs: "constant_q", "constant_mdot", "optimal".
+//! The burn strategies; kThrustCurve is the motor of engine.thrust_curve (README "Real
+//! motors"), for cases that have one.
+enum class Strategy { kConstantQ, kConstantMdot, kOptimal, kThrustCurve };
+//! Identifier in outputs: "constant_q", "constant_mdot", "optimal", "thrust_curve".
 const char* strategy_id(Strategy s);
 
-//! Which strategies a run computes (apogee optimize --strategy); default all.
+//! Which strategies a run computes (apogee optimize --strategy); default all (the motor's for
+//! cases with a motor).
 struct StrategySelection {
-  bool constant_q = true, constant_mdot = true, optimal = true;
+  bool constant_q = true, constant_mdot = true, optimal = true, thrust_curve = true;
   bool has(Strategy s) const {
-    return s == Strategy::kConstantQ ? constant_q
-                                     : (s == Strategy::kConstantMdot ? constant_mdot : optimal);
+    switch (s) {
+      case Strategy::kConstantQ:
+        return constant_q;
+      case Strategy::kConstantMdot:
+        return constant_mdot;
+      case Strategy::kOptimal:
+        return optimal;
+      case Strategy::kThrustCurve:
+        return thrust_curve;
+    }
+    return false;
   }
 };
 
@@ -89,12 +101,23 @@ struct OptimalProgram {
   double dry_mass_kg = 0;  //!< m_r, for the arc's propellant
 };
 
+//! The motor of engine.thrust_curve flown as it is (time scale 1) and at its best time scale s
+//! (the thrust curve T(t / s) / s: the same impulse and shape, burnt s times slower).
+struct MotorResult {
+  Motor motor;
+  MotorFlight as_is;                   //!< s = 1
+  double apogee_error_estimate_m = 0;  //!< the apogee minus that of a run at tolerances / 100
+  MotorFlight best;                    //!< at search.result.x
+  SearchSummary search;                //!< over s, bounded by lift-off (motor_max_time_scale)
+};
+
 //! The strategies of one case at their optimum (those selected; the others empty).
 struct CaseResult {
   std::optional<StrategyOptimum> constant_q, constant_mdot;
   std::optional<OptimalProgram> optimal;
-  double thrust_to_weight_at_launch = 0;  //!< of the optimal constant mass flow, when computed
-  std::vector<std::string> models;        //!< the case's models in words; empty: the paper's
+  std::optional<MotorResult> thrust_curve;  //!< cases with a motor
+  double thrust_to_weight_at_launch = 0;    //!< of the optimal constant mass flow, when computed
+  std::vector<std::string> models;          //!< the case's models in words; empty: the paper's
 };
 
 //! A time series of one flight, the same columns for every strategy and model (README
@@ -118,7 +141,7 @@ struct TimeSeries {
 
 //! One simulated flight.
 struct Simulation {
-  std::optional<double> q_m_s, mass_flow_kg_s;  //!< the decision flown
+  std::optional<double> q_m_s, mass_flow_kg_s, time_scale;  //!< the decision flown
   //! Burn and coast summaries, one per solution (the series' own first), by solution name.
   std::vector<std::pair<std::string, Trajectory>> summaries;
   std::optional<OptimalProgram> optimal;  //!< Strategy::kOptimal only
@@ -155,7 +178,8 @@ class CaseSolver {
   //! @throw PhysicsError when the physics fails.
   virtual CaseResult optimize(const SearchBounds& bounds,
                               const StrategySelection& selection) const = 0;
-  //! The flight of `strategy` at `decision` (q or mass flow; empty: the optimum), with the
+  //! The flight of `strategy` at `decision` (q, mass flow or the motor's time scale; empty:
+  //! the optimum, or the motor as it is), with the
   //! coast sampled at `coast_points` times where the solution is in closed form.
   virtual Simulation simulate(Strategy strategy, std::optional<double> decision,
                               int coast_points) const = 0;

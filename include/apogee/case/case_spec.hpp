@@ -2,11 +2,14 @@
 // One validated case in SI units: what the spec reader (spec.hpp) hands to the solvers, and the
 // flight model it stands for.
 
+#include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "apogee/core/units.hpp"
 #include "apogee/models/flight_model.hpp"
+#include "apogee/models/motor.hpp"
 #include "apogee/models/nozzle.hpp"
 #include "apogee/models/paper_model.hpp"
 #include "apogee/paper/optimum.hpp"
@@ -37,6 +40,11 @@ struct ModelSpec {
   double rtol = AdaptiveSettings{}.rtol;   //!< adaptive integrator, relative (solver.rtol)
   double atol = AdaptiveSettings{}.atol;   //!< adaptive integrator, absolute, SI (solver.atol_m)
   OptimalMethod optimal_method = OptimalMethod::kIndirect;  //!< solver.optimal_method
+  //! The motor file's curve (engine.thrust_curve); empty: no motor. Its masses are leaves
+  //! (engine.propellant_mass_kg, engine.motor_mass_kg; from a .eng file's header).
+  std::shared_ptr<const ThrustCurve> thrust_curve;
+  std::string motor_name;  //!< the RASP designation or the CSV file's name
+  std::string motor_file;  //!< the file read, as messages name it
 };
 
 //! The spec's defaults of the paper model's leaves that no solver or model struct holds
@@ -56,7 +64,10 @@ struct CaseSpec {
   double diameter_m = 0;
   double drag_coefficient = 0;
   std::optional<ChamberState> chamber;  //!< absent when the jet velocity is given directly
-  double jet_velocity_m_s = 0;          //!< given, or ideal expansion of the chamber to p_a
+  //! The motor (engine.thrust_curve): dry_mass_kg and launch_mass_kg then hold its empty and
+  //! loaded masses, jet_velocity_m_s its c. Empty: no motor.
+  std::optional<Motor> motor;
+  double jet_velocity_m_s = 0;  //!< given, or ideal expansion of the chamber to p_a
   std::optional<double> air_pressure_Pa;
   std::optional<double> air_temperature_K;
   double air_density_kg_m3 = 0;

@@ -6,6 +6,7 @@
 // optimal program (the Goddard problem) is found from the necessary conditions
 // (indirect_optimal.hpp) or by the direct method of direct_optimal.hpp, on the model's dynamics.
 
+#include <functional>
 #include <optional>
 
 #include "apogee/case/case_spec.hpp"
@@ -80,6 +81,14 @@ GeneralDirectOptimum optimize_general_direct(const FlightModel& model, const Cas
 
 //! Integrator settings of a case (solver.rtol, solver.atol_m).
 AdaptiveSettings adaptive_settings(const CaseSpec& spec);
+//! The settings of the error estimates: tolerances / 100 (rtol at least 1e-15).
+AdaptiveSettings refined(const AdaptiveSettings& s);
+
+//! maximize_bounded of a flight's apogee over a burn parameter: a parameter at which the rocket
+//! cannot lift off (LiftoffError) or falls back during the burn (FallBackError) scores 0 m; any
+//! other failure of the flight is rethrown (the first one, rather than NLopt's own error).
+ScalarOptimum maximize_flight_apogee(const std::function<double(double)>& apogee_m, double lo,
+                                     double hi, double x0, const SearchSettings& settings);
 
 //! Default bounds for q: those of the paper's model frozen at launch (default_q_bounds).
 std::pair<double, double> general_q_bounds(const FlightModel& model);

@@ -56,6 +56,11 @@ class Spec {
   const std::string& source() const { return source_; }
   //! The spec after --set overrides and defaults, as a JSON document (for the output's meta).
   const nlohmann::ordered_json& resolved() const { return resolved_; }
+  //! What the reader assumed that the user may not expect (e.g. air's gas properties for the
+  //! exhaust): the output's meta.notes, and one line each on stderr from the CLI.
+  const std::vector<std::string>& notes() const { return notes_; }
+  //! True when the spec gives a motor (engine.thrust_curve): the thrust_curve strategy applies.
+  bool has_motor() const { return models_.thrust_curve != nullptr; }
 
   struct Leaf {
     std::string path;     //!< dotted path, e.g. "vehicle.mass_ratio"
@@ -78,7 +83,11 @@ class Spec {
   std::vector<std::size_t> swept_;  // indices into leaves_ of leaves with > 1 value
   ModelSpec models_;                // model choices and tables (not swept)
   nlohmann::ordered_json resolved_;
+  std::vector<std::string> notes_;
 };
+
+//! How the embedded paper spec is named in messages and in the output's meta.spec.
+inline constexpr const char* kEmbeddedSpecName = "(embedded paper spec)";
 
 //! Upper limit on the values of one list or range: spec leaves, --set and the CLI's ranges.
 inline constexpr std::size_t kMaxValuesPerLeaf = 10'000'000;

@@ -16,6 +16,13 @@ class LiftoffError : public PhysicsError {
   using PhysicsError::PhysicsError;
 };
 
+//! The rocket lifts off but falls back during the burn: its thrust drops below its weight
+//! before the speed it has gained is spent (a motor burnt too slowly).
+class FallBackError : public PhysicsError {
+ public:
+  using PhysicsError::PhysicsError;
+};
+
 //! @throw LiftoffError "<burn> gives thrust T N at lift-off, not above the weight W N" unless
 //! thrust_N > weight_N (NaN fails). `burn` names the burn, e.g. "constant mass flow 5 kg/s".
 void check_liftoff(double thrust_N, double weight_N, std::string_view burn);

@@ -30,7 +30,7 @@ enum class BurnProgram {
 
 //! One accepted step of a flight, for `apogee simulate`.
 struct FlightSample {
-  bool burn;
+  const char* phase;  //!< "pad" (held down: thrust not above the weight), "burn" or "coast"
   double t_s, h_m, v_m_s, m_kg, mass_flow_kg_s, thrust_N;
 };
 
@@ -46,5 +46,16 @@ double program_mass_flow(const FlightModel& model, BurnProgram program, double p
 //! leaves the models' range, or max_steps is exceeded.
 Trajectory fly_adaptive(const FlightModel& f, BurnProgram program, double parameter,
                         const AdaptiveSettings& s, std::vector<FlightSample>* samples = nullptr);
+
+//! Throws PhysicsError naming `phase` when the accepted state x at time t is not finite, leaves
+//! the atmosphere model's range, or `steps` exceeds s.max_steps.
+void check_flight_state(const FlightModel& f, const AdaptiveSettings& s, const AscentState& x,
+                        double t, int steps, const char* phase);
+
+//! The coast at the burnout mass from `burnout` at time t_r until v = 0: the apogee state, its
+//! time in t_a; the accepted steps appended to `samples` (phase "coast") when given.
+AscentState coast_adaptive(const FlightModel& f, const AdaptiveSettings& s,
+                           const AscentState& burnout, double t_r, double& t_a,
+                           std::vector<FlightSample>* samples = nullptr);
 
 }  // namespace apogee
