@@ -373,3 +373,43 @@ TEST(MotorSpec, TheMotorSetsTheMassesAndTheExhaustVelocity) {
 
 }  // namespace
 }  // namespace apogee
+
+namespace apogee {
+namespace {
+
+// ---- the other ways to give the exhaust --------------------------------------------------------
+
+const std::vector<std::string> kChamberKeys = {"engine.chamber_temperature_K",
+                                               "engine.chamber_pressure_atm", "engine.gamma",
+                                               "engine.gas_constant_J_kgK"};
+
+TEST(EngineSpec, SpecificImpulseGivesTheJetVelocity) {
+  // c = Isp g0 with g0 = 9.80665 m/s^2 (exact): 250 s -> 2451.6625 m/s.
+  const Spec s = Spec::paper_default({"engine.isp_s=250"}, kChamberKeys);
+  EXPECT_DOUBLE_EQ(s.at(0).spec.jet_velocity_m_s, 2451.6625);
+  EXPECT_FALSE(s.at(0).spec.chamber);
+  EXPECT_TRUE(s.notes().empty());
+}
+
+TEST(EngineSpec, MolarMassGivesTheGasConstant) {
+  // Products of M = 22 kg/kmol: R = 8314.462618 / 22 = 377.93 J/(kg K); the ideal expansion
+  // v = sqrt(2 gamma / (gamma - 1) R T_c (1 - (p_a / p_c)^((gamma - 1) / gamma))) by hand, at
+  // the paper's chamber (2500 K, 100 atm) to 1 atm, gamma 1.2.
+  const Spec s = Spec::paper_default({"engine.molar_mass_kg_kmol=22", "engine.gamma=1.2"},
+                                     {"engine.gas_constant_J_kgK"});
+  const double R = 8314.462618 / 22, g = 1.2;
+  const double v = std::sqrt(2 * g / (g - 1) * R * 2500 * (1 - std::pow(0.01, (g - 1) / g)));
+  EXPECT_NEAR(s.at(0).spec.jet_velocity_m_s, v, 1e-12 * v);
+  EXPECT_NEAR(s.at(0).spec.chamber->gas_constant_J_kgK, R, 1e-15 * R);
+  EXPECT_TRUE(s.notes().empty());
+  // Air's defaults for the products instead: 1917 m/s, 22 % below these products' 2465 m/s,
+  // and a note that says so.
+  const Spec air = Spec::paper_default({}, {"engine.gamma", "engine.gas_constant_J_kgK"});
+  ASSERT_EQ(air.notes().size(), 1u);
+  EXPECT_NE(air.notes()[0].find("assumed to be air (gamma 1.4, R 287.05 J/(kg K))"),
+            std::string::npos);
+  EXPECT_TRUE(Spec::paper_default().notes().empty());
+}
+
+}  // namespace
+}  // namespace apogee

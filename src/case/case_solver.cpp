@@ -68,7 +68,10 @@ void fill_derived_columns(const FlightModel& model, TimeSeries& s) {
     s.mach[i] = std::isfinite(air.speed_of_sound_m_s) && air.speed_of_sound_m_s > 0.0
                     ? std::abs(v) / air.speed_of_sound_m_s
                     : std::numeric_limits<double>::quiet_NaN();
-    s.a_m_s2[i] = (s.thrust_N[i] - drag) / s.mass_kg[i];  // what an accelerometer reads
+    // What an accelerometer reads: (T - D) / m in flight; on the pad the pad's reaction
+    // m g - T adds to the thrust, so it reads g.
+    s.a_m_s2[i] =
+        s.phase[i] == "pad" ? model.gravity->at(s.h_m[i]) : (s.thrust_N[i] - drag) / s.mass_kg[i];
   }
 }
 

@@ -19,11 +19,14 @@ struct Line {
   std::string text;    // without the line break and surrounding blanks
 };
 
+// Blanks as std::isspace has them in the C locale.
+constexpr const char* kBlanks = " \t\r\v\f";
+
 std::string trimmed(const std::string& s) {
-  const auto first = s.find_first_not_of(" \t\r");
+  const auto first = s.find_first_not_of(kBlanks);
   if (first == std::string::npos)
     return {};
-  return s.substr(first, s.find_last_not_of(" \t\r") - first + 1);
+  return s.substr(first, s.find_last_not_of(kBlanks) - first + 1);
 }
 
 // The non-blank lines of `text`, skipping comments that start with `comment`.
@@ -103,7 +106,7 @@ Rows read_rows(const std::vector<Line>& lines, std::size_t skip, char separator,
       throw SpecError(where, "", "",
                       fmt::format("expected a row \"{}\" (2 numbers), got {} field{}{}", layout,
                                   f.size(), f.size() == 1 ? "" : "s",
-                                  separator == ' ' && !number(f.front())
+                                  separator == ' ' && !f.empty() && !number(f.front())
                                       ? " (a second motor? give one motor per file)"
                                       : ""));
     }
