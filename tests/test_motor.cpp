@@ -180,6 +180,19 @@ Spec motor_spec(const std::string& motor, const std::string& vehicle, const std:
                          "motor test");
 }
 
+constexpr const char* kSeaLevel = R"("density_kg_m3": 1.225)";
+
+// One case: a rocket of `dry` kg without its motor, diameter d, drag coefficient cd.
+CaseSpec rocket(const std::string& motor, double dry, double d, double cd,
+                const std::string& air = kSeaLevel) {
+  return motor_spec(motor,
+                    fmt::format(R"("dry_mass_kg": {}, "diameter_m": {}, "drag_coefficient": {})",
+                                dry, d, cd),
+                    air)
+      .at(0)
+      .spec;
+}
+
 // ---- the curve and the files -------------------------------------------------------------------
 
 TEST(ThrustCurve, ImpulseIsTheExactIntegralOfTheLinearCurve) {
@@ -246,14 +259,8 @@ TEST(MotorFlight, AgreesWithAnIndependentIntegrationInConstantAndStandardAir) {
                         Case{"Cesaroni_M1670.eng", 12, 0.102, 0.45, true},
                         Case{"Cesaroni_J360.eng", 2, 0.1, 0.6, false},
                         Case{"Cesaroni_J360.eng", 2, 0.1, 0.6, true}}) {
-    const std::string air = k.us1976 ? R"("model": "us1976")" : R"("density_kg_m3": 1.225)";
-    const CaseSpec c =
-        motor_spec(k.motor,
-                   fmt::format(R"("dry_mass_kg": {}, "diameter_m": {}, "drag_coefficient": {})",
-                               k.dry, k.d, k.cd),
-                   air)
-            .at(0)
-            .spec;
+    const std::string air = k.us1976 ? R"("model": "us1976")" : kSeaLevel;
+    const CaseSpec c = rocket(k.motor, k.dry, k.d, k.cd, air);
     const MotorFlight f = fly_motor(flight_model(c), *c.motor, 1.0, adaptive_settings(c));
     RefRocket rocket{k.dry, k.d, k.cd, 9.80665, k.us1976};
     const RefFlight ref = ref_fly(ref_motor(k.motor), rocket, 4000);
@@ -270,11 +277,7 @@ TEST(MotorFlight, HoldsOnThePadUntilTheThrustExceedsTheWeight) {
   // A 100 kg rocket on the M1670 (weight 1032 N): the curve passes it on its rise from 100 N at
   // 0.055 s to 1500 N at 0.092 s; the lift-off time is the root of T(t) = m(t) g (bisection in
   // ref_fly), the pad rows of the series are at rest, their mass burnt by the impulse so far.
-  const CaseSpec c = motor_spec("Cesaroni_M1670.eng",
-                                R"("dry_mass_kg": 100, "diameter_m": 0.2, "drag_coefficient": 0.5)",
-                                R"("density_kg_m3": 1.225)")
-                         .at(0)
-                         .spec;
+  const CaseSpec c = rocket("Cesaroni_M1670.eng", 100, 0.2, 0.5);
   std::vector<FlightSample> samples;
   const MotorFlight f = fly_motor(flight_model(c), *c.motor, 1.0, adaptive_settings(c), &samples);
   const RefFlight ref = ref_fly(ref_motor("Cesaroni_M1670.eng"), {100, 0.2, 0.5, 9.80665}, 1000);
@@ -301,15 +304,8 @@ TEST(MotorFlight, HoldsOnThePadUntilTheThrustExceedsTheWeight) {
 TEST(MotorFlight, ClearErrorsWhenTheMotorCannotFlyTheRocket) {
   // 60 kg on the J360 (peak 560.7 N < 588 N): never lifts off. 45 kg: lifts off on the
   // ignition spike (560 N > 441 N), then the thrust falls to 287 N: it falls back.
-  auto spec = [](double dry) {
-    return motor_spec(
-               "Cesaroni_J360.eng",
-               fmt::format(R"("dry_mass_kg": {}, "diameter_m": 0.1, "drag_coefficient": 0.5)", dry),
-               R"("density_kg_m3": 1.225)")
-        .at(0)
-        .spec;
-  };
-  const CaseSpec heavy = spec(60), spike = spec(45);
+  const CaseSpec heavy = rocket("Cesaroni_J360.eng", 60, 0.1, 0.5);
+  const CaseSpec spike = rocket("Cesaroni_J360.eng", 45, 0.1, 0.5);
   EXPECT_THROW(fly_motor(flight_model(heavy), *heavy.motor, 1.0, adaptive_settings(heavy)),
                LiftoffError);
   try {
@@ -324,11 +320,7 @@ TEST(MotorStrategy, BestTimeScaleIsTheMaximumOfAScan) {
   // A draggy rocket on the J360 (the optimum is a slower burn, s ~ 4.4): a scan of 401 scales
   // log-spaced over [1, 10] (a step of 0.58 %) brackets the maximum; the search's apogee is at
   // least the scan's best, and its scale within one scan step of the scan's.
-  const CaseSpec c = motor_spec("Cesaroni_J360.eng",
-                                R"("dry_mass_kg": 2, "diameter_m": 0.1, "drag_coefficient": 0.6)",
-                                R"("density_kg_m3": 1.225)")
-                         .at(0)
-                         .spec;
+  const CaseSpec c = rocket("Cesaroni_J360.eng", 2, 0.1, 0.6);
   const CaseResult r = solve_case(c);
   ASSERT_TRUE(r.thrust_curve);
   const MotorResult& m = *r.thrust_curve;
@@ -358,12 +350,7 @@ TEST(MotorStrategy, BestTimeScaleIsTheMaximumOfAScan) {
 }
 
 TEST(MotorSpec, TheMotorSetsTheMassesAndTheExhaustVelocity) {
-  const CaseSpec c =
-      motor_spec("Cesaroni_M1670.eng",
-                 R"("dry_mass_kg": 12, "diameter_m": 0.102, "drag_coefficient": 0.45)",
-                 R"("density_kg_m3": 1.225)")
-          .at(0)
-          .spec;
+  const CaseSpec c = rocket("Cesaroni_M1670.eng", 12, 0.102, 0.45);
   ASSERT_TRUE(c.motor);
   EXPECT_DOUBLE_EQ(c.launch_mass_kg, 12 + 5.231);
   EXPECT_DOUBLE_EQ(c.dry_mass_kg, 12 + 5.231 - 3.101);

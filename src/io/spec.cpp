@@ -712,7 +712,7 @@ void read_cd_table(const Reader& r, ModelSpec& models) {
 // The path of engine.thrust_curve as opened: relative to the spec file's folder when the file
 // gives it, to the current directory when a --set, standard input or the embedded spec does.
 std::string motor_path(const Reader& r) {
-  const std::string path = r.find(kThrustCurve.path())->get<std::string>();
+  std::string path = r.find(kThrustCurve.path())->get<std::string>();
   const bool from_file = r.source_of(pointer_of(kThrustCurve.path())) == r.source &&
                          r.source != kStandardInputName && r.source != kEmbeddedSpecName;
   if (!from_file || std::filesystem::path(path).is_absolute())

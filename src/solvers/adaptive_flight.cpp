@@ -116,9 +116,9 @@ void check_flight_state(const FlightModel& f, const AdaptiveSettings& s, const A
   }
 }
 
-AscentState coast_adaptive(const FlightModel& f, const AdaptiveSettings& s,
-                           const AscentState& burnout, double t_r, double& t_a,
-                           std::vector<FlightSample>* samples) {
+Trajectory coast_adaptive(const FlightModel& f, const AdaptiveSettings& s,
+                          const AscentState& burnout, double t_r,
+                          std::vector<FlightSample>* samples) {
   const auto rhs =
       ascent_ode(f, [](const AscentState&, const LocalConditions&) { return coasting(); });
   auto record = [&](double t, const AscentState& x) {
@@ -129,7 +129,7 @@ AscentState coast_adaptive(const FlightModel& f, const AdaptiveSettings& s,
   auto stepper = make_ascent_dense_output(s.atol, s.rtol, coast_max_step(burnout[kVelocity], g0));
   stepper.initialize(burnout, t_r, 1e-4 * std::max(burnout[kVelocity] / g0, 1e-3));
   AscentState apogee = burnout;
-  t_a = t_r;
+  double t_a = t_r;
   for (int steps = 1; burnout[kVelocity] > 0.0; ++steps) {
     stepper.do_step(rhs);
     const AscentState& xc = stepper.current_state();
@@ -143,7 +143,14 @@ AscentState coast_adaptive(const FlightModel& f, const AdaptiveSettings& s,
     record(stepper.current_time(), xc);
   }
   record(t_a, apogee);
-  return apogee;
+  Trajectory traj;
+  traj.burn_time_s = t_r;
+  traj.burnout_velocity_m_s = burnout[kVelocity];
+  traj.burnout_altitude_m = burnout[kAltitude];
+  traj.coast_time_s = t_a - t_r;
+  traj.apogee_m = apogee[kAltitude];
+  traj.coast_altitude_m = apogee[kAltitude] - burnout[kAltitude];
+  return traj;
 }
 
 namespace {
@@ -175,16 +182,7 @@ Trajectory fly_adaptive(const FlightModel& f, BurnProgram program, double parame
   const Flight flight{f, program, parameter, s, samples};
   double t_r = 0.0;
   const AscentState burnout = flight.burn(p0.mass_flow_kg_s, t_r);
-  double t_a = t_r;
-  const AscentState apogee = coast_adaptive(f, s, burnout, t_r, t_a, samples);
-  Trajectory traj;
-  traj.burn_time_s = t_r;
-  traj.burnout_velocity_m_s = burnout[kVelocity];
-  traj.burnout_altitude_m = burnout[kAltitude];
-  traj.coast_time_s = t_a - t_r;
-  traj.apogee_m = apogee[kAltitude];
-  traj.coast_altitude_m = apogee[kAltitude] - burnout[kAltitude];
-  return traj;
+  return coast_adaptive(f, s, burnout, t_r, samples);
 }
 
 }  // namespace apogee

@@ -135,15 +135,7 @@ MotorFlight fly_motor(const FlightModel& f, const Motor& motor, double time_scal
     t = t1;
   }
   x[kMass] = f.m_r;
-  double t_a = t;
-  const AscentState apogee = coast_adaptive(f, s, x, t, t_a, samples);
-  Trajectory& tr = out.trajectory;
-  tr.burn_time_s = t;
-  tr.burnout_velocity_m_s = x[kVelocity];
-  tr.burnout_altitude_m = x[kAltitude];
-  tr.coast_time_s = t_a - t;
-  tr.apogee_m = apogee[kAltitude];
-  tr.coast_altitude_m = apogee[kAltitude] - x[kAltitude];
+  out.trajectory = coast_adaptive(f, s, x, t, samples);
   return out;
 }
 

@@ -52,10 +52,11 @@ Trajectory fly_adaptive(const FlightModel& f, BurnProgram program, double parame
 void check_flight_state(const FlightModel& f, const AdaptiveSettings& s, const AscentState& x,
                         double t, int steps, const char* phase);
 
-//! The coast at the burnout mass from `burnout` at time t_r until v = 0: the apogee state, its
-//! time in t_a; the accepted steps appended to `samples` (phase "coast") when given.
-AscentState coast_adaptive(const FlightModel& f, const AdaptiveSettings& s,
-                           const AscentState& burnout, double t_r, double& t_a,
-                           std::vector<FlightSample>* samples = nullptr);
+//! The coast at the burnout mass from `burnout` at time t_r until v = 0: the flight's
+//! trajectory (its burn fields from the burnout state), the accepted steps appended to
+//! `samples` (phase "coast") when given.
+Trajectory coast_adaptive(const FlightModel& f, const AdaptiveSettings& s,
+                          const AscentState& burnout, double t_r,
+                          std::vector<FlightSample>* samples = nullptr);
 
 }  // namespace apogee
