@@ -75,6 +75,55 @@ void fill_derived_columns(const FlightModel& model, TimeSeries& s) {
   }
 }
 
+TimeSeries series_of(const FlightModel& model, const std::vector<FlightSample>& samples) {
+  TimeSeries out;
+  for (const FlightSample& s : samples)
+    out.push(s.phase, s.t_s, s.m_kg, s.mass_flow_kg_s, s.thrust_N, s.v_m_s, s.h_m);
+  fill_derived_columns(model, out);
+  return out;
+}
+
+FamilyFlight fly_family(const FlightModel& model, BurnProgram program, double x,
+                        const AdaptiveSettings& settings) {
+  std::vector<FlightSample> samples;
+  FamilyFlight f;
+  f.trajectory = fly_adaptive(model, program, x, settings, &samples);
+  f.loads = loads_of(series_of(model, samples));
+  return f;
+}
+
+void apply_limits(StrategyOptimum& s, const FlightModel& model, BurnProgram program,
+                  const CaseSpec& spec) {
+  const AdaptiveSettings settings = adaptive_settings(spec);
+  const FlightLimits limits = flight_limits(spec);
+  auto fly = [&](double x) { return fly_family(model, program, x, settings); };
+  if (!limits.any()) {
+    try {
+      s.loads = fly(s.decision).loads;
+    } catch (const PhysicsError&) {
+      // Without limits the loads are a report only: a flight the adaptive integrator cannot
+      // fly (extreme specs the closed forms still solve) leaves them unknown (null).
+    }
+    return;
+  }
+  const bool cq = program == BurnProgram::kConstantQ;
+  s.limited = limited_optimum(fly, s.decision, s.search.lo, true, limits,
+                              cq ? "constant-q" : "constant-flow");
+  s.loads = s.limited->flight.loads;
+  if (s.limited->active.empty() || !s.limited->infeasible.empty())
+    return;
+  s.decision = s.limited->decision;
+  s.trajectory = s.limited->flight.trajectory;
+  s.apogee_error_estimate_m =
+      s.trajectory.apogee_m - fly_adaptive(model, program, s.decision, refined(settings)).apogee_m;
+  s.apogee_extrapolated_m.reset();
+}
+
+void attach_optimal_loads(OptimalProgram& o, const TimeSeries& series, const CaseSpec& spec) {
+  o.loads = loads_of(series);
+  o.broken_limits = broken_limits(o.loads, flight_limits(spec));
+}
+
 void check_model(const PaperModel& m) {
   if (!(std::isfinite(m.m_o) && std::isfinite(m.m_r) && std::isfinite(m.v_j) &&
         std::isfinite(m.K) && std::isfinite(m.g) && m.m_o > m.m_r && m.v_j > 0.0)) {

@@ -116,16 +116,24 @@ GeneralCaseSolver::GeneralCaseSolver(const CaseSpec& spec)
 CaseResult GeneralCaseSolver::optimize(const SearchBounds& bounds,
                                        const StrategySelection& selection) const {
   CaseResult r;
-  if (selection.constant_q)
+  if (selection.constant_q) {
     r.constant_q = from_general(optimize_general(model_, BurnProgram::kConstantQ, spec_, bounds));
+    apply_limits(*r.constant_q, model_, BurnProgram::kConstantQ, spec_);
+  }
   if (selection.constant_mdot) {
     r.constant_mdot =
         from_general(optimize_general(model_, BurnProgram::kConstantFlow, spec_, bounds));
+    apply_limits(*r.constant_mdot, model_, BurnProgram::kConstantFlow, spec_);
     const PaperModel launch = model_.at_launch();
     r.thrust_to_weight_at_launch = r.constant_mdot->decision * launch.v_j / (launch.m_o * launch.g);
   }
-  if (selection.optimal)
+  if (selection.optimal) {
     r.optimal = optimal_program();
+    Simulation sim;
+    optimal_series(*r.optimal, model_, spec_, sim);
+    fill_derived_columns(model_, sim.series);
+    attach_optimal_loads(*r.optimal, sim.series, spec_);
+  }
   r.models = model_.description();
   if (selection.thrust_curve && spec_.motor)
     r.thrust_curve = optimize_motor(spec_);
@@ -215,9 +223,7 @@ Simulation GeneralCaseSolver::simulate(
     std::vector<FlightSample> samples;
     sim.summaries.emplace_back(
         "adaptive", fly_adaptive(model_, program, x, adaptive_settings(spec_), &samples));
-    for (const FlightSample& s : samples) {
-      out.push(s.phase, s.t_s, s.m_kg, s.mass_flow_kg_s, s.thrust_N, s.v_m_s, s.h_m);
-    }
+    out = series_of(model_, samples);
   }
   fill_derived_columns(model_, out);
   sim.models = model_.description();

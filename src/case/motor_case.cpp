@@ -5,16 +5,37 @@
 
 #include "apogee/case/general_optimum.hpp"
 #include "apogee/core/error.hpp"
+#include "apogee/models/liftoff.hpp"
 #include "paper_case.hpp"
 
 namespace apogee {
+
+namespace {
+
+// The motor at time scale s, with its loads.
+FamilyFlight fly_scaled(const FlightModel& model, const Motor& motor, double s,
+                        const AdaptiveSettings& settings, double* liftoff_time_s = nullptr) {
+  std::vector<FlightSample> samples;
+
+  const MotorFlight m = fly_motor(model, motor, s, settings, &samples);
+  if (liftoff_time_s)
+    *liftoff_time_s = m.liftoff_time_s;
+  return {m.trajectory, loads_of(series_of(model, samples))};
+}
+
+}  // namespace
 
 MotorResult optimize_motor(const CaseSpec& spec) {
   if (!spec.motor)
     throw PhysicsError("the thrust_curve strategy needs a motor (engine.thrust_curve)");
   const FlightModel model = flight_model(spec);
   const AdaptiveSettings settings = adaptive_settings(spec);
-  MotorResult r{*spec.motor, fly_motor(model, *spec.motor, 1.0, settings), 0, {}, {}};
+  const FlightLimits limits = flight_limits(spec);
+  MotorResult r(*spec.motor);
+  const FamilyFlight as_is = fly_scaled(model, r.motor, 1.0, settings, &r.as_is.liftoff_time_s);
+  r.as_is.trajectory = as_is.trajectory;
+  r.as_is_loads = as_is.loads;
+  r.as_is_broken_limits = broken_limits(as_is.loads, limits);
   r.apogee_error_estimate_m = r.as_is.trajectory.apogee_m -
                               fly_motor(model, r.motor, 1.0, refined(settings)).trajectory.apogee_m;
   const double s_max = motor_max_time_scale(r.motor, model.m_o, model.gravity->at(0.0));
@@ -23,7 +44,27 @@ MotorResult optimize_motor(const CaseSpec& spec) {
   r.search.result = maximize_flight_apogee(
       [&](double s) { return fly_motor(model, r.motor, s, settings).trajectory.apogee_m; },
       r.search.lo, r.search.hi, std::clamp(1.0, r.search.lo, r.search.hi), spec.solver.search);
-  r.best = fly_motor(model, r.motor, r.search.result.x, settings);
+  // Within the limits: the loads fall as the burn slows (s grows).
+  // A scale at which the rocket does not fly (it stays on the pad, or falls back) has no loads.
+  auto fly_or_not = [&](double s) {
+    try {
+      return fly_scaled(model, r.motor, s, settings);
+    } catch (const LiftoffError&) {
+    } catch (const FallBackError&) {
+    }
+    FamilyFlight none;
+    none.loads.thrust_N.value = none.loads.acceleration_m_s2.value = 0.0;
+    none.loads.dynamic_pressure_Pa.value = 0.0;
+    return none;
+  };
+  const LimitedOptimum best = limited_optimum(fly_or_not, r.search.result.x, r.search.hi, false,
+                                              limits, "time scale of the motor's");
+  r.best_unconstrained_time_scale = r.search.result.x;
+  r.best_active_limit = best.active;
+  r.best_infeasible = best.infeasible;
+  r.best_loads = best.flight.loads;
+  r.best_time_scale = best.decision;
+  r.best = fly_motor(model, r.motor, best.decision, settings);
   return r;
 }
 
@@ -37,9 +78,7 @@ Simulation simulate_motor(const CaseSpec& spec, std::optional<double> time_scale
   sim.summaries.emplace_back(
       "adaptive",
       fly_motor(model, *spec.motor, *sim.time_scale, adaptive_settings(spec), &samples).trajectory);
-  for (const FlightSample& s : samples)
-    sim.series.push(s.phase, s.t_s, s.m_kg, s.mass_flow_kg_s, s.thrust_N, s.v_m_s, s.h_m);
-  fill_derived_columns(model, sim.series);
+  sim.series = series_of(model, samples);
   sim.models = model.description();
   return sim;
 }

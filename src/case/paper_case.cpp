@@ -100,15 +100,23 @@ PaperCaseSolver::PaperCaseSolver(const CaseSpec& spec) : spec_(spec), model_(spe
 CaseResult PaperCaseSolver::optimize(const SearchBounds& bounds,
                                      const StrategySelection& selection) const {
   const SolverSettings& s = spec_.solver;
+  const FlightModel flight = flight_model(spec_);  // the loads and the limits
   CaseResult r;
-  if (selection.constant_q)
+  if (selection.constant_q) {
     r.constant_q = from_paper(optimize_constant_q(model_, s, bounds));
+    apply_limits(*r.constant_q, flight, BurnProgram::kConstantQ, spec_);
+  }
   if (selection.constant_mdot) {
     r.constant_mdot = from_paper(optimize_constant_flow(model_, s, bounds));
+    apply_limits(*r.constant_mdot, flight, BurnProgram::kConstantFlow, spec_);
     r.thrust_to_weight_at_launch = r.constant_mdot->decision * model_.v_j / (model_.m_o * model_.g);
   }
-  if (selection.optimal)
+  if (selection.optimal) {
     r.optimal = optimal_program();
+    TimeSeries series = optimal_simulation(*r.optimal, kLoadsCoastPoints).series;
+    fill_derived_columns(flight, series);
+    attach_optimal_loads(*r.optimal, series, spec_);
+  }
   if (selection.thrust_curve && spec_.motor)
     r.thrust_curve = optimize_motor(spec_);
   return r;
@@ -213,8 +221,12 @@ Simulation PaperCaseSolver::simulate_burn(Strategy strategy, std::optional<doubl
 }
 
 Simulation PaperCaseSolver::simulate_optimal(int coast_points) const {
+  return optimal_simulation(optimal_program(), coast_points);
+}
+
+Simulation PaperCaseSolver::optimal_simulation(OptimalProgram o, int coast_points) const {
   Simulation sim;
-  sim.optimal = optimal_program();
+  sim.optimal = std::move(o);
   if (!sim.optimal->semi_analytic) {  // solver.optimal_method "direct"
     const FlightModel flight = flight_model(spec_);
     optimal_series(*sim.optimal, flight, spec_, sim);

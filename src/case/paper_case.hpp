@@ -24,6 +24,7 @@ class PaperCaseSolver final : public CaseSolver {
   Simulation simulate_burn(Strategy strategy, std::optional<double> decision,
                            int coast_points) const;
   Simulation simulate_optimal(int coast_points) const;
+  Simulation optimal_simulation(OptimalProgram o, int coast_points) const;
 
   CaseSpec spec_;
   PaperModel model_;
@@ -59,6 +60,10 @@ std::string optimal_method_text(OptimalMethod method, const std::string& exact);
 //! The series and summary of a general (indirect or direct) optimal program into `sim`.
 void optimal_series(const OptimalProgram& o, const FlightModel& model, const CaseSpec& spec,
                     Simulation& sim);
+
+//! Coast samples of the closed-form coast when the loads are taken from a series (the coast's
+//! loads fall from burnout on, so its samples only need to exist).
+inline constexpr int kLoadsCoastPoints = 2;
 
 //! Search bounds of the motor's time scale s (the upper one lowered to where the motor still
 //! lifts the rocket off, motor_max_time_scale).

@@ -269,12 +269,59 @@ ordered_json indirect_json(const GeneralIndirectOptimum& o) {
   return j;
 }
 
+// The peak loads of a flight (README "Flight limits"): null where unknown (an impulse's thrust
+// and acceleration, the Mach number without a speed of sound).
+ordered_json loads_json(const FlightLoads& l) {
+  ordered_json j;
+  auto put = [&](const char* name, const char* unit, const Peak& p) {
+    j[fmt::format("max_{}_{}", name, unit)] = number_or_null(p.value);
+    j[fmt::format("max_{}_time_s", name)] = number_or_null(p.time_s);
+  };
+  put("thrust", "N", l.thrust_N);
+  put("acceleration", "m_s2", l.acceleration_m_s2);
+  j["max_acceleration_g"] = number_or_null(l.acceleration_m_s2.value / units::kStandardGravity);
+  put("dynamic_pressure", "Pa", l.dynamic_pressure_Pa);
+  j["max_mach"] = number_or_null(l.mach.value);
+  j["max_mach_time_s"] = number_or_null(l.mach.time_s);
+  if (l.impulse)
+    j["impulse"] = true;
+  return j;
+}
+
+// A simple strategy's loads and, under limits, the limit that binds and the unconstrained
+// optimum.
+void put_loads(ordered_json& j, const StrategyOptimum& s, const char* decision_key) {
+  j["loads"] = loads_json(s.loads);
+  if (const auto& l = s.limited) {
+    ordered_json free;
+    free[decision_key] = l->unconstrained_decision;
+    put_trajectory(free, l->unconstrained.trajectory);
+    free["loads"] = loads_json(l->unconstrained.loads);
+    j["limits"] = {{"active", l->active.empty() ? ordered_json(nullptr) : ordered_json(l->active)},
+                   {"unconstrained", std::move(free)}};
+  }
+}
+
+bool infeasible(const StrategyOptimum& s) {
+  return s.limited && !s.limited->infeasible.empty();
+}
+
+// A strategy none of whose burns keeps within the limits: why, and its unconstrained optimum.
+ordered_json infeasible_json(const StrategyOptimum& s, const char* decision_key) {
+  ordered_json j;
+  j["status"] = "infeasible";
+  j["error"] = s.limited->infeasible;
+  put_loads(j, s, decision_key);
+  return j;
+}
+
 ordered_json constant_q_json(const StrategyOptimum& q, double optimal_apogee_m) {
   ordered_json cq;
   cq["q_m_s"] = q.decision;
   put_trajectory(cq, q.trajectory);
   cq["apogee_error_estimate_m"] = q.apogee_error_estimate_m;
   cq["search"] = search_json(q.search, "m_s");
+  put_loads(cq, q, "q_m_s");
   if (const auto& k = q.constant_q_checks) {
     ordered_json root = root_json(k->root);
     if (k->root.found) {
@@ -330,6 +377,7 @@ ordered_json constant_mdot_json(const StrategyOptimum& f, double thrust_to_weigh
     cf["apogee_extrapolated_m"] = *f.apogee_extrapolated_m;
   cf["thrust_to_weight_at_launch"] = thrust_to_weight;
   cf["search"] = search_json(f.search, "kg_s");
+  put_loads(cf, f, "mass_flow_kg_s");
   cf["approximate"] = approximate_json(f.approximate, f.trajectory.apogee_m);
   if (!std::isnan(optimal_apogee_m))
     cf["apogee_fraction_of_optimal"] = f.trajectory.apogee_m / optimal_apogee_m;
@@ -354,12 +402,21 @@ ordered_json thrust_curve_json(const MotorResult& r, double optimal_apogee_m) {
   j["liftoff_time_s"] = r.as_is.liftoff_time_s;
   put_trajectory(j, r.as_is.trajectory);
   j["apogee_error_estimate_m"] = r.apogee_error_estimate_m;
+  j["loads"] = loads_json(r.as_is_loads);
+  j["broken_limits"] = r.as_is_broken_limits;
   ordered_json best;
-  best["time_scale"] = r.search.result.x;
+  best["time_scale"] = r.best_time_scale;
   best["liftoff_time_s"] = r.best.liftoff_time_s;
   put_trajectory(best, r.best.trajectory);
   best["apogee_gain_m"] = r.best.trajectory.apogee_m - r.as_is.trajectory.apogee_m;
   best["search"] = search_json(r.search, "time_scale");
+  best["loads"] = loads_json(r.best_loads);
+  if (!r.best_active_limit.empty()) {
+    best["active_limit"] = r.best_active_limit;
+    best["unconstrained_time_scale"] = r.best_unconstrained_time_scale;
+    if (!r.best_infeasible.empty())
+      best["infeasible"] = r.best_infeasible;
+  }
   if (!std::isnan(optimal_apogee_m))
     best["apogee_fraction_of_optimal"] = r.best.trajectory.apogee_m / optimal_apogee_m;
   j["best_time_scale"] = std::move(best);
@@ -387,6 +444,17 @@ ordered_json optimal_json(const OptimalProgram& o) {
   }
   if (o.fallback_reason)
     j["indirect_failure"] = *o.fallback_reason;
+  j["loads"] = loads_json(o.loads);
+  const auto warning = impulse_like(o.loads);
+  j["flyable"] = !warning.has_value();
+  if (warning)
+    j["warning"] = *warning;
+  if (!o.broken_limits.empty()) {
+    j["broken_limits"] = o.broken_limits;
+    j["limits_message"] =
+        "the optimal program is constrained by engine.max_thrust_to_weight only; it breaks "
+        "these limits (max-q and acceleration limits on it are not built yet)";
+  }
   return j;
 }
 
@@ -400,9 +468,13 @@ ordered_json optimum_json(const Case& c, const CaseResult& r) {
   const double h_opt =
       r.optimal ? r.optimal->trajectory.apogee_m : std::numeric_limits<double>::quiet_NaN();
   if (r.constant_q)
-    j["constant_q"] = constant_q_json(*r.constant_q, h_opt);
+    j["constant_q"] = infeasible(*r.constant_q) ? infeasible_json(*r.constant_q, "q_m_s")
+                                                : constant_q_json(*r.constant_q, h_opt);
   if (r.constant_mdot)
-    j["constant_mdot"] = constant_mdot_json(*r.constant_mdot, r.thrust_to_weight_at_launch, h_opt);
+    j["constant_mdot"] =
+        infeasible(*r.constant_mdot)
+            ? infeasible_json(*r.constant_mdot, "mass_flow_kg_s")
+            : constant_mdot_json(*r.constant_mdot, r.thrust_to_weight_at_launch, h_opt);
   if (r.optimal)
     j["optimal"] = optimal_json(*r.optimal);
   if (r.thrust_curve)
@@ -537,12 +609,20 @@ std::string optimum_csv_header(const Spec& spec) {
 std::string optimum_csv_rows(const Case& c, const CaseResult& r) {
   const std::string prefix = csv_prefix(c);
   std::string rows;
+  // A strategy without a burn within the limits: its row empty but the status and the reason.
+  auto infeasible_row = [&](const char* strategy, const StrategyOptimum& s) {
+    return fmt::format("{},{}{},infeasible,{}\n", prefix, strategy,
+                       std::string(std::size(kCsvColumns) - 3, ','),
+                       csv_field(s.limited->infeasible));
+  };
   if (const auto& q = r.constant_q)
-    rows += csv_row(prefix, "constant_q", {format_number(q->decision), "", ""}, q->trajectory,
-                    constant_q_tail(*q));
+    rows += infeasible(*q) ? infeasible_row("constant_q", *q)
+                           : csv_row(prefix, "constant_q", {format_number(q->decision), "", ""},
+                                     q->trajectory, constant_q_tail(*q));
   if (const auto& f = r.constant_mdot)
-    rows += csv_row(prefix, "constant_mdot", {"", format_number(f->decision), ""}, f->trajectory,
-                    constant_mdot_tail(*f));
+    rows += infeasible(*f) ? infeasible_row("constant_mdot", *f)
+                           : csv_row(prefix, "constant_mdot", {"", format_number(f->decision), ""},
+                                     f->trajectory, constant_mdot_tail(*f));
   if (const auto& o = r.optimal)
     rows += csv_row(prefix, "optimal", {}, o->trajectory, optimal_tail(*o));
   if (const auto& m = r.thrust_curve) {
@@ -555,7 +635,7 @@ std::string optimum_csv_rows(const Case& c, const CaseResult& r) {
     tail.error.clear();
     tail.root_found.clear();
     rows += csv_row(prefix, "thrust_curve_best_time_scale",
-                    {"", "", format_number(m->search.result.x)}, m->best.trajectory, tail);
+                    {"", "", format_number(m->best_time_scale)}, m->best.trajectory, tail);
   }
   return rows;
 }

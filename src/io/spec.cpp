@@ -69,6 +69,8 @@ const LeafDef kLeaves[] = {
     {"vehicle", "propellant_mass_kg", Rule::kPositive},
     {"vehicle", "diameter_m", Rule::kPositive},
     {"vehicle", "drag_coefficient", Rule::kNonNegative},
+    {"vehicle", "max_acceleration_g", Rule::kGreaterThanOne},
+    {"vehicle", "max_dynamic_pressure_Pa", Rule::kPositive},
     {"engine", "jet_velocity_m_s", Rule::kPositive},
     {"engine", "isp_s", Rule::kPositive},
     {"engine", "chamber_temperature_K", Rule::kPositive},
@@ -979,6 +981,8 @@ void read_vehicle(const CaseValues& v, CaseSpec& s) {
     s.launch_mass_kg = s.dry_mass_kg + *v.get("vehicle.propellant_mass_kg");  // Eq. 29b
   }
   s.diameter_m = *v.get("vehicle.diameter_m");
+  s.max_acceleration_g = v.get("vehicle.max_acceleration_g");
+  s.max_dynamic_pressure_Pa = v.get("vehicle.max_dynamic_pressure_Pa");
   if (s.models.cd_mach.empty()) {
     s.drag_coefficient = *v.get("vehicle.drag_coefficient");
   } else {

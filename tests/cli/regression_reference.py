@@ -385,9 +385,38 @@ check("thrust_bounded_paper optimal / unbounded optimal (paper r = 6) vs docs' 0
       tbp["optimal"]["apogee_m"] / unb["optimal"]["apogee_m"], 0.98454, 5e-6)
 check("thrust_bounded_paper max_thrust_N = 5 m_o g",
       tbp["optimal"]["max_thrust_N"], 5 * tbp["derived"]["launch_mass_kg"] * 9.80665, 1e-9)
-for s in ("constant_q", "constant_mdot"):  # the bound applies to the optimal program only
-    check(f"thrust_bounded_paper {s}.apogee_m equals the paper case's (r = 6)",
-          tbp[s]["apogee_m"], unb[s]["apogee_m"], 1e-12 * unb[s]["apogee_m"])
+
+
+def bounded_simple_checks(name, bounded, free, ratio):
+    """The thrust bound applies to every strategy: a strategy whose unbounded optimum keeps
+    within it is unchanged; one that breaks it flies the burn on the bound. For constant q the
+    launch thrust m_o g + K q^2 is the peak (the mass only falls), so the bounded q is
+    sqrt((T_max - m_o g) / K) in closed form, K and g at launch; for constant flow the thrust
+    mdot c is constant, so the bounded flow is T_max / c (constant jet here)."""
+    d = bounded["derived"]
+    t_max = ratio * d["launch_mass_kg"] * 9.80665
+    for s in ("constant_q", "constant_mdot"):
+        peak = free[s]["loads"]["max_thrust_N"]
+        if peak <= t_max * (1 + 1e-9):
+            check(f"{name} {s}: within the bound, the unbounded optimum",
+                  bounded[s]["apogee_m"], free[s]["apogee_m"], 1e-12 * free[s]["apogee_m"])
+            continue
+        assert bounded[s]["limits"]["active"] == "engine.max_thrust_to_weight", bounded[s]
+        check(f"{name} {s}: the peak thrust on the bound", bounded[s]["loads"]["max_thrust_N"],
+              t_max, 1e-9 * t_max)
+        if s == "constant_q":
+            q = math.sqrt((t_max - d["launch_mass_kg"] * 9.80665) / d["drag_constant_kg_m"])
+            check(f"{name} constant_q: q on the bound, sqrt((T_max - m_o g) / K)",
+                  bounded[s]["q_m_s"], q, 1e-9 * q)
+        else:
+            mdot = t_max / d["jet_velocity_m_s"]
+            check(f"{name} constant_mdot: the flow on the bound, T_max / c",
+                  bounded[s]["mass_flow_kg_s"], mdot, 1e-9 * mdot)
+        check_range(f"{name} {s}: the bound costs apogee", bounded[s]["apogee_m"], 0.0,
+                    free[s]["apogee_m"])
+
+
+bounded_simple_checks("thrust_bounded_paper", tbp, unb, 5.0)
 print(f"== thrust_bounded_paper by the general path (exponential, H = {HUGE_H:g} m)")
 cross_path("thrust_bounded_paper~general",
            run(as_huge_exponential(spec_of("thrust_bounded_paper")), "--optimal-method", "both"),
@@ -395,9 +424,7 @@ cross_path("thrust_bounded_paper~general",
 
 print("== thrust_bounded_us1976: U.S. 1976, r = 4, T_max = 3 m_o g (indirect)")
 tbu = pinned("thrust_bounded_us1976")[0]
-for s in ("constant_q", "constant_mdot"):  # the bound applies to the optimal program only
-    check(f"thrust_bounded_us1976 {s}.apogee_m equals the unbounded us1976 case's",
-          tbu[s]["apogee_m"], us[0][s]["apogee_m"], 1e-12 * us[0][s]["apogee_m"])
+bounded_simple_checks("thrust_bounded_us1976", tbu, us[0], 3.0)
 
 
 def bounded_program_checks(name, p, ratio):

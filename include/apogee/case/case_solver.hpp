@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "apogee/case/case_spec.hpp"
+#include "apogee/case/flight_limits.hpp"
 #include "apogee/case/general_optimum.hpp"
 #include "apogee/paper/goddard.hpp"
 #include "apogee/paper/optimum.hpp"
@@ -84,6 +85,11 @@ struct StrategyOptimum {
   SearchSummary search;
   std::optional<ConstantQChecks> constant_q_checks;
   std::optional<ApproximateFlowCheck> approximate;
+  FlightLoads loads;  //!< of the flight at `decision`
+  //! With limits in the spec: the unconstrained optimum and the limit that binds (then
+  //! decision and trajectory are the limited optimum's, flown by the adaptive integrator; the
+  //! search, the checks and the approximate model are the unconstrained problem's).
+  std::optional<LimitedOptimum> limited;
 };
 
 //! The optimal program over all burns (the Goddard problem, docs/goddard.md).
@@ -99,16 +105,28 @@ struct OptimalProgram {
   //! the indirect solve failed or its conditions did not hold.
   std::optional<std::string> fallback_reason;
   double dry_mass_kg = 0;  //!< m_r, for the arc's propellant
+  FlightLoads loads;       //!< of its flight (an impulse: unbounded thrust)
+  //! The spec's limits it breaks: max-q and acceleration limits do not constrain the optimal
+  //! program yet (only engine.max_thrust_to_weight does).
+  std::vector<std::string> broken_limits;
 };
 
 //! The motor of engine.thrust_curve flown as it is (time scale 1) and at its best time scale s
 //! (the thrust curve T(t / s) / s: the same impulse and shape, burnt s times slower).
 struct MotorResult {
+  explicit MotorResult(Motor m) : motor(std::move(m)) {}
   Motor motor;
-  MotorFlight as_is;                   //!< s = 1
-  double apogee_error_estimate_m = 0;  //!< the apogee minus that of a run at tolerances / 100
-  MotorFlight best;                    //!< at search.result.x
-  SearchSummary search;                //!< over s, bounded by lift-off (motor_max_time_scale)
+  MotorFlight as_is;                         //!< s = 1
+  double apogee_error_estimate_m = 0;        //!< the apogee minus that of a run at tolerances / 100
+  SearchSummary search;                      //!< over s, bounded by lift-off (motor_max_time_scale)
+  double best_unconstrained_time_scale = 0;  //!< search.result.x
+  //! The best time scale: search.result.x, or the one nearest to it within the spec's limits.
+  double best_time_scale = 0;
+  MotorFlight best;  //!< at best_time_scale
+  FlightLoads as_is_loads, best_loads;
+  std::vector<std::string> as_is_broken_limits;  //!< the limits the motor as it is breaks
+  std::string best_active_limit;  //!< the limit that binds the best time scale; empty: none
+  std::string best_infeasible;    //!< why no time scale keeps within the limits; empty: one does
 };
 
 //! The strategies of one case at their optimum (those selected; the others empty).
@@ -198,6 +216,21 @@ CaseResult solve_case(const CaseSpec& spec, const SearchBounds& bounds = {},
 //! Fills a series' derived columns (acceleration, Mach, dynamic pressure, drag) from its state
 //! columns through the flight model.
 void fill_derived_columns(const FlightModel& model, TimeSeries& series);
+
+//! The series of flight samples (derived columns filled in).
+TimeSeries series_of(const FlightModel& model, const std::vector<FlightSample>& samples);
+
+//! A simple strategy's burn at x flown by the adaptive integrator, with its loads.
+FamilyFlight fly_family(const FlightModel& model, BurnProgram program, double x,
+                        const AdaptiveSettings& settings);
+
+//! Fills s.loads and, when the spec has limits, s.limited, and moves s.decision and
+//! s.trajectory to the optimum within them (the search's lower bound is the mildest burn).
+void apply_limits(StrategyOptimum& s, const FlightModel& model, BurnProgram program,
+                  const CaseSpec& spec);
+
+//! Fills the optimal program's loads and broken limits from its series.
+void attach_optimal_loads(OptimalProgram& o, const TimeSeries& series, const CaseSpec& spec);
 
 //! The message of the exception being handled when it fails only its case (the physics or the
 //! numerics: PhysicsError or any other std::exception); SpecError, UsageError and bad_alloc,

@@ -73,9 +73,12 @@ struct CaseSpec {
   double air_density_kg_m3 = 0;
   double gravity_m_s2 = 0;
   SolverSettings solver;
-  //! Bound on the thrust of the optimal program as a multiple of the launch weight
-  //! m_o g (engine.max_thrust_to_weight, > 1); empty: unbounded (impulses allowed).
+  //! Bound on the thrust of every strategy as a multiple of the launch weight m_o g
+  //! (engine.max_thrust_to_weight, > 1); empty: unbounded (impulses allowed).
   std::optional<double> max_thrust_to_weight;
+  //! Limits on the flight (vehicle.max_acceleration_g in g0, vehicle.max_dynamic_pressure_Pa):
+  //! every strategy's optimum keeps within them (flight_limits.hpp); empty: none.
+  std::optional<double> max_acceleration_g, max_dynamic_pressure_Pa;
   //! The thrust bound in newtons, max_thrust_to_weight m_o g; empty when unbounded.
   std::optional<double> max_thrust_N() const {
     if (max_thrust_to_weight) {

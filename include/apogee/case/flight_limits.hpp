@@ -1,0 +1,94 @@
+#pragma once
+// Flight loads and limits (README "Flight limits"; docs/limits.md): the peak thrust, sensed
+// axial acceleration, dynamic pressure and Mach number of a flight, the spec's limits on them,
+// and the optimum of a one-parameter family of burns among those within the limits.
+
+#include <cmath>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "apogee/case/case_spec.hpp"
+#include "apogee/paper/optimum.hpp"
+
+namespace apogee {
+
+struct TimeSeries;
+
+//! The largest value of a quantity along a flight and when it occurs (NaN: not known, e.g. the
+//! Mach number without a speed of sound, or the thrust of an impulse).
+struct Peak {
+  double value = std::nan("");
+  double time_s = std::nan("");
+};
+
+//! The loads of one flight. An impulse (the unbounded optimal program) has unbounded thrust and
+//! acceleration: `impulse` is set and those peaks are NaN.
+struct FlightLoads {
+  Peak thrust_N, acceleration_m_s2, dynamic_pressure_Pa, mach;
+  bool impulse = false;
+  //! The shortest burn phase (s), for flagging impulse-like programs; NaN when not known.
+  double shortest_phase_s = std::nan("");
+};
+
+//! Peaks of the series' columns (thrust_N, a_m_s2, dynamic_pressure_Pa, mach; the derived ones
+//! filled in). Each peak is the largest sample, refined by the parabola through it and its two
+//! neighbours when all three are in the same phase (the accepted steps of the integrators are
+//! short in the burn: the parabola's error is of the order of the step cubed). A row with
+//! impulse propellant (the extra column impulse_propellant_kg > 0) marks an impulse.
+FlightLoads loads_of(const TimeSeries& series);
+
+//! The spec's limits on the loads (engine.max_thrust_to_weight, vehicle.max_acceleration_g,
+//! vehicle.max_dynamic_pressure_Pa) in SI units; empty members: no limit.
+struct FlightLimits {
+  std::optional<double> thrust_N, acceleration_m_s2, dynamic_pressure_Pa;
+  bool any() const { return thrust_N || acceleration_m_s2 || dynamic_pressure_Pa; }
+};
+FlightLimits flight_limits(const CaseSpec& spec);
+
+//! The limits a flight breaks, by their spec key ("engine.max_thrust_to_weight", ...), allowing
+//! a relative 1e-9 for the round-off of a burn placed exactly on a limit. An impulse breaks a
+//! thrust or acceleration limit.
+std::vector<std::string> broken_limits(const FlightLoads& loads, const FlightLimits& limits);
+
+//! Peak acceleration (in g0) above which, or a burn phase shorter than which, a program is
+//! flagged as impulse-like: a mathematical optimum, not a flyable burn.
+inline constexpr double kImpulseLikeAcceleration_g = 100.0;
+inline constexpr double kImpulseLikePhase_s = 1e-3;
+//! Why a flight is impulse-like (an impulse, a peak above kImpulseLikeAcceleration_g, a phase
+//! shorter than kImpulseLikePhase_s), or nothing.
+std::optional<std::string> impulse_like(const FlightLoads& loads);
+
+//! One burn of a family at parameter x, flown with its series (derived columns filled in).
+struct FamilyFlight {
+  Trajectory trajectory;
+  FlightLoads loads;
+};
+
+//! The optimum of a family among the burns within the limits.
+struct LimitedOptimum {
+  double decision = 0;         //!< the parameter flown
+  FamilyFlight flight;         //!< at `decision`
+  std::string active;          //!< the binding limit's spec key; empty when none binds
+  FamilyFlight unconstrained;  //!< at the unconstrained optimum x_opt
+  double unconstrained_decision = 0;
+  //! Why no burn of the family keeps within the limits (even the mildest breaks `active`);
+  //! empty when one does. Then decision and flight are the unconstrained optimum's.
+  std::string infeasible;
+};
+
+//! The family's optimum x_opt within the limits. The loads of the families apogee flies grow
+//! with x (q, the mass flow) or fall with it (a motor's time scale: `loads_grow` false), and the
+//! apogee rises towards x_opt from both sides, so: when x_opt is within the limits it is the
+//! answer; otherwise the answer is the burn nearest to x_opt at which every limit holds. Each
+//! limit broken at x_opt holds beyond the root of (load / limit - 1), found by TOMS 748 between
+//! x_opt and the bound `feasible_end` (lo for growing loads, hi for falling ones); the answer is
+//! the root farthest from x_opt, and its limit the active one.
+//! When even `feasible_end` breaks a limit, no burn of the family is within them: `infeasible`
+//! says so, naming the limit.
+LimitedOptimum limited_optimum(const std::function<FamilyFlight(double)>& fly, double x_opt,
+                               double feasible_end, bool loads_grow, const FlightLimits& limits,
+                               const char* family);
+
+}  // namespace apogee
