@@ -149,37 +149,53 @@ LimitedOptimum limited_optimum(const std::function<FamilyFlight(double)>& fly, d
   LimitedOptimum r;
   r.unconstrained_decision = r.decision = x_opt;
   r.unconstrained = r.flight = fly(x_opt);
-  if (broken_limits(r.unconstrained.loads, limits).empty())
+  // The largest excess over the limits, load / limit - 1, and the limit it is of.
+  auto worst = [&](const FlightLoads& loads, const char** key) {
+    double e = -1.0;
+    for (const LimitOf& k : kLimits) {
+      const auto& limit = limits.*k.limit;
+      if (limit && excess(k, loads, *limit) > e) {
+        e = excess(k, loads, *limit);
+        if (key)
+          *key = k.key;
+      }
+    }
+    return e;
+  };
+  if (worst(r.unconstrained.loads, nullptr) <= kLimitSlack)
     return r;
-  const FamilyFlight end = fly(feasible_end);
-  double best = x_opt;
-  for (const LimitOf& k : kLimits) {
-    const auto& limit = limits.*k.limit;
-    if (!limit || excess(k, r.unconstrained.loads, *limit) <= kLimitSlack)
-      continue;
-    const double e_end = excess(k, end.loads, *limit);
-    if (e_end > 0.0) {
+  // March from x_opt towards the mild end until every limit holds (the loads need not be
+  // monotonic far from the optimum: in dense air the slowest flows reach a high terminal speed),
+  // by steps of 5 %, then 25 % after 20 steps; then the root of the worst excess in that step.
+  double x = x_opt;
+  double e = worst(r.unconstrained.loads, nullptr);
+  const char* key = "";
+  for (int step = 0; e > 0.0; ++step) {
+    const double factor = step < 20 ? 1.05 : 1.25;
+    const double next = loads_grow ? std::max(x / factor, feasible_end)
+                                   : std::min(x * factor, feasible_end);
+    const char* next_key = "";
+    const double e_next = worst(fly(next).loads, &next_key);
+    if (e_next <= 0.0) {
+      auto f = [&](double y) { return worst(fly(y).loads, nullptr); };
+      const RootBracket root = loads_grow ? solve_bracketed(f, next, x, e_next, e)
+                                          : solve_bracketed(f, x, next, e, e_next);
+      r.decision = loads_grow ? root.lower : root.upper;  // the side within the limits
+      worst(fly(loads_grow ? root.upper : root.lower).loads, &key);  // the one that binds
+      r.active = key;
+      r.flight = fly(r.decision);
+      return r;
+    }
+    if (next == feasible_end) {
       r.infeasible = fmt::format(
           "no {} burn keeps within {} (the mildest in the search bounds, {:.6g}, gives {:.6g} "
           "times the limit)",
-          family, k.key, feasible_end, 1.0 + e_end);
-      r.active = k.key;
+          family, next_key, feasible_end, 1.0 + e_next);
+      r.active = next_key;
       return r;
     }
-    auto f = [&](double x) { return excess(k, fly(x).loads, *limit); };
-    const double e_opt = excess(k, r.unconstrained.loads, *limit);
-    const RootBracket root = loads_grow ? solve_bracketed(f, feasible_end, x_opt, e_end, e_opt)
-                                        : solve_bracketed(f, x_opt, feasible_end, e_opt, e_end);
-    const double x = loads_grow ? root.lower : root.upper;  // the side within the limit
-    // The feasible side of the root: below it for growing loads, above it for falling ones.
-    if (loads_grow ? x < best : x > best) {
-      best = x;
-      r.active = k.key;
-    }
-  }
-  if (!r.active.empty()) {
-    r.decision = best;
-    r.flight = fly(best);
+    x = next;
+    e = e_next;
   }
   return r;
 }

@@ -1,5 +1,5 @@
 #pragma once
-// Flight loads and limits (README "Flight limits"; docs/limits.md): the peak thrust, sensed
+// Flight loads and limits (README "Flight limits"): the peak thrust, sensed
 // axial acceleration, dynamic pressure and Mach number of a flight, the spec's limits on them,
 // and the optimum of a one-parameter family of burns among those within the limits.
 
@@ -79,14 +79,14 @@ struct LimitedOptimum {
 };
 
 //! The family's optimum x_opt within the limits. The loads of the families apogee flies grow
-//! with x (q, the mass flow) or fall with it (a motor's time scale: `loads_grow` false), and the
-//! apogee rises towards x_opt from both sides, so: when x_opt is within the limits it is the
-//! answer; otherwise the answer is the burn nearest to x_opt at which every limit holds. Each
-//! limit broken at x_opt holds beyond the root of (load / limit - 1), found by TOMS 748 between
-//! x_opt and the bound `feasible_end` (lo for growing loads, hi for falling ones); the answer is
-//! the root farthest from x_opt, and its limit the active one.
-//! When even `feasible_end` breaks a limit, no burn of the family is within them: `infeasible`
-//! says so, naming the limit.
+//! with x near the optimum (q, the mass flow) or fall with it (a motor's time scale:
+//! `loads_grow` false), and the apogee falls away from x_opt on both sides, so: when x_opt is
+//! within the limits it is the answer; otherwise the answer is the burn nearest to x_opt, on
+//! the mild side, at which every limit holds: steps of 5 % from x_opt towards `feasible_end`
+//! (lo for growing loads, hi for falling ones; 25 % after 20 steps) until every limit holds,
+//! then the root of the largest excess (load / limit - 1) in that step by TOMS 748. The active
+//! limit is the one that binds there. When even `feasible_end` breaks a limit, no burn of the
+//! family is within them: `infeasible` says so, naming the limit.
 LimitedOptimum limited_optimum(const std::function<FamilyFlight(double)>& fly, double x_opt,
                                double feasible_end, bool loads_grow, const FlightLimits& limits,
                                const char* family);

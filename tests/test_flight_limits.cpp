@@ -1,0 +1,188 @@
+// Flight loads and limits (case/flight_limits.hpp): the peaks against closed forms and the
+// paper's implicit scheme, the limited optima against roots found independently, every limit in
+// U.S. 1976 air, the motor's time scale under a limit, infeasible limits and impulse flags.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "apogee/case/case_solver.hpp"
+#include "apogee/core/roots.hpp"
+#include "apogee/core/units.hpp"
+#include "apogee/io/spec.hpp"
+#include "apogee/paper/optimum.hpp"
+
+namespace apogee {
+namespace {
+
+CaseSpec paper(double r, const std::vector<std::string>& more = {}) {
+  std::vector<std::string> sets = {fmt::format("vehicle.mass_ratio={}", r)};
+  sets.insert(sets.end(), more.begin(), more.end());
+  return Spec::paper_default(sets).at(0).spec;
+}
+
+// The implicit scheme's burnout velocity, Richardson-extrapolated from N = 4000 and 2000.
+double implicit_v_r(const PaperModel& m, double mdot) {
+  const double fine = constant_flow_implicit_trajectory(m, mdot, 4000).burnout_velocity_m_s;
+  const double coarse = constant_flow_implicit_trajectory(m, mdot, 2000).burnout_velocity_m_s;
+  return (4 * fine - coarse) / 3;
+}
+
+TEST(FlightLoads, PaperConstantFlowPeaksAtBurnoutAtHalfRhoVSquared) {
+  // Constant air, constant flow: v rises to burnout, so q = 1/2 rho v^2 peaks there. The
+  // reference: v_r of the paper's implicit scheme (Eq. 17, Richardson: error ~1e-9 m/s) at the
+  // optimum's flow; the adaptive flight at rtol 1e-10 agrees to ~1e-8 relative.
+  for (double r : {4.0, 6.0, 8.0}) {
+    const CaseSpec c = paper(r);
+    const CaseResult res = solve_case(c);
+    const StrategyOptimum& f = *res.constant_mdot;
+    const double v_r = implicit_v_r(c.paper_model(), f.decision);
+    const double q_r = 0.5 * c.air_density_kg_m3 * v_r * v_r;
+    EXPECT_NEAR(f.loads.dynamic_pressure_Pa.value, q_r, 1e-7 * q_r) << "r = " << r;
+    EXPECT_NEAR(f.loads.dynamic_pressure_Pa.time_s, f.trajectory.burn_time_s, 1e-9);
+    // The thrust mdot v_j is constant; constant q's peak thrust is at launch: m_o g + K q^2.
+    EXPECT_NEAR(f.loads.thrust_N.value, f.decision * c.jet_velocity_m_s, 1e-9);
+    const StrategyOptimum& q = *res.constant_q;
+    const double t0 =
+        c.launch_mass_kg * c.gravity_m_s2 + c.drag_constant_kg_m() * q.decision * q.decision;
+    EXPECT_NEAR(q.loads.thrust_N.value, t0, 1e-9 * t0);
+    EXPECT_EQ(q.loads.thrust_N.time_s, 0.0);
+    EXPECT_FALSE(q.limited);  // no limits: the unconstrained optimum, as before
+  }
+}
+
+TEST(FlightLimits, MaxQBelowThePeakPutsBurnoutAtTheLimitSpeed) {
+  // r = 6 with max-q at 90 % of the constant-flow optimum's peak: the limited optimum burns
+  // out exactly at v_lim = sqrt(2 q_max / rho). Independently: the flow whose implicit-scheme
+  // burnout velocity is v_lim, by TOMS 748 on implicit_v_r; the apogee at that flow by the
+  // implicit scheme (Richardson).
+  const CaseSpec free_case = paper(6);
+  const double peak = solve_case(free_case).constant_mdot->loads.dynamic_pressure_Pa.value;
+  const double q_max = 0.9 * peak;
+  const CaseSpec c = paper(6, {fmt::format("vehicle.max_dynamic_pressure_Pa={:.17g}", q_max)});
+  const StrategyOptimum f = *solve_case(c).constant_mdot;
+  ASSERT_TRUE(f.limited);
+  EXPECT_EQ(f.limited->active, "vehicle.max_dynamic_pressure_Pa");
+  const double v_lim = std::sqrt(2 * q_max / c.air_density_kg_m3);
+  EXPECT_NEAR(f.trajectory.burnout_velocity_m_s, v_lim, 1e-7 * v_lim);
+  const PaperModel m = c.paper_model();
+  const double mdot = solve_bracketed([&](double x) { return implicit_v_r(m, x) - v_lim; },
+                                      0.95 * f.decision, f.limited->unconstrained_decision)
+                          .root();
+  EXPECT_NEAR(f.decision, mdot, 1e-7 * mdot);
+  const double h_fine = constant_flow_implicit_trajectory(m, mdot, 4000).apogee_m;
+  const double h_coarse = constant_flow_implicit_trajectory(m, mdot, 2000).apogee_m;
+  EXPECT_NEAR(f.trajectory.apogee_m, (4 * h_fine - h_coarse) / 3, 1e-6 * h_fine);
+  EXPECT_LT(f.trajectory.apogee_m, f.limited->unconstrained.trajectory.apogee_m);
+}
+
+TEST(FlightLimits, AnAccelerationLimitBindsBothStrategies) {
+  // r = 4: the optima reach 1.7 g (sensed); a 1.5 g limit binds. The limited burns reach it
+  // exactly (their peaks are interior: the parabola's refinement error is below 1e-9 here).
+  const CaseSpec c = paper(4, {"vehicle.max_acceleration_g=1.5"});
+  const CaseResult r = solve_case(c);
+  for (const StrategyOptimum* s : {&*r.constant_q, &*r.constant_mdot}) {
+    ASSERT_TRUE(s->limited);
+    EXPECT_EQ(s->limited->active, "vehicle.max_acceleration_g");
+    EXPECT_NEAR(s->loads.acceleration_m_s2.value, 1.5 * units::kStandardGravity, 1e-8);
+    EXPECT_GT(s->limited->unconstrained.loads.acceleration_m_s2.value,
+              1.5 * units::kStandardGravity);
+    EXPECT_LT(s->decision, s->limited->unconstrained_decision);
+  }
+  // Each limit's cost: a burn just inside the limit flies lower than the unconstrained optimum.
+  EXPECT_LT(r.constant_q->trajectory.apogee_m,
+            r.constant_q->limited->unconstrained.trajectory.apogee_m);
+}
+
+TEST(FlightLimits, EveryLimitInStandardAir) {
+  // configs/us1976.json at r = 4, each limit alone at 70 % of the unconstrained peak: the
+  // limited optimum sits on it and flies lower.
+  const Spec base = Spec::from_file(std::string(APOGEE_SOURCE_DIR) + "/configs/us1976.json",
+                                    {"vehicle.mass_ratio=4"});
+  const CaseResult free = solve_case(base.at(0).spec);
+  struct Limit {
+    const char* key;
+    Peak FlightLoads::*peak;
+    double scale;  // the spec's unit per SI
+  };
+  const double w0 = base.at(0).spec.launch_mass_kg * units::kStandardGravity;
+  for (const Limit& l :
+       {Limit{"engine.max_thrust_to_weight", &FlightLoads::thrust_N, 1 / w0},
+        Limit{"vehicle.max_acceleration_g", &FlightLoads::acceleration_m_s2,
+              1 / units::kStandardGravity},
+        Limit{"vehicle.max_dynamic_pressure_Pa", &FlightLoads::dynamic_pressure_Pa, 1.0}}) {
+    for (bool cq : {true, false}) {
+      const StrategyOptimum& f = cq ? *free.constant_q : *free.constant_mdot;
+      const double limit = 0.7 * (f.loads.*l.peak).value;
+      if (limit * l.scale <= 1.0)
+        continue;  // a thrust or acceleration limit must exceed the weight
+      const Spec s = Spec::from_file(
+          std::string(APOGEE_SOURCE_DIR) + "/configs/us1976.json",
+          {"vehicle.mass_ratio=4", fmt::format("{}={:.17g}", l.key, limit * l.scale)});
+      const CaseResult r = solve_case(s.at(0).spec, {}, {cq, !cq, false, false});
+      const StrategyOptimum& g = cq ? *r.constant_q : *r.constant_mdot;
+      ASSERT_TRUE(g.limited) << l.key;
+      EXPECT_EQ(g.limited->active, l.key) << l.key << " cq " << cq;
+      EXPECT_NEAR((g.loads.*l.peak).value, limit, 1e-6 * limit) << l.key << " cq " << cq;
+      EXPECT_LT(g.trajectory.apogee_m, f.trajectory.apogee_m) << l.key;
+    }
+  }
+}
+
+TEST(FlightLimits, NoBurnWithinTheLimitIsInfeasibleWithTheReason) {
+  // U.S. 1976 air at r = 4: the mildest constant flow (just above the lift-off flow) ends at
+  // 3.9 g, drag being small up there; a 3 g limit leaves no constant flow, while constant q
+  // (whose thrust falls with the mass) still flies within it.
+  const Spec s = Spec::from_file(std::string(APOGEE_SOURCE_DIR) + "/configs/us1976.json",
+                                 {"vehicle.mass_ratio=4", "vehicle.max_acceleration_g=3"});
+  const CaseResult r = solve_case(s.at(0).spec, {}, {true, true, false, false});
+  ASSERT_TRUE(r.constant_mdot->limited);
+  EXPECT_NE(r.constant_mdot->limited->infeasible.find(
+                "no constant-flow burn keeps within vehicle.max_acceleration_g"),
+            std::string::npos);
+  EXPECT_TRUE(r.constant_q->limited->infeasible.empty());
+  EXPECT_EQ(r.constant_q->limited->active, "vehicle.max_acceleration_g");
+}
+
+TEST(FlightLimits, TheImpulseOfTheUnboundedOptimumIsFlagged) {
+  const CaseResult free = solve_case(paper(6));
+  EXPECT_TRUE(free.optimal->loads.impulse);
+  EXPECT_TRUE(impulse_like(free.optimal->loads));
+  const CaseResult bounded = solve_case(paper(6, {"engine.max_thrust_to_weight=5"}));
+  EXPECT_FALSE(bounded.optimal->loads.impulse);
+  EXPECT_FALSE(impulse_like(bounded.optimal->loads));
+  const double t_max = *paper(6, {"engine.max_thrust_to_weight=5"}).max_thrust_N();
+  EXPECT_NEAR(bounded.optimal->loads.thrust_N.value, t_max, 1e-9 * t_max);
+  EXPECT_TRUE(bounded.optimal->broken_limits.empty());
+}
+
+TEST(FlightLimits, TheMotorsBestTimeScaleUnderAnAccelerationLimit) {
+  // The M1670 on a 5 kg rocket (configs/motor_m1670.json in sea-level air): faster burns load
+  // more, so a limit below the best scale's peak moves the best scale up (slower) onto it.
+  const std::string motor =
+      std::string(APOGEE_SOURCE_DIR) + "/tests/data/motors/Cesaroni_M1670.eng";
+  auto spec = [&](const std::string& limit) {
+    return Spec::from_text(fmt::format(R"({{"vehicle": {{"dry_mass_kg": 5, "diameter_m": 0.102,
+                 "drag_coefficient": 0.5 {}}}, "engine": {{"thrust_curve": "{}"}},
+                 "atmosphere": {{"density_kg_m3": 1.225}}}})",
+                                       limit, motor),
+                           "limits test")
+        .at(0)
+        .spec;
+  };
+  const MotorResult free = *solve_case(spec("")).thrust_curve;
+  const double a_best = free.best_loads.acceleration_m_s2.value / units::kStandardGravity;
+  const double limit_g = 0.8 * a_best;
+  const MotorResult lim =
+      *solve_case(spec(fmt::format(R"(, "max_acceleration_g": {:.17g})", limit_g))).thrust_curve;
+  EXPECT_EQ(lim.best_active_limit, "vehicle.max_acceleration_g");
+  EXPECT_GT(lim.best_time_scale, free.best_time_scale);
+  EXPECT_NEAR(lim.best_loads.acceleration_m_s2.value, limit_g * units::kStandardGravity,
+              1e-6 * limit_g * units::kStandardGravity);
+  EXPECT_LT(lim.best.trajectory.apogee_m, free.best.trajectory.apogee_m);
+}
+
+}  // namespace
+}  // namespace apogee
