@@ -13,7 +13,8 @@ set(APOGEE_SLOW_TESTS
     DirectOptimal.BoundedThrustMatchesTheSemiAnalyticOptimum
     DirectGeneral.*
     IndirectOptimal.AgreesWithTheDirectMethodOnTheSyntheticModel
-    Goddard.ScaledOrShapedArcThrustLowersTheApogee)
+    Goddard.ScaledOrShapedArcThrustLowersTheApogee
+    FlightLimits.OptimalProgramUnderMaxQAgainstTheConstrainedStructure)
 list(JOIN APOGEE_SLOW_TESTS ":" APOGEE_SLOW_FILTER)
 
 # Every tests/test_*.cpp is a unit-test source of one executable.

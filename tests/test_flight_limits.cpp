@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include <fmt/format.h>
@@ -12,6 +13,8 @@
 #include "apogee/core/roots.hpp"
 #include "apogee/core/units.hpp"
 #include "apogee/io/spec.hpp"
+#include "apogee/paper/coast.hpp"
+#include "apogee/paper/goddard.hpp"
 #include "apogee/paper/optimum.hpp"
 
 namespace apogee {
@@ -182,6 +185,63 @@ TEST(FlightLimits, TheMotorsBestTimeScaleUnderAnAccelerationLimit) {
   EXPECT_NEAR(lim.best_loads.acceleration_m_s2.value, limit_g * units::kStandardGravity,
               1e-6 * limit_g * units::kStandardGravity);
   EXPECT_LT(lim.best.trajectory.apogee_m, free.best.trajectory.apogee_m);
+}
+
+}  // namespace
+}  // namespace apogee
+
+namespace apogee {
+namespace {
+
+TEST(FlightLimits, OptimalProgramUnderMaxQAgainstTheConstrainedStructure) {
+  // The paper's model (constant air) at r = 6 with max-q below the impulse's speed: the optimal
+  // structure is an impulse onto the limit speed v_l = sqrt(2 q_max / rho), the boundary arc at
+  // v = v_l with thrust K v_l^2 + m g (so m(t) = (m_1 + K v_l^2 / g) exp(-g t / c) - K v_l^2 / g),
+  // until the singular surface m g = K v^2 (1 + v / c) reaches v_l (m_j = K v_l^2 (1 + v_l / c)
+  // / g), then the singular arc (GoddardArc) to burnout and the coast (Eqs. 14-16). That
+  // solution, built here, against the direct method with the path constraint: the direct
+  // method's programs are feasible, so they must fly below it, and come closer as N grows; the
+  // direct program keeps max-q within 1e-5.
+  const double q_max = 80000;
+  const CaseSpec c = paper(6, {fmt::format("vehicle.max_dynamic_pressure_Pa={}", q_max)});
+  const PaperModel m = c.paper_model();
+  const double v_l = std::sqrt(2 * q_max / c.air_density_kg_m3);
+  const double m_1 = m.m_o * std::exp(-v_l / m.v_j);  // the impulse
+  const double kv2 = m.K * v_l * v_l;
+  const double m_j = kv2 * (1 + v_l / m.v_j) / m.g;
+  ASSERT_GT(m_1, m_j);
+  ASSERT_GT(m_j, m.m_r);
+  const double t_j = -m.v_j / m.g * std::log((m_j + kv2 / m.g) / (m_1 + kv2 / m.g));
+  const double h_j = v_l * t_j;
+  const GoddardArc arc(m, t_j, v_l, h_j);
+  const double v_r =
+      solve_bracketed([&](double v) { return arc.mass_at_velocity(v) - m.m_r; }, 1.0, v_l).root();
+  const double h_r = arc.altitude_at_velocity(v_r);
+  const double apogee = h_r + Coast(m.K / m.m_r, m.g, v_r).height();
+
+  const CaseResult r = solve_case(c, {}, {false, false, true, false});
+  const OptimalProgram& o = *r.optimal;
+  EXPECT_EQ(o.method, "direct");
+  EXPECT_LT(o.loads.dynamic_pressure_Pa.value, q_max * (1 + 1e-5));
+  EXPECT_TRUE(o.broken_limits.empty());
+  // The direct method flies a feasible program: below the constrained optimum, and closer to it
+  // as the segments are refined (N = 12 in the pipeline, then 24 and 48 here).
+  const DirectProblem problem = general_direct_problem(flight_model(c), c);
+  double previous_gap = apogee - o.trajectory.apogee_m;
+  EXPECT_GT(previous_gap, 0.0);
+  for (int n : {24, 48}) {
+    DirectSettings settings = general_direct_settings();
+    settings.segments = n;
+    const double gap = apogee - solve_direct(problem, settings).flight.apogee_m;
+    std::printf("max-q structure %.6f m, direct N = %d gap %.4f m\n", apogee, n, gap);
+    EXPECT_GT(gap, -1e-6 * apogee) << n;
+    EXPECT_LT(gap, previous_gap) << n;
+    previous_gap = gap;
+  }
+  EXPECT_LT(previous_gap, 2.5);  // measured: 15.9 m (N = 12), 2.55 m (24), 1.91 m (48)
+  // The limit costs apogee against the unconstrained (semi-analytic) optimum.
+  EXPECT_LT(apogee,
+            solve_case(paper(6), {}, {false, false, true, false}).optimal->trajectory.apogee_m);
 }
 
 }  // namespace

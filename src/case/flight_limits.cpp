@@ -43,7 +43,9 @@ Peak peak_of(const std::vector<double>& t, const std::vector<double>& y,
     return p;
   const double c0 = y1 - c2 * t1 * t1 - c1 * t1;
   const double y_star = c2 * t_star * t_star + c1 * t_star + c0;
-  if (y_star > y1)
+  // A parabola on very unequal spacings can overshoot wildly: refine by at most the three
+  // samples' own spread.
+  if (y_star > y1 && y_star - y1 <= y1 - std::min(y0, y2))
     p = {y_star, t_star};
   return p;
 }
@@ -92,6 +94,10 @@ FlightLimits flight_limits(const CaseSpec& spec) {
   return l;
 }
 
+bool has_path_limits(const CaseSpec& spec) {
+  return spec.max_acceleration_g || spec.max_dynamic_pressure_Pa;
+}
+
 namespace {
 
 struct LimitOf {
@@ -107,7 +113,9 @@ const LimitOf kLimits[] = {
     {"vehicle.max_dynamic_pressure_Pa", &FlightLimits::dynamic_pressure_Pa,
      &FlightLoads::dynamic_pressure_Pa, false},
 };
-constexpr double kLimitSlack = 1e-9;  // relative: a burn placed on a limit by the root finder
+// Relative: the direct method's path constraints hold at its RK4 nodes, and its peaks between
+// them (the parabola) pass the limit by ~1e-6.
+constexpr double kLimitSlack = 1e-5;
 
 // load / limit - 1 (> 0: broken); an impulse breaks a thrust or acceleration limit.
 double excess(const LimitOf& k, const FlightLoads& loads, double limit) {
@@ -172,15 +180,15 @@ LimitedOptimum limited_optimum(const std::function<FamilyFlight(double)>& fly, d
   const char* key = "";
   for (int step = 0; e > 0.0; ++step) {
     const double factor = step < 20 ? 1.05 : 1.25;
-    const double next = loads_grow ? std::max(x / factor, feasible_end)
-                                   : std::min(x * factor, feasible_end);
+    const double next =
+        loads_grow ? std::max(x / factor, feasible_end) : std::min(x * factor, feasible_end);
     const char* next_key = "";
     const double e_next = worst(fly(next).loads, &next_key);
     if (e_next <= 0.0) {
       auto f = [&](double y) { return worst(fly(y).loads, nullptr); };
       const RootBracket root = loads_grow ? solve_bracketed(f, next, x, e_next, e)
                                           : solve_bracketed(f, x, next, e, e_next);
-      r.decision = loads_grow ? root.lower : root.upper;  // the side within the limits
+      r.decision = loads_grow ? root.lower : root.upper;             // the side within the limits
       worst(fly(loads_grow ? root.upper : root.lower).loads, &key);  // the one that binds
       r.active = key;
       r.flight = fly(r.decision);

@@ -144,7 +144,9 @@ OptimalProgram GeneralCaseSolver::optimal_program() const {
   OptimalProgram o;
   o.dry_mass_kg = model_.m_r;
   const OptimalMethod method = spec_.models.optimal_method;
-  if (method != OptimalMethod::kDirect) {
+  if (has_path_limits(spec_)) {
+    o.fallback_reason = kPathLimitsReason;
+  } else if (method != OptimalMethod::kDirect) {
     try {
       GeneralIndirectOptimum ind = optimize_general_indirect(model_, spec_);
       if (ind.result.checks.satisfied) {

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "apogee/case/flight_limits.hpp"
 #include "apogee/core/error.hpp"
 #include "apogee/models/liftoff.hpp"
 
@@ -163,6 +164,9 @@ AscentDynamics flight_dynamics(const FlightModel& model) {
     return m->drag_constant(air, v) * v * std::abs(v);
   };
   d.gravity = [m](double h) { return m->gravity->at(h); };
+  d.density = [m, h_lo, h_hi](double h) {
+    return m->atmosphere->at(std::clamp(h, h_lo, h_hi)).density_kg_m3;
+  };
   if (model.drag->is_constant()) {
     // D = K(h) v |v| with K = Cd rho(h) S / 2: the v-derivatives exact, the h-derivatives by
     // central differences on the air at h - dh, h, h + dh (three evaluations for D, c and
@@ -212,6 +216,9 @@ DirectProblem general_direct_problem(const FlightModel& model, const CaseSpec& s
   if (const auto t_max = spec.max_thrust_N()) {
     p.max_mass_flow = *t_max / model.exhaust_velocity(0.0);
   }
+  const FlightLimits limits = flight_limits(spec);
+  p.max_dynamic_pressure_Pa = limits.dynamic_pressure_Pa;
+  p.max_acceleration_m_s2 = limits.acceleration_m_s2;
   return p;
 }
 

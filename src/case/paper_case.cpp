@@ -128,9 +128,12 @@ OptimalProgram PaperCaseSolver::optimal_program() const {
   OptimalProgram o;
   o.dry_mass_kg = model_.m_r;
   const OptimalMethod method = spec_.models.optimal_method;
-  if (method != OptimalMethod::kIndirect)
+  const bool paths = has_path_limits(spec_);
+  if (method != OptimalMethod::kIndirect || paths)
     attach_direct(o, flight_model(spec_), spec_);
-  if (method == OptimalMethod::kDirect) {
+  if (paths)
+    o.fallback_reason = kPathLimitsReason;
+  if (method == OptimalMethod::kDirect || paths) {
     o.method = "direct";
     o.trajectory = o.direct->trajectory();
     o.apogee_error_estimate_m = o.direct->apogee_error_estimate_m;

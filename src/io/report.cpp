@@ -452,8 +452,8 @@ ordered_json optimal_json(const OptimalProgram& o) {
   if (!o.broken_limits.empty()) {
     j["broken_limits"] = o.broken_limits;
     j["limits_message"] =
-        "the optimal program is constrained by engine.max_thrust_to_weight only; it breaks "
-        "these limits (max-q and acceleration limits on it are not built yet)";
+        "the optimal program breaks these limits by more than 1e-5 relative (the direct method "
+        "constrains its RK4 nodes; see optimal.optimizer for how it converged)";
   }
   return j;
 }

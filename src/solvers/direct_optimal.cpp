@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 
@@ -109,9 +110,27 @@ AscentState fly_burn(const DirectProblem& problem, const std::vector<DirectSegme
         ascent_ode(problem.dynamics, [mdot](const AscentState&, const LocalConditions& c) {
           return constant_mass_flow(mdot, c);
         });
+    const bool paths = problem.max_dynamic_pressure_Pa || problem.max_acceleration_m_s2;
+    double q_max = 0.0, a_max = -std::numeric_limits<double>::infinity();
+    auto loads = [&](const AscentState& y) {  // the path-constrained quantities at a node
+      if (!paths)
+        return;
+      const double h = y[kAltitude], v = y[kVelocity];
+      if (problem.dynamics.density)
+        q_max = std::max(q_max, 0.5 * problem.dynamics.density(h) * v * v);
+      a_max = std::max(
+          a_max,
+          (mdot * problem.dynamics.exhaust_velocity(h) - problem.dynamics.drag(h, v)) / y[kMass]);
+    };
+    loads(x);
     for (int k = 0; k < sub; ++k) {
       rk4.do_step(rhs, x, t + dt * k, dt);
       record(GoddardPhase::kBurn, t + dt * (k + 1), x, mdot);
+      loads(x);
+    }
+    if (paths) {
+      f.segment_max_q_Pa.push_back(q_max);
+      f.segment_max_a_m_s2.push_back(a_max);
     }
     m -= mdot * seg.duration_s;
     x[kMass] = m;
@@ -260,6 +279,44 @@ struct Transcription {
   }
 };
 
+// The path constraints g_j(x) <= 0: each segment's peak dynamic pressure over its limit, then
+// its peak acceleration over its limit, minus 1; with `grad`, their central differences.
+struct PathConstraints {
+  Transcription* tr;
+  unsigned count() const {
+    const DirectProblem& p = *tr->problem;
+    return static_cast<unsigned>(tr->n) *
+           ((p.max_dynamic_pressure_Pa ? 1u : 0u) + (p.max_acceleration_m_s2 ? 1u : 0u));
+  }
+  void values(const double* x, double* out) const {
+    const DirectProblem& p = *tr->problem;
+    ++tr->evaluations;
+    const DirectFlight f = fly_program(p, tr->program(x), *tr->settings);
+    unsigned j = 0;
+    for (int i = 0; p.max_dynamic_pressure_Pa && i < tr->n; ++i)
+      out[j++] = f.segment_max_q_Pa[i] / *p.max_dynamic_pressure_Pa - 1.0;
+    for (int i = 0; p.max_acceleration_m_s2 && i < tr->n; ++i)
+      out[j++] = f.segment_max_a_m_s2[i] / *p.max_acceleration_m_s2 - 1.0;
+  }
+  void evaluate(unsigned m, double* result, unsigned dim, const double* xv, double* grad) const {
+    values(xv, result);
+    if (grad == nullptr)
+      return;
+    std::vector<double> plus(m), minus(m);
+    Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(xv, dim);
+    for (unsigned k = 0; k < dim; ++k) {
+      const double step = tr->settings->fd_step * std::max(1.0, std::abs(xv[k]));
+      y[k] = xv[k] + step;
+      values(y.data(), plus.data());
+      y[k] = xv[k] - step;
+      values(y.data(), minus.data());
+      y[k] = xv[k];
+      for (unsigned j = 0; j < m; ++j)
+        grad[j * dim + k] = (plus[j] - minus[j]) / (2.0 * step);  // row-major, NLopt's layout
+    }
+  }
+};
+
 // m_p w_i <= mdot_max t_ref d_i, scaled by m_p: w_i - ratio d_i <= 0, ratio = mdot_max t_ref / m_p.
 struct FlowBound {
   unsigned i, n;
@@ -277,6 +334,13 @@ std::vector<DirectSegment> warm_program(const DirectProblem& problem,
   std::optional<double> t_max;
   if (problem.max_mass_flow) {
     t_max = *problem.max_mass_flow * local.v_j;
+  }
+  if (problem.max_acceleration_m_s2) {
+    // A start within an acceleration limit: thrust no more than a_max m_r (a_max at burnout
+    // mass without drag), and above the launch weight so that it lifts off.
+    const double t_a =
+        std::max(*problem.max_acceleration_m_s2 * problem.m_r, 1.05 * problem.m_o * local.g);
+    t_max = t_max ? std::min(*t_max, t_a) : t_a;
   }
   return goddard_warm_start(local, solve_goddard(local, t_max), settings.segments);
 }
@@ -313,7 +377,15 @@ StartPoint start_point(const DirectProblem& problem, const DirectSettings& setti
 }
 
 // The objective and the constraints of the transcription; `bounds` must outlive `opt`.
-void set_up(nlopt::opt& opt, Transcription& tr, std::vector<FlowBound>& bounds) {
+void set_up(nlopt::opt& opt, Transcription& tr, std::vector<FlowBound>& bounds,
+            PathConstraints& paths) {
+  if (paths.count() > 0) {
+    opt.add_inequality_mconstraint(
+        [](unsigned m, double* result, unsigned dim, const double* xv, double* grad, void* data) {
+          static_cast<const PathConstraints*>(data)->evaluate(m, result, dim, xv, grad);
+        },
+        &paths, std::vector<double>(paths.count(), 1e-10));
+  }
   opt.set_max_objective(
       [](unsigned dim, const double* xv, double* grad, void* data) {
         return static_cast<Transcription*>(data)->objective_and_gradient(dim, xv, grad);
@@ -395,15 +467,17 @@ DirectResult solve_direct(const DirectProblem& problem, const DirectSettings& se
     for (int i = 0; i < n; ++i)
       bounds.push_back({static_cast<unsigned>(i), static_cast<unsigned>(n), ratio});
   }
-  set_up(opt, tr, bounds);
+  PathConstraints paths{&tr};
+  set_up(opt, tr, bounds, paths);
   const nlopt::result code = run(opt, start.x);
 
   DirectResult out;
   out.warm_start_apogee_m = warm_flight.apogee_m;
   out.program = tr.program(start.x.data());
   out.flight = fly_program(problem, out.program, settings);
-  if (!(out.flight.apogee_m >= warm_flight.apogee_m)) {
-    // Never report worse than the start (a failed or round-off-limited run).
+  if (paths.count() == 0 && !(out.flight.apogee_m >= warm_flight.apogee_m)) {
+    // Never report worse than the start (a failed or round-off-limited run); under path
+    // constraints the start need not be feasible, so the optimiser's point stands.
     out.program = warm;
     out.flight = warm_flight;
   }

@@ -106,8 +106,8 @@ struct OptimalProgram {
   std::optional<std::string> fallback_reason;
   double dry_mass_kg = 0;  //!< m_r, for the arc's propellant
   FlightLoads loads;       //!< of its flight (an impulse: unbounded thrust)
-  //! The spec's limits it breaks: max-q and acceleration limits do not constrain the optimal
-  //! program yet (only engine.max_thrust_to_weight does).
+  //! The spec's limits it breaks (max-q and acceleration limits are the direct method's path
+  //! constraints: it should break none; a bound thrust none).
   std::vector<std::string> broken_limits;
 };
 

@@ -46,9 +46,16 @@ struct FlightLimits {
   bool any() const { return thrust_N || acceleration_m_s2 || dynamic_pressure_Pa; }
 };
 FlightLimits flight_limits(const CaseSpec& spec);
+//! True when the spec limits the dynamic pressure or the acceleration: the optimal program is
+//! then the direct method's, which carries them as path constraints (kPathLimitsReason).
+bool has_path_limits(const CaseSpec& spec);
+inline constexpr const char* kPathLimitsReason =
+    "max-q and acceleration limits: the direct method carries them as path constraints at its "
+    "RK4 nodes (the indirect method's constrained arcs are not built)";
 
 //! The limits a flight breaks, by their spec key ("engine.max_thrust_to_weight", ...), allowing
-//! a relative 1e-9 for the round-off of a burn placed exactly on a limit. An impulse breaks a
+//! a relative 1e-5 (the direct method constrains its RK4 nodes; between them its peaks pass the
+//! limit by ~1e-6). An impulse breaks a
 //! thrust or acceleration limit.
 std::vector<std::string> broken_limits(const FlightLoads& loads, const FlightLimits& limits);
 

@@ -36,6 +36,8 @@ struct AscentDynamics {
   std::function<double(double h)> gravity;
   //! Effective exhaust velocity c(h) (m/s), > 0: thrust = mdot c(h).
   std::function<double(double h)> exhaust_velocity;
+  //! Optional: the air's density rho(h) (kg/m^3), for a dynamic-pressure limit.
+  std::function<double(double h)> density;
   //! Optional: the partials at (h, v) given altitude and speed steps (dh, dv) for the
   //! differences a model cannot avoid; empty: central differences of the three functions
   //! (partials_by_differences, indirect_optimal.hpp). A model gives it to be faster (sharing
@@ -57,6 +59,9 @@ struct DirectProblem {
   double m_r = 0;                       //!< burnout (dry) mass (kg)
   double h_o = 0;                       //!< launch altitude (m)
   std::optional<double> max_mass_flow;  //!< bound on mdot (kg/s); empty: unbounded (impulses)
+  //! Path constraints on the burn (README "Flight limits"): 1/2 rho v^2 (needs
+  //! dynamics.density) and the sensed acceleration (mdot c - D) / m, at every RK4 node.
+  std::optional<double> max_dynamic_pressure_Pa, max_acceleration_m_s2;
 };
 
 //! @throw PhysicsError unless m_o > m_r > 0 and h_o is finite; LiftoffError if the mass-flow
@@ -90,6 +95,9 @@ struct DirectFlight {
   double burn_time_s = 0, burnout_velocity_m_s = 0, burnout_altitude_m = 0;
   double coast_time_s = 0, apogee_m = 0;
   double propellant_kg = 0;  //!< sum of mdot_i dt_i
+  //! With path constraints in the problem: each segment's largest dynamic pressure and sensed
+  //! acceleration over its RK4 nodes (ends included); empty otherwise.
+  std::vector<double> segment_max_q_Pa, segment_max_a_m_s2;
 };
 
 //! Flies a program from (h_o, 0, m_o). The coast needs a positive burnout velocity (else the
