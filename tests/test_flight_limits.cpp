@@ -34,17 +34,21 @@ double implicit_v_r(const PaperModel& m, double mdot) {
 }
 
 TEST(FlightLoads, PaperConstantFlowPeaksAtBurnoutAtHalfRhoVSquared) {
-  // Constant air, constant flow: v rises to burnout, so q = 1/2 rho v^2 peaks there. The
-  // reference: v_r of the paper's implicit scheme (Eq. 17, Richardson: error ~1e-9 m/s) at the
-  // optimum's flow; the adaptive flight at rtol 1e-10 agrees to ~1e-8 relative.
+  // Constant air, constant flow: v rises to burnout, so q = 1/2 rho v^2 peaks there. The loads
+  // are read at the nodes of the implicit scheme that gives the reported trajectory (N = 100),
+  // so the peak is 1/2 rho v_r^2 of the reported v_r (to round-off) at the burnout time; and
+  // that v_r is within the scheme's error of the converged one (Richardson from N = 4000 and
+  // 2000, error ~1e-9 m/s): the second-order scheme at N = 100 leaves ~1e-5 relative.
   for (double r : {4.0, 6.0, 8.0}) {
     const CaseSpec c = paper(r);
     const CaseResult res = solve_case(c);
     const StrategyOptimum& f = *res.constant_mdot;
-    const double v_r = implicit_v_r(c.paper_model(), f.decision);
+    const double v_r = f.trajectory.burnout_velocity_m_s;
     const double q_r = 0.5 * c.air_density_kg_m3 * v_r * v_r;
-    EXPECT_NEAR(f.loads.dynamic_pressure_Pa.value, q_r, 1e-7 * q_r) << "r = " << r;
+    EXPECT_NEAR(f.loads.dynamic_pressure_Pa.value, q_r, 1e-12 * q_r) << "r = " << r;
     EXPECT_NEAR(f.loads.dynamic_pressure_Pa.time_s, f.trajectory.burn_time_s, 1e-9);
+    const double v_converged = implicit_v_r(c.paper_model(), f.decision);
+    EXPECT_NEAR(v_r, v_converged, 1e-4 * v_converged) << "r = " << r;
     // The thrust mdot v_j is constant; constant q's peak thrust is at launch: m_o g + K q^2.
     EXPECT_NEAR(f.loads.thrust_N.value, f.decision * c.jet_velocity_m_s, 1e-9);
     const StrategyOptimum& q = *res.constant_q;

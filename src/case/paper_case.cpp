@@ -93,6 +93,23 @@ std::vector<std::string> model_assumptions() {
 
 }  // namespace
 
+// The loads of a burn without limits, at the nodes of the implicit scheme (Eq. 17, N =
+// solver.intervals) that gives the reported constant-flow trajectory: in constant air the
+// dynamic pressure, the Mach number and the deceleration fall through the coast, so the burn's
+// nodes hold every peak.
+template <class Program>
+FlightLoads PaperCaseSolver::implicit_loads(const Program& program,
+                                            const FlightModel& flight) const {
+  ImplicitSeries nodes;
+  integrate_implicit(model_, program, spec_.solver.intervals, &nodes);
+  TimeSeries out;
+  for (std::size_t n = 0; n < nodes.t.size(); ++n)
+    out.push("burn", nodes.t[n], nodes.m[n], nodes.mass_flow[n], nodes.mass_flow[n] * model_.v_j,
+             nodes.v[n], nodes.h[n]);
+  fill_derived_columns(flight, out);
+  return loads_of(out);
+}
+
 PaperCaseSolver::PaperCaseSolver(const CaseSpec& spec) : spec_(spec), model_(spec.paper_model()) {
   check_model(model_);
 }
@@ -101,19 +118,28 @@ CaseResult PaperCaseSolver::optimize(const SearchBounds& bounds,
                                      const StrategySelection& selection) const {
   const SolverSettings& s = spec_.solver;
   const FlightModel flight = flight_model(spec_);  // the loads and the limits
+  const bool limits = flight_limits(spec_).any();
   CaseResult r;
   if (selection.constant_q) {
     r.constant_q = from_paper(optimize_constant_q(model_, s, bounds));
-    apply_limits(*r.constant_q, flight, BurnProgram::kConstantQ, spec_);
+    if (limits)
+      apply_limits(*r.constant_q, flight, BurnProgram::kConstantQ, spec_);
+    else
+      r.constant_q->loads = implicit_loads(ConstantQBurn(model_, r.constant_q->decision), flight);
   }
   if (selection.constant_mdot) {
     r.constant_mdot = from_paper(optimize_constant_flow(model_, s, bounds));
-    apply_limits(*r.constant_mdot, flight, BurnProgram::kConstantFlow, spec_);
+    if (limits)
+      apply_limits(*r.constant_mdot, flight, BurnProgram::kConstantFlow, spec_);
+    else
+      r.constant_mdot->loads =
+          implicit_loads(ConstantFlowProgram(model_, r.constant_mdot->decision), flight);
     r.thrust_to_weight_at_launch = r.constant_mdot->decision * model_.v_j / (model_.m_o * model_.g);
   }
   if (selection.optimal) {
     r.optimal = optimal_program();
-    TimeSeries series = optimal_simulation(*r.optimal, kLoadsCoastPoints).series;
+    TimeSeries series =
+        optimal_simulation(*r.optimal, kLoadsCoastPoints, kLoadsPointsPerPhase).series;
     fill_derived_columns(flight, series);
     attach_optimal_loads(*r.optimal, series, spec_);
   }
@@ -224,10 +250,11 @@ Simulation PaperCaseSolver::simulate_burn(Strategy strategy, std::optional<doubl
 }
 
 Simulation PaperCaseSolver::simulate_optimal(int coast_points) const {
-  return optimal_simulation(optimal_program(), coast_points);
+  return optimal_simulation(optimal_program(), coast_points, kPointsPerGoddardPhase);
 }
 
-Simulation PaperCaseSolver::optimal_simulation(OptimalProgram o, int coast_points) const {
+Simulation PaperCaseSolver::optimal_simulation(OptimalProgram o, int coast_points,
+                                               int phase_points) const {
   Simulation sim;
   sim.optimal = std::move(o);
   if (!sim.optimal->semi_analytic) {  // solver.optimal_method "direct"
@@ -240,7 +267,7 @@ Simulation PaperCaseSolver::optimal_simulation(OptimalProgram o, int coast_point
   sim.summaries.emplace_back("semi_analytic", g.trajectory);
   TimeSeries& out = sim.series;
   TimeSeries::Extra impulse{"impulse_propellant_kg", {}};
-  for (const GoddardSample& s : sample_goddard(model_, g, kPointsPerGoddardPhase, false)) {
+  for (const GoddardSample& s : sample_goddard(model_, g, phase_points, false)) {
     out.push(to_string(s.phase), s.t, s.m, s.mass_flow, s.thrust, s.v, s.h);
     impulse.values.push_back(s.impulse_mass);
   }

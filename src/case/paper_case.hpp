@@ -24,7 +24,9 @@ class PaperCaseSolver final : public CaseSolver {
   Simulation simulate_burn(Strategy strategy, std::optional<double> decision,
                            int coast_points) const;
   Simulation simulate_optimal(int coast_points) const;
-  Simulation optimal_simulation(OptimalProgram o, int coast_points) const;
+  Simulation optimal_simulation(OptimalProgram o, int coast_points, int phase_points) const;
+  template <class Program>
+  FlightLoads implicit_loads(const Program& program, const FlightModel& flight) const;
 
   CaseSpec spec_;
   PaperModel model_;
@@ -64,6 +66,10 @@ void optimal_series(const OptimalProgram& o, const FlightModel& model, const Cas
 //! Coast samples of the closed-form coast when the loads are taken from a series (the coast's
 //! loads fall from burnout on, so its samples only need to exist).
 inline constexpr int kLoadsCoastPoints = 2;
+//! Samples per burn phase of the semi-analytic optimal program for its loads: the peaks of the
+//! singular arc are at its ends or smooth between (the parabola through 21 samples leaves
+//! ~1e-6 relative), where simulate prints 101.
+inline constexpr int kLoadsPointsPerPhase = 21;
 
 //! Search bounds of the motor's time scale s (the upper one lowered to where the motor still
 //! lifts the rocket off, motor_max_time_scale).
