@@ -30,6 +30,7 @@ Peak peak_of(const std::vector<double>& t, const std::vector<double>& y,
     return p;
   const double t0 = t[k - 1], t1 = t[k], t2 = t[k + 1];
   const double y0 = y[k - 1], y1 = y[k], y2 = y[k + 1];
+  // Equal times mark a step of the thrust (the direct method samples both sides): no parabola.
   if (!(t0 < t1 && t1 < t2) || !std::isfinite(y0) || !std::isfinite(y2))
     return p;
   // Divided differences: y = y1 + d1 (t - t1) + d2 (t - t1)(t - t0)...

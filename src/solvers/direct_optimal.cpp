@@ -123,6 +123,8 @@ AscentState fly_burn(const DirectProblem& problem, const std::vector<DirectSegme
           (mdot * problem.dynamics.exhaust_velocity(h) - problem.dynamics.drag(h, v)) / y[kMass]);
     };
     loads(x);
+    if (&seg != &program.front())
+      record(GoddardPhase::kBurn, t, x, mdot);  // the step of the thrust: both sides sampled
     for (int k = 0; k < sub; ++k) {
       rk4.do_step(rhs, x, t + dt * k, dt);
       record(GoddardPhase::kBurn, t + dt * (k + 1), x, mdot);

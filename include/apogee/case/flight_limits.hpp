@@ -1,5 +1,5 @@
 #pragma once
-// Flight loads and limits (README "Flight limits"): the peak thrust, sensed
+// Flight loads and limits (README "Flight limits", docs/limits.md): the peak thrust, sensed
 // axial acceleration, dynamic pressure and Mach number of a flight, the spec's limits on them,
 // and the optimum of a one-parameter family of burns among those within the limits.
 
@@ -34,8 +34,9 @@ struct FlightLoads {
 
 //! Peaks of the series' columns (thrust_N, a_m_s2, dynamic_pressure_Pa, mach; the derived ones
 //! filled in). Each peak is the largest sample, refined by the parabola through it and its two
-//! neighbours when all three are in the same phase (the accepted steps of the integrators are
-//! short in the burn: the parabola's error is of the order of the step cubed). A row with
+//! neighbours when all three are in the same phase at distinct times (a repeated time marks a
+//! step of the thrust), by no more than their spread (the accepted steps of the integrators are short
+//! in the burn: the parabola's error is of the order of the step cubed). A row with
 //! impulse propellant (the extra column impulse_propellant_kg > 0) marks an impulse.
 FlightLoads loads_of(const TimeSeries& series);
 

@@ -103,7 +103,9 @@ struct DirectFlight {
 //! Flies a program from (h_o, 0, m_o). The coast needs a positive burnout velocity (else the
 //! apogee is the burnout altitude).
 //! With `samples`, the state after every RK4 step of the burn and of the coast is appended
-//! (t, m, mass flow, thrust, v, h; phase kBurn or kCoast), starting with the launch state.
+//! (t, m, mass flow, thrust, v, h; phase kBurn or kCoast), starting with the launch state; each
+//! segment after the first starts with a sample of its own flow at the previous one's end time
+//! (the thrust steps there).
 DirectFlight fly_program(const DirectProblem& problem, const std::vector<DirectSegment>& program,
                          const DirectSettings& settings = {},
                          std::vector<GoddardSample>* samples = nullptr);
