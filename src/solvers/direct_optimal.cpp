@@ -338,10 +338,11 @@ std::vector<DirectSegment> warm_program(const DirectProblem& problem,
     t_max = *problem.max_mass_flow * local.v_j;
   }
   if (problem.max_acceleration_m_s2) {
-    // A start within an acceleration limit: thrust no more than a_max m_r (a_max at burnout
-    // mass without drag), and above the launch weight so that it lifts off.
+    // A start near an acceleration limit: thrust a_max m_o (the limit at launch, without drag;
+    // later in the burn the optimiser brings it down, starting from a_max m_r left it short of
+    // the limit), and above the launch weight so that it lifts off.
     const double t_a =
-        std::max(*problem.max_acceleration_m_s2 * problem.m_r, 1.05 * problem.m_o * local.g);
+        std::max(*problem.max_acceleration_m_s2 * problem.m_o, 1.05 * problem.m_o * local.g);
     t_max = t_max ? std::min(*t_max, t_a) : t_a;
   }
   return goddard_warm_start(local, solve_goddard(local, t_max), settings.segments);
