@@ -46,7 +46,10 @@ const char* const kUs1976DefinesTheAir =
     "another atmosphere \"model\"";
 const char* const kOnlyWithChamber =
     "applies only to a jet velocity computed from the chamber state; remove it or remove "
-    "\"jet_velocity_m_s\" (or \"isp_s\")";
+    "\"jet_velocity_m_s\"";
+const char* const kIspNotChamber =
+    "applies only to a jet velocity computed from the chamber state; remove it or remove "
+    "\"isp_s\"";
 const char* const kMotorGivesTheJet =
     "the thrust curve gives the exhaust velocity (c = total impulse / propellant mass); remove "
     "it or remove \"thrust_curve\"";
@@ -138,12 +141,19 @@ const CrossRule kCrossRules[] = {
     {"diameter", always, Check::kRequire, {"vehicle.diameter_m"}, ""},
     {"drag coefficient", always, Check::kRequire, {"vehicle.drag_coefficient"}, ""},
     {"jet velocity or chamber state",
-     [](const Shape& s) { return s.direct_jet; },
+     [](const Shape& s) { return s.direct_jet && !s.isp; },
      Check::kForbid,
      {"engine.chamber_temperature_K", "engine.chamber_pressure_atm", "engine.chamber_pressure_Pa",
       "engine.gamma", "engine.gas_constant_J_kgK", "engine.molar_mass_kg_kmol",
       "engine.exit_pressure_atm", "engine.exit_pressure_Pa"},
      kOnlyWithChamber},
+    {"specific impulse or chamber state",
+     [](const Shape& s) { return s.isp; },
+     Check::kForbid,
+     {"engine.chamber_temperature_K", "engine.chamber_pressure_atm", "engine.chamber_pressure_Pa",
+      "engine.gamma", "engine.gas_constant_J_kgK", "engine.molar_mass_kg_kmol",
+      "engine.exit_pressure_atm", "engine.exit_pressure_Pa"},
+     kIspNotChamber},
     {"chamber temperature",
      [](const Shape& s) { return !s.direct_jet; },
      Check::kRequire,
