@@ -14,7 +14,8 @@ set(APOGEE_SLOW_TESTS
     DirectGeneral.*
     IndirectOptimal.AgreesWithTheDirectMethodOnTheSyntheticModel
     Goddard.ScaledOrShapedArcThrustLowersTheApogee
-    FlightLimits.OptimalProgramUnderMaxQAgainstTheConstrainedStructure)
+    FlightLimits.OptimalProgramUnderMaxQAgainstTheConstrainedStructure
+    FlightLimits.OptimalProgramWithinMaxQAndAccelerationLimitsInStandardAir)
 list(JOIN APOGEE_SLOW_TESTS ":" APOGEE_SLOW_FILTER)
 
 # Every tests/test_*.cpp is a unit-test source of one executable.

@@ -250,3 +250,27 @@ TEST(FlightLimits, OptimalProgramUnderMaxQAgainstTheConstrainedStructure) {
 
 }  // namespace
 }  // namespace apogee
+
+namespace apogee {
+namespace {
+
+TEST(FlightLimits, OptimalProgramWithinMaxQAndAccelerationLimitsInStandardAir) {
+  // configs/us1976.json at r = 4: the direct method with the path constraints keeps within each
+  // limit (to 1e-5), flies below the unconstrained optimum (208374 m, an impulse) and above the
+  // best constant flow within the same limit (a feasible program of the same problem).
+  for (const char* limit :
+       {"vehicle.max_dynamic_pressure_Pa=50000", "vehicle.max_acceleration_g=10"}) {
+    const Spec s = Spec::from_file(std::string(APOGEE_SOURCE_DIR) + "/configs/us1976.json",
+                                   {"vehicle.mass_ratio=4", limit});
+    const CaseResult r = solve_case(s.at(0).spec);
+    const OptimalProgram& o = *r.optimal;
+    EXPECT_EQ(o.method, "direct") << limit;
+    EXPECT_TRUE(o.broken_limits.empty()) << limit;
+    EXPECT_LT(o.trajectory.apogee_m, 208374.5) << limit;
+    EXPECT_GT(o.trajectory.apogee_m, r.constant_mdot->trajectory.apogee_m) << limit;
+    EXPECT_GT(o.trajectory.apogee_m, r.constant_q->trajectory.apogee_m) << limit;
+  }
+}
+
+}  // namespace
+}  // namespace apogee
