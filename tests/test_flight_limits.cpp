@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 #include <fmt/format.h>
@@ -223,17 +224,20 @@ TEST(FlightLimits, OptimalProgramUnderMaxQAgainstTheConstrainedStructure) {
   const double h_r = arc.altitude_at_velocity(v_r);
   const double apogee = h_r + Coast(m.K / m.m_r, m.g, v_r).height();
 
+  // The pipeline solves the same structure (solve_goddard_max_q): the same numbers.
   const CaseResult r = solve_case(c, {}, {false, false, true, false});
   const OptimalProgram& o = *r.optimal;
-  EXPECT_EQ(o.method, "direct");
-  EXPECT_LT(o.loads.dynamic_pressure_Pa.value, q_max * (1 + 1e-5));
+  ASSERT_EQ(o.method, "semi_analytic_max_q");
+  EXPECT_TRUE(o.semi_analytic_max_q->has_arc);
+  EXPECT_NEAR(o.trajectory.apogee_m, apogee, 1e-9 * apogee);
+  EXPECT_NEAR(o.semi_analytic_max_q->boundary_end_t, t_j, 1e-9 * t_j);
+  EXPECT_NEAR(o.loads.dynamic_pressure_Pa.value, q_max, 1e-9 * q_max);
   EXPECT_TRUE(o.broken_limits.empty());
-  // The direct method flies a feasible program: below the constrained optimum, and closer to it
-  // as the segments are refined (N = 12 in the pipeline, then 24 and 48 here).
+  // The direct method with the path constraint flies feasible programs: below the structure,
+  // and closer to it as the segments are refined.
   const DirectProblem problem = general_direct_problem(flight_model(c), c);
-  double previous_gap = apogee - o.trajectory.apogee_m;
-  EXPECT_GT(previous_gap, 0.0);
-  for (int n : {24, 48}) {
+  double previous_gap = std::numeric_limits<double>::infinity();
+  for (int n : {12, 24, 48}) {
     DirectSettings settings = general_direct_settings();
     settings.segments = n;
     const double gap = apogee - solve_direct(problem, settings).flight.apogee_m;

@@ -154,6 +154,23 @@ OptimalProgram PaperCaseSolver::optimal_program() const {
   OptimalProgram o;
   o.dry_mass_kg = model_.m_r;
   const OptimalMethod method = spec_.models.optimal_method;
+  if (spec_.max_dynamic_pressure_Pa && !spec_.max_acceleration_g && !spec_.max_thrust_to_weight &&
+      method != OptimalMethod::kDirect) {
+    // Max-q alone in constant air: the constrained structure in closed form.
+    if (auto q =
+            solve_goddard_max_q(model_, spec_.air_density_kg_m3, *spec_.max_dynamic_pressure_Pa)) {
+      o.semi_analytic_max_q = *q;
+      o.method = "semi_analytic_max_q";
+      o.trajectory = q->trajectory;
+    } else {
+      o.semi_analytic = solve_goddard(model_);  // the limit does not bind
+      o.method = "semi_analytic";
+      o.trajectory = o.semi_analytic->trajectory;
+    }
+    if (method == OptimalMethod::kBoth)
+      attach_direct(o, flight_model(spec_), spec_);  // with the limit as a path constraint
+    return o;
+  }
   const bool paths = has_path_limits(spec_);
   if (method != OptimalMethod::kIndirect || paths)
     attach_direct(o, flight_model(spec_), spec_);
@@ -257,6 +274,16 @@ Simulation PaperCaseSolver::optimal_simulation(OptimalProgram o, int coast_point
                                                int phase_points) const {
   Simulation sim;
   sim.optimal = std::move(o);
+  if (const auto& q = sim.optimal->semi_analytic_max_q) {
+    sim.summaries.emplace_back("semi_analytic_max_q", q->trajectory);
+    TimeSeries::Extra impulse{"impulse_propellant_kg", {}};
+    for (const GoddardSample& s : sample_goddard_max_q(model_, *q, phase_points, coast_points)) {
+      sim.series.push(to_string(s.phase), s.t, s.m, s.mass_flow, s.thrust, s.v, s.h);
+      impulse.values.push_back(s.impulse_mass);
+    }
+    sim.series.extras = {std::move(impulse)};
+    return sim;
+  }
   if (!sim.optimal->semi_analytic) {  // solver.optimal_method "direct"
     const FlightModel flight = flight_model(spec_);
     optimal_series(*sim.optimal, flight, spec_, sim);

@@ -195,6 +195,25 @@ ordered_json semi_analytic_json(const GoddardResult& g, double dry_mass_kg) {
   return j;
 }
 
+// The paper's model under a max-q limit: the impulse onto the limit speed, the boundary arc,
+// the singular arc (when the surface's speed falls below the limit before burnout), the coast.
+ordered_json max_q_json(const GoddardMaxQ& q, double dry_mass_kg) {
+  ordered_json j;
+  j["method"] = "semi_analytic_max_q";
+  j["structure"] = q.has_arc ? "impulse_max_q_arc_coast" : "impulse_max_q_coast";
+  j["max_dynamic_pressure_Pa"] = q.q_max_Pa;
+  j["limit_velocity_m_s"] = q.v_limit_m_s;
+  j["impulse_propellant_kg"] = q.impulse_mass;
+  j["max_q_end_time_s"] = q.boundary_end_t;
+  j["max_q_end_altitude_m"] = q.boundary_end_h;
+  j["max_q_propellant_kg"] = q.boundary_start_m - q.boundary_end_m;
+  put_trajectory(j, q.trajectory);
+  j["singular_arc"] = q.has_arc;
+  if (q.has_arc)
+    j["arc_propellant_kg"] = q.boundary_end_m - dry_mass_kg;
+  return j;
+}
+
 ordered_json direct_json(const GeneralDirectOptimum& o) {
   const DirectResult& d = o.result;
   ordered_json j;
@@ -430,9 +449,11 @@ ordered_json thrust_curve_json(const MotorResult& r, double optimal_apogee_m) {
 // The method that gives the result, then the direct method as a check of it, or the reason
 // the direct method stands in for the indirect one.
 ordered_json optimal_json(const OptimalProgram& o) {
-  ordered_json j = o.method == "semi_analytic" ? semi_analytic_json(*o.semi_analytic, o.dry_mass_kg)
-                   : o.method == "indirect"    ? indirect_json(*o.indirect)
-                                               : direct_json(*o.direct);
+  ordered_json j =
+      o.method == "semi_analytic_max_q" ? max_q_json(*o.semi_analytic_max_q, o.dry_mass_kg)
+      : o.method == "semi_analytic"     ? semi_analytic_json(*o.semi_analytic, o.dry_mass_kg)
+      : o.method == "indirect"          ? indirect_json(*o.indirect)
+                                        : direct_json(*o.direct);
   if (o.method != "direct" && o.direct) {
     const double direct_apogee = o.direct->result.flight.apogee_m;
     j["direct_check"] = {

@@ -121,6 +121,8 @@ const char* to_string(GoddardPhase p) {
       return "coast";
     case GoddardPhase::kBurn:
       return "burn";
+    case GoddardPhase::kMaxQ:
+      return "max_q";
   }
   return "?";
 }

@@ -15,6 +15,7 @@
 #include "apogee/case/flight_limits.hpp"
 #include "apogee/case/general_optimum.hpp"
 #include "apogee/paper/goddard.hpp"
+#include "apogee/paper/goddard_max_q.hpp"
 #include "apogee/paper/optimum.hpp"
 #include "apogee/solvers/motor_flight.hpp"
 
@@ -94,12 +95,15 @@ struct StrategyOptimum {
 
 //! The optimal program over all burns (the Goddard problem, docs/goddard.md).
 struct OptimalProgram {
-  Trajectory trajectory;                           //!< of the method that gives the result
-  std::optional<double> apogee_error_estimate_m;   //!< known for the indirect and direct methods
-  std::optional<GoddardResult> semi_analytic;      //!< the paper's model
+  Trajectory trajectory;                          //!< of the method that gives the result
+  std::optional<double> apogee_error_estimate_m;  //!< known for the indirect and direct methods
+  std::optional<GoddardResult> semi_analytic;     //!< the paper's model
+  //! The paper's model under a dynamic-pressure limit (docs/limits.md §3), when it binds.
+  std::optional<GoddardMaxQ> semi_analytic_max_q;
   std::optional<GeneralIndirectOptimum> indirect;  //!< from the necessary conditions
   std::optional<GeneralDirectOptimum> direct;      //!< the direct method (result or check)
-  //! Which of them gives the result: "semi_analytic", "indirect" or "direct".
+  //! Which of them gives the result: "semi_analytic", "semi_analytic_max_q", "indirect" or
+  //! "direct".
   std::string method;
   //! Why the direct method gives the result instead of the indirect one, when it does because
   //! the indirect solve failed or its conditions did not hold.

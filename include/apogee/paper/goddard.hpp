@@ -91,7 +91,14 @@ GoddardResult solve_goddard(const PaperModel& model, std::optional<double> max_t
                             const GoddardSettings& settings = {});
 
 //! Phase of a sample of the program.
-enum class GoddardPhase { kImpulse, kBoost, kArc, kCoast, kBurn /*!< a direct-method segment */ };
+enum class GoddardPhase {
+  kImpulse,
+  kBoost,
+  kArc,
+  kCoast,
+  kBurn,  //!< a direct-method segment
+  kMaxQ,  //!< on a dynamic-pressure limit (goddard_max_q.hpp)
+};
 const char* to_string(GoddardPhase p);
 
 //! One sample of the program. The impulse (unbounded case) is a jump at t = 0 between two
