@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# Flight limits from the command line (README "Flight limits"): a sweep over a limit, the
+# infeasible CSV row, the loads in every strategy, the paper's max-q structure in simulate.
+#   bash test_limits.sh /path/to/apogee /path/to/source_root
+set -u
+APOGEE=$(realpath "${1:?usage: test_limits.sh APOGEE SOURCE_ROOT}")
+ROOT=$(realpath "${2:?usage: test_limits.sh APOGEE SOURCE_ROOT}")
+[ -x "$APOGEE" ] || { echo "SKIP: $APOGEE is not executable"; exit 77; }
+command -v python3 >/dev/null || { echo "SKIP: python3 is needed to read the JSON"; exit 77; }
+WORK=$(mktemp -d "${TMPDIR:-/tmp}/apogee-limits.XXXXXX")
+trap 'rm -rf "$WORK"' EXIT
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+
+# A sweep over max-q on the paper's case at r = 6 (constant q and flow only: fast).
+"$APOGEE" optimize --set vehicle.mass_ratio=6 --set vehicle.max_dynamic_pressure_Pa=60000,150000,1e9 \
+  --strategy constant-q,constant-mdot -o "$WORK/sweep.json" || fail "a sweep over max-q"
+"$APOGEE" optimize --set vehicle.mass_ratio=6 --set vehicle.max_dynamic_pressure_Pa=60000,150000,1e9 \
+  --strategy constant-q,constant-mdot --format csv -o "$WORK/sweep.csv" || fail "the sweep, CSV"
+# The paper's max-q structure in simulate.
+"$APOGEE" simulate --set vehicle.mass_ratio=6 --set vehicle.max_dynamic_pressure_Pa=80000 \
+  --strategy optimal --format json -o "$WORK/maxq.json" || fail "simulate the max-q optimum"
+"$APOGEE" optimize --set vehicle.mass_ratio=1.5:2:0.5 -o "$WORK/free.json" || fail "no limits"
+python3 - "$WORK" <<'PY' || fail "the limits' outputs"
+import csv, json, sys
+w = sys.argv[1]
+cases = json.load(open(f"{w}/sweep.json"))["cases"]
+assert [c["parameters"]["vehicle.max_dynamic_pressure_Pa"] for c in cases] == [60000, 150000, 1e9]
+q = [c["constant_q"] for c in cases]
+# 60 kPa binds constant q; 150 kPa and 1e9 Pa do not (its peak is below 150 kPa): unchanged.
+assert q[0]["limits"]["active"] == "vehicle.max_dynamic_pressure_Pa", q[0]["limits"]
+assert abs(q[0]["loads"]["max_dynamic_pressure_Pa"] - 60000) < 60000 * 1e-6
+assert q[1]["limits"]["active"] is None and q[2]["limits"]["active"] is None
+assert q[1]["apogee_m"] == q[2]["apogee_m"] and q[0]["apogee_m"] < q[1]["apogee_m"]
+# (the unconstrained flight is the adaptive integrator's, the reported one the closed form)
+assert abs(q[1]["limits"]["unconstrained"]["apogee_m"] - q[1]["apogee_m"]) < 1e-6 * q[1]["apogee_m"]
+f = [c["constant_mdot"] for c in cases]
+assert f[0]["status"] == "infeasible" and "no constant-flow burn keeps within" in f[0]["error"]
+rows = list(csv.DictReader(open(f"{w}/sweep.csv")))
+bad = [r for r in rows if r["status"] == "infeasible"]
+assert len(bad) >= 1 and bad[0]["strategy"] == "constant_mdot" and bad[0]["apogee_m"] == ""
+assert len({len(r) for r in rows}) == 1
+sim = json.load(open(f"{w}/maxq.json"))["cases"][0]
+assert sim["optimal"]["structure"] == "impulse_max_q_arc_coast", sim["optimal"]["structure"]
+phases = sim["series"]["phase"]
+assert phases[0] == "impulse" and "max_q" in phases and "arc" in phases and phases[-1] == "coast"
+qs = sim["series"]["dynamic_pressure_Pa"]
+assert max(qs) <= 80000 * (1 + 1e-9), max(qs)
+for c in json.load(open(f"{w}/free.json"))["cases"]:
+    for s in ("constant_q", "constant_mdot", "optimal"):
+        loads = c[s]["loads"]
+        assert "limits" not in c[s]
+        assert loads["max_dynamic_pressure_Pa"] > 0 and loads["max_mach"] > 0, (s, loads)
+    assert c["optimal"]["flyable"] is False and "impulse" in c["optimal"]["warning"]
+PY
+[ $failures -eq 0 ] || { echo "$failures check(s) failed"; exit 1; }
+echo "all limit checks passed"
