@@ -218,6 +218,7 @@ Simulation GeneralCaseSolver::simulate(
   if (strategy == Strategy::kOptimal) {
     sim.optimal = optimal_program();
     optimal_series(*sim.optimal, model_, spec_, sim);
+    fill_derived_columns(model_, out);
   } else {
     const BurnProgram program = program_of(strategy);
     const double x = decision ? *decision : optimize_general(model_, program, spec_).search.x;
@@ -225,9 +226,8 @@ Simulation GeneralCaseSolver::simulate(
     std::vector<FlightSample> samples;
     sim.summaries.emplace_back(
         "adaptive", fly_adaptive(model_, program, x, adaptive_settings(spec_), &samples));
-    out = series_of(model_, samples);
+    out = series_of(model_, samples);  // derived columns filled in
   }
-  fill_derived_columns(model_, out);
   sim.models = model_.description();
   return sim;
 }

@@ -16,22 +16,25 @@ namespace {
 FamilyFlight fly_scaled(const FlightModel& model, const Motor& motor, double s,
                         const AdaptiveSettings& settings, double* liftoff_time_s = nullptr) {
   std::vector<FlightSample> samples;
-
   const MotorFlight m = fly_motor(model, motor, s, settings, &samples);
   if (liftoff_time_s)
     *liftoff_time_s = m.liftoff_time_s;
   return {m.trajectory, loads_of(series_of(model, samples))};
 }
 
+const Motor& motor_of(const CaseSpec& spec) {
+  if (!spec.motor)
+    throw PhysicsError("the thrust_curve strategy needs a motor (engine.thrust_curve)");
+  return *spec.motor;
+}
+
 }  // namespace
 
 MotorResult optimize_motor(const CaseSpec& spec) {
-  if (!spec.motor)
-    throw PhysicsError("the thrust_curve strategy needs a motor (engine.thrust_curve)");
+  MotorResult r(motor_of(spec));
   const FlightModel model = flight_model(spec);
   const AdaptiveSettings settings = adaptive_settings(spec);
   const FlightLimits limits = flight_limits(spec);
-  MotorResult r(*spec.motor);
   const FamilyFlight as_is = fly_scaled(model, r.motor, 1.0, settings, &r.as_is.liftoff_time_s);
   r.as_is.trajectory = as_is.trajectory;
   r.as_is_loads = as_is.loads;
@@ -69,15 +72,14 @@ MotorResult optimize_motor(const CaseSpec& spec) {
 }
 
 Simulation simulate_motor(const CaseSpec& spec, std::optional<double> time_scale) {
-  if (!spec.motor)
-    throw PhysicsError("the thrust_curve strategy needs a motor (engine.thrust_curve)");
+  const Motor& motor = motor_of(spec);
   const FlightModel model = flight_model(spec);
   Simulation sim;
   sim.time_scale = time_scale.value_or(1.0);
   std::vector<FlightSample> samples;
   sim.summaries.emplace_back(
       "adaptive",
-      fly_motor(model, *spec.motor, *sim.time_scale, adaptive_settings(spec), &samples).trajectory);
+      fly_motor(model, motor, *sim.time_scale, adaptive_settings(spec), &samples).trajectory);
   sim.series = series_of(model, samples);
   sim.models = model.description();
   return sim;

@@ -35,9 +35,9 @@ struct FlightLoads {
 //! Peaks of the series' columns (thrust_N, a_m_s2, dynamic_pressure_Pa, mach; the derived ones
 //! filled in). Each peak is the largest sample, refined by the parabola through it and its two
 //! neighbours when all three are in the same phase at distinct times (a repeated time marks a
-//! step of the thrust), by no more than their spread (the accepted steps of the integrators are short
-//! in the burn: the parabola's error is of the order of the step cubed). A row with
-//! impulse propellant (the extra column impulse_propellant_kg > 0) marks an impulse.
+//! step of the thrust), by no more than their spread (the accepted steps of the integrators are
+//! short in the burn: the parabola's error is of the order of the step cubed). A row with impulse
+//! propellant (the extra column impulse_propellant_kg > 0) marks an impulse.
 FlightLoads loads_of(const TimeSeries& series);
 
 //! The spec's limits on the loads (engine.max_thrust_to_weight, vehicle.max_acceleration_g,
