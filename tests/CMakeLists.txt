@@ -15,7 +15,9 @@ set(APOGEE_SLOW_TESTS
     IndirectOptimal.AgreesWithTheDirectMethodOnTheSyntheticModel
     Goddard.ScaledOrShapedArcThrustLowersTheApogee
     FlightLimits.OptimalProgramUnderMaxQAgainstTheConstrainedStructure
-    FlightLimits.OptimalProgramWithinMaxQAndAccelerationLimitsInStandardAir)
+    FlightLimits.OptimalProgramWithinAnAccelerationLimitInStandardAir
+    FlightLimits.IndirectMaxQInStandardAirAgainstTheDirectMethod
+    FlightLimits.IndirectMaxQUnderAThrustBoundInStandardAir)
 list(JOIN APOGEE_SLOW_TESTS ":" APOGEE_SLOW_FILTER)
 
 # Every tests/test_*.cpp is a unit-test source of one executable.

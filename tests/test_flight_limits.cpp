@@ -16,6 +16,7 @@
 #include "apogee/io/spec.hpp"
 #include "apogee/paper/coast.hpp"
 #include "apogee/paper/goddard.hpp"
+#include "apogee/paper/goddard_max_q.hpp"
 #include "apogee/paper/optimum.hpp"
 
 namespace apogee {
@@ -258,22 +259,135 @@ TEST(FlightLimits, OptimalProgramUnderMaxQAgainstTheConstrainedStructure) {
 namespace apogee {
 namespace {
 
-TEST(FlightLimits, OptimalProgramWithinMaxQAndAccelerationLimitsInStandardAir) {
-  // configs/us1976.json at r = 4: the direct method with the path constraints keeps within each
-  // limit (to 1e-5), flies below the unconstrained optimum (208374 m, an impulse) and above the
-  // best constant flow within the same limit (a feasible program of the same problem).
-  for (const char* limit :
-       {"vehicle.max_dynamic_pressure_Pa=50000", "vehicle.max_acceleration_g=10"}) {
-    const Spec s = Spec::from_file(std::string(APOGEE_SOURCE_DIR) + "/configs/us1976.json",
-                                   {"vehicle.mass_ratio=4", limit});
-    const CaseResult r = solve_case(s.at(0).spec);
-    const OptimalProgram& o = *r.optimal;
-    EXPECT_EQ(o.method, "direct") << limit;
-    EXPECT_TRUE(o.broken_limits.empty()) << limit;
-    EXPECT_LT(o.trajectory.apogee_m, 208374.5) << limit;
-    EXPECT_GT(o.trajectory.apogee_m, r.constant_mdot->trajectory.apogee_m) << limit;
-    EXPECT_GT(o.trajectory.apogee_m, r.constant_q->trajectory.apogee_m) << limit;
+TEST(FlightLimits, OptimalProgramWithinAnAccelerationLimitInStandardAir) {
+  // configs/us1976.json at r = 4 within 10 g: the direct method with the path constraint keeps
+  // within the limit (to 1e-5), flies below the unconstrained optimum (208374 m, an impulse)
+  // and above the best constant flow and constant q within the same limit (feasible programs
+  // of the same problem).
+  const Spec s = Spec::from_file(std::string(APOGEE_SOURCE_DIR) + "/configs/us1976.json",
+                                 {"vehicle.mass_ratio=4", "vehicle.max_acceleration_g=10"});
+  const CaseResult r = solve_case(s.at(0).spec);
+  const OptimalProgram& o = *r.optimal;
+  EXPECT_EQ(o.method, "direct");
+  EXPECT_EQ(o.fallback_reason.value_or(""), kAccelerationLimitReason);
+  EXPECT_TRUE(o.broken_limits.empty());
+  EXPECT_LT(o.trajectory.apogee_m, 208374.5);
+  EXPECT_GT(o.trajectory.apogee_m, r.constant_mdot->trajectory.apogee_m);
+  EXPECT_GT(o.trajectory.apogee_m, r.constant_q->trajectory.apogee_m);
+}
+
+}  // namespace
+}  // namespace apogee
+
+namespace apogee {
+namespace {
+
+TEST(FlightLimits, IndirectMaxQStructureInConstantAirIsTheClosedForm) {
+  // The indirect solver's max-q structure (impulse onto v_l, the boundary arc held by feedback
+  // with rho_h = 0, the singular arc from S = 0, the coast) on the paper's rocket in constant
+  // air, against the closed form (solve_goddard_max_q, itself checked against the structure
+  // built by hand above): the apogee to 1e-9 (the integration runs at rtol 1e-10), the junction
+  // time to 1e-7 (an event on S = 0 located on the dense output).
+  const double q_max = 80000;
+  const CaseSpec c = paper(6, {fmt::format("vehicle.max_dynamic_pressure_Pa={}", q_max)});
+  const auto closed = solve_goddard_max_q(c.paper_model(), c.air_density_kg_m3, q_max);
+  ASSERT_TRUE(closed && closed->has_arc);
+  const IndirectResult r = solve_indirect(general_direct_problem(flight_model(c), c));
+  ASSERT_EQ(r.structure, "impulse_max_q_arc_coast");
+  EXPECT_TRUE(r.checks.satisfied) << r.checks.failure;
+  EXPECT_NEAR(r.flight.apogee_m, closed->trajectory.apogee_m, 1e-9 * closed->trajectory.apogee_m);
+  EXPECT_NEAR(r.phases[1].t_end, closed->boundary_end_t, 1e-7 * closed->boundary_end_t);
+  EXPECT_NEAR(r.impulse_mass, closed->impulse_mass, 1e-12 * closed->impulse_mass);
+  EXPECT_LT(r.checks.max_boundary_residual, 1e-8);
+  EXPECT_LE(r.checks.max_dynamic_pressure_excess, 1e-8);
+}
+
+// The indirect program on n segments for the direct method's warm start: an impulse as a
+// segment of 1e-4 of the burn time (as goddard_warm_start), the rest of the burn in equal
+// times, each burning the propellant the program burns in it (its mass linear between steps).
+std::vector<DirectSegment> segments_of(const DirectProblem& problem, const IndirectResult& r,
+                                       int n) {
+  std::vector<IndirectSample> samples;
+  solve_indirect(problem, {}, &samples);
+  auto mass_at = [&](double t) {
+    for (std::size_t k = 1; k < samples.size(); ++k) {
+      if (samples[k].t >= t) {
+        const IndirectSample &a = samples[k - 1], &b = samples[k];
+        return b.t > a.t ? a.m + (b.m - a.m) * (t - a.t) / (b.t - a.t) : b.m;
+      }
+    }
+    return problem.m_r;
+  };
+  const double t_r = r.flight.burn_time_s, t_tiny = 1e-4 * t_r;
+  std::vector<DirectSegment> out;
+  if (r.impulse_mass > 0.0)
+    out.push_back({t_tiny, r.impulse_mass / t_tiny});
+  const int rest = n - static_cast<int>(out.size());
+  double m_prev = problem.m_o - r.impulse_mass;
+  for (int i = 1; i <= rest; ++i) {
+    const double m_i = i == rest ? problem.m_r : mass_at(t_r * i / rest);
+    out.push_back({t_r / rest, (m_prev - m_i) / (t_r / rest)});
+    m_prev = m_i;
   }
+  return out;
+}
+
+// configs/us1976.json with `sets`: the pipeline's optimal program is the indirect `structure`
+// with its conditions met, q on the limit along the boundary arcs and never above it. The
+// direct method with the same path constraint flies feasible programs of the same problem:
+// below the structure (to its integration error) and closer as N grows. SLSQP runs from the
+// structure itself on N segments (infeasible: constant flow cannot hold q on the boundary arc),
+// so a better program near it would be found: none is. The last gap must be below `last_gap`.
+void check_max_q_structure(const std::vector<std::string>& sets, const std::string& structure,
+                           const std::vector<int>& segments, double last_gap) {
+  const Spec s = Spec::from_file(std::string(APOGEE_SOURCE_DIR) + "/configs/us1976.json", sets);
+  const CaseSpec& c = s.at(0).spec;
+  const CaseResult r = solve_case(c, {}, {false, false, true, false});
+  const OptimalProgram& o = *r.optimal;
+  ASSERT_EQ(o.method, "indirect") << o.fallback_reason.value_or("");
+  const IndirectResult& ind = o.indirect->result;
+  EXPECT_EQ(ind.structure, structure);
+  EXPECT_TRUE(ind.checks.satisfied);
+  EXPECT_LT(ind.checks.max_boundary_residual, 1e-6);
+  EXPECT_LE(ind.checks.max_dynamic_pressure_excess, 1e-6);
+  EXPECT_TRUE(o.broken_limits.empty());
+  const double q_max = *c.max_dynamic_pressure_Pa;
+  EXPECT_NEAR(o.loads.dynamic_pressure_Pa.value, q_max, 1e-6 * q_max);
+  const double apogee = o.trajectory.apogee_m;
+  EXPECT_LT(std::abs(o.apogee_error_estimate_m.value()), 1e-7 * apogee);
+  const DirectProblem problem = general_direct_problem(flight_model(c), c);
+  double previous_gap = std::numeric_limits<double>::infinity();
+  for (int n : segments) {
+    DirectSettings settings = general_direct_settings();
+    settings.segments = n;
+    const double gap =
+        apogee - solve_direct(problem, settings, segments_of(problem, ind, n)).flight.apogee_m;
+    std::printf("%s %.6f m, direct N = %d gap %.4f m\n", structure.c_str(), apogee, n, gap);
+    EXPECT_GT(gap, -1e-6 * apogee) << n;
+    EXPECT_LT(gap, previous_gap) << n;
+    previous_gap = gap;
+  }
+  EXPECT_LT(previous_gap, last_gap);
+}
+
+TEST(FlightLimits, IndirectMaxQInStandardAirAgainstTheDirectMethod) {
+  // r = 4 within 50 kPa: impulse, max-q boundary arc (T = D + m g - m rho_h v^2 / (2 rho)),
+  // singular arc, coast. Measured gaps: 8.75 m (N = 12), 1.98 m (24), 0.44 m (48). From the
+  // default warm start (the launch model's unconstrained program) SLSQP stalls on local optima
+  // instead: 16 m, 63 m and 26 m below.
+  check_max_q_structure({"vehicle.mass_ratio=4", "vehicle.max_dynamic_pressure_Pa=50000"},
+                        "impulse_max_q_arc_coast", {12, 24, 48}, 1.0);
+}
+
+TEST(FlightLimits, IndirectMaxQUnderAThrustBoundInStandardAir) {
+  // r = 6 within 50 kPa and 3 launch weights: full thrust onto the limit, the boundary arc
+  // until holding q needs more than the bound, then full thrust to burnout and the coast (q
+  // falls below the limit as the air thins); the conditions of the last full-thrust phase and
+  // the coast are checked from the apogee backwards. Measured gaps: 55.1 m (N = 12), 14.9 m
+  // (24), 4.28 m (48), second order in 1 / N.
+  check_max_q_structure({"vehicle.mass_ratio=6", "vehicle.max_dynamic_pressure_Pa=50000",
+                         "engine.max_thrust_to_weight=3"},
+                        "full_thrust_max_q_full_thrust_coast", {12, 24, 48}, 5.0);
 }
 
 }  // namespace

@@ -77,7 +77,9 @@ constexpr const char* kIndirectMethodText =
     "impulse, or full thrust when engine.max_thrust_to_weight bounds it, onto the singular "
     "surface S(h, v, m) = 0, the singular arc with the mass flow that holds dS/dt = 0, full "
     "thrust from where the bound cuts the arc short (the exit at which the switching function "
-    "returns to 0 at burnout) to burnout, then the coast; Boost.Odeint runge_kutta_dopri5 at "
+    "returns to 0 at burnout) to burnout, then the coast; under vehicle.max_dynamic_pressure_Pa "
+    "the boundary arc that holds q on the limit where the boost would pass it (docs/limits.md "
+    "section 3); Boost.Odeint runge_kutta_dopri5 at "
     "solver.rtol and solver.atol_m, switches by TOMS 748 on the dense output; the conditions "
     "checked along the costates (optimal.conditions); the direct method when they fail "
     "(optimal.indirect_failure)";
@@ -141,14 +143,18 @@ CaseResult GeneralCaseSolver::optimize(const SearchBounds& bounds,
 }
 
 OptimalProgram GeneralCaseSolver::optimal_program() const {
+  return numerical_optimal_program(model_, spec_);
+}
+
+OptimalProgram numerical_optimal_program(const FlightModel& model, const CaseSpec& spec) {
   OptimalProgram o;
-  o.dry_mass_kg = model_.m_r;
-  const OptimalMethod method = spec_.models.optimal_method;
-  if (has_path_limits(spec_)) {
-    o.fallback_reason = kPathLimitsReason;
+  o.dry_mass_kg = model.m_r;
+  const OptimalMethod method = spec.models.optimal_method;
+  if (spec.max_acceleration_g) {
+    o.fallback_reason = kAccelerationLimitReason;
   } else if (method != OptimalMethod::kDirect) {
     try {
-      GeneralIndirectOptimum ind = optimize_general_indirect(model_, spec_);
+      GeneralIndirectOptimum ind = optimize_general_indirect(model, spec);
       if (ind.result.checks.satisfied) {
         o.indirect = std::move(ind);
       } else {
@@ -161,7 +167,7 @@ OptimalProgram GeneralCaseSolver::optimal_program() const {
     }
   }
   if (method != OptimalMethod::kIndirect || !o.indirect)
-    attach_direct(o, model_, spec_);
+    attach_direct(o, model, spec);
   if (o.indirect) {
     o.method = "indirect";
     o.trajectory = o.indirect->trajectory();

@@ -171,17 +171,14 @@ OptimalProgram PaperCaseSolver::optimal_program() const {
       attach_direct(o, flight_model(spec_), spec_);  // with the limit as a path constraint
     return o;
   }
-  const bool paths = has_path_limits(spec_);
-  if (method != OptimalMethod::kIndirect || paths)
-    attach_direct(o, flight_model(spec_), spec_);
-  if (paths)
-    o.fallback_reason = kPathLimitsReason;
-  if (method == OptimalMethod::kDirect || paths) {
-    o.method = "direct";
-    o.trajectory = o.direct->trajectory();
-    o.apogee_error_estimate_m = o.direct->apogee_error_estimate_m;
-    return o;
+  if (has_path_limits(spec_) || method == OptimalMethod::kDirect) {
+    // A limit beside the thrust bound or an acceleration limit: the numerical methods.
+    OptimalProgram numerical = numerical_optimal_program(flight_model(spec_), spec_);
+    numerical.dry_mass_kg = model_.m_r;
+    return numerical;
   }
+  if (method == OptimalMethod::kBoth)
+    attach_direct(o, flight_model(spec_), spec_);
   o.semi_analytic = solve_goddard(model_, spec_.max_thrust_N());
   o.method = "semi_analytic";
   o.trajectory = o.semi_analytic->trajectory;

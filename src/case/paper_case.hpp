@@ -55,6 +55,13 @@ class GeneralCaseSolver final : public CaseSolver {
 //! found, or the result). @throw PhysicsError as solve_direct.
 void attach_direct(OptimalProgram& o, const FlightModel& model, const CaseSpec& spec);
 
+//! The optimal program of a flight model by the numerical methods: the indirect one (the
+//! necessary conditions, its max-q arcs included) unless solver.optimal_method is "direct" or
+//! an acceleration limit is given; the direct method where the indirect solve fails or its
+//! conditions do not hold (fallback_reason says why), or as the check ("both").
+//! @throw LiftoffError, PhysicsError as solve_direct.
+OptimalProgram numerical_optimal_program(const FlightModel& model, const CaseSpec& spec);
+
 //! meta.solver.optimal for a method: `exact` (the indirect method's text), the direct method's,
 //! or both.
 std::string optimal_method_text(OptimalMethod method, const std::string& exact);

@@ -253,7 +253,9 @@ ordered_json conditions_json(const OptimalityChecks& c) {
           {"full_thrust_switching_min", c.min_boost_switching},
           {"coast_switching_max", c.max_coast_switching},
           {"hamiltonian_max", c.max_hamiltonian},
-          {"apogee_costate", c.apogee_costate}};
+          {"apogee_costate", c.apogee_costate},
+          {"dynamic_pressure_excess_max", c.max_dynamic_pressure_excess},
+          {"max_q_arc_residual_max", c.max_boundary_residual}};
 }
 
 ordered_json indirect_json(const GeneralIndirectOptimum& o) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <stdexcept>
 #include <tuple>
 #include <utility>
 
@@ -67,10 +68,14 @@ struct Context {
   const IndirectSettings& settings;
   double dh = 0, dv = 0, tau = 0;
   double u_max = kInf;  // mass-flow bound
+  double q_max = kInf;  // dynamic-pressure limit (Pa)
   mutable int evaluations = 0;
 
   Context(const DirectProblem& p, const IndirectSettings& s)
-      : problem(p), settings(s), u_max(p.max_mass_flow.value_or(kInf)) {
+      : problem(p),
+        settings(s),
+        u_max(p.max_mass_flow.value_or(kInf)),
+        q_max(p.max_dynamic_pressure_Pa.value_or(kInf)) {
     const double c = p.dynamics.exhaust_velocity(p.h_o), g = p.dynamics.gravity(p.h_o);
     dh = s.fd_length * c * c / g;
     dv = s.fd_speed * c;
@@ -90,6 +95,26 @@ struct Context {
     const SurfacePoint s = singular_surface(p, x[kVelocity], x[kMass]);
     return std::clamp(singular_mass_flow(p, s, x[kVelocity], x[kMass], tau), 0.0, u_max);
   }
+  bool limits_q() const { return std::isfinite(q_max); }
+  double dynamic_pressure(const AscentState& x) const {
+    return 0.5 * problem.dynamics.density(x[kAltitude]) * x[kVelocity] * x[kVelocity];
+  }
+  // The flow that holds q = q_max on the boundary arc (docs/limits.md §3, Eq. L1):
+  // dq/dt = 1/2 rho_h v^3 + rho v dv/dt = -(q - q_max) / tau, so
+  // dv/dt = -(rho_h v^2 / (2 rho)) - (q - q_max) / (tau rho v) and u c = D + m (g + dv/dt).
+  // Not clipped: the caller compares it with the bound.
+  // rho_h by central differences at a step of dh / 1000 (millimetres): the density's slope
+  // jumps at the layers of a standard atmosphere, and a wider difference there blends both
+  // sides over 2 dh, which lifted q by 2e-5 of the limit across 11 km (measured).
+  double boundary_flow(const LocalConditions& c, const AscentState& x) const {
+    const double h = x[kAltitude], v = x[kVelocity];
+    const auto& rho = problem.dynamics.density;
+    const double step = 1e-3 * dh;
+    const double r = rho(h), r_h = (rho(h + step) - rho(h - step)) / (2.0 * step);
+    const double q = 0.5 * r * v * v;
+    const double dv_dt = -r_h * v * v / (2.0 * r) - (q - q_max) / (tau * r * v);
+    return std::max(0.0, (c.drag_N + x[kMass] * (c.gravity_m_s2 + dv_dt)) / c.exhaust_velocity_m_s);
+  }
 };
 
 // The mass flow of a phase at a state.
@@ -100,6 +125,8 @@ double phase_flow(const Context& ctx, GoddardPhase phase, const DynamicsPartials
       return ctx.u_max;
     case GoddardPhase::kArc:
       return ctx.arc_flow(p, x);
+    case GoddardPhase::kMaxQ:
+      return std::min(ctx.boundary_flow({p.c, std::nan(""), p.D, p.g}, x), ctx.u_max);
     default:
       return 0.0;
   }
@@ -109,7 +136,9 @@ AscentState phase_rate(const Context& ctx, GoddardPhase phase, const AscentState
   if (phase != GoddardPhase::kArc) {
     ++ctx.evaluations;
     const LocalConditions c = local_conditions(ctx.problem.dynamics, x);
-    return ascent_rate(x, c, constant_mass_flow(phase_flow(ctx, phase, {}, x), c));
+    const double u = phase == GoddardPhase::kMaxQ ? std::min(ctx.boundary_flow(c, x), ctx.u_max)
+                                                  : phase_flow(ctx, phase, {}, x);
+    return ascent_rate(x, c, constant_mass_flow(u, c));
   }
   const DynamicsPartials p = ctx.partials(x);
   const double u = ctx.arc_flow(p, x);
@@ -437,38 +466,98 @@ void merge_phases(std::vector<IndirectPhase>& phases) {
 
 }  // namespace
 
+namespace {
+
+// The impulse at t = 0: onto the surface, or onto the limit speed v_l = sqrt(2 q_max /
+// rho(h_o)) where the surface lies beyond it (`on_limit`). True when the surface was reached.
+bool impulse_phase(const Context& ctx, IndirectResult& r, AscentState& x, bool& on_limit,
+                   std::vector<IndirectSample>* samples) {
+  const DirectProblem& problem = ctx.problem;
+  bool reaches_surface = true;
+  x = impulse(ctx, reaches_surface);
+  on_limit = ctx.limits_q() && ctx.dynamic_pressure(x) > ctx.q_max;
+  if (on_limit) {
+    const double v_l = std::sqrt(2.0 * ctx.q_max / problem.dynamics.density(problem.h_o));
+    const double c = problem.dynamics.exhaust_velocity(problem.h_o);
+    x = AscentState(problem.h_o, v_l, problem.m_o * std::exp(-v_l / c));
+  }
+  r.impulse_mass = problem.m_o - x[kMass];
+  r.phases.push_back(
+      {GoddardPhase::kImpulse, 0.0, 0.0, AscentState(problem.h_o, 0.0, problem.m_o), x});
+  if (samples) {
+    samples->push_back(
+        {GoddardPhase::kImpulse, 0.0, problem.h_o, 0.0, problem.m_o, 0.0, 0.0, r.impulse_mass});
+  }
+  return reaches_surface;
+}
+
+// The burn's start (docs/limits.md §3): the impulse (unbounded flow) or full flow, and under a
+// max-q limit the boundary arcs q = q_max it meets: full flow until the singular surface
+// (S = 0), burnout or the limit; the boundary arc until the surface, burnout or where holding
+// q needs more than the bound (full flow again, q then falls below the limit). True when the
+// singular arc follows, false at burnout.
+bool boost(const Context& ctx, IndirectResult& r, AscentState& x, double& t, double dt0,
+           std::vector<IndirectSample>* samples) {
+  const double m_r = ctx.problem.m_r;
+  GoddardPhase phase = GoddardPhase::kBoost;
+  if (!ctx.problem.max_mass_flow) {
+    bool on_limit = false;
+    const bool reaches_surface = impulse_phase(ctx, r, x, on_limit, samples);
+    if (!on_limit)
+      return reaches_surface;
+    phase = GoddardPhase::kMaxQ;
+  }
+  const Event on_surface = [&ctx](const AscentState& y, double) { return ctx.surface(y).S; };
+  const Event burnt_out = [m_r](const AscentState& y, double) { return y[kMass] - m_r; };
+  const Event below_limit = [&ctx](const AscentState& y, double) {
+    return ctx.q_max - ctx.dynamic_pressure(y);
+  };
+  const Event within_bound = [&ctx](const AscentState& y, double) {
+    return ctx.u_max - ctx.boundary_flow(local_conditions(ctx.problem.dynamics, y), y);
+  };
+  for (int switches = 0;; ++switches) {
+    std::vector<Event> events = {on_surface, burnt_out};
+    if (phase == GoddardPhase::kBoost && ctx.limits_q())
+      events.push_back(below_limit);
+    if (phase == GoddardPhase::kMaxQ && std::isfinite(ctx.u_max))
+      events.push_back(within_bound);
+    const PhaseEnd e = run_phase(ctx, phase, x, t, dt0, events, samples);
+    r.phases.push_back({phase, t, e.t, x, e.x});
+    x = e.x;
+    t = e.t;
+    if (e.event < 2)
+      return e.event == 0;
+    if (switches > 16) {
+      throw PhysicsError(fmt::format(
+          "the optimal program switches between full thrust and the max-q limit more than 16 "
+          "times before t = {} s",
+          t));
+    }
+    phase = phase == GoddardPhase::kBoost ? GoddardPhase::kMaxQ : GoddardPhase::kBoost;
+  }
+}
+
+}  // namespace
+
 IndirectResult solve_indirect(const DirectProblem& problem, const IndirectSettings& settings,
                               std::vector<IndirectSample>* samples) {
   check_problem(problem);
+  if (problem.max_acceleration_m_s2) {
+    throw std::invalid_argument(
+        "solve_indirect: an acceleration limit's structure is not built (docs/limits.md §3)");
+  }
+  if (problem.max_dynamic_pressure_Pa && !problem.dynamics.density) {
+    throw std::invalid_argument("solve_indirect: a max-q limit needs dynamics.density");
+  }
   const Context ctx(problem, settings);
   const double m_r = problem.m_r;
   const double dt0 = 1e-6 * ctx.tau / settings.relaxation;
-  const Event burnt_out = [m_r](const AscentState& x, double) { return x[kMass] - m_r; };
-  const Event on_surface = [&ctx](const AscentState& x, double) { return ctx.surface(x).S; };
   const Event apogee = [](const AscentState& x, double) { return x[kVelocity]; };
 
   IndirectResult r;
   AscentState x(problem.h_o, 0.0, problem.m_o);
   double t = 0.0;
-  bool arc_next = true;
-  if (!problem.max_mass_flow) {
-    x = impulse(ctx, arc_next);
-    r.impulse_mass = problem.m_o - x[kMass];
-    r.phases.push_back(
-        {GoddardPhase::kImpulse, 0.0, 0.0, AscentState(problem.h_o, 0.0, problem.m_o), x});
-    if (samples) {
-      samples->push_back(
-          {GoddardPhase::kImpulse, 0.0, problem.h_o, 0.0, problem.m_o, 0.0, 0.0, r.impulse_mass});
-    }
-  } else {
-    const PhaseEnd boost =
-        run_phase(ctx, GoddardPhase::kBoost, x, 0.0, dt0, {on_surface, burnt_out}, samples);
-    r.phases.push_back({GoddardPhase::kBoost, 0.0, boost.t, x, boost.x});
-    x = boost.x;
-    t = boost.t;
-    arc_next = boost.event == 0;
-  }
-  if (arc_next) {
+  if (boost(ctx, r, x, t, dt0, samples)) {
     burn_along_surface(ctx, r, x, t, samples);
     merge_phases(r.phases);
   }
@@ -540,6 +629,12 @@ std::string first_failure(const OptimalityChecks& c, bool has_arc, double tol) {
     return fmt::format("switching function {:.3g} > 0 on the coast", c.max_coast_switching);
   if (c.max_hamiltonian > tol)
     return fmt::format("Hamiltonian {:.3g}, not 0", c.max_hamiltonian);
+  if (c.max_dynamic_pressure_excess > tol)
+    return fmt::format("dynamic pressure {:.3g} above the limit (relative)",
+                       c.max_dynamic_pressure_excess);
+  if (c.max_boundary_residual > tol)
+    return fmt::format("dynamic pressure off the limit by {:.3g} on the max-q arc",
+                       c.max_boundary_residual);
   if (c.apogee_costate > tol)
     return fmt::format("costate lambda_v {:.3g} at the apogee, not 0", c.apogee_costate);
   return {};
@@ -563,13 +658,35 @@ void check_without_arc(const Context& ctx, const IndirectResult& result, Optimal
   at_burnout = integrate_costates(
       ctx, GoddardPhase::kCoast, y, coast.t_end, coast.t_start,
       [&](const Augmented& z) { observe_phase(ctx, GoddardPhase::kCoast, z, true, scale, c); });
-  for (auto ph = result.phases.rbegin() + 1; ph != result.phases.rend(); ++ph) {
+  // Back through the full-thrust phases before burnout (a boundary arc ends the checks: the
+  // state constraint's multiplier changes the costates there).
+  for (auto ph = result.phases.rbegin() + 1;
+       ph != result.phases.rend() && ph->kind != GoddardPhase::kMaxQ; ++ph) {
     if (ph->kind == GoddardPhase::kBoost) {
       at_burnout.head<3>() = ph->x_end;
       integrate_costates(
           ctx, ph->kind, at_burnout, ph->t_end, ph->t_start,
           [&](const Augmented& z) { observe_phase(ctx, ph->kind, z, false, scale, c); });
     }
+  }
+}
+
+// The dynamic-pressure limit along the whole flight, each phase re-flown from its start: the
+// largest excess (q - q_max) / q_max and, on boundary arcs, the largest |q - q_max| / q_max.
+void check_max_q(const Context& ctx, const IndirectResult& result, OptimalityChecks& c) {
+  for (const IndirectPhase& ph : result.phases) {
+    if (ph.kind == GoddardPhase::kImpulse)
+      continue;
+    auto observe = [&](const Augmented& y) {
+      const double excess = ctx.dynamic_pressure(y.head<3>()) / ctx.q_max - 1.0;
+      c.max_dynamic_pressure_excess = std::max(c.max_dynamic_pressure_excess, excess);
+      if (ph.kind == GoddardPhase::kMaxQ)
+        c.max_boundary_residual = std::max(c.max_boundary_residual, std::abs(excess));
+    };
+    Augmented y;
+    y << ph.x_start, 1.0, 0.0, 0.0;
+    observe(y);
+    integrate_costates(ctx, ph.kind, y, ph.t_start, ph.t_end, observe);
   }
 }
 
@@ -583,6 +700,8 @@ OptimalityChecks check_optimality(const DirectProblem& problem, const IndirectRe
   const auto first_arc =
       std::find_if(result.phases.begin(), result.phases.end(),
                    [](const IndirectPhase& p) { return p.kind == GoddardPhase::kArc; });
+  if (ctx.limits_q())
+    check_max_q(ctx, result, c);
   if (first_arc == result.phases.end()) {
     check_without_arc(ctx, result, c);
     c.failure = first_failure(c, result.has_arc, settings.condition_tolerance);
@@ -591,9 +710,10 @@ OptimalityChecks check_optimality(const DirectProblem& problem, const IndirectRe
   }
   const Augmented at_arc = with_arc_costates(ctx, first_arc->x_start);
   const Scales scale = scales_at(ctx, at_arc);
-  // Backwards through the boost before the arc (bounded thrust).
-  for (auto ph = std::make_reverse_iterator(first_arc); ph != result.phases.rend(); ++ph) {
-    if (ph->kind == GoddardPhase::kBoost && ph->t_end > ph->t_start) {
+  // Backwards through the boost just before the arc (bounded thrust; not past a boundary arc).
+  for (auto ph = std::make_reverse_iterator(first_arc);
+       ph != result.phases.rend() && ph->kind == GoddardPhase::kBoost; ++ph) {
+    if (ph->t_end > ph->t_start) {
       integrate_costates(ctx, ph->kind, at_arc, ph->t_end, ph->t_start, [&](const Augmented& y) {
         observe_phase(ctx, ph->kind, y, false, scale, c);
       });

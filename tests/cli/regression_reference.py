@@ -470,5 +470,39 @@ check("bound 2: optimal.apogee_m (indirect) vs the constant flow at the bound (a
       b2["optimal"]["apogee_m"], b2["constant_mdot"]["apogee_m"],
       3 * (err(b2["optimal"]) + err(b2["constant_mdot"])))
 
+print("== max_q_us1976: U.S. 1976, r = 4, q_max = 50 kPa (indirect: impulse, max-q arc, arc, coast)")
+mq = pinned("max_q_us1976")[0]
+Q_MAX = 50000.0
+for s in ("constant_q", "constant_mdot"):
+    # Both unconstrained optima pass 50 kPa (us1976/: 230 and 89 kPa), so each flies the burn
+    # nearest to it whose peak is on the limit (a root: to its tolerance, within the 1e-5 slack).
+    check(f"max_q_us1976 {s}: the limit binds",
+          float(mq[s]["limits"]["active"] == "vehicle.max_dynamic_pressure_Pa"), 1.0, 0)
+    check_range(f"max_q_us1976 {s}: peak q / q_max", mq[s]["loads"]["max_dynamic_pressure_Pa"] / Q_MAX,
+                1 - 1e-6, 1 + 1e-5)
+    check_range(f"max_q_us1976 {s}: the limit costs apogee", mq[s]["apogee_m"], 0.0, us[0][s]["apogee_m"])
+o = mq["optimal"]
+check("max_q_us1976 optimal.structure is impulse, max-q arc, singular arc, coast",
+      float(o["structure"] == "impulse_max_q_arc_coast"), 1.0, 0)
+check_range("max_q_us1976 optimal: peak q / q_max (the boundary arc holds it, 1e-6)",
+            o["loads"]["max_dynamic_pressure_Pa"] / Q_MAX, 1 - 1e-6, 1 + 1e-6)
+# The impulse ends on the limit at sea level: v_l = sqrt(2 q_max / rho_0) with the standard's
+# rho_0 = P_0 / (R T_0), R = R* / M_0 = 8314.32 / 28.9644 J/(kg K), and burns m_o (1 - exp(-v_l / c))
+# (the rocket equation). Tolerance 1e-9: the model's constants are the standard's.
+rho_0 = 101325.0 / (8314.32 / 28.9644 * 288.15)
+v_l = math.sqrt(2 * Q_MAX / rho_0)
+check("max_q_us1976 optimal: the impulse's end speed, sqrt(2 q_max / rho_0)",
+      o["boost_end_velocity_m_s"], v_l, 1e-9 * v_l)
+m_imp = mq["derived"]["launch_mass_kg"] * (1 - math.exp(-v_l / mq["derived"]["jet_velocity_m_s"]))
+check("max_q_us1976 optimal: the impulse's propellant, m_o (1 - exp(-v_l / c))",
+      o["impulse_propellant_kg"], m_imp, 1e-9 * m_imp)
+program_propellant("max_q_us1976", mq)
+# Every limited strategy flies a feasible program of the limited problem, and the limit can only
+# lower the optimum: constant q, constant flow <= the limited optimum <= the unlimited one.
+optimum_beats("max_q_us1976", "case 0", mq)
+slack = 3 * (err(o) + err(us[0]["optimal"]))
+check_range("max_q_us1976: unlimited optimal - limited optimal (>= -3 x errors)",
+            us[0]["optimal"]["apogee_m"] - o["apogee_m"], -slack, math.inf)
+
 print(f"{passes} passed, {failures} failed")
 sys.exit(1 if failures else 0)

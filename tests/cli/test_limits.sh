@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Flight limits from the command line (README "Flight limits"): a sweep over a limit, the
-# infeasible CSV row, the loads in every strategy, the paper's max-q structure in simulate.
+# infeasible CSV row, the loads in every strategy, the max-q structure in simulate (the paper's
+# model and U.S. 1976 air).
 #   bash test_limits.sh /path/to/apogee /path/to/source_root
 set -u
 APOGEE=$(realpath "${1:?usage: test_limits.sh APOGEE SOURCE_ROOT}")
@@ -20,6 +21,10 @@ fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 # The paper's max-q structure in simulate.
 "$APOGEE" simulate --set vehicle.mass_ratio=6 --set vehicle.max_dynamic_pressure_Pa=80000 \
   --strategy optimal --format json -o "$WORK/maxq.json" || fail "simulate the max-q optimum"
+# The same structure in U.S. 1976 air, from the necessary conditions.
+"$APOGEE" simulate "$ROOT/configs/us1976.json" --set vehicle.mass_ratio=4 \
+  --set vehicle.max_dynamic_pressure_Pa=50000 --strategy optimal --format json \
+  -o "$WORK/maxq_us1976.json" || fail "simulate the max-q optimum in U.S. 1976 air"
 "$APOGEE" optimize --set vehicle.mass_ratio=1.5:2:0.5 -o "$WORK/free.json" || fail "no limits"
 python3 - "$WORK" <<'PY' || fail "the limits' outputs"
 import csv, json, sys
@@ -46,6 +51,13 @@ phases = sim["series"]["phase"]
 assert phases[0] == "impulse" and "max_q" in phases and "arc" in phases and phases[-1] == "coast"
 qs = sim["series"]["dynamic_pressure_Pa"]
 assert max(qs) <= 80000 * (1 + 1e-9), max(qs)
+sim = json.load(open(f"{w}/maxq_us1976.json"))["cases"][0]
+assert sim["optimal"]["method"] == "indirect", sim["optimal"]
+assert sim["optimal"]["structure"] == "impulse_max_q_arc_coast", sim["optimal"]["structure"]
+s = sim["series"]
+on_limit = [q for q, p in zip(s["dynamic_pressure_Pa"], s["phase"]) if p == "max_q"]
+assert len(on_limit) > 10 and all(abs(q / 50000 - 1) < 1e-6 for q in on_limit), on_limit[:5]
+assert max(s["dynamic_pressure_Pa"]) <= 50000 * (1 + 1e-6)
 for c in json.load(open(f"{w}/free.json"))["cases"]:
     for s in ("constant_q", "constant_mdot", "optimal"):
         loads = c[s]["loads"]

@@ -110,8 +110,8 @@ struct OptimalProgram {
   std::optional<std::string> fallback_reason;
   double dry_mass_kg = 0;  //!< m_r, for the arc's propellant
   FlightLoads loads;       //!< of its flight (an impulse: unbounded thrust)
-  //! The spec's limits it breaks (max-q and acceleration limits are the direct method's path
-  //! constraints: it should break none; a bound thrust none).
+  //! The spec's limits it breaks (the structures hold max-q on their boundary arcs, the direct
+  //! method carries max-q and acceleration limits as path constraints: none should be broken).
   std::vector<std::string> broken_limits;
 };
 

@@ -5,7 +5,9 @@
 // singular surface S(h, v, m) = 0, the singular arc along it with the feedback mass flow that
 // keeps dS/dt = 0, then the coast. Where the arc's flow would exceed a bound before burnout,
 // the arc ends earlier, where the switching function returns to 0 at burnout, and full flow
-// follows to burnout.
+// follows to burnout. Under a max-q limit (problem.max_dynamic_pressure_Pa) the boost ends on
+// the limit where it would pass it, and the boundary arc q = q_max (docs/limits.md §3, Eq. L1)
+// runs until it meets the surface, burnout, or (bounded) where it needs more than the bound.
 // Every phase is integrated by Boost.Odeint's controlled Dormand-Prince 5(4) with dense output;
 // the switches (S = 0, m = m_r, v = 0) are located on the interpolant by TOMS 748.
 //
@@ -58,7 +60,7 @@ struct IndirectSettings {
 };
 
 //! One phase of the program: kImpulse (at t = 0), kBoost (full mass flow: at launch, or where
-//! the arc's flow would exceed the bound), kArc, kCoast.
+//! the arc's flow would exceed the bound), kMaxQ (on the dynamic-pressure limit), kArc, kCoast.
 struct IndirectPhase {
   GoddardPhase kind = GoddardPhase::kArc;
   double t_start = 0, t_end = 0;
@@ -79,6 +81,9 @@ struct OptimalityChecks {
   //! Largest |H| relative to lambda_h v (0 required), and lambda_v at the apogee relative to
   //! its value at burnout (0 required).
   double max_hamiltonian = 0, apogee_costate = 0;
+  //! Under a max-q limit: the largest (q - q_max) / q_max over the flight (<= 0 required) and
+  //! the largest |q - q_max| / q_max on the boundary arcs (0 required); 0 without the limit.
+  double max_dynamic_pressure_excess = 0, max_boundary_residual = 0;
   bool satisfied = false;
   std::string failure;  //!< the first condition that fails, in words (empty when satisfied)
 };
@@ -109,7 +114,9 @@ struct IndirectResult {
 
 //! Solves the Goddard problem from the necessary conditions; with `samples` every accepted step
 //! is appended. @throw PhysicsError if the problem is invalid, the bound does not lift the rocket
-//! off, or an integration fails (leaves the models, exceeds max_steps, falls back).
+//! off, or an integration fails (leaves the models, exceeds max_steps, falls back);
+//! std::invalid_argument for an acceleration limit (its arcs are not built) or a max-q limit
+//! without dynamics.density.
 IndirectResult solve_indirect(const DirectProblem& problem, const IndirectSettings& settings = {},
                               std::vector<IndirectSample>* samples = nullptr);
 
