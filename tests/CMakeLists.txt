@@ -17,7 +17,9 @@ set(APOGEE_SLOW_TESTS
     FlightLimits.OptimalProgramUnderMaxQAgainstTheConstrainedStructure
     FlightLimits.OptimalProgramWithinAnAccelerationLimitInStandardAir
     FlightLimits.IndirectMaxQInStandardAirAgainstTheDirectMethod
-    FlightLimits.IndirectMaxQUnderAThrustBoundInStandardAir)
+    FlightLimits.IndirectMaxQUnderAThrustBoundInStandardAir
+    FlightLimits.IndirectAccelerationLimitInStandardAir
+    FlightLimits.IndirectAccelerationAndMaxQLimitsInStandardAir)
 list(JOIN APOGEE_SLOW_TESTS ":" APOGEE_SLOW_FILTER)
 
 # Every tests/test_*.cpp is a unit-test source of one executable.

@@ -3,12 +3,14 @@
 // U.S. 1976 air, the motor's time scale under a limit, infeasible limits and impulse flags.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <string>
 
 #include <fmt/format.h>
+#include <boost/math/tools/minima.hpp>
 
 #include "apogee/case/case_solver.hpp"
 #include "apogee/core/roots.hpp"
@@ -260,20 +262,30 @@ namespace apogee {
 namespace {
 
 TEST(FlightLimits, OptimalProgramWithinAnAccelerationLimitInStandardAir) {
-  // configs/us1976.json at r = 4 within 10 g: the direct method with the path constraint keeps
-  // within the limit (to 1e-5), flies below the unconstrained optimum (208374 m, an impulse)
-  // and above the best constant flow and constant q within the same limit (feasible programs
-  // of the same problem).
-  const Spec s = Spec::from_file(std::string(APOGEE_SOURCE_DIR) + "/configs/us1976.json",
-                                 {"vehicle.mass_ratio=4", "vehicle.max_acceleration_g=10"});
+  // configs/us1976.json at r = 4 within 10 g, both methods: the indirect program reaches the
+  // limit and keeps within it; the direct method (solver.optimal_method both: its check) with
+  // the path constraint keeps within it (to 1e-5) too. Both fly below the unconstrained optimum
+  // (208374 m, an impulse) and above the best constant flow and constant q within the same
+  // limit (feasible programs of the same problem), and the direct one below the indirect one.
+  const Spec s = Spec::from_file(
+      std::string(APOGEE_SOURCE_DIR) + "/configs/us1976.json",
+      {"vehicle.mass_ratio=4", "vehicle.max_acceleration_g=10", "solver.optimal_method=both"});
   const CaseResult r = solve_case(s.at(0).spec);
   const OptimalProgram& o = *r.optimal;
-  EXPECT_EQ(o.method, "direct");
-  EXPECT_EQ(o.fallback_reason.value_or(""), kAccelerationLimitReason);
+  ASSERT_EQ(o.method, "indirect") << o.fallback_reason.value_or("");
+  ASSERT_TRUE(o.direct);
   EXPECT_TRUE(o.broken_limits.empty());
+  const FlightLimits limits = flight_limits(s.at(0).spec);
+  EXPECT_LE(*std::max_element(o.direct->result.flight.segment_max_a_m_s2.begin(),
+                              o.direct->result.flight.segment_max_a_m_s2.end()),
+            *limits.acceleration_m_s2 * (1 + 1e-5));
+  const double direct = o.direct->trajectory().apogee_m;
+  EXPECT_LT(direct, o.trajectory.apogee_m);
   EXPECT_LT(o.trajectory.apogee_m, 208374.5);
-  EXPECT_GT(o.trajectory.apogee_m, r.constant_mdot->trajectory.apogee_m);
-  EXPECT_GT(o.trajectory.apogee_m, r.constant_q->trajectory.apogee_m);
+  for (double apogee : {o.trajectory.apogee_m, direct}) {
+    EXPECT_GT(apogee, r.constant_mdot->trajectory.apogee_m);
+    EXPECT_GT(apogee, r.constant_q->trajectory.apogee_m);
+  }
 }
 
 }  // namespace
@@ -333,13 +345,14 @@ std::vector<DirectSegment> segments_of(const DirectProblem& problem, const Indir
 }
 
 // configs/us1976.json with `sets`: the pipeline's optimal program is the indirect `structure`
-// with its conditions met, q on the limit along the boundary arcs and never above it. The
-// direct method with the same path constraint flies feasible programs of the same problem:
-// below the structure (to its integration error) and closer as N grows. SLSQP runs from the
-// structure itself on N segments (infeasible: constant flow cannot hold q on the boundary arc),
-// so a better program near it would be found: none is. The last gap must be below `last_gap`.
-void check_max_q_structure(const std::vector<std::string>& sets, const std::string& structure,
-                           const std::vector<int>& segments, double last_gap) {
+// with its conditions met, each limit given reached (the boundary arcs hold it) and never
+// passed. The direct method with the same path constraints flies feasible programs of the same
+// problem: below the structure (to its integration error) and closer as N grows. SLSQP runs
+// from the structure itself on N segments (infeasible: constant flow cannot hold q or the
+// acceleration on a boundary arc), so a better program near it would be found: none is. The
+// last gap must be below `last_gap`.
+void check_structure(const std::vector<std::string>& sets, const std::string& structure,
+                     const std::vector<int>& segments, double last_gap) {
   const Spec s = Spec::from_file(std::string(APOGEE_SOURCE_DIR) + "/configs/us1976.json", sets);
   const CaseSpec& c = s.at(0).spec;
   const CaseResult r = solve_case(c, {}, {false, false, true, false});
@@ -347,12 +360,16 @@ void check_max_q_structure(const std::vector<std::string>& sets, const std::stri
   ASSERT_EQ(o.method, "indirect") << o.fallback_reason.value_or("");
   const IndirectResult& ind = o.indirect->result;
   EXPECT_EQ(ind.structure, structure);
-  EXPECT_TRUE(ind.checks.satisfied);
-  EXPECT_LT(ind.checks.max_boundary_residual, 1e-6);
-  EXPECT_LE(ind.checks.max_dynamic_pressure_excess, 1e-6);
+  EXPECT_TRUE(ind.checks.satisfied) << ind.checks.failure;
   EXPECT_TRUE(o.broken_limits.empty());
-  const double q_max = *c.max_dynamic_pressure_Pa;
-  EXPECT_NEAR(o.loads.dynamic_pressure_Pa.value, q_max, 1e-6 * q_max);
+  if (const auto q_max = c.max_dynamic_pressure_Pa) {
+    EXPECT_LT(ind.checks.max_boundary_residual, 1e-6);
+    EXPECT_LE(ind.checks.max_dynamic_pressure_excess, 1e-6);
+    EXPECT_NEAR(o.loads.dynamic_pressure_Pa.value, *q_max, 1e-6 * *q_max);
+  }
+  if (const auto a_g = c.max_acceleration_g) {  // the thrust m a_max + D holds it exactly
+    EXPECT_NEAR(o.loads.acceleration_m_s2.value / units::kStandardGravity, *a_g, 1e-9 * *a_g);
+  }
   const double apogee = o.trajectory.apogee_m;
   EXPECT_LT(std::abs(o.apogee_error_estimate_m.value()), 1e-7 * apogee);
   const DirectProblem problem = general_direct_problem(flight_model(c), c);
@@ -375,8 +392,8 @@ TEST(FlightLimits, IndirectMaxQInStandardAirAgainstTheDirectMethod) {
   // singular arc, coast. Measured gaps: 8.75 m (N = 12), 1.98 m (24), 0.44 m (48). From the
   // default warm start (the launch model's unconstrained program) SLSQP stalls on local optima
   // instead: 16 m, 63 m and 26 m below.
-  check_max_q_structure({"vehicle.mass_ratio=4", "vehicle.max_dynamic_pressure_Pa=50000"},
-                        "impulse_max_q_arc_coast", {12, 24, 48}, 1.0);
+  check_structure({"vehicle.mass_ratio=4", "vehicle.max_dynamic_pressure_Pa=50000"},
+                  "impulse_max_q_arc_coast", {12, 24, 48}, 1.0);
 }
 
 TEST(FlightLimits, IndirectMaxQUnderAThrustBoundInStandardAir) {
@@ -385,9 +402,65 @@ TEST(FlightLimits, IndirectMaxQUnderAThrustBoundInStandardAir) {
   // falls below the limit as the air thins); the conditions of the last full-thrust phase and
   // the coast are checked from the apogee backwards. Measured gaps: 55.1 m (N = 12), 14.9 m
   // (24), 4.28 m (48), second order in 1 / N.
-  check_max_q_structure({"vehicle.mass_ratio=6", "vehicle.max_dynamic_pressure_Pa=50000",
-                         "engine.max_thrust_to_weight=3"},
-                        "full_thrust_max_q_full_thrust_coast", {12, 24, 48}, 5.0);
+  check_structure({"vehicle.mass_ratio=6", "vehicle.max_dynamic_pressure_Pa=50000",
+                   "engine.max_thrust_to_weight=3"},
+                  "full_thrust_max_q_full_thrust_coast", {12, 24, 48}, 5.0);
+}
+
+TEST(FlightLimits, IndirectAccelerationLimitInStandardAir) {
+  // r = 4 within 10 g: thrust m a_max + D (the mixed constraint's boundary, whose multiplier,
+  // the switching function, enters the costates: docs/limits.md Eq. L2) until the singular
+  // surface, the singular arc until its thrust would pass the limit, the limit again to burnout,
+  // the coast. Constant flow holds the acceleration limit at one point of a segment only (a
+  // falling mass raises (T - D) / m along it), so the direct method loses to first order in
+  // 1 / N on the limited phases. Measured gaps: 110.6 m (N = 12), 42.4 m (24), 28.1 m (48; not
+  // run here: 50 s). The sharper check of this structure is the next test's.
+  check_structure({"vehicle.mass_ratio=4", "vehicle.max_acceleration_g=10"},
+                  "max_acceleration_arc_max_acceleration_coast", {12, 24}, 60.0);
+}
+
+TEST(FlightLimits, IndirectAccelerationLimitsArcExitIsTheBestExit) {
+  // The arc's exit onto the acceleration limit comes from the costates (the switching function
+  // 0 at burnout, integrated with Eq. L2's multiplier term). Independently: the apogee of the
+  // same structure flown with the exit forced at t_e (settings.arc_exit_time), maximised over
+  // t_e by Brent's method (Boost.Math; no costates). Both at rtol 1e-12 (at 1e-10 the forced
+  // flights scatter by 5 mm, which hides the flat optimum). Measured: the exits 0.13 ms apart
+  // (without the multiplier term the costates put the exit 0.09 s early, 2.4 cm of apogee lost: the
+  // test fails). The apogee near the optimum is h* - 1/2 k (t_e - t*)^2 with k ~ 5.6 m/s^2 (from
+  // exits 0.1 s off), so 5 ms costs 7e-5 m, 3e-10 of the apogee: below what the flights resolve;
+  // tolerances 5 ms and 1e-9.
+  const Spec s = Spec::from_file(std::string(APOGEE_SOURCE_DIR) + "/configs/us1976.json",
+                                 {"vehicle.mass_ratio=4", "vehicle.max_acceleration_g=10"});
+  const CaseSpec& c = s.at(0).spec;
+  const DirectProblem problem = general_direct_problem(flight_model(c), c);
+  IndirectSettings tight;
+  tight.rtol = 1e-12;
+  tight.atol = 1e-10;
+  const IndirectResult r = solve_indirect(problem, tight);
+  ASSERT_EQ(r.structure, "max_acceleration_arc_max_acceleration_coast");
+  ASSERT_TRUE(r.arc_exit_time);
+  const double t_e = *r.arc_exit_time;
+  auto apogee_at = [&](double te) {
+    IndirectSettings forced = tight;
+    forced.arc_exit_time = te;
+    forced.check = false;
+    return solve_indirect(problem, forced).flight.apogee_m;
+  };
+  const auto [best_te, minus_best] = boost::math::tools::brent_find_minima(
+      [&](double te) { return -apogee_at(te); }, t_e - 0.5, t_e + 0.5, 30);
+  std::printf("arc exit from the costates %.6f s, by Brent %.6f s; apogees %.6f, %.6f m\n", t_e,
+              best_te, r.flight.apogee_m, -minus_best);
+  EXPECT_NEAR(best_te, t_e, 5e-3);
+  EXPECT_NEAR(r.flight.apogee_m, -minus_best, 1e-9 * r.flight.apogee_m);
+}
+
+TEST(FlightLimits, IndirectAccelerationAndMaxQLimitsInStandardAir) {
+  // r = 4 within 10 g and 50 kPa: the acceleration limit onto max-q, the max-q arc, the
+  // singular arc, the acceleration limit to burnout, the coast. Measured gaps: 319.8 m (N = 12),
+  // 131.3 m (24); first order in 1 / N as above.
+  check_structure({"vehicle.mass_ratio=4", "vehicle.max_acceleration_g=10",
+                   "vehicle.max_dynamic_pressure_Pa=50000"},
+                  "max_acceleration_max_q_arc_max_acceleration_coast", {12, 24}, 200.0);
 }
 
 }  // namespace

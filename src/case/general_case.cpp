@@ -78,8 +78,9 @@ constexpr const char* kIndirectMethodText =
     "surface S(h, v, m) = 0, the singular arc with the mass flow that holds dS/dt = 0, full "
     "thrust from where the bound cuts the arc short (the exit at which the switching function "
     "returns to 0 at burnout) to burnout, then the coast; under vehicle.max_dynamic_pressure_Pa "
-    "the boundary arc that holds q on the limit where the boost would pass it (docs/limits.md "
-    "section 3); Boost.Odeint runge_kutta_dopri5 at "
+    "the boundary arc that holds q on the limit where the boost would pass it, under "
+    "vehicle.max_acceleration_g full thrust capped at m a_max + D (docs/limits.md section 3); "
+    "Boost.Odeint runge_kutta_dopri5 at "
     "solver.rtol and solver.atol_m, switches by TOMS 748 on the dense output; the conditions "
     "checked along the costates (optimal.conditions); the direct method when they fail "
     "(optimal.indirect_failure)";
@@ -150,9 +151,7 @@ OptimalProgram numerical_optimal_program(const FlightModel& model, const CaseSpe
   OptimalProgram o;
   o.dry_mass_kg = model.m_r;
   const OptimalMethod method = spec.models.optimal_method;
-  if (spec.max_acceleration_g) {
-    o.fallback_reason = kAccelerationLimitReason;
-  } else if (method != OptimalMethod::kDirect) {
+  if (method != OptimalMethod::kDirect) {
     try {
       GeneralIndirectOptimum ind = optimize_general_indirect(model, spec);
       if (ind.result.checks.satisfied) {

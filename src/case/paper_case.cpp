@@ -172,7 +172,8 @@ OptimalProgram PaperCaseSolver::optimal_program() const {
     return o;
   }
   if (has_path_limits(spec_) || method == OptimalMethod::kDirect) {
-    // A limit beside the thrust bound or an acceleration limit: the numerical methods.
+    // An acceleration limit, or max-q beside a thrust bound: the numerical methods (the
+    // indirect one with the limits' arcs, docs/limits.md §3) on the flight model.
     OptimalProgram numerical = numerical_optimal_program(flight_model(spec_), spec_);
     numerical.dry_mass_kg = model_.m_r;
     return numerical;

@@ -56,8 +56,8 @@ class GeneralCaseSolver final : public CaseSolver {
 void attach_direct(OptimalProgram& o, const FlightModel& model, const CaseSpec& spec);
 
 //! The optimal program of a flight model by the numerical methods: the indirect one (the
-//! necessary conditions, its max-q arcs included) unless solver.optimal_method is "direct" or
-//! an acceleration limit is given; the direct method where the indirect solve fails or its
+//! necessary conditions, the arcs of the max-q and acceleration limits included) unless
+//! solver.optimal_method is "direct"; the direct method where the indirect solve fails or its
 //! conditions do not hold (fallback_reason says why), or as the check ("both").
 //! @throw LiftoffError, PhysicsError as solve_direct.
 OptimalProgram numerical_optimal_program(const FlightModel& model, const CaseSpec& spec);

@@ -123,6 +123,8 @@ const char* to_string(GoddardPhase p) {
       return "burn";
     case GoddardPhase::kMaxQ:
       return "max_q";
+    case GoddardPhase::kMaxAcceleration:
+      return "max_acceleration";
   }
   return "?";
 }

@@ -69,13 +69,15 @@ struct Context {
   double dh = 0, dv = 0, tau = 0;
   double u_max = kInf;  // mass-flow bound
   double q_max = kInf;  // dynamic-pressure limit (Pa)
+  double a_max = kInf;  // sensed-acceleration limit (m/s^2)
   mutable int evaluations = 0;
 
   Context(const DirectProblem& p, const IndirectSettings& s)
       : problem(p),
         settings(s),
         u_max(p.max_mass_flow.value_or(kInf)),
-        q_max(p.max_dynamic_pressure_Pa.value_or(kInf)) {
+        q_max(p.max_dynamic_pressure_Pa.value_or(kInf)),
+        a_max(p.max_acceleration_m_s2.value_or(kInf)) {
     const double c = p.dynamics.exhaust_velocity(p.h_o), g = p.dynamics.gravity(p.h_o);
     dh = s.fd_length * c * c / g;
     dv = s.fd_speed * c;
@@ -90,10 +92,31 @@ struct Context {
   SurfacePoint surface(const AscentState& x) const {
     return singular_surface(partials(x), x[kVelocity], x[kMass]);
   }
-  // The arc's feedback flow, clipped to [0, u_max].
+  // The flow at the acceleration limit, (m a_max + D) / c (sensed acceleration (T - D) / m =
+  // a_max), and the largest flow the bound and the limit allow (docs/limits.md §3).
+  double acceleration_flow(double D, double c, double m) const { return (m * a_max + D) / c; }
+  double full_flow(double D, double c, double m) const {
+    return std::min(u_max, acceleration_flow(D, c, m));
+  }
+  double full_flow(const AscentState& x) const {
+    const LocalConditions c = local_conditions(problem.dynamics, x);
+    return full_flow(c.drag_N, c.exhaust_velocity_m_s, x[kMass]);
+  }
+  bool bounded() const { return std::isfinite(u_max) || std::isfinite(a_max); }
+  // The bounded phase at x: kMaxAcceleration where the acceleration limit is the tighter one.
+  GoddardPhase full_phase(const AscentState& x) const {
+    if (!std::isfinite(a_max))
+      return GoddardPhase::kBoost;
+    const LocalConditions c = local_conditions(problem.dynamics, x);
+    return acceleration_flow(c.drag_N, c.exhaust_velocity_m_s, x[kMass]) < u_max
+               ? GoddardPhase::kMaxAcceleration
+               : GoddardPhase::kBoost;
+  }
+  // The arc's feedback flow, clipped to [0, the full flow].
   double arc_flow(const DynamicsPartials& p, const AscentState& x) const {
     const SurfacePoint s = singular_surface(p, x[kVelocity], x[kMass]);
-    return std::clamp(singular_mass_flow(p, s, x[kVelocity], x[kMass], tau), 0.0, u_max);
+    return std::clamp(singular_mass_flow(p, s, x[kVelocity], x[kMass], tau), 0.0,
+                      full_flow(p.D, p.c, x[kMass]));
   }
   bool limits_q() const { return std::isfinite(q_max); }
   double dynamic_pressure(const AscentState& x) const {
@@ -125,8 +148,11 @@ double phase_flow(const Context& ctx, GoddardPhase phase, const DynamicsPartials
       return ctx.u_max;
     case GoddardPhase::kArc:
       return ctx.arc_flow(p, x);
+    case GoddardPhase::kMaxAcceleration:
+      return ctx.acceleration_flow(p.D, p.c, x[kMass]);
     case GoddardPhase::kMaxQ:
-      return std::min(ctx.boundary_flow({p.c, std::nan(""), p.D, p.g}, x), ctx.u_max);
+      return std::min(ctx.boundary_flow({p.c, std::nan(""), p.D, p.g}, x),
+                      ctx.full_flow(p.D, p.c, x[kMass]));
     default:
       return 0.0;
   }
@@ -136,9 +162,11 @@ AscentState phase_rate(const Context& ctx, GoddardPhase phase, const AscentState
   if (phase != GoddardPhase::kArc) {
     ++ctx.evaluations;
     const LocalConditions c = local_conditions(ctx.problem.dynamics, x);
-    const double u = phase == GoddardPhase::kMaxQ ? std::min(ctx.boundary_flow(c, x), ctx.u_max)
-                                                  : phase_flow(ctx, phase, {}, x);
-    return ascent_rate(x, c, constant_mass_flow(u, c));
+    DynamicsPartials p;  // the values only: no phase but the arc needs partials
+    p.D = c.drag_N;
+    p.c = c.exhaust_velocity_m_s;
+    p.g = c.gravity_m_s2;
+    return ascent_rate(x, c, constant_mass_flow(phase_flow(ctx, phase, p, x), c));
   }
   const DynamicsPartials p = ctx.partials(x);
   const double u = ctx.arc_flow(p, x);
@@ -265,6 +293,11 @@ namespace {
 // State and costates (h, v, m, lambda_h, lambda_v, lambda_m) for the checks and the junction.
 using Augmented = AdjointState;
 
+// A phase at the largest flow allowed (the bound or the acceleration limit).
+bool is_full_flow(GoddardPhase p) {
+  return p == GoddardPhase::kBoost || p == GoddardPhase::kMaxAcceleration;
+}
+
 // The costates on the singular arc at x, scaled to lambda_h = 1 (docs/goddard.md, Eq. G3: from
 // H = 0 and the switching function = 0).
 Augmented with_arc_costates(const Context& ctx, const AscentState& x) {
@@ -314,6 +347,14 @@ Augmented augmented_rate(const Context& ctx, GoddardPhase phase, const Augmented
   dy[3] = -lv * ((u * p.c_h - p.D_h) / m - p.g_h);
   dy[4] = -lh + lv * p.D_v / m;
   dy[5] = lv * (u * p.c - p.D) / (m * m);
+  if (phase == GoddardPhase::kMaxAcceleration) {
+    // On the mixed constraint u = u_a(x) = (m a_max + D) / c the costates carry its multiplier,
+    // the switching function phi (docs/limits.md §3, Eq. L2): lambda' = -H_x - phi du_a/dx.
+    const double phi = lv * p.c / m - y[5];
+    dy[3] -= phi * (p.D_h / p.c - u * p.c_h / p.c);
+    dy[4] -= phi * p.D_v / p.c;
+    dy[5] -= phi * ctx.a_max / p.c;
+  }
   return dy;
 }
 
@@ -331,6 +372,41 @@ Augmented integrate_costates(const Context& ctx, GoddardPhase phase, Augmented y
   return y;
 }
 
+// Full flow, the largest the bound and the acceleration limit allow, from (t, x) until one of
+// `events` fires: phases kBoost (on the bound) and kMaxAcceleration (on the limit, thrust
+// m a_max + D), switching where the tighter one changes, each appended to `phases`. The end,
+// with the index of the event that fired.
+PhaseEnd full_flow_burn(const Context& ctx, AscentState x, double t, double dt0,
+                        const std::vector<Event>& events, std::vector<IndirectSample>* samples,
+                        std::vector<IndirectPhase>& phases) {
+  const auto excess = [&ctx](const AscentState& y) {  // u_a - u_max: > 0 where the bound binds
+    const LocalConditions c = local_conditions(ctx.problem.dynamics, y);
+    return ctx.acceleration_flow(c.drag_N, c.exhaust_velocity_m_s, y[kMass]) - ctx.u_max;
+  };
+  const bool both = std::isfinite(ctx.u_max) && std::isfinite(ctx.a_max);
+  GoddardPhase kind = ctx.full_phase(x);
+  for (int switches = 0;; ++switches) {
+    std::vector<Event> all = events;
+    if (both) {
+      const double sign = kind == GoddardPhase::kBoost ? 1.0 : -1.0;
+      all.push_back([excess, sign](const AscentState& y, double) { return sign * excess(y); });
+    }
+    const PhaseEnd e = run_phase(ctx, kind, x, t, dt0, all, samples);
+    phases.push_back({kind, t, e.t, x, e.x});
+    x = e.x;
+    t = e.t;
+    if (e.event < events.size())
+      return e;
+    if (switches > 16) {
+      throw PhysicsError(fmt::format(
+          "full thrust switches between the bound and the acceleration limit more than 16 times "
+          "before t = {} s",
+          t));
+    }
+    kind = kind == GoddardPhase::kBoost ? GoddardPhase::kMaxAcceleration : GoddardPhase::kBoost;
+  }
+}
+
 // The arc from (t_1, x_1) under a bound: where it is left (t_e) for full flow to burnout.
 class ArcExit {
  public:
@@ -343,7 +419,8 @@ class ArcExit {
     const Event below_bound = [&ctx](const AscentState& y, double) {
       const DynamicsPartials p = ctx.partials(y);
       const SurfacePoint s = singular_surface(p, y[kVelocity], y[kMass]);
-      return ctx.u_max - singular_mass_flow(p, s, y[kVelocity], y[kMass], ctx.tau);
+      return ctx.full_flow(p.D, p.c, y[kMass]) -
+             singular_mass_flow(p, s, y[kVelocity], y[kMass], ctx.tau);
     };
     return run_phase(ctx_, GoddardPhase::kArc, x_1_, t_1_, dt0_, {burnt_out(), below_bound},
                      &steps_);
@@ -367,9 +444,7 @@ class ArcExit {
       if (e.event == 0)
         return e;
     }
-    PhaseEnd b = run_phase(ctx_, GoddardPhase::kBoost, e.x, e.t, dt0_, {burnt_out()}, samples);
-    phases.push_back({GoddardPhase::kBoost, e.t, b.t, e.x, b.x});
-    return b;
+    return full_flow_burn(ctx_, e.x, e.t, dt0_, {burnt_out()}, samples, phases);
   }
 
  private:
@@ -395,11 +470,15 @@ class ArcExit {
   // The switching function at burnout after an arc exit at te (0 at the junction).
   double switching_at_burnout(double te) const {
     const PhaseEnd exit = exit_state(te);
-    const double t_r = exit.t + (exit.x[kMass] - ctx_.problem.m_r) / ctx_.u_max;  // m linear
+    std::vector<IndirectPhase> to_burnout;
+    full_flow_burn(ctx_, exit.x, exit.t, dt0_, {burnt_out()}, nullptr, to_burnout);
     const Augmented y0 = with_arc_costates(ctx_, exit.x);
-    const Augmented y =
-        integrate_costates(ctx_, GoddardPhase::kBoost, y0, exit.t, t_r, [](const Augmented&) {});
-    return conditions_at(ctx_, GoddardPhase::kBoost, y, scales_at(ctx_, y0)).switching;
+    Augmented y = y0;
+    for (const IndirectPhase& ph : to_burnout) {
+      y.head<3>() = ph.x_start;
+      y = integrate_costates(ctx_, ph.kind, y, ph.t_start, ph.t_end, [](const Augmented&) {});
+    }
+    return conditions_at(ctx_, to_burnout.back().kind, y, scales_at(ctx_, y0)).switching;
   }
 
   const Context& ctx_;
@@ -415,7 +494,7 @@ class ArcExit {
 void burn_along_surface(const Context& ctx, IndirectResult& r, AscentState& x, double& t,
                         std::vector<IndirectSample>* samples) {
   const double m_r = ctx.problem.m_r;
-  if (!std::isfinite(ctx.u_max)) {  // unbounded: the arc runs to burnout
+  if (!ctx.bounded()) {  // unbounded: the arc runs to burnout
     const Event burnt_out = [m_r](const AscentState& y, double) { return y[kMass] - m_r; };
     const PhaseEnd arc = run_phase(ctx, GoddardPhase::kArc, x, t,
                                    1e-6 * ctx.tau / ctx.settings.relaxation, {burnt_out}, samples);
@@ -500,7 +579,7 @@ bool boost(const Context& ctx, IndirectResult& r, AscentState& x, double& t, dou
            std::vector<IndirectSample>* samples) {
   const double m_r = ctx.problem.m_r;
   GoddardPhase phase = GoddardPhase::kBoost;
-  if (!ctx.problem.max_mass_flow) {
+  if (!ctx.bounded()) {
     bool on_limit = false;
     const bool reaches_surface = impulse_phase(ctx, r, x, on_limit, samples);
     if (!on_limit)
@@ -513,16 +592,22 @@ bool boost(const Context& ctx, IndirectResult& r, AscentState& x, double& t, dou
     return ctx.q_max - ctx.dynamic_pressure(y);
   };
   const Event within_bound = [&ctx](const AscentState& y, double) {
-    return ctx.u_max - ctx.boundary_flow(local_conditions(ctx.problem.dynamics, y), y);
+    const LocalConditions c = local_conditions(ctx.problem.dynamics, y);
+    return ctx.full_flow(c.drag_N, c.exhaust_velocity_m_s, y[kMass]) - ctx.boundary_flow(c, y);
   };
   for (int switches = 0;; ++switches) {
     std::vector<Event> events = {on_surface, burnt_out};
     if (phase == GoddardPhase::kBoost && ctx.limits_q())
       events.push_back(below_limit);
-    if (phase == GoddardPhase::kMaxQ && std::isfinite(ctx.u_max))
+    if (phase == GoddardPhase::kMaxQ && ctx.bounded())
       events.push_back(within_bound);
-    const PhaseEnd e = run_phase(ctx, phase, x, t, dt0, events, samples);
-    r.phases.push_back({phase, t, e.t, x, e.x});
+    PhaseEnd e;
+    if (phase == GoddardPhase::kBoost) {
+      e = full_flow_burn(ctx, x, t, dt0, events, samples, r.phases);
+    } else {
+      e = run_phase(ctx, phase, x, t, dt0, events, samples);
+      r.phases.push_back({phase, t, e.t, x, e.x});
+    }
     x = e.x;
     t = e.t;
     if (e.event < 2)
@@ -542,10 +627,6 @@ bool boost(const Context& ctx, IndirectResult& r, AscentState& x, double& t, dou
 IndirectResult solve_indirect(const DirectProblem& problem, const IndirectSettings& settings,
                               std::vector<IndirectSample>* samples) {
   check_problem(problem);
-  if (problem.max_acceleration_m_s2) {
-    throw std::invalid_argument(
-        "solve_indirect: an acceleration limit's structure is not built (docs/limits.md §3)");
-  }
   if (problem.max_dynamic_pressure_Pa && !problem.dynamics.density) {
     throw std::invalid_argument("solve_indirect: a max-q limit needs dynamics.density");
   }
@@ -607,7 +688,7 @@ void observe_phase(const Context& ctx, GoddardPhase phase, const Augmented& y, b
     c.max_surface_residual = std::max(c.max_surface_residual, std::abs(s.S) / (x[kMass] * p.g));
     c.min_legendre_clebsch =
         std::min(c.min_legendre_clebsch, -(s.S_v * p.c / x[kMass] - s.S_m) / p.g);
-  } else if (phase == GoddardPhase::kBoost) {
+  } else if (is_full_flow(phase)) {
     c.min_boost_switching = std::min(c.min_boost_switching, k.switching);
   } else if (phase == GoddardPhase::kCoast && after_arc) {
     c.max_coast_switching = std::max(c.max_coast_switching, k.switching);
@@ -662,9 +743,9 @@ void check_without_arc(const Context& ctx, const IndirectResult& result, Optimal
   // state constraint's multiplier changes the costates there).
   for (auto ph = result.phases.rbegin() + 1;
        ph != result.phases.rend() && ph->kind != GoddardPhase::kMaxQ; ++ph) {
-    if (ph->kind == GoddardPhase::kBoost) {
+    if (is_full_flow(ph->kind)) {
       at_burnout.head<3>() = ph->x_end;
-      integrate_costates(
+      at_burnout = integrate_costates(
           ctx, ph->kind, at_burnout, ph->t_end, ph->t_start,
           [&](const Augmented& z) { observe_phase(ctx, ph->kind, z, false, scale, c); });
     }
@@ -711,13 +792,13 @@ OptimalityChecks check_optimality(const DirectProblem& problem, const IndirectRe
   const Augmented at_arc = with_arc_costates(ctx, first_arc->x_start);
   const Scales scale = scales_at(ctx, at_arc);
   // Backwards through the boost just before the arc (bounded thrust; not past a boundary arc).
+  Augmented back = at_arc;
   for (auto ph = std::make_reverse_iterator(first_arc);
-       ph != result.phases.rend() && ph->kind == GoddardPhase::kBoost; ++ph) {
-    if (ph->t_end > ph->t_start) {
-      integrate_costates(ctx, ph->kind, at_arc, ph->t_end, ph->t_start, [&](const Augmented& y) {
-        observe_phase(ctx, ph->kind, y, false, scale, c);
-      });
-    }
+       ph != result.phases.rend() && is_full_flow(ph->kind); ++ph) {
+    back.head<3>() = ph->x_end;
+    back = integrate_costates(ctx, ph->kind, back, ph->t_end, ph->t_start, [&](const Augmented& y) {
+      observe_phase(ctx, ph->kind, y, false, scale, c);
+    });
   }
   // Forwards from the arc's start, the state reset to the solution's at each phase start.
   Augmented y = at_arc;

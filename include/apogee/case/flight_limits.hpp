@@ -50,11 +50,6 @@ FlightLimits flight_limits(const CaseSpec& spec);
 //! True when the spec limits the dynamic pressure or the acceleration (state constraints of the
 //! optimal program, docs/limits.md §3).
 bool has_path_limits(const CaseSpec& spec);
-//! Why an acceleration limit makes the optimal program the direct method's.
-inline constexpr const char* kAccelerationLimitReason =
-    "an acceleration limit: the direct method carries it as a path constraint at its RK4 nodes "
-    "(the indirect method's acceleration-limited arcs are not built)";
-
 //! The limits a flight breaks, by their spec key ("engine.max_thrust_to_weight", ...), allowing
 //! a relative 1e-5 (the direct method constrains its RK4 nodes; between them its peaks pass the
 //! limit by ~1e-6). An impulse breaks a

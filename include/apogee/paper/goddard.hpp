@@ -96,8 +96,9 @@ enum class GoddardPhase {
   kBoost,
   kArc,
   kCoast,
-  kBurn,  //!< a direct-method segment
-  kMaxQ,  //!< on a dynamic-pressure limit (goddard_max_q.hpp)
+  kBurn,             //!< a direct-method segment
+  kMaxQ,             //!< on a dynamic-pressure limit (goddard_max_q.hpp)
+  kMaxAcceleration,  //!< on an acceleration limit, thrust m a_max + D (indirect_optimal.hpp)
 };
 const char* to_string(GoddardPhase p);
 
