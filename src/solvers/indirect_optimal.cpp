@@ -389,9 +389,9 @@ PhaseEnd full_flow_burn(const Context& ctx, AscentState x, double t, double dt0,
     std::vector<Event> all = events;
     if (both) {
       const double sign = kind == GoddardPhase::kBoost ? 1.0 : -1.0;
-      all.push_back([excess, sign](const AscentState& y, double) { return sign * excess(y); });
+      all.emplace_back([excess, sign](const AscentState& y, double) { return sign * excess(y); });
     }
-    const PhaseEnd e = run_phase(ctx, kind, x, t, dt0, all, samples);
+    PhaseEnd e = run_phase(ctx, kind, x, t, dt0, all, samples);
     phases.push_back({kind, t, e.t, x, e.x});
     x = e.x;
     t = e.t;
