@@ -124,6 +124,13 @@ void attach_optimal_loads(OptimalProgram& o, const TimeSeries& series, const Cas
   o.broken_limits = broken_limits(o.loads, flight_limits(spec));
 }
 
+void throw_not_one_parameter(Strategy strategy) {
+  throw UsageError(fmt::format(
+      "the {} strategy is no one-parameter burn: only constant_q, constant_mdot and thrust_curve "
+      "fly at a given decision",
+      strategy_id(strategy)));
+}
+
 void check_model(const PaperModel& m) {
   if (!(std::isfinite(m.m_o) && std::isfinite(m.m_r) && std::isfinite(m.v_j) &&
         std::isfinite(m.K) && std::isfinite(m.g) && m.m_o > m.m_r && m.v_j > 0.0)) {

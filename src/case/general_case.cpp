@@ -213,6 +213,22 @@ void attach_direct(OptimalProgram& o, const FlightModel& model, const CaseSpec& 
   o.direct = optimize_general_direct(model, spec);
 }
 
+FamilyFlight GeneralCaseSolver::fly(Strategy strategy, double decision) const {
+  switch (strategy) {
+    case Strategy::kConstantQ:
+    case Strategy::kConstantMdot:
+      return fly_family(
+          model_,
+          strategy == Strategy::kConstantQ ? BurnProgram::kConstantQ : BurnProgram::kConstantFlow,
+          decision, adaptive_settings(spec_));
+    case Strategy::kThrustCurve:
+      return fly_motor_case(spec_, decision);
+    case Strategy::kOptimal:
+      break;
+  }
+  throw_not_one_parameter(strategy);
+}
+
 Simulation GeneralCaseSolver::simulate(
     Strategy strategy, std::optional<double> decision,
     int /*coast_points: the integrator's steps are the rows*/) const {

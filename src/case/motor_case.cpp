@@ -30,6 +30,10 @@ const Motor& motor_of(const CaseSpec& spec) {
 
 }  // namespace
 
+FamilyFlight fly_motor_case(const CaseSpec& spec, double time_scale) {
+  return fly_scaled(flight_model(spec), motor_of(spec), time_scale, adaptive_settings(spec));
+}
+
 MotorResult optimize_motor(const CaseSpec& spec) {
   MotorResult r(motor_of(spec));
   const FlightModel model = flight_model(spec);

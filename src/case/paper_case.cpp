@@ -196,6 +196,23 @@ Simulation PaperCaseSolver::simulate(Strategy strategy, std::optional<double> de
   return sim;
 }
 
+FamilyFlight PaperCaseSolver::fly(Strategy strategy, double decision) const {
+  const SolverSettings& s = spec_.solver;
+  switch (strategy) {
+    case Strategy::kConstantQ:
+      return {constant_q_trajectory(model_, decision, s.simpson_panels),
+              implicit_loads(ConstantQBurn(model_, decision), flight_model(spec_))};
+    case Strategy::kConstantMdot:
+      return {constant_flow_implicit_trajectory(model_, decision, s.intervals),
+              implicit_loads(ConstantFlowProgram(model_, decision), flight_model(spec_))};
+    case Strategy::kThrustCurve:
+      return fly_motor_case(spec_, decision);
+    case Strategy::kOptimal:
+      break;
+  }
+  throw_not_one_parameter(strategy);
+}
+
 Simulation PaperCaseSolver::simulate_burn(Strategy strategy, std::optional<double> decision,
                                           int coast_points) const {
   const SolverSettings& s = spec_.solver;

@@ -16,6 +16,7 @@ class PaperCaseSolver final : public CaseSolver {
                       const StrategySelection& selection) const override;
   Simulation simulate(Strategy strategy, std::optional<double> decision,
                       int coast_points) const override;
+  FamilyFlight fly(Strategy strategy, double decision) const override;
   Curve curve(Strategy strategy, const std::vector<double>& phis) const override;
   SolverDescription describe() const override;
 
@@ -40,6 +41,7 @@ class GeneralCaseSolver final : public CaseSolver {
                       const StrategySelection& selection) const override;
   Simulation simulate(Strategy strategy, std::optional<double> decision,
                       int coast_points) const override;
+  FamilyFlight fly(Strategy strategy, double decision) const override;
   Curve curve(Strategy strategy, const std::vector<double>& phis) const override;
   SolverDescription describe() const override;
 
@@ -86,6 +88,11 @@ inline constexpr double kMotorTimeScaleUpper = 100.0;
 //! The motor of a case as it is and at its best time scale. @throw PhysicsError without a motor,
 //! LiftoffError when it cannot lift the rocket off as it is, PhysicsError as fly_motor.
 MotorResult optimize_motor(const CaseSpec& spec);
+//! The motor at time scale s on the case's flight model, with its loads. @throw as
+//! optimize_motor.
+FamilyFlight fly_motor_case(const CaseSpec& spec, double time_scale);
+//! The UsageError of CaseSolver::fly for a strategy with no one parameter.
+[[noreturn]] void throw_not_one_parameter(Strategy strategy);
 
 //! The flight of the case's motor at `time_scale` (empty: 1, the motor as it is), with the
 //! phases pad, burn and coast. @throw as optimize_motor.

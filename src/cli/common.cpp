@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include <fmt/format.h>
 
@@ -78,7 +79,6 @@ void add_format_option(CLI::App& app, Format& format, bool allow_jsonl) {
       ->type_name("FORMAT");
 }
 
-namespace {
 // A strategy name as the CLI spells it (constant-q) or as outputs do (constant_q), any case,
 // into the enum's number for CLI11; anything else is refused naming the valid names.
 CLI::Validator strategy_names(const std::map<std::string, Strategy>& names) {
@@ -98,7 +98,6 @@ CLI::Validator strategy_names(const std::map<std::string, Strategy>& names) {
       },
       "");
 }
-}  // namespace
 
 void add_strategy_option(CLI::App& app, Strategy& strategy, bool allow_optimal) {
   std::map<std::string, Strategy> names{{"constant-q", Strategy::kConstantQ},
@@ -219,6 +218,16 @@ void JsonCasesWriter::add(const nlohmann::ordered_json& one_case) {
 
 void JsonCasesWriter::finish() {
   out_.write(count_ ? "\n  ]\n}\n" : "]\n}\n");
+}
+
+std::pair<std::size_t, std::size_t> parse_shard(const std::string& text) {
+  std::size_t k = 0, n = 0;
+  char slash = 0;
+  std::istringstream in(text);
+  if (!(in >> k >> slash >> n) || slash != '/' || !in.eof() || n == 0 || k == 0 || k > n) {
+    throw UsageError(fmt::format("--shard {}: expected K/N with 1 <= K <= N", text));
+  }
+  return {k, n};
 }
 
 }  // namespace apogee::cli

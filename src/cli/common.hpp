@@ -2,6 +2,7 @@
 // Options and helpers shared by the subcommands of the apogee CLI.
 
 #include <cstdio>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -36,6 +37,8 @@ enum class Format { kJson, kCsv, kJsonl };
 void add_format_option(CLI::App& app, Format& format, bool allow_jsonl);
 //! --strategy: constant-q (the default) or constant-mdot, and optimal with allow_optimal.
 void add_strategy_option(CLI::App& app, Strategy& strategy, bool allow_optimal);
+//! The validator of strategy names (constant-q or constant_q, any case) among `names`.
+CLI::Validator strategy_names(const std::map<std::string, Strategy>& names);
 //! --strategy for `optimize`: a comma list of strategies; empty: all.
 void add_strategies_option(CLI::App& app, std::vector<Strategy>& strategies);
 
@@ -109,6 +112,8 @@ class JsonCasesWriter {
   OutputSink& out_;
   std::size_t count_ = 0;
 };
+//! Parses --shard "K/N" (1 <= K <= N). @throw UsageError.
+std::pair<std::size_t, std::size_t> parse_shard(const std::string& text);
 //! Parses "FROM:TO:STEP" into its values. @throw UsageError naming `option`.
 std::vector<double> parse_range(const std::string& text, const std::string& option);
 

@@ -102,6 +102,14 @@ int run_cli(int argc, char** argv) {
       "Apogee against the offset phi from the optimum (Eqs. 30-31, the paper's "
       "Figs. 2 and 4)",
       apogee::cli::setup_curve);
+  add("dispersion",
+      "How sure the apogee is: Monte Carlo over distributions of spec leaves (--vary), each "
+      "strategy's burn fixed at its nominal optimum; statistics of the apogee and the peak loads",
+      apogee::cli::setup_dispersion);
+  add("size",
+      "How big the rocket must be: the value of one spec leaf (--solve-for) at which each "
+      "strategy's optimal apogee reaches --target-apogee-m",
+      apogee::cli::setup_size);
   add("compare",
       "Compare two apogee outputs (JSON, JSON Lines or CSV) field by field within a "
       "tolerance: the regression check for CI",

@@ -73,16 +73,6 @@ SearchBounds bounds_from(const OptimizeOptions& o) {
   return b;
 }
 
-std::pair<std::size_t, std::size_t> parse_shard(const std::string& text) {
-  std::size_t k = 0, n = 0;
-  char slash = 0;
-  std::istringstream in(text);
-  if (!(in >> k >> slash >> n) || slash != '/' || !in.eof() || n == 0 || k == 0 || k > n) {
-    throw UsageError(fmt::format("--shard {}: expected K/N with 1 <= K <= N", text));
-  }
-  return {k, n};
-}
-
 // A progress bar on stderr: rate and ETA, redrawn at most 5 times a second. It counts cases as
 // the workers finish them, so a slow sweep shows progress case by case; it appears once the run
 // has taken kProgressAfter (on a terminal), or at once when forced (--progress).

@@ -11,5 +11,7 @@ std::function<int()> setup_simulate(CLI::App& app);
 std::function<int()> setup_optimize(CLI::App& app);
 std::function<int()> setup_curve(CLI::App& app);
 std::function<int()> setup_compare(CLI::App& app);
+std::function<int()> setup_dispersion(CLI::App& app);
+std::function<int()> setup_size(CLI::App& app);
 
 }  // namespace apogee::cli

@@ -1088,6 +1088,25 @@ void read_solver(const CaseValues& v, SolverSettings& solver) {
 
 }  // namespace
 
+namespace {
+
+// The CaseSpec of the leaves at their picks.
+CaseSpec case_spec_of(const std::vector<Spec::Leaf>& leaves, const std::vector<std::size_t>& pick,
+                      const ModelSpec& models) {
+  const CaseValues values{leaves, pick};
+  CaseSpec s;
+  s.models = models;
+  read_model_parameters(values, s.models);
+  read_vehicle(values, s);
+  read_air(values, s);
+  read_engine(values, s);
+  read_gravity(values, s);
+  read_solver(values, s.solver);
+  return s;
+}
+
+}  // namespace
+
 Case Spec::at(std::size_t index) const {
   Case c;
   c.index = index;
@@ -1102,15 +1121,37 @@ Case Spec::at(std::size_t index) const {
   for (std::size_t i : swept_) {
     c.parameters.emplace_back(leaves_[i].path, leaves_[i].values[pick[i]]);
   }
-  const CaseValues values{leaves_, pick};
-  CaseSpec& s = c.spec;
-  s.models = models_;
-  read_model_parameters(values, s.models);
-  read_vehicle(values, s);
-  read_air(values, s);
-  read_engine(values, s);
-  read_gravity(values, s);
-  read_solver(values, s.solver);
+  c.spec = case_spec_of(leaves_, pick, models_);
+  return c;
+}
+
+Case Spec::sample(const CaseParameters& values, const std::string& origin) const {
+  if (!swept_.empty()) {
+    throw UsageError(fmt::format("a dispersion needs one case; the spec sweeps {}",
+                                 leaves_[swept_.front()].path));
+  }
+  std::vector<Leaf> leaves = leaves_;
+  for (const auto& [path, value] : values) {
+    const auto leaf =
+        std::find_if(leaves.begin(), leaves.end(), [&](const Leaf& l) { return l.path == path; });
+    const auto def = std::find_if(std::begin(kLeaves), std::end(kLeaves),
+                                  [&](const LeafDef& d) { return path_of(d) == path; });
+    if (leaf == leaves.end() || def == std::end(kLeaves)) {
+      throw UsageError(fmt::format(
+          "{}: {} is no numeric leaf of this spec (give it a nominal value in the spec)", origin,
+          path));
+    }
+    if (!satisfies(def->rule, value)) {
+      throw SpecError(origin, leaf->pointer, fmt::format("{}", value),
+                      fmt::format("{} {}", def->key, rule_text(def->rule)));
+    }
+    leaf->values = {value};
+    leaf->source = origin;
+  }
+  spec_reader::check_case_rules(leaves, models_);
+  Case c;
+  c.parameters = values;
+  c.spec = case_spec_of(leaves, std::vector<std::size_t>(leaves.size(), 0), models_);
   return c;
 }
 

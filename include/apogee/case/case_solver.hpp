@@ -205,6 +205,12 @@ class CaseSolver {
   //! coast sampled at `coast_points` times where the solution is in closed form.
   virtual Simulation simulate(Strategy strategy, std::optional<double> decision,
                               int coast_points) const = 0;
+  //! The flight of a one-parameter strategy at `decision` (q, mass flow or the motor's time
+  //! scale) as optimize reports a strategy at its optimum (the paper's closed form for
+  //! constant q, the implicit scheme for constant flow, the adaptive integrator in every other
+  //! model), with its loads. @throw UsageError for Strategy::kOptimal (no one-parameter burn);
+  //! PhysicsError when the flight fails (e.g. no lift-off).
+  virtual FamilyFlight fly(Strategy strategy, double decision) const = 0;
   //! Apogee against phi (percent) for a simple strategy. @throw UsageError for phi <= -100.
   virtual Curve curve(Strategy strategy, const std::vector<double>& phis) const = 0;
   virtual SolverDescription describe() const = 0;

@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "apogee/core/units.hpp"
@@ -16,6 +17,10 @@
 #include "apogee/solvers/adaptive_flight.hpp"
 
 namespace apogee {
+
+//! Leaves and their values by dotted path (as --set writes them): a case's swept parameters,
+//! a dispersion's sample.
+using CaseParameters = std::vector<std::pair<std::string, double>>;
 
 //! Models beyond the paper's (README "Beyond constant air"); the defaults are the paper's.
 enum class AtmosphereModel { kConstant, kExponential, kUs1976 };

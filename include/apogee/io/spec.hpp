@@ -15,9 +15,6 @@
 
 namespace apogee {
 
-//! A swept leaf: its dotted path (as --set writes it) and the value of one case.
-using CaseParameters = std::vector<std::pair<std::string, double>>;
-
 //! One case: its index in the sweep, its swept parameters and its inputs.
 struct Case {
   std::size_t index = 0;
@@ -51,6 +48,12 @@ class Spec {
   std::size_t case_count() const;
   //! The case with number `index` (0-based). Cheap: no case list is stored.
   Case at(std::size_t index) const;
+  //! The one case of an unswept spec with the numeric leaves in `values` replaced (a sample of
+  //! a dispersion, README "Dispersion"), each value checked against its leaf's rule and the
+  //! rules between values; `origin` names where the values came from in messages.
+  //! @throw UsageError when the spec sweeps or a path is no numeric leaf of it; SpecError
+  //! naming `origin`, the pointer, the value and the rule it breaks.
+  Case sample(const CaseParameters& values, const std::string& origin) const;
   //! Dotted paths of the swept leaves, in sweep order.
   std::vector<std::string> swept_paths() const;
   const std::string& source() const { return source_; }

@@ -1,0 +1,351 @@
+#include "apogee/case/dispersion.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <stdexcept>
+#include <thread>
+
+#include <fmt/format.h>
+#include <boost/random/mersenne_twister.hpp>
+#include <boost/random/normal_distribution.hpp>
+#include <boost/random/triangle_distribution.hpp>
+#include <boost/random/uniform_real_distribution.hpp>
+
+#include "apogee/core/error.hpp"
+#include "apogee/core/scalar_search.hpp"
+
+namespace apogee {
+
+double Distribution::mean() const {
+  switch (kind) {
+    case Kind::kNormal:
+      return a;
+    case Kind::kUniform:
+      return 0.5 * (a + b);
+    case Kind::kTriangular:
+      return (a + b + c) / 3.0;
+  }
+  return a;
+}
+
+namespace {
+
+// "a:b:c" into numbers, each finite. @throw UsageError.
+std::vector<double> numbers_of(const std::string& text, const std::string& all) {
+  std::vector<double> out;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t colon = std::min(text.find(':', start), text.size());
+    const std::string field = text.substr(start, colon - start);
+    std::size_t used = 0;
+    double x = 0.0;
+    try {
+      x = std::stod(field, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (field.empty() || used != field.size() || !std::isfinite(x)) {
+      throw UsageError(
+          fmt::format("distribution '{:.100}': '{:.40}' is no finite number", all, field));
+    }
+    out.push_back(x);
+    start = colon + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+Distribution parse_distribution(const std::string& text) {
+  const std::size_t colon = text.find(':');
+  const std::string kind = text.substr(0, colon);
+  const std::vector<double> p =
+      colon == std::string::npos ? std::vector<double>{} : numbers_of(text.substr(colon + 1), text);
+  auto need = [&](std::size_t n, const char* form) {
+    if (p.size() != n) {
+      throw UsageError(
+          fmt::format("distribution '{:.100}': {} takes {} numbers ({})", text, kind, n, form));
+    }
+  };
+  Distribution d;
+  if (kind == "normal") {
+    need(2, "normal:MEAN:SD");
+    d = {Distribution::Kind::kNormal, p[0], p[1], 0.0};
+    if (!(d.b > 0.0))
+      throw UsageError(fmt::format("distribution '{:.100}': SD must be > 0", text));
+  } else if (kind == "uniform") {
+    need(2, "uniform:LO:HI");
+    d = {Distribution::Kind::kUniform, p[0], p[1], 0.0};
+    if (!(d.a < d.b))
+      throw UsageError(fmt::format("distribution '{:.100}': LO < HI fails", text));
+  } else if (kind == "triangular") {
+    need(3, "triangular:LO:MODE:HI");
+    d = {Distribution::Kind::kTriangular, p[0], p[1], p[2]};
+    if (!(d.a <= d.b && d.b <= d.c && d.a < d.c))
+      throw UsageError(
+          fmt::format("distribution '{:.100}': LO <= MODE <= HI, LO < HI fails", text));
+  } else {
+    throw UsageError(fmt::format(
+        "distribution '{:.100}': unknown kind '{:.40}' (normal:MEAN:SD, uniform:LO:HI or "
+        "triangular:LO:MODE:HI)",
+        text, kind));
+  }
+  return d;
+}
+
+std::string to_string(const Distribution& d) {
+  switch (d.kind) {
+    case Distribution::Kind::kNormal:
+      return fmt::format("normal:{}:{}", d.a, d.b);
+    case Distribution::Kind::kUniform:
+      return fmt::format("uniform:{}:{}", d.a, d.b);
+    case Distribution::Kind::kTriangular:
+      return fmt::format("triangular:{}:{}:{}", d.a, d.b, d.c);
+  }
+  return "?";
+}
+
+Variation parse_variation(const std::string& text) {
+  const std::size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw UsageError(
+        fmt::format("--vary '{:.100}': expected PATH=DISTRIBUTION, e.g. "
+                    "vehicle.drag_coefficient=normal:0.9:0.05",
+                    text));
+  }
+  return {text.substr(0, eq), parse_distribution(text.substr(eq + 1))};
+}
+
+namespace {
+
+// SplitMix64 (Steele, Lea and Flood 2014): a well-mixed 64-bit seed from (seed, index).
+std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30U)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27U)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31U);
+}
+
+}  // namespace
+
+CaseParameters sample_values(const std::vector<Variation>& vary, std::uint64_t seed,
+                             std::size_t index) {
+  boost::random::mt19937_64 rng(splitmix64(splitmix64(seed) ^ static_cast<std::uint64_t>(index)));
+  CaseParameters out;
+  out.reserve(vary.size());
+  for (const Variation& v : vary) {
+    const Distribution& d = v.distribution;
+    double x = 0.0;
+    switch (d.kind) {
+      case Distribution::Kind::kNormal:
+        x = boost::random::normal_distribution<double>(d.a, d.b)(rng);
+        break;
+      case Distribution::Kind::kUniform:
+        x = boost::random::uniform_real_distribution<double>(d.a, d.b)(rng);
+        break;
+      case Distribution::Kind::kTriangular:
+        x = boost::random::triangle_distribution<double>(d.a, d.b, d.c)(rng);
+        break;
+    }
+    out.emplace_back(v.path, x);
+  }
+  return out;
+}
+
+double percentile(std::vector<double> values, double p) {
+  if (values.empty())
+    throw std::invalid_argument("percentile of an empty set");
+  std::sort(values.begin(), values.end());
+  const double h = (static_cast<double>(values.size()) - 1.0) * p / 100.0;
+  const auto lo = static_cast<std::size_t>(std::floor(h));
+  const std::size_t hi = std::min(lo + 1, values.size() - 1);
+  return values[lo] + (h - static_cast<double>(lo)) * (values[hi] - values[lo]);
+}
+
+Statistics statistics_of(std::vector<double> values) {
+  if (values.empty())
+    throw std::invalid_argument("statistics of an empty set");
+  Statistics s;
+  s.count = values.size();
+  double sum = 0.0;
+  for (double x : values)
+    sum += x;
+  s.mean = sum / static_cast<double>(s.count);
+  double ss = 0.0;  // two-pass: no cancellation
+  for (double x : values)
+    ss += (x - s.mean) * (x - s.mean);
+  s.sd = s.count > 1 ? std::sqrt(ss / static_cast<double>(s.count - 1)) : 0.0;
+  s.sem = s.sd / std::sqrt(static_cast<double>(s.count));
+  std::sort(values.begin(), values.end());
+  for (std::size_t k = 0; k < kPercentiles.size(); ++k)
+    s.percentiles[k] = percentile(values, kPercentiles[k]);  // sorted: the sort is cheap
+  return s;
+}
+
+namespace {
+
+// Runs f(i) for i in [0, n) on `threads` workers; the first exception other than a sample's own
+// failure ends the run (rethrown here).
+template <class F>
+void parallel_for(std::size_t n, int threads, F&& f) {
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr error;
+  std::atomic<bool> stop{false};
+  auto work = [&] {
+    for (std::size_t i = next++; i < n && !stop; i = next++) {
+      try {
+        f(i);
+      } catch (...) {
+        stop = true;
+        error = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  const int extra = std::max(0, std::min<int>(threads, static_cast<int>(n)) - 1);
+  pool.reserve(static_cast<std::size_t>(extra));
+  for (int t = 0; t < extra; ++t)
+    pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool)
+    t.join();
+  if (error)
+    std::rethrow_exception(error);
+}
+
+// One strategy's flight of one sample: failed with the reason where the values break a rule or
+// the flight fails.
+SampleFlight fly_sample(const SampleCase& sample_case, const CaseParameters& values,
+                        Strategy strategy, double decision) {
+  SampleFlight f;
+  try {
+    const FamilyFlight flight = make_case_solver(sample_case(values))->fly(strategy, decision);
+    if (!std::isfinite(flight.trajectory.apogee_m))
+      throw PhysicsError("the apogee is not finite");
+    f.ok = true;
+    f.apogee_m = flight.trajectory.apogee_m;
+    f.loads = flight.loads;
+  } catch (const SpecError& e) {
+    f.error = e.what();
+  } catch (const PhysicsError& e) {
+    f.error = e.what();
+  }
+  return f;
+}
+
+// The statistics of the successful flights' quantity; empty when none has it.
+template <class Get>
+std::optional<Statistics> statistics_over(const std::vector<SampleFlight>& flights, Get get) {
+  std::vector<double> values;
+  for (const SampleFlight& f : flights) {
+    if (f.ok && std::isfinite(get(f)))
+      values.push_back(get(f));
+  }
+  if (values.empty())
+    return std::nullopt;
+  return statistics_of(std::move(values));
+}
+
+// The nominal optimum of each selected one-parameter strategy.
+std::vector<StrategyDispersion> nominal_optima(const CaseSpec& nominal,
+                                               const StrategySelection& selection) {
+  StrategySelection run = selection;
+  run.optimal = false;
+  run.thrust_curve = selection.thrust_curve && nominal.motor.has_value();
+  const CaseResult r = solve_case(nominal, {}, run);
+  std::vector<StrategyDispersion> out;
+  auto add = [&](Strategy s, double decision, double apogee) {
+    StrategyDispersion d;
+    d.strategy = s;
+    d.decision = decision;
+    d.nominal_apogee_m = apogee;
+    out.push_back(std::move(d));
+  };
+  for (const auto& [strategy, optimum] : {std::pair{Strategy::kConstantQ, &r.constant_q},
+                                          std::pair{Strategy::kConstantMdot, &r.constant_mdot}}) {
+    if (!*optimum)
+      continue;
+    if ((*optimum)->limited && !(*optimum)->limited->infeasible.empty()) {
+      throw PhysicsError(fmt::format("{} is infeasible on the nominal case: {}",
+                                     strategy_id(strategy), (*optimum)->limited->infeasible));
+    }
+    add(strategy, (*optimum)->decision, (*optimum)->trajectory.apogee_m);
+  }
+  if (r.thrust_curve)
+    add(Strategy::kThrustCurve, 1.0, r.thrust_curve->as_is.trajectory.apogee_m);
+  if (out.empty()) {
+    throw UsageError(
+        "a dispersion needs constant-q, constant-mdot or thrust-curve (the optimal program is no "
+        "one-parameter burn)");
+  }
+  return out;
+}
+
+}  // namespace
+
+DispersionResult run_dispersion(const CaseSpec& nominal, const SampleCase& sample_case,
+                                const DispersionSettings& settings) {
+  DispersionResult r;
+  r.strategies = nominal_optima(nominal, settings.selection);
+  const std::size_t first = std::min(settings.first, settings.samples);
+  const std::size_t n =
+      std::min(settings.count.value_or(settings.samples), settings.samples - first);
+  r.indices.resize(n);
+  r.values.resize(n);
+  for (StrategyDispersion& s : r.strategies)
+    s.flights.resize(n);
+  parallel_for(n, settings.threads, [&](std::size_t k) {
+    const std::size_t index = first + k;
+    r.indices[k] = index;
+    r.values[k] = sample_values(settings.vary, settings.seed, index);
+    for (StrategyDispersion& s : r.strategies)
+      s.flights[k] = fly_sample(sample_case, r.values[k], s.strategy, s.decision);
+  });
+  for (StrategyDispersion& s : r.strategies) {
+    for (std::size_t k = 0; k < n; ++k) {
+      if (s.flights[k].ok)
+        continue;
+      if (s.failed++ == 0)
+        s.first_failure = fmt::format("sample {}: {}", r.indices[k], s.flights[k].error);
+    }
+    s.apogee = statistics_over(s.flights, [](const SampleFlight& f) { return f.apogee_m; });
+    s.max_dynamic_pressure = statistics_over(
+        s.flights, [](const SampleFlight& f) { return f.loads.dynamic_pressure_Pa.value; });
+    s.max_acceleration = statistics_over(
+        s.flights, [](const SampleFlight& f) { return f.loads.acceleration_m_s2.value; });
+  }
+  return r;
+}
+
+RobustBurn robust_burn(const CaseSpec& nominal_case, const SampleCase& sample_case,
+                       const DispersionResult& result, const StrategyDispersion& strategy, double p,
+                       int threads) {
+  if (strategy.strategy == Strategy::kThrustCurve) {
+    throw UsageError("--robust applies to constant-q and constant-mdot (a motor's burn is given)");
+  }
+  auto percentile_at = [&](double decision) {
+    std::vector<SampleFlight> flights(result.values.size());
+    parallel_for(flights.size(), threads, [&](std::size_t k) {
+      flights[k] = fly_sample(sample_case, result.values[k], strategy.strategy, decision);
+    });
+    std::vector<double> apogees;
+    for (const SampleFlight& f : flights)
+      apogees.push_back(f.ok ? f.apogee_m : 0.0);  // a failed flight reaches nothing
+    return percentile(std::move(apogees), p);
+  };
+  RobustBurn r;
+  r.percentile = p;
+  r.search = maximize_bounded(percentile_at, 0.5 * strategy.decision, 2.0 * strategy.decision,
+                              strategy.decision, SearchSettings{1e-6, 200});
+  r.decision = r.search.x;
+  r.percentile_apogee_m = r.search.f;
+  r.nominal_percentile_apogee_m = percentile_at(strategy.decision);
+  r.nominal_apogee_m =
+      make_case_solver(nominal_case)->fly(strategy.strategy, r.decision).trajectory.apogee_m;
+  r.nominal_cost_m = strategy.nominal_apogee_m - r.nominal_apogee_m;
+  return r;
+}
+
+}  // namespace apogee

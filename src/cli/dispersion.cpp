@@ -1,0 +1,159 @@
+// apogee dispersion: how sure the apogee is (README "Dispersion and sizing"): Monte Carlo over
+// distributions of spec leaves, each strategy's burn fixed at its nominal optimum.
+
+#include <algorithm>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "apogee/case/dispersion.hpp"
+#include "apogee/core/error.hpp"
+#include "apogee/io/atomic_file.hpp"
+#include "apogee/io/design_report.hpp"
+#include "apogee/io/json_writer.hpp"
+#include "common.hpp"
+#include "subcommands.hpp"
+
+namespace apogee::cli {
+namespace {
+
+struct DispersionOptions {
+  SpecOptions spec;
+  std::vector<std::string> vary;
+  std::size_t samples = 1000;
+  std::uint64_t seed = 1;
+  std::vector<Strategy> strategies;
+  std::optional<double> robust;
+  std::string shard;
+  unsigned threads = 0;
+  Format format = Format::kJson;
+  std::string output, samples_output;
+};
+
+StrategySelection selection_of(const std::vector<Strategy>& strategies) {
+  if (strategies.empty())
+    return {true, true, false, true};
+  StrategySelection s{false, false, false, false};
+  for (Strategy x : strategies) {
+    (x == Strategy::kConstantQ      ? s.constant_q
+     : x == Strategy::kConstantMdot ? s.constant_mdot
+                                    : s.thrust_curve) = true;
+  }
+  return s;
+}
+
+int run_dispersion_command(const DispersionOptions& o) {
+  if (o.vary.empty())
+    throw UsageError("dispersion needs at least one --vary PATH=DISTRIBUTION");
+  DispersionSettings settings;
+  for (const std::string& v : o.vary)
+    settings.vary.push_back(parse_variation(v));
+  settings.samples = o.samples;
+  settings.seed = o.seed;
+  settings.threads = o.threads
+                         ? static_cast<int>(o.threads)
+                         : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  settings.selection = selection_of(o.strategies);
+  if (!o.shard.empty()) {
+    const auto [k, n] = parse_shard(o.shard);
+    settings.first = (k - 1) * o.samples / n;
+    settings.count = k * o.samples / n - settings.first;
+  }
+  const Spec spec = load_spec(o.spec);
+  check_motor_strategy(spec, settings.selection.thrust_curve && !o.strategies.empty());
+  // The nominal case: each leaf at its distribution's mean (paths and rules checked here, once).
+  CaseParameters nominal_values;
+  for (const Variation& v : settings.vary)
+    nominal_values.emplace_back(v.path, v.distribution.mean());
+  const CaseSpec nominal = spec.sample(nominal_values, "--vary (the distributions' means)").spec;
+  const SampleCase sample_case = [&spec](const CaseParameters& values) {
+    return spec.sample(values, "--vary (a sample)").spec;
+  };
+  // Open the outputs before the run: a bad path fails at once, and nothing is written on failure.
+  OutputSink out(o.output);
+  std::optional<OutputSink> samples_out;
+  if (!o.samples_output.empty())
+    samples_out.emplace(o.samples_output);
+  const DispersionResult r = run_dispersion(nominal, sample_case, settings);
+  DispersionRun run{settings, {}};
+  if (o.robust) {
+    for (const StrategyDispersion& d : r.strategies) {
+      if (d.strategy != Strategy::kThrustCurve)
+        run.robust.emplace_back(
+            d.strategy, robust_burn(nominal, sample_case, r, d, *o.robust, settings.threads));
+    }
+  }
+  if (o.format == Format::kCsv)
+    out.write(dispersion_csv(r));
+  else
+    out.write(to_json_text(dispersion_json(spec, run, r)) + "\n");
+  if (samples_out) {
+    const bool csv = o.samples_output.size() > 4 &&
+                     o.samples_output.compare(o.samples_output.size() - 4, 4, ".csv") == 0;
+    const bool header = csv && settings.first == 0;
+    std::string text = csv ? samples_csv(r) : samples_jsonl(r);
+    if (csv && !header)
+      text.erase(0, text.find('\n') + 1);  // the header only in the first shard
+    samples_out->write(text);
+    samples_out->commit();
+  }
+  out.commit();
+  for (const StrategyDispersion& d : r.strategies) {
+    if (d.failed) {
+      std::fprintf(stderr, "apogee: %s: %zu of %zu samples failed (first: %s)\n",
+                   strategy_id(d.strategy), d.failed, d.flights.size(), d.first_failure.c_str());
+    }
+  }
+  return kExitSuccess;
+}
+
+}  // namespace
+
+std::function<int()> setup_dispersion(CLI::App& app) {
+  auto o = std::make_shared<DispersionOptions>();
+  add_spec_options(app, o->spec);
+  app.add_option("--vary", o->vary,
+                 "A spec leaf and its distribution, PATH=normal:MEAN:SD, PATH=uniform:LO:HI or "
+                 "PATH=triangular:LO:MODE:HI (e.g. vehicle.drag_coefficient=normal:0.9:0.05); "
+                 "repeatable; the nominal case has each leaf at its mean")
+      ->type_name("PATH=DIST")
+      ->required();
+  app.add_option("--samples", o->samples, fmt::format("Samples (default {})", o->samples))
+      ->check(CLI::Range(std::size_t{2}, std::size_t{100'000'000}))
+      ->type_name("N");
+  app.add_option("--seed", o->seed,
+                 fmt::format("Seed (default {}); sample i draws from (seed, i) alone, so the "
+                             "samples do not depend on --threads or --shard",
+                             o->seed))
+      ->type_name("S");
+  app.add_option("--strategy", o->strategies,
+                 "Strategies, a comma list of constant-q, constant-mdot and thrust-curve (the "
+                 "motor as it is); default all that apply")
+      ->delimiter(',')
+      ->transform(strategy_names({{"constant-q", Strategy::kConstantQ},
+                                  {"constant-mdot", Strategy::kConstantMdot},
+                                  {"thrust-curve", Strategy::kThrustCurve}}))
+      ->type_name("LIST");
+  app.add_option("--robust", o->robust,
+                 "Also find each simple strategy's decision that maximises this percentile of "
+                 "the apogee over the same samples (e.g. 10), and its cost in nominal apogee")
+      ->check(CLI::Range(0.0, 100.0))
+      ->type_name("P");
+  app.add_option("--shard", o->shard,
+                 "Fly only the K-th of N contiguous slices of the samples; the statistics are "
+                 "the slice's, and the slices' --samples-out files concatenate to the whole run's")
+      ->type_name("K/N");
+  app.add_option("--threads", o->threads, "Worker threads (default: all cores)")
+      ->check(CLI::Range(1u, 1024u))
+      ->type_name("N");
+  add_format_option(app, o->format, false);
+  app.add_option("-o,--output", o->output, "Write the summary to FILE atomically")
+      ->type_name("FILE");
+  app.add_option("--samples-out", o->samples_output,
+                 "Write every sample (its values, each strategy's apogee and peak loads) to FILE: "
+                 "CSV when FILE ends in .csv, else JSON Lines")
+      ->type_name("FILE");
+  return [o] { return run_dispersion_command(*o); };
+}
+
+}  // namespace apogee::cli
