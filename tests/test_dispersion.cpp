@@ -217,7 +217,8 @@ TEST(Sizing, ConstantQMassRatioForFortyKilometresAgainstABisection) {
   // bisection written here on optimize_constant_q (60 halvings of [2, 8]: 5e-18 wide).
   const Spec spec = paper_spec(6);
   auto case_at = [&](double r) { return spec.sample({{"vehicle.mass_ratio", r}}, "test").spec; };
-  const SizingResult s = size_for_apogee(case_at, Strategy::kConstantQ, 6.0, 40000.0, 1.001, 1000);
+  const SizingResult s = size_for_apogee(case_at, Strategy::kConstantQ, "vehicle.mass_ratio", 6.0,
+                                         40000.0, 1.001, 1000);
   auto h = [&](double r) {
     const CaseSpec c = case_at(r);
     return optimize_constant_q(c.paper_model(), c.solver).trajectory.apogee_m - 40000.0;
@@ -237,11 +238,14 @@ TEST(Sizing, ADiameterTheApogeeFallsWithAndAnUnreachableTarget) {
   // out of reach: PhysicsError naming the apogees at the ends.
   const Spec spec = paper_spec(6);
   auto case_at = [&](double d) { return spec.sample({{"vehicle.diameter_m", d}}, "test").spec; };
-  const SizingResult s = size_for_apogee(case_at, Strategy::kConstantMdot, 0.3, 40000.0, 0.01, 3);
+  const SizingResult s = size_for_apogee(case_at, Strategy::kConstantMdot, "vehicle.diameter_m",
+                                         0.3, 40000.0, 0.01, 3);
   EXPECT_FALSE(s.apogee_grows);
   EXPECT_NEAR(s.apogee_m, 40000.0, 1e-6 * 40000.0);
   EXPECT_LT(optimal_apogee(case_at(1.01 * s.value), Strategy::kConstantMdot), 40000.0);
-  EXPECT_THROW(size_for_apogee(case_at, Strategy::kConstantQ, 0.3, 1e9, 0.01, 3), PhysicsError);
+  EXPECT_THROW(
+      size_for_apogee(case_at, Strategy::kConstantQ, "vehicle.diameter_m", 0.3, 1e9, 0.01, 3),
+      PhysicsError);
 }
 
 }  // namespace

@@ -35,7 +35,8 @@ double optimal_apogee(const CaseSpec& c, Strategy strategy) {
 }
 
 SizingResult size_for_apogee(const std::function<CaseSpec(double)>& case_at, Strategy strategy,
-                             double nominal, double target, double lo, double hi) {
+                             const std::string& path, double nominal, double target, double lo,
+                             double hi) {
   if (!(lo > 0.0 && lo < hi && std::isfinite(hi) && target > 0.0 && std::isfinite(target))) {
     throw UsageError(fmt::format("sizing needs 0 < LO < HI and a target > 0, got [{}, {}], {} m",
                                  lo, hi, target));
@@ -66,9 +67,9 @@ SizingResult size_for_apogee(const std::function<CaseSpec(double)>& case_at, Str
     const double next = up ? std::min(hi, 2.0 * b) : std::max(lo, 0.5 * b);
     if (next == b) {
       throw PhysicsError(fmt::format(
-          "the target apogee {} m is out of reach for {} between {} and {}: the optimal apogee "
-          "is {} m at {} and {} m at {}",
-          target, strategy_id(strategy), lo, hi, f_a + target, a, f_b + target, b));
+          "the target apogee {} m is out of reach for {} with {} in [{}, {}]: the optimal "
+          "apogee is {:.6g} m at {:.6g} and {:.6g} m at {:.6g} (widen --bounds)",
+          target, strategy_id(strategy), path, lo, hi, f_a + target, a, f_b + target, b));
     }
     a = b;
     f_a = f_b;

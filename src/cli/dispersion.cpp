@@ -65,9 +65,9 @@ int run_dispersion_command(const DispersionOptions& o) {
   CaseParameters nominal_values;
   for (const Variation& v : settings.vary)
     nominal_values.emplace_back(v.path, v.distribution.mean());
-  const CaseSpec nominal = spec.sample(nominal_values, "--vary (the distributions' means)").spec;
+  const CaseSpec nominal = spec.sample(nominal_values, "dispersion --vary (the means)").spec;
   const SampleCase sample_case = [&spec](const CaseParameters& values) {
-    return spec.sample(values, "--vary (a sample)").spec;
+    return spec.sample(values, "dispersion --vary (a sample)").spec;
   };
   // Open the outputs before the run: a bad path fails at once, and nothing is written on failure.
   OutputSink out(o.output);
@@ -98,13 +98,15 @@ int run_dispersion_command(const DispersionOptions& o) {
     samples_out->commit();
   }
   out.commit();
+  int code = kExitSuccess;
   for (const StrategyDispersion& d : r.strategies) {
     if (d.failed) {
-      std::fprintf(stderr, "apogee: %s: %zu of %zu samples failed (first: %s)\n",
+      std::fprintf(stderr, "apogee: %s: %zu of %zu samples failed (first: %.300s)\n",
                    strategy_id(d.strategy), d.failed, d.flights.size(), d.first_failure.c_str());
+      code = kExitCasesFailed;
     }
   }
-  return kExitSuccess;
+  return code;
 }
 
 }  // namespace

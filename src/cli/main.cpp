@@ -24,7 +24,9 @@ constexpr const char* kExitCodes =
     "Exit codes: 0 success; 1 `compare` found differences; 2 bad usage or bad spec; "
     "3 the physics or the numerics failed for a valid spec, or the output could not be "
     "written, or out of memory; 4 `optimize`: some cases failed "
-    "(every case is in the output, the failed ones with \"status\": \"failed\"); 128+N "
+    "(every case is in the output, the failed ones with \"status\": \"failed\"), "
+    "`dispersion`: some samples failed (counted in the output, the statistics over the "
+    "others); 128+N "
     "killed by signal N (-o FILE is left as it was, no temporary file remains).";
 
 void report(const char* kind, const char* what) {

@@ -42,6 +42,8 @@ std::optional<double> nominal_value(const Spec& spec, const std::string& path) {
 
 int run_size(const SizeOptions& o) {
   const Spec spec = load_spec(o.spec);
+  if (spec.case_count() > 1)
+    spec.sample({}, "size");  // the usage error naming the swept leaf
   std::string path = o.solve_for;
   if (path.empty())
     path = nominal_value(spec, "vehicle.propellant_mass_kg") ? "vehicle.propellant_mass_kg"
@@ -65,7 +67,7 @@ int run_size(const SizeOptions& o) {
   OutputSink out(o.output);
   std::vector<SizingResult> results;
   for (Strategy s : strategies)
-    results.push_back(size_for_apogee(case_at, s, *nominal, o.target_m, lo, hi));
+    results.push_back(size_for_apogee(case_at, s, path, *nominal, o.target_m, lo, hi));
   if (o.format == Format::kCsv)
     out.write(sizing_csv(path, o.target_m, results));
   else

@@ -1127,8 +1127,10 @@ Case Spec::at(std::size_t index) const {
 
 Case Spec::sample(const CaseParameters& values, const std::string& origin) const {
   if (!swept_.empty()) {
-    throw UsageError(fmt::format("a dispersion needs one case; the spec sweeps {}",
-                                 leaves_[swept_.front()].path));
+    const std::string& path = leaves_[swept_.front()].path;
+    throw UsageError(
+        fmt::format("{}: needs one case, and the spec sweeps {} (pick one with --set {}=VALUE)",
+                    origin, path, path));
   }
   std::vector<Leaf> leaves = leaves_;
   for (const auto& [path, value] : values) {

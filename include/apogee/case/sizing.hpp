@@ -24,7 +24,9 @@ double optimal_apogee(const CaseSpec& c, Strategy strategy);
 //! from `nominal` by factors of 2; `case_at(x)` is the case with the leaf at x (Spec::sample).
 //! @throw PhysicsError (exit 3) when the target is out of reach within [lo, hi], naming the
 //! apogees at the ends.
+//! `path` names the leaf in messages.
 SizingResult size_for_apogee(const std::function<CaseSpec(double)>& case_at, Strategy strategy,
-                             double nominal, double target_apogee_m, double lo, double hi);
+                             const std::string& path, double nominal, double target_apogee_m,
+                             double lo, double hi);
 
 }  // namespace apogee
