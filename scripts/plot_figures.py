@@ -420,6 +420,53 @@ def us1976_supported(ctx):
     return None if os.path.exists(us1976) else "configs/us1976.json is missing"
 
 
+def fig7_dispersion(ctx):
+    """The apogee's dispersion on the paper's case at r = 6 (README "Dispersion and sizing"):
+    Cd ~ N(0.9, 0.05^2), dry mass ~ U(190, 210) kg, 10,000 samples, each strategy's burn fixed at
+    its nominal optimum; histograms with the 1, 10, 50, 90 and 99th percentiles and the nominal
+    apogee marked."""
+    import csv
+    import tempfile
+    with tempfile.TemporaryDirectory() as work:
+        samples = os.path.join(work, "samples.csv")
+        cmd = [ctx.binary, "dispersion", "--set", "vehicle.mass_ratio=6",
+               "--vary", "vehicle.drag_coefficient=normal:0.9:0.05",
+               "--vary", "vehicle.dry_mass_kg=uniform:190:210", "--samples", "10000",
+               "--seed", "1", "--samples-out", samples]
+        for item in ctx.sets:
+            cmd += ["--set", item]
+        proc = subprocess.run(cmd, capture_output=True, text=True)
+        if proc.returncode != 0:
+            raise RuntimeError(f"apogee failed ({proc.returncode}): {proc.stderr.strip()}")
+        summary = {s["strategy"]: s for s in json.loads(proc.stdout)["strategies"]}
+        with open(samples) as f:
+            rows = list(csv.DictReader(f))
+    fig, axes = plt.subplots(1, 2, figsize=WIDE)
+    for i, (ax, (key, name)) in enumerate(zip(axes, [("constant_q", "constant q"),
+                                                     ("constant_mdot", "constant mass flow")])):
+        h = [float(r[f"{key}_apogee_m"]) * 1e-3 for r in rows if r[f"{key}_apogee_m"]]
+        ax.hist(h, bins=48, color=colour(i), alpha=0.75)
+        stats = summary[key]["apogee_m"]
+        for p in ("p1", "p10", "p50", "p90", "p99"):
+            ax.axvline(stats[p] * 1e-3, color="black", linewidth=0.8, linestyle=":")
+            ax.annotate(p.upper(), (stats[p] * 1e-3, 1.0), xycoords=("data", "axes fraction"),
+                        ha="center", va="bottom", fontsize=8)
+        ax.axvline(summary[key]["nominal_apogee_m"] * 1e-3, **OPTIMUM_STYLE)
+        ax.set_xlabel("Apogee (km)")
+        ax.set_ylabel("Samples")
+        ax.set_title(f"{name}: mean {stats['mean'] * 1e-3:.2f} km, SD {stats['sd'] * 1e-3:.2f} km",
+                     pad=14)
+    fig.suptitle("Apogee dispersion, r = 6: Cd ~ N(0.9, 0.05^2), dry mass ~ U(190, 210) kg "
+                 "(dashed: nominal)", y=0.99)
+    fig.subplots_adjust(top=0.80, wspace=0.25)
+    return fig
+
+
+def dispersion_supported(ctx):
+    proc = subprocess.run([ctx.binary, "dispersion", "--help"], capture_output=True, text=True)
+    return None if proc.returncode == 0 else "this apogee has no dispersion subcommand"
+
+
 @dataclass
 class Figure:
     name: str
@@ -434,6 +481,7 @@ FIGURES = [
     Figure("fig4_constant_mdot_phi", fig4_constant_mdot_phi),
     Figure("fig5_goddard_vs_simple", fig5_goddard_vs_simple, strategy_supported("optimal")),
     Figure("fig6_us1976", fig6_us1976, us1976_supported),
+    Figure("fig7_dispersion", fig7_dispersion, dispersion_supported),
 ]
 
 
