@@ -43,11 +43,25 @@ StrategySelection selection_of(const std::vector<Strategy>& strategies) {
 }
 
 int run_dispersion_command(const DispersionOptions& o) {
-  if (o.vary.empty())
-    throw UsageError("dispersion needs at least one --vary PATH=DISTRIBUTION");
+  const Spec spec = load_spec(o.spec);
   DispersionSettings settings;
-  for (const std::string& v : o.vary)
-    settings.vary.push_back(parse_variation(v));
+  // The spec's distributions, then --vary (which replaces the spec's for the same leaf).
+  for (const auto& [path, dist] : spec.dispersion())
+    settings.vary.push_back({path, parse_distribution(dist)});
+  for (const std::string& text : o.vary) {
+    Variation v = parse_variation(text);
+    const auto same = std::find_if(settings.vary.begin(), settings.vary.end(),
+                                   [&](const Variation& w) { return w.path == v.path; });
+    if (same != settings.vary.end())
+      *same = std::move(v);
+    else
+      settings.vary.push_back(std::move(v));
+  }
+  if (settings.vary.empty()) {
+    throw UsageError(
+        "dispersion needs a distribution: --vary PATH=DISTRIBUTION or the spec's \"dispersion\" "
+        "section");
+  }
   settings.samples = o.samples;
   settings.seed = o.seed;
   settings.threads = o.threads
@@ -59,7 +73,6 @@ int run_dispersion_command(const DispersionOptions& o) {
     settings.first = (k - 1) * o.samples / n;
     settings.count = k * o.samples / n - settings.first;
   }
-  const Spec spec = load_spec(o.spec);
   check_motor_strategy(spec, settings.selection.thrust_curve && !o.strategies.empty());
   // The nominal case: each leaf at its distribution's mean (paths and rules checked here, once).
   CaseParameters nominal_values;
@@ -117,9 +130,9 @@ std::function<int()> setup_dispersion(CLI::App& app) {
   app.add_option("--vary", o->vary,
                  "A spec leaf and its distribution, PATH=normal:MEAN:SD, PATH=uniform:LO:HI or "
                  "PATH=triangular:LO:MODE:HI (e.g. vehicle.drag_coefficient=normal:0.9:0.05); "
-                 "repeatable; the nominal case has each leaf at its mean")
-      ->type_name("PATH=DIST")
-      ->required();
+                 "repeatable, after the spec's \"dispersion\" section (replacing it for the same "
+                 "leaf); the nominal case has each leaf at its mean")
+      ->type_name("PATH=DIST");
   app.add_option("--samples", o->samples, fmt::format("Samples (default {})", o->samples))
       ->check(CLI::Range(std::size_t{2}, std::size_t{100'000'000}))
       ->type_name("N");

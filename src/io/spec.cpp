@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "apogee/case/dispersion.hpp"
 #include "apogee/core/error.hpp"
 #include "apogee/core/units.hpp"
 #include "apogee/io/input_file.hpp"
@@ -593,8 +594,42 @@ void check_section(const Reader& r, const std::string& key, const ordered_json& 
 }
 
 // Structure: a JSON object of known sections and keys only, each section an object.
+// The "dispersion" section (README "Dispersion and sizing"): numeric leaves by dotted path, each
+// with a distribution in --vary's form. @throw SpecError naming the member at fault.
+void check_dispersion_section(const Reader& r, const ordered_json& value) {
+  if (!value.is_object()) {
+    throw SpecError(r.source, "/dispersion", show(value),
+                    "expected an object of \"PATH\": \"DISTRIBUTION\" members");
+  }
+  for (const auto& [path, dist] : value.items()) {
+    const std::string at = "/dispersion/" + escape_token(path);
+    const auto dot = path.find('.');
+    const bool numeric = std::any_of(std::begin(kLeaves), std::end(kLeaves),
+                                     [&](const LeafDef& d) { return path_of(d) == path; });
+    if (!numeric || dot == std::string::npos) {
+      throw SpecError(r.source, at, "",
+                      "a dispersion member names a numeric leaf by its dotted path, e.g. "
+                      "vehicle.drag_coefficient");
+    }
+    if (!dist.is_string()) {
+      throw SpecError(r.source, at, show(dist),
+                      "expected a distribution (a string: normal:MEAN:SD, uniform:LO:HI or "
+                      "triangular:LO:MODE:HI)");
+    }
+    try {
+      parse_distribution(dist.get<std::string>());
+    } catch (const UsageError& e) {
+      throw SpecError(r.source, at, show(dist), e.what());
+    }
+  }
+}
+
 void check_structure(const Reader& r) {
   for (const auto& [key, value] : r.doc.items()) {
+    if (key == "dispersion") {
+      check_dispersion_section(r, value);
+      continue;
+    }
     const bool section = is_section(key);
     const bool text = std::find(std::begin(kTopLevelText), std::end(kTopLevelText), key) !=
                       std::end(kTopLevelText);
@@ -908,6 +943,11 @@ Spec Spec::build(ordered_json doc, const std::string& source,
                                 : shape.optimal_method == "both" ? OptimalMethod::kBoth
                                                                  : OptimalMethod::kIndirect;
   spec.resolved_ = resolved_document(spec.leaves_, r, shape, spec.models_);
+  if (const ordered_json* d = r.find("dispersion")) {
+    for (const auto& [path, dist] : d->items())
+      spec.dispersion_.emplace_back(path, dist.get<std::string>());
+    spec.resolved_["dispersion"] = *d;
+  }
   spec.notes_ = reader_notes(r, shape);
   spec.check_cases();
   return spec;

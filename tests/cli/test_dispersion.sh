@@ -57,6 +57,19 @@ for s in d["strategies"]:
 table = list(csv.DictReader(open(f"{w}/summary.csv")))
 assert {(r["strategy"], r["quantity"]) for r in table} >= {("constant_q", "apogee_m"), ("constant_mdot", "apogee_m")}
 PY
+# The spec's "dispersion" section gives the same run as --vary; a --vary replaces its leaf.
+"$APOGEE" dispersion "$ROOT/configs/paper_tolerances.json" --samples 300 --seed 3 \
+  -o "$WORK/spec.json" || fail "the spec's dispersion section"
+"$APOGEE" dispersion "$ROOT/configs/paper_tolerances.json" --samples 300 --seed 3 \
+  --vary vehicle.drag_coefficient=normal:0.9:0.2 -o "$WORK/spec_vary.json" || fail "--vary over the spec"
+python3 - "$WORK" <<'PY' || fail "the spec's dispersion section against --vary"
+import json, sys
+w = sys.argv[1]
+spec, flags, wider = (json.load(open(f"{w}/{n}.json")) for n in ("spec", "t1", "spec_vary"))
+assert spec["strategies"] == flags["strategies"]
+assert [v["distribution"] for v in wider["meta"]["vary"]] == ["normal:0.9:0.2", "uniform:190:210"]
+assert wider["strategies"][0]["apogee_m"]["sd"] > 2 * spec["strategies"][0]["apogee_m"]["sd"]
+PY
 # Failed samples (a normal Cd with a wide spread draws negative ones): counted, exit 4.
 expect 4 "samples failed (first: sample" -- "$APOGEE" dispersion --set vehicle.mass_ratio=6 \
   --vary vehicle.drag_coefficient=normal:0.9:0.6 --samples 100 -o "$WORK/wide.json"

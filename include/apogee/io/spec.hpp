@@ -62,6 +62,9 @@ class Spec {
   //! What the reader assumed that the user may not expect (e.g. air's gas properties for the
   //! exhaust): the output's meta.notes, and one line each on stderr from the CLI.
   const std::vector<std::string>& notes() const { return notes_; }
+  //! The "dispersion" section: leaves by dotted path and their distributions (validated), in
+  //! the order written (README "Dispersion and sizing").
+  const std::vector<std::pair<std::string, std::string>>& dispersion() const { return dispersion_; }
   //! True when the spec gives a motor (engine.thrust_curve): the thrust_curve strategy applies.
   bool has_motor() const { return models_.thrust_curve != nullptr; }
 
@@ -87,6 +90,7 @@ class Spec {
   ModelSpec models_;                // model choices and tables (not swept)
   nlohmann::ordered_json resolved_;
   std::vector<std::string> notes_;
+  std::vector<std::pair<std::string, std::string>> dispersion_;
 };
 
 //! How the embedded paper spec is named in messages and in the output's meta.spec.
