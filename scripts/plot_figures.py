@@ -432,9 +432,7 @@ def fig7_dispersion(ctx):
         cmd = [ctx.binary, "dispersion", "--set", "vehicle.mass_ratio=6",
                "--vary", "vehicle.drag_coefficient=normal:0.9:0.05",
                "--vary", "vehicle.dry_mass_kg=uniform:190:210", "--samples", "10000",
-               "--seed", "1", "--samples-out", samples]
-        for item in ctx.sets:
-            cmd += ["--set", item]
+               "--seed", "1", "--samples-out", samples]  # its own case: --set and --spec sweep
         proc = subprocess.run(cmd, capture_output=True, text=True)
         if proc.returncode != 0:
             raise RuntimeError(f"apogee failed ({proc.returncode}): {proc.stderr.strip()}")

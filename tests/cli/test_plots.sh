@@ -20,7 +20,7 @@ ok() { passed=$((passed + 1)); echo "ok: $*"; }
 bad() { failed=$((failed + 1)); echo "FAIL: $*"; }
 
 figures=(fig1_constant_q_burn fig2_constant_q_phi fig3_constant_mdot_burn fig4_constant_mdot_phi
-         fig5_goddard_vs_simple fig6_us1976)
+         fig5_goddard_vs_simple fig6_us1976 fig7_dispersion)
 
 if "$python" "$root/scripts/plot_figures.py" --apogee "$apogee" --out "$tmp/out" --svg \
      --set vehicle.mass_ratio=4,6 --phi=-30:30:5 >"$tmp/log" 2>&1; then
