@@ -13,6 +13,7 @@
 #include <boost/random/triangle_distribution.hpp>
 #include <boost/random/uniform_real_distribution.hpp>
 
+#include "apogee/case/general_optimum.hpp"
 #include "apogee/core/error.hpp"
 #include "apogee/core/scalar_search.hpp"
 
@@ -215,13 +216,46 @@ void parallel_for(std::size_t n, int threads, F&& f) {
     std::rethrow_exception(error);
 }
 
+// The optimal program's schedule flown on a case, with its loads.
+FamilyFlight fly_on(const CaseSpec& c, const MassFlowSchedule& schedule) {
+  const FlightModel model = flight_model(c);
+  std::vector<FlightSample> samples;
+  FamilyFlight f;
+  f.trajectory = fly_schedule(model, schedule, adaptive_settings(c), &samples);
+  f.loads = loads_of(series_of(model, samples));
+  return f;
+}
+
+// The mass-flow schedule of a case's optimal program: its series' burn rows (every phase but
+// the impulse, the pad and the coast) and the impulse's propellant.
+MassFlowSchedule optimal_schedule(const CaseSpec& c) {
+  const Simulation sim = make_case_solver(c)->simulate(Strategy::kOptimal, std::nullopt, 2);
+  const TimeSeries& s = sim.series;
+  MassFlowSchedule out;
+  for (const TimeSeries::Extra& e : s.extras) {
+    if (e.name == "impulse_propellant_kg") {
+      for (double m : e.values)
+        out.impulse_kg = std::max(out.impulse_kg, std::isfinite(m) ? m : 0.0);
+    }
+  }
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.phase[i] == "impulse" || s.phase[i] == "coast" || s.phase[i] == "pad")
+      continue;
+    out.t_s.push_back(s.t_s[i]);
+    out.mass_flow_kg_s.push_back(s.mass_flow_kg_s[i]);
+  }
+  return out;
+}
+
 // One strategy's flight of one sample: failed with the reason where the values break a rule or
 // the flight fails.
 SampleFlight fly_sample(const SampleCase& sample_case, const CaseParameters& values,
-                        Strategy strategy, double decision) {
+                        const StrategyDispersion& d, double decision) {
   SampleFlight f;
   try {
-    const FamilyFlight flight = make_case_solver(sample_case(values))->fly(strategy, decision);
+    const CaseSpec c = sample_case(values);
+    const FamilyFlight flight =
+        d.schedule ? fly_on(c, *d.schedule) : make_case_solver(c)->fly(d.strategy, decision);
     if (!std::isfinite(flight.trajectory.apogee_m))
       throw PhysicsError("the apogee is not finite");
     f.ok = true;
@@ -252,7 +286,6 @@ std::optional<Statistics> statistics_over(const std::vector<SampleFlight>& fligh
 std::vector<StrategyDispersion> nominal_optima(const CaseSpec& nominal,
                                                const StrategySelection& selection) {
   StrategySelection run = selection;
-  run.optimal = false;
   run.thrust_curve = selection.thrust_curve && nominal.motor.has_value();
   const CaseResult r = solve_case(nominal, {}, run);
   std::vector<StrategyDispersion> out;
@@ -273,13 +306,16 @@ std::vector<StrategyDispersion> nominal_optima(const CaseSpec& nominal,
     }
     add(strategy, (*optimum)->decision, (*optimum)->trajectory.apogee_m);
   }
+  if (r.optimal) {
+    add(Strategy::kOptimal, 0.0, r.optimal->trajectory.apogee_m);
+    out.back().schedule = optimal_schedule(nominal);
+    out.back().schedule_nominal_apogee_m =
+        fly_on(nominal, *out.back().schedule).trajectory.apogee_m;
+  }
   if (r.thrust_curve)
     add(Strategy::kThrustCurve, 1.0, r.thrust_curve->as_is.trajectory.apogee_m);
-  if (out.empty()) {
-    throw UsageError(
-        "a dispersion needs constant-q, constant-mdot or thrust-curve (the optimal program is no "
-        "one-parameter burn)");
-  }
+  if (out.empty())
+    throw UsageError("a dispersion needs a strategy");
   return out;
 }
 
@@ -301,7 +337,7 @@ DispersionResult run_dispersion(const CaseSpec& nominal, const SampleCase& sampl
     r.indices[k] = index;
     r.values[k] = sample_values(settings.vary, settings.seed, index);
     for (StrategyDispersion& s : r.strategies)
-      s.flights[k] = fly_sample(sample_case, r.values[k], s.strategy, s.decision);
+      s.flights[k] = fly_sample(sample_case, r.values[k], s, s.decision);
   });
   for (StrategyDispersion& s : r.strategies) {
     for (std::size_t k = 0; k < n; ++k) {
@@ -322,13 +358,15 @@ DispersionResult run_dispersion(const CaseSpec& nominal, const SampleCase& sampl
 RobustBurn robust_burn(const CaseSpec& nominal_case, const SampleCase& sample_case,
                        const DispersionResult& result, const StrategyDispersion& strategy, double p,
                        int threads) {
-  if (strategy.strategy == Strategy::kThrustCurve) {
-    throw UsageError("--robust applies to constant-q and constant-mdot (a motor's burn is given)");
+  if (strategy.strategy == Strategy::kThrustCurve || strategy.strategy == Strategy::kOptimal) {
+    throw UsageError(
+        "--robust applies to constant-q and constant-mdot (a motor's burn is given; the optimal "
+        "program is no one-parameter burn)");
   }
   auto percentile_at = [&](double decision) {
     std::vector<SampleFlight> flights(result.values.size());
     parallel_for(flights.size(), threads, [&](std::size_t k) {
-      flights[k] = fly_sample(sample_case, result.values[k], strategy.strategy, decision);
+      flights[k] = fly_sample(sample_case, result.values[k], strategy, decision);
     });
     std::vector<double> apogees;
     for (const SampleFlight& f : flights)

@@ -32,11 +32,12 @@ struct DispersionOptions {
 
 StrategySelection selection_of(const std::vector<Strategy>& strategies) {
   if (strategies.empty())
-    return {true, true, false, true};
+    return {true, true, true, true};
   StrategySelection s{false, false, false, false};
   for (Strategy x : strategies) {
     (x == Strategy::kConstantQ      ? s.constant_q
      : x == Strategy::kConstantMdot ? s.constant_mdot
+     : x == Strategy::kOptimal      ? s.optimal
                                     : s.thrust_curve) = true;
   }
   return s;
@@ -91,7 +92,7 @@ int run_dispersion_command(const DispersionOptions& o) {
   DispersionRun run{settings, {}};
   if (o.robust) {
     for (const StrategyDispersion& d : r.strategies) {
-      if (d.strategy != Strategy::kThrustCurve)
+      if (d.strategy == Strategy::kConstantQ || d.strategy == Strategy::kConstantMdot)
         run.robust.emplace_back(
             d.strategy, robust_burn(nominal, sample_case, r, d, *o.robust, settings.threads));
     }
@@ -142,11 +143,13 @@ std::function<int()> setup_dispersion(CLI::App& app) {
                              o->seed))
       ->type_name("S");
   app.add_option("--strategy", o->strategies,
-                 "Strategies, a comma list of constant-q, constant-mdot and thrust-curve (the "
-                 "motor as it is); default all that apply")
+                 "Strategies, a comma list of constant-q, constant-mdot, optimal (its nominal "
+                 "mass-flow schedule flown open loop) and thrust-curve (the motor as it is); "
+                 "default all that apply")
       ->delimiter(',')
       ->transform(strategy_names({{"constant-q", Strategy::kConstantQ},
                                   {"constant-mdot", Strategy::kConstantMdot},
+                                  {"optimal", Strategy::kOptimal},
                                   {"thrust-curve", Strategy::kThrustCurve}}))
       ->type_name("LIST");
   app.add_option("--robust", o->robust,

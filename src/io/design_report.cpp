@@ -72,7 +72,14 @@ ordered_json dispersion_json(const Spec& spec, const DispersionRun& run,
   for (const StrategyDispersion& d : r.strategies) {
     ordered_json j;
     j["strategy"] = strategy_id(d.strategy);
-    j[decision_key(d.strategy)] = d.decision;
+    if (d.schedule) {
+      j["schedule"] = {{"impulse_propellant_kg", d.schedule->impulse_kg},
+                       {"rows", d.schedule->t_s.size()},
+                       {"burn_time_s", d.schedule->t_s.back()}};
+      j["schedule_nominal_apogee_m"] = d.schedule_nominal_apogee_m;
+    } else {
+      j[decision_key(d.strategy)] = d.decision;
+    }
     j["nominal_apogee_m"] = d.nominal_apogee_m;
     j["samples"] = d.flights.size();
     j["failed"] = d.failed;

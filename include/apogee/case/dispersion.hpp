@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "apogee/case/case_solver.hpp"
+#include "apogee/solvers/schedule_flight.hpp"
 
 namespace apogee {
 
@@ -70,6 +71,11 @@ struct StrategyDispersion {
   Strategy strategy = Strategy::kConstantQ;
   double decision = 0;  //!< the nominal optimum flown by every sample (q, mass flow, scale)
   double nominal_apogee_m = 0;
+  //! The optimal program: its nominal mass-flow schedule, flown open loop by every sample
+  //! (fly_schedule), and the apogee that schedule reaches on the nominal case (the nominal
+  //! optimum's to the schedule's interpolation).
+  std::optional<MassFlowSchedule> schedule;
+  double schedule_nominal_apogee_m = 0;
   std::vector<SampleFlight> flights;  //!< one per sample, in sample order
   std::size_t failed = 0;
   std::string first_failure;  //!< "sample I: message"
@@ -88,7 +94,7 @@ struct DispersionSettings {
   std::size_t first = 0;  //!< the shard: samples first .. first + count - 1
   std::optional<std::size_t> count;
   int threads = 1;
-  StrategySelection selection{true, true, false, true};
+  StrategySelection selection{true, true, true, true};
 };
 
 struct DispersionResult {
@@ -97,10 +103,10 @@ struct DispersionResult {
   std::vector<StrategyDispersion> strategies;
 };
 
-//! The nominal case's optimum of each selected strategy (the motor as it is: time scale 1),
-//! then every sample flown at it (CaseSolver::fly on the sample's case).
-//! @throw UsageError when no one-parameter strategy is selected; PhysicsError when the
-//! nominal case fails.
+//! The nominal case's optimum of each selected strategy (the motor as it is: time scale 1; the
+//! optimal program as its mass-flow schedule), then every sample flown at it (CaseSolver::fly,
+//! or fly_schedule, on the sample's case). @throw UsageError when no strategy is selected;
+//! PhysicsError when the nominal case fails.
 DispersionResult run_dispersion(const CaseSpec& nominal, const SampleCase& sample_case,
                                 const DispersionSettings& settings);
 
