@@ -2,6 +2,7 @@
 //   scripts/bench            # builds with -DAPOGEE_BUILD_BENCH=ON and runs everything
 #include <benchmark/benchmark.h>
 
+#include "apogee/case/dispersion.hpp"
 #include "apogee/io/report.hpp"
 #include "apogee/io/spec.hpp"
 #include "apogee/io/sweep.hpp"
@@ -131,6 +132,37 @@ void BM_Sweep(benchmark::State& state) {
 }
 BENCHMARK(BM_Sweep)
     ->ArgsProduct({{1000, 4000, 16000}, {1, 2}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// A dispersion (README "Dispersion and sizing"): configs/paper_tolerances.json (the paper's
+// rocket at r = 6, a normal Cd and a uniform dry mass), 10,000 samples of each strategy (arg 0:
+// constant q and constant flow, 1: the optimal program's schedule open loop), on arg 1 threads;
+// items are sample flights.
+void BM_Dispersion(benchmark::State& state) {
+  const apogee::Spec spec =
+      apogee::Spec::from_file(APOGEE_SOURCE_DIR "/configs/paper_tolerances.json");
+  apogee::DispersionSettings settings;
+  for (const auto& [path, dist] : spec.dispersion())
+    settings.vary.push_back({path, apogee::parse_distribution(dist)});
+  settings.samples = 10000;
+  settings.threads = static_cast<int>(state.range(1));
+  settings.selection = state.range(0) ? apogee::StrategySelection{false, false, true, false}
+                                      : apogee::StrategySelection{true, true, false, false};
+  const apogee::SampleCase sample = [&spec](const apogee::CaseParameters& v) {
+    return spec.sample(v, "bench").spec;
+  };
+  const apogee::CaseSpec nominal = spec.at(0).spec;
+  std::size_t flights = 0;
+  for (auto _ : state) {
+    const apogee::DispersionResult r = apogee::run_dispersion(nominal, sample, settings);
+    flights += r.strategies.size() * r.indices.size();
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(flights));
+}
+BENCHMARK(BM_Dispersion)
+    ->ArgNames({"optimal", "threads"})
+    ->ArgsProduct({{0, 1}, {1, 2}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
