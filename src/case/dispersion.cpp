@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <exception>
+#include <mutex>
 #include <stdexcept>
 #include <thread>
 
@@ -193,14 +194,17 @@ template <class F>
 void parallel_for(std::size_t n, int threads, F&& f) {
   std::atomic<std::size_t> next{0};
   std::exception_ptr error;
+  std::mutex error_mutex;
   std::atomic<bool> stop{false};
   auto work = [&] {
     for (std::size_t i = next++; i < n && !stop; i = next++) {
       try {
         f(i);
       } catch (...) {
+        const std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error)
+          error = std::current_exception();
         stop = true;
-        error = std::current_exception();
       }
     }
   };
