@@ -373,6 +373,7 @@ RobustBurn robust_burn(const CaseSpec& nominal_case, const SampleCase& sample_ca
       flights[k] = fly_sample(sample_case, result.values[k], strategy, decision);
     });
     std::vector<double> apogees;
+    apogees.reserve(flights.size());
     for (const SampleFlight& f : flights)
       apogees.push_back(f.ok ? f.apogee_m : 0.0);  // a failed flight reaches nothing
     return percentile(std::move(apogees), p);

@@ -66,6 +66,7 @@ int run_size(const SizeOptions& o) {
     strategies = {Strategy::kConstantQ, Strategy::kConstantMdot, Strategy::kOptimal};
   OutputSink out(o.output);
   std::vector<SizingResult> results;
+  results.reserve(strategies.size());
   for (Strategy s : strategies)
     results.push_back(size_for_apogee(case_at, s, path, *nominal, o.target_m, lo, hi));
   if (o.format == Format::kCsv)

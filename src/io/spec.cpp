@@ -601,7 +601,9 @@ void check_dispersion_section(const Reader& r, const ordered_json& value) {
     throw SpecError(r.source, "/dispersion", show(value),
                     "expected an object of \"PATH\": \"DISTRIBUTION\" members");
   }
-  for (const auto& [path, dist] : value.items()) {
+  for (const auto& member : value.items()) {
+    const std::string path = member.key();
+    const ordered_json& dist = member.value();
     const std::string at = "/dispersion/" + escape_token(path);
     const auto dot = path.find('.');
     const bool numeric = std::any_of(std::begin(kLeaves), std::end(kLeaves),
@@ -1173,11 +1175,13 @@ Case Spec::sample(const CaseParameters& values, const std::string& origin) const
                     origin, path, path));
   }
   std::vector<Leaf> leaves = leaves_;
-  for (const auto& [path, value] : values) {
+  for (const auto& given : values) {
+    const std::string& path = given.first;
+    const double value = given.second;
     const auto leaf =
         std::find_if(leaves.begin(), leaves.end(), [&](const Leaf& l) { return l.path == path; });
-    const auto def = std::find_if(std::begin(kLeaves), std::end(kLeaves),
-                                  [&](const LeafDef& d) { return path_of(d) == path; });
+    const auto* const def = std::find_if(std::begin(kLeaves), std::end(kLeaves),
+                                         [&](const LeafDef& d) { return path_of(d) == path; });
     if (leaf == leaves.end() || def == std::end(kLeaves)) {
       throw UsageError(fmt::format(
           "{}: {} is no numeric leaf of this spec (give it a nominal value in the spec)", origin,
