@@ -602,7 +602,7 @@ void check_dispersion_section(const Reader& r, const ordered_json& value) {
                     "expected an object of \"PATH\": \"DISTRIBUTION\" members");
   }
   for (const auto& member : value.items()) {
-    const std::string path = member.key();
+    const std::string& path = member.key();
     const ordered_json& dist = member.value();
     const std::string at = "/dispersion/" + escape_token(path);
     const auto dot = path.find('.');
