@@ -11,20 +11,9 @@
 namespace apogee {
 
 double optimal_apogee(const CaseSpec& c, Strategy strategy) {
-  StrategySelection only{false, false, false, false};
-  switch (strategy) {
-    case Strategy::kConstantQ:
-      only.constant_q = true;
-      break;
-    case Strategy::kConstantMdot:
-      only.constant_mdot = true;
-      break;
-    case Strategy::kOptimal:
-      only.optimal = true;
-      break;
-    case Strategy::kThrustCurve:
-      throw UsageError("sizing applies to constant-q, constant-mdot and optimal");
-  }
+  if (strategy == Strategy::kThrustCurve)
+    throw UsageError("sizing applies to constant-q, constant-mdot and optimal");
+  const StrategySelection only = StrategySelection::of({strategy});
   const CaseResult r = solve_case(c, {}, only);
   if (strategy == Strategy::kOptimal)
     return r.optimal->trajectory.apogee_m;

@@ -30,19 +30,6 @@ struct DispersionOptions {
   std::string output, samples_output;
 };
 
-StrategySelection selection_of(const std::vector<Strategy>& strategies) {
-  if (strategies.empty())
-    return {true, true, true, true};
-  StrategySelection s{false, false, false, false};
-  for (Strategy x : strategies) {
-    (x == Strategy::kConstantQ      ? s.constant_q
-     : x == Strategy::kConstantMdot ? s.constant_mdot
-     : x == Strategy::kOptimal      ? s.optimal
-                                    : s.thrust_curve) = true;
-  }
-  return s;
-}
-
 int run_dispersion_command(const DispersionOptions& o) {
   const Spec spec = load_spec(o.spec);
   DispersionSettings settings;
@@ -68,7 +55,7 @@ int run_dispersion_command(const DispersionOptions& o) {
   settings.threads = o.threads
                          ? static_cast<int>(o.threads)
                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  settings.selection = selection_of(o.strategies);
+  settings.selection = StrategySelection::of(o.strategies);
   if (!o.shard.empty()) {
     const auto [k, n] = parse_shard(o.shard);
     settings.first = (k - 1) * o.samples / n;

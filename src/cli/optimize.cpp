@@ -38,29 +38,6 @@ struct OptimizeOptions {
   bool fail_fast = false;
 };
 
-StrategySelection selection_from(const std::vector<Strategy>& strategies) {
-  if (strategies.empty())
-    return {};
-  StrategySelection s{false, false, false, false};
-  for (Strategy x : strategies) {
-    switch (x) {
-      case Strategy::kConstantQ:
-        s.constant_q = true;
-        break;
-      case Strategy::kConstantMdot:
-        s.constant_mdot = true;
-        break;
-      case Strategy::kOptimal:
-        s.optimal = true;
-        break;
-      case Strategy::kThrustCurve:
-        s.thrust_curve = true;
-        break;
-    }
-  }
-  return s;
-}
-
 SearchBounds bounds_from(const OptimizeOptions& o) {
   SearchBounds b;
   if (!o.q_bounds.empty()) {
@@ -191,7 +168,8 @@ int run_optimize(const OptimizeOptions& o) {
   const Shard shard = shard_of(n, shard_k, shard_n);
   OutputSink out(o.output);
   write_head(out, spec, o.format, shard_k == 1);
-  const CaseRequest request{spec, bounds, selection_from(o.strategies), o.format, o.fail_fast};
+  const CaseRequest request{spec, bounds, StrategySelection::of(o.strategies), o.format,
+                            o.fail_fast};
   FailureLog failures;
   ProgressBar bar(!o.quiet && (o.progress || ::isatty(STDERR_FILENO)), o.progress,
                   shard.last - shard.first);

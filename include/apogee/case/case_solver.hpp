@@ -37,7 +37,8 @@ const char* strategy_id(Strategy s);
 //! cases with a motor).
 struct StrategySelection {
   bool constant_q = true, constant_mdot = true, optimal = true, thrust_curve = true;
-  bool has(Strategy s) const {
+  //! The flag of a strategy.
+  bool& flag(Strategy s) {
     switch (s) {
       case Strategy::kConstantQ:
         return constant_q;
@@ -46,9 +47,19 @@ struct StrategySelection {
       case Strategy::kOptimal:
         return optimal;
       case Strategy::kThrustCurve:
-        return thrust_curve;
+        break;
     }
-    return false;
+    return thrust_curve;
+  }
+  bool has(Strategy s) const { return StrategySelection(*this).flag(s); }
+  //! Only `strategies`; empty: all of them.
+  static StrategySelection of(const std::vector<Strategy>& strategies) {
+    if (strategies.empty())
+      return {};
+    StrategySelection out{false, false, false, false};
+    for (Strategy s : strategies)
+      out.flag(s) = true;
+    return out;
   }
 };
 
