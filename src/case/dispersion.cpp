@@ -156,14 +156,23 @@ CaseParameters sample_values(const std::vector<Variation>& vary, std::uint64_t s
   return out;
 }
 
-double percentile(std::vector<double> values, double p) {
-  if (values.empty())
-    throw std::invalid_argument("percentile of an empty set");
-  std::sort(values.begin(), values.end());
+namespace {
+
+// The p-th percentile of sorted, non-empty values (type 7).
+double percentile_of_sorted(const std::vector<double>& values, double p) {
   const double h = (static_cast<double>(values.size()) - 1.0) * p / 100.0;
   const auto lo = static_cast<std::size_t>(std::floor(h));
   const std::size_t hi = std::min(lo + 1, values.size() - 1);
   return values[lo] + (h - static_cast<double>(lo)) * (values[hi] - values[lo]);
+}
+
+}  // namespace
+
+double percentile(std::vector<double> values, double p) {
+  if (values.empty())
+    throw std::invalid_argument("percentile of an empty set");
+  std::sort(values.begin(), values.end());
+  return percentile_of_sorted(values, p);
 }
 
 Statistics statistics_of(std::vector<double> values) {
@@ -182,7 +191,7 @@ Statistics statistics_of(std::vector<double> values) {
   s.sem = s.sd / std::sqrt(static_cast<double>(s.count));
   std::sort(values.begin(), values.end());
   for (std::size_t k = 0; k < kPercentiles.size(); ++k)
-    s.percentiles[k] = percentile(values, kPercentiles[k]);  // sorted: the sort is cheap
+    s.percentiles[k] = percentile_of_sorted(values, kPercentiles[k]);
   return s;
 }
 
@@ -251,26 +260,48 @@ MassFlowSchedule optimal_schedule(const CaseSpec& c) {
   return out;
 }
 
-// One strategy's flight of one sample: failed with the reason where the values break a rule or
-// the flight fails.
-SampleFlight fly_sample(const SampleCase& sample_case, const CaseParameters& values,
-                        const StrategyDispersion& d, double decision) {
-  SampleFlight f;
+// A sample's case, or why its values break a rule (the sample fails).
+struct CaseOrError {
+  std::optional<CaseSpec> spec;
+  std::string error;
+};
+CaseOrError case_of(const SampleCase& sample_case, const CaseParameters& values) {
   try {
-    const CaseSpec c = sample_case(values);
-    const FamilyFlight flight =
-        d.schedule ? fly_on(c, *d.schedule) : make_case_solver(c)->fly(d.strategy, decision);
+    return {sample_case(values), {}};
+  } catch (const SpecError& e) {
+    return {std::nullopt, e.what()};
+  }
+}
+
+// One strategy's flight of one sample's case: failed with the reason where the case is none or
+// the flight fails.
+SampleFlight fly_sample(const CaseOrError& c, const StrategyDispersion& d, double decision) {
+  SampleFlight f;
+  if (!c.spec) {
+    f.error = c.error;
+    return f;
+  }
+  try {
+    const FamilyFlight flight = d.schedule ? fly_on(*c.spec, *d.schedule)
+                                           : make_case_solver(*c.spec)->fly(d.strategy, decision);
     if (!std::isfinite(flight.trajectory.apogee_m))
       throw PhysicsError("the apogee is not finite");
     f.ok = true;
     f.apogee_m = flight.trajectory.apogee_m;
     f.loads = flight.loads;
-  } catch (const SpecError& e) {
-    f.error = e.what();
   } catch (const PhysicsError& e) {
     f.error = e.what();
   }
   return f;
+}
+
+// The p-th percentile of the flights' apogees, a failed flight reaching nothing (0 m).
+double percentile_apogee(const std::vector<SampleFlight>& flights, double p) {
+  std::vector<double> apogees;
+  apogees.reserve(flights.size());
+  for (const SampleFlight& f : flights)
+    apogees.push_back(f.ok ? f.apogee_m : 0.0);
+  return percentile(std::move(apogees), p);
 }
 
 // The statistics of the successful flights' quantity; empty when none has it.
@@ -340,8 +371,9 @@ DispersionResult run_dispersion(const CaseSpec& nominal, const SampleCase& sampl
     const std::size_t index = first + k;
     r.indices[k] = index;
     r.values[k] = sample_values(settings.vary, settings.seed, index);
+    const CaseOrError c = case_of(sample_case, r.values[k]);  // once for every strategy
     for (StrategyDispersion& s : r.strategies)
-      s.flights[k] = fly_sample(sample_case, r.values[k], s, s.decision);
+      s.flights[k] = fly_sample(c, s, s.decision);
   });
   for (StrategyDispersion& s : r.strategies) {
     for (std::size_t k = 0; k < n; ++k) {
@@ -367,16 +399,15 @@ RobustBurn robust_burn(const CaseSpec& nominal_case, const SampleCase& sample_ca
         "--robust applies to constant-q and constant-mdot (a motor's burn is given; the optimal "
         "program is no one-parameter burn)");
   }
+  // The samples' cases, built once for every decision the search tries.
+  std::vector<CaseOrError> cases(result.values.size());
+  parallel_for(cases.size(), threads,
+               [&](std::size_t k) { cases[k] = case_of(sample_case, result.values[k]); });
   auto percentile_at = [&](double decision) {
-    std::vector<SampleFlight> flights(result.values.size());
-    parallel_for(flights.size(), threads, [&](std::size_t k) {
-      flights[k] = fly_sample(sample_case, result.values[k], strategy, decision);
-    });
-    std::vector<double> apogees;
-    apogees.reserve(flights.size());
-    for (const SampleFlight& f : flights)
-      apogees.push_back(f.ok ? f.apogee_m : 0.0);  // a failed flight reaches nothing
-    return percentile(std::move(apogees), p);
+    std::vector<SampleFlight> flights(cases.size());
+    parallel_for(flights.size(), threads,
+                 [&](std::size_t k) { flights[k] = fly_sample(cases[k], strategy, decision); });
+    return percentile_apogee(flights, p);
   };
   RobustBurn r;
   r.percentile = p;
@@ -384,7 +415,7 @@ RobustBurn robust_burn(const CaseSpec& nominal_case, const SampleCase& sample_ca
                               strategy.decision, SearchSettings{1e-6, 200});
   r.decision = r.search.x;
   r.percentile_apogee_m = r.search.f;
-  r.nominal_percentile_apogee_m = percentile_at(strategy.decision);
+  r.nominal_percentile_apogee_m = percentile_apogee(strategy.flights, p);  // already flown
   r.nominal_apogee_m =
       make_case_solver(nominal_case)->fly(strategy.strategy, r.decision).trajectory.apogee_m;
   r.nominal_cost_m = strategy.nominal_apogee_m - r.nominal_apogee_m;

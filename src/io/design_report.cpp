@@ -13,10 +13,6 @@ namespace {
 
 using nlohmann::ordered_json;
 
-ordered_json number_or_null(double x) {
-  return std::isfinite(x) ? ordered_json(x) : ordered_json(nullptr);
-}
-
 // The decision's key with its unit.
 const char* decision_key(Strategy s) {
   switch (s) {
@@ -115,7 +111,7 @@ std::string dispersion_csv(const DispersionResult& r) {
                          format_number(d.decision), format_number(d.nominal_apogee_m),
                          s ? s->count : 0, d.failed);
       for (double x : {s ? s->mean : NAN, s ? s->sd : NAN, s ? s->sem : NAN})
-        out += "," + (std::isfinite(x) ? format_number(x) : std::string());
+        out += "," + number_or_empty(x);
       for (std::size_t k = 0; k < kPercentiles.size(); ++k)
         out += "," + (s ? format_number(s->percentiles[k]) : std::string());
       out += '\n';
@@ -160,7 +156,6 @@ std::string samples_csv(const DispersionResult& r) {
         ",{0}_apogee_m,{0}_max_dynamic_pressure_Pa,{0}_max_acceleration_m_s2,{0}_error", id);
   }
   out += '\n';
-  auto cell = [](double x) { return std::isfinite(x) ? format_number(x) : std::string(); };
   for (std::size_t k = 0; k < r.indices.size(); ++k) {
     out += std::to_string(r.indices[k]);
     for (const auto& [path, value] : r.values[k])
@@ -168,8 +163,9 @@ std::string samples_csv(const DispersionResult& r) {
     for (const StrategyDispersion& d : r.strategies) {
       const SampleFlight& f = d.flights[k];
       if (f.ok) {
-        out += fmt::format(",{},{},{},", cell(f.apogee_m), cell(f.loads.dynamic_pressure_Pa.value),
-                           cell(f.loads.acceleration_m_s2.value));
+        out += fmt::format(",{},{},{},", number_or_empty(f.apogee_m),
+                           number_or_empty(f.loads.dynamic_pressure_Pa.value),
+                           number_or_empty(f.loads.acceleration_m_s2.value));
       } else {
         out += ",,,," + csv_field(f.error);
       }

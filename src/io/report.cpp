@@ -17,6 +17,14 @@ namespace apogee {
 
 using nlohmann::ordered_json;
 
+ordered_json number_or_null(double x) {
+  return std::isnan(x) ? ordered_json(nullptr) : ordered_json(x);
+}
+
+std::string number_or_empty(double x) {
+  return std::isnan(x) ? std::string() : format_number(x);
+}
+
 namespace {
 
 ordered_json not_applicable() {
@@ -28,14 +36,6 @@ ordered_json models_json(const std::vector<std::string>& lines) {
           {"gravity", lines.at(1)},
           {"thrust", lines.at(2)},
           {"drag_coefficient", lines.at(3)}};
-}
-
-ordered_json number_or_null(double x) {
-  return std::isnan(x) ? ordered_json(nullptr) : ordered_json(x);
-}
-
-std::string number_or_empty(double x) {
-  return std::isnan(x) ? std::string() : format_number(x);
 }
 
 ordered_json root_json(const ScalarRoot& r) {

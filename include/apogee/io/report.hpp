@@ -24,6 +24,10 @@ int schema_version(const std::string& schema);
 //! The `meta` block: schema, tool version, spec source, sweep, solvers, assumptions, the
 //! resolved spec and, for models other than the paper's, the models.
 nlohmann::ordered_json meta_json(const Spec& spec, const std::string& schema);
+//! A number for JSON, null for NaN (a quantity with no value).
+nlohmann::ordered_json number_or_null(double x);
+//! A number for CSV (shortest round-trip form), empty for NaN.
+std::string number_or_empty(double x);
 
 //! `derived` quantities of a case (at launch), with the models described when given.
 nlohmann::ordered_json derived_json(const CaseSpec& spec, const std::vector<std::string>& models);
