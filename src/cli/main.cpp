@@ -75,17 +75,8 @@ int checked_stdout(int code) {
   return code;
 }
 
-//! The CLI; main() only adds a last guard around it.
-int run_cli(int argc, char** argv) {
-  CLI::App app{
-      "apogee: how to burn the propellant of a sounding rocket for the highest apogee "
-      "(Lee, \"Optimal Conditions for Maximizing Altitude of Sounding Rocket\", "
-      "KSPE 2012, and beyond).",
-      "apogee"};
-  app.footer(kExitCodes);
-  app.set_version_flag("--version", apogee::kToolVersion);
-  app.require_subcommand(1);
-  std::function<int()> run;
+//! The subcommands, each with its setup; the chosen one's action lands in `run`.
+void add_subcommands(CLI::App& app, std::function<int()>& run) {
   auto add = [&](const char* name, const char* description, auto setup) {
     CLI::App* sub = app.add_subcommand(name, description);
     sub->footer(kExitCodes);
@@ -116,34 +107,29 @@ int run_cli(int argc, char** argv) {
       "Compare two apogee outputs (JSON, JSON Lines or CSV) field by field within a "
       "tolerance: the regression check for CI",
       apogee::cli::setup_compare);
-  // Name an unknown subcommand (CLI11 would only say that one is required).
-  if (argc > 1 && argv[1][0] != '-') {
-    std::string valid;
-    bool known = false;
-    for (const CLI::App* sub : app.get_subcommands({})) {
-      valid += (valid.empty() ? "" : ", ") + sub->get_name();
-      known = known || sub->get_name() == argv[1];
-    }
-    if (!known) {
-      std::fprintf(stderr, "apogee: usage error: unknown subcommand \"%s\" (valid: %s)\n", argv[1],
-                   valid.c_str());
-      std::fprintf(stderr, "Run 'apogee --help' for usage.\n");
-      return apogee::kExitBadInput;
-    }
+}
+
+//! Names an unknown subcommand (CLI11 would only say that one is required); false if it did.
+bool subcommand_known(const CLI::App& app, int argc, char** argv) {
+  if (argc <= 1 || argv[1][0] == '-') {
+    return true;
   }
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    report("usage error", e.what());
+  std::string valid;
+  bool known = false;
+  for (const CLI::App* sub : app.get_subcommands({})) {
+    valid += (valid.empty() ? "" : ", ") + sub->get_name();
+    known = known || sub->get_name() == argv[1];
+  }
+  if (!known) {
+    std::fprintf(stderr, "apogee: usage error: unknown subcommand \"%s\" (valid: %s)\n", argv[1],
+                 valid.c_str());
     std::fprintf(stderr, "Run 'apogee --help' for usage.\n");
-    return apogee::kExitBadInput;
   }
+  return known;
+}
+
+//! Runs the chosen subcommand, each exception mapped to its documented exit code.
+int run_with_exit_codes(const std::function<int()>& run) {
   try {
     return run ? run() : apogee::kExitBadInput;
   } catch (const apogee::SpecError& e) {
@@ -162,6 +148,37 @@ int run_cli(int argc, char** argv) {
     report("failed", e.what());
     return apogee::kExitFailure;
   }
+}
+
+//! The CLI; main() only adds a last guard around it.
+int run_cli(int argc, char** argv) {
+  CLI::App app{
+      "apogee: how to burn the propellant of a sounding rocket for the highest apogee "
+      "(Lee, \"Optimal Conditions for Maximizing Altitude of Sounding Rocket\", "
+      "KSPE 2012, and beyond).",
+      "apogee"};
+  app.footer(kExitCodes);
+  app.set_version_flag("--version", apogee::kToolVersion);
+  app.require_subcommand(1);
+  std::function<int()> run;
+  add_subcommands(app, run);
+  if (!subcommand_known(app, argc, argv)) {
+    return apogee::kExitBadInput;
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    report("usage error", e.what());
+    std::fprintf(stderr, "Run 'apogee --help' for usage.\n");
+    return apogee::kExitBadInput;
+  }
+  return run_with_exit_codes(run);
 }
 
 }  // namespace
