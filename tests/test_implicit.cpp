@@ -131,6 +131,35 @@ TEST(Implicit, DragFreeConstantFlowMatchesRocketEquation) {
   }
 }
 
+// The scheme's exact slope (docs/derivation.md §5.1) against central differences of the scheme
+// itself, at three flows of each paper case. Step 1e-5 mdot: the truncation error (third
+// derivative times delta^2 / 6) is ~1e-11 relative, the round-off eps h / delta ~1e-11; 1e-7
+// leaves room and still fails for any wrong term (dropping d(1/dt)/dmdot changes the slope by
+// O(1)). The burnout state is integrate_implicit's to the bit.
+TEST(Implicit, FlowSlopeMatchesFiniteDifferences) {
+  const double r[] = {4, 6, 8};
+  const double mdot_opt[] = {6.183, 8.589, 11.017};
+  for (int i = 0; i < 3; ++i) {
+    const PaperModel m = paper_model(r[i]);
+    for (double factor : {0.9, 1.0, 1.6}) {
+      const double mdot = factor * mdot_opt[i];
+      const int N = 100;
+      const ImplicitFlowSlope d = constant_flow_implicit_slope(m, mdot, N);
+      const BurnoutState b = integrate_implicit(m, ConstantFlowProgram(m, mdot), N);
+      EXPECT_EQ(d.burnout.v_r, b.v_r);
+      EXPECT_EQ(d.burnout.h_r, b.h_r);
+      EXPECT_EQ(d.burnout.t_r, b.t_r);
+      const double delta = 1e-5 * mdot;
+      const BurnoutState up = integrate_implicit(m, ConstantFlowProgram(m, mdot + delta), N);
+      const BurnoutState down = integrate_implicit(m, ConstantFlowProgram(m, mdot - delta), N);
+      const double fd_v = (up.v_r - down.v_r) / (2.0 * delta);
+      const double fd_h = (up.h_r - down.h_r) / (2.0 * delta);
+      EXPECT_NEAR(d.dv_r_dmdot / fd_v, 1.0, 1e-7) << "r = " << r[i] << ", mdot " << mdot;
+      EXPECT_NEAR(d.dh_r_dmdot / fd_h, 1.0, 1e-7) << "r = " << r[i] << ", mdot " << mdot;
+    }
+  }
+}
+
 TEST(Implicit, ThrowsWhenThrustIsBelowWeight) {
   const PaperModel m = paper_model(4);
   const ConstantFlowProgram prog(m, 0.5 * m.m_o * m.g / m.v_j);

@@ -8,10 +8,14 @@
 #include <limits>
 #include <vector>
 
+#include <boost/math/tools/minima.hpp>
+
+#include "apogee/core/scalar_search.hpp"
 #include "apogee/core/units.hpp"
 #include "apogee/models/atmosphere.hpp"
 #include "apogee/models/nozzle.hpp"
 #include "apogee/models/paper_model.hpp"
+#include "apogee/paper/implicit_scheme.hpp"
 #include "apogee/paper/optimum.hpp"
 #include "apogee/paper/stationarity.hpp"
 
@@ -47,17 +51,19 @@ std::vector<SpecPoint> spread() {
   return out;
 }
 
-// Why 1e-6: near the maximum h(q) = h* - |h''| dq^2 / 2, so a search that compares values
-// rounded to eps h can only resolve dq ~ sqrt(2 eps h / |h''|). For these specs that is
-// ~1e-8 q..1e-7 q (the test prints it); the root of the derivative is found to ~1e-13 and its
-// Simpson (P = 200) discrepancy with the derivative of the Simpson apogee is O(P^-4). 1e-6 is
-// therefore a safe bound that still fails if the derivative were wrong (the misprinted
-// Eq. 21 alone moves the root by 7-12 %).
+// The product's search (LD_LBFGS on the values and the slope dh/dq) and the Eq. 19 root zero the
+// same slope, so they must agree to round-off: 1e-10. The independent check is a derivative-free
+// search (Brent's method, Boost.Math, on the values alone). Why 1e-6 for it: near the maximum
+// h(q) = h* - |h''| dq^2 / 2, so a search that compares values rounded to eps h can only resolve
+// dq ~ sqrt(2 eps h / |h''|). For these specs that is ~1e-8 q..1e-7 q (the test prints it); the
+// Simpson (P = 400) discrepancy between the slope and the derivative of the Simpson apogee is
+// O(P^-4). 1e-6 is therefore a safe bound that still fails if the slope were wrong (the
+// misprinted Eq. 21 alone moves the root by 7-12 %).
 TEST(OptimumConstantQ, SearchAndStationarityRootAgreeOverSpread) {
-  // The search maximises the Simpson sum of h; the root zeroes the Simpson sum of dh/dq. The two
-  // differ by the quadrature error, O(P^-4): at the default P = 64 that moves them apart by up to
-  // ~2e-6 for the heaviest-drag specs here. To test the claim about the METHODS (they agree to
-  // the search's resolution), the quadrature error is made negligible with P = 400.
+  // The values are Simpson sums of h, the slope a Simpson sum of dh/dq. The two differ by the
+  // quadrature error, O(P^-4): at the default P = 64 that moves the maximum of the values from
+  // the zero of the slope by up to ~2e-6 for the heaviest-drag specs here. To test the claim
+  // about the METHODS, the quadrature error is made negligible with P = 400.
   SolverSettings s;
   s.simpson_panels = 400;
   double worst_gap = 0.0, worst_resolution = 0.0;
@@ -82,8 +88,17 @@ TEST(OptimumConstantQ, SearchAndStationarityRootAgreeOverSpread) {
     }
     ASSERT_TRUE(o.root.found) << o.root.message;
     const double q = o.search.x;
-    const double gap = std::abs(o.root.x - q) / q;
-    EXPECT_LT(gap, 1e-6);
+    EXPECT_LT(std::abs(o.root.x - q) / q, 1e-10);
+    EXPECT_LE(o.search.evaluations, 25);  // BOBYQA took 15-30 here; the paper cases take 6
+    const auto values_only = boost::math::tools::brent_find_minima(
+        [&](double x) { return -constant_q_trajectory(m, x, s.simpson_panels).apogee_m; },
+        std::max(o.q_lo, 0.8 * q), std::min(o.q_hi, 1.25 * q),
+        std::numeric_limits<double>::digits / 2);
+    const double gap = std::abs(o.root.x - values_only.first) / q;
+    // A near-impulsive burn (q_opt above 2 v_j ln r, a burn of seconds: r = 2, Cd 0.9, d 0.1 m)
+    // has the largest Simpson error; there the values' maximum sits up to 2.6e-6 from the
+    // slope's zero at P = 400 (measured), so the bound is 5e-6.
+    EXPECT_LT(gap, q > 2.0 * m.ideal_delta_v() ? 5e-6 : 1e-6);
     // The resolution estimate sqrt(2 eps h / |h''|) / q, h'' by central differences.
     const double dq = 1e-2 * q;
     const double h0 = constant_q_trajectory(m, q, s.simpson_panels).apogee_m;
@@ -299,6 +314,55 @@ TEST(Optimum, BoundsExcludingTheOptimumAreReported) {
   EXPECT_TRUE(of.search.on_bound());
   EXPECT_TRUE(of.search.at_lower_bound);
   EXPECT_NEAR(of.search.x, 7.0, 1e-3);
+}
+
+// The constant-flow search (LD_LBFGS on the scheme's apogee and its exact slope, §5.1) against
+// an independent maximisation of the same discrete apogee by its values alone (Brent's method,
+// Boost.Math, no derivative): they agree to the values' resolution (~1e-7, see above), so 1e-6
+// fails only if the slope were wrong. At the product's optimum the slope itself vanishes:
+// |dh/dmdot| mdot / h below 1e-9.
+TEST(OptimumConstantFlow, GradientSearchAgreesWithValuesOnlyBrent) {
+  for (const SpecPoint& p : spread()) {
+    const PaperModel m = make_model(p.r, p.cd, p.d, p.p_c);
+    const SolverSettings s;
+    const ConstantFlowOptimum o = optimize_constant_flow(m, s);
+    SCOPED_TRACE(::testing::Message() << "r = " << p.r << ", Cd = " << p.cd << ", d = " << p.d
+                                      << ", p_c = " << p.p_c << " atm");
+    if (o.search.on_bound())
+      continue;  // no interior optimum (light drag): covered by the bound tests
+    EXPECT_LE(o.search.evaluations, 25);
+    const double mdot = o.search.x;
+    const auto minus_h = [&](double x) {
+      return -constant_flow_implicit_trajectory(m, x, s.intervals).apogee_m;
+    };
+    const auto brent = boost::math::tools::brent_find_minima(
+        minus_h, std::max(o.mass_flow_lo, 0.8 * mdot), std::min(o.mass_flow_hi, 1.25 * mdot),
+        std::numeric_limits<double>::digits / 2);
+    EXPECT_NEAR(brent.first / mdot, 1.0, 1e-6);
+    const ImplicitFlowSlope d = constant_flow_implicit_slope(m, mdot, s.intervals);
+    const double slope = d.dh_r_dmdot + coast_height_derivative(m, d.burnout.v_r) * d.dv_r_dmdot;
+    EXPECT_LT(std::abs(slope) * mdot / o.trajectory.apogee_m, 1e-9);
+  }
+}
+
+// When LD_LBFGS fails (here: a slope that is never finite), the values alone decide: the search
+// still finds the maximum of -(ln x - 1)^2 at x = e, and says so. With the true slope it
+// locates x far below the values' resolution sqrt(eps), in fewer evaluations.
+TEST(ScalarSearch, SmoothSearchFallsBackWhenTheSlopeFails) {
+  const auto f = [](double x) {
+    const double u = std::log(x) - 1.0;
+    return ValueAndSlope{-u * u, std::numeric_limits<double>::quiet_NaN()};
+  };
+  const ScalarOptimum o = maximize_bounded_smooth(f, 0.1, 100.0, 1.0);
+  EXPECT_NEAR(o.x, std::exp(1.0), 1e-6);
+  EXPECT_NE(o.status.find("derivative-free"), std::string::npos) << o.status;
+  const auto g = [](double x) {
+    const double u = std::log(x) - 1.0;
+    return ValueAndSlope{-u * u, -2.0 * u / x};
+  };
+  const ScalarOptimum og = maximize_bounded_smooth(g, 0.1, 100.0, 1.0);
+  EXPECT_NEAR(og.x, std::exp(1.0), 1e-12);
+  EXPECT_LT(og.evaluations, o.evaluations);
 }
 
 }  // namespace

@@ -371,7 +371,9 @@ Curve PaperCaseSolver::curve(Strategy strategy, const std::vector<double>& phis)
 SolverDescription PaperCaseSolver::describe() const {
   SolverDescription d;
   d.methods = {
-      {"search", "NLopt LN_BOBYQA on ln(x), bounded"},
+      {"search",
+       "NLopt LD_LBFGS on ln(x), bounded, with the slope: Eq. 19 (constant q) and the implicit "
+       "scheme's exact derivative (constant flow)"},
       {"root_finder", "TOMS 748 (Boost.Math) on the Eq. 19 derivative"},
       {"implicit_scheme", "Eq. 17, N = solver.intervals equal steps"},
       {"quadrature", "composite Simpson, P = solver.simpson_panels panels"},

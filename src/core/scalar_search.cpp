@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include <fmt/format.h>
@@ -41,26 +42,37 @@ std::string nlopt_result_text(int code) {
   }
 }
 
-ScalarOptimum maximize_bounded(const std::function<double(double)>& f, double lo, double hi,
-                               double x0, const SearchSettings& settings) {
+namespace {
+
+// NLopt's own failure (not the objective's): the gradient search falls back on it.
+class NloptFailure : public PhysicsError {
+ public:
+  using PhysicsError::PhysicsError;
+};
+
+// One bounded NLopt search in u = ln x, so that the relative tolerance in x is uniform.
+// `objective(u, slope)` returns f(e^u) and, when slope is not null, stores df/du there.
+template <class Objective>
+ScalarOptimum search_in_log(nlopt::algorithm algorithm, Objective objective, double lo, double hi,
+                            double x0, const SearchSettings& settings) {
   ScalarOptimum out;
   const double u_lo = std::log(lo);
   const double u_hi = std::log(hi);
-  nlopt::opt opt(nlopt::LN_BOBYQA, 1);
+  nlopt::opt opt(algorithm, 1);
   opt.set_lower_bounds(std::vector<double>{u_lo});
   opt.set_upper_bounds(std::vector<double>{u_hi});
   // xtol_rel in x is an absolute tolerance in u = ln x.
   opt.set_xtol_abs(settings.xtol_rel);
   opt.set_maxeval(settings.max_evaluations);
   struct Context {
-    const std::function<double(double)>* f;
+    Objective* objective;
     int evaluations;
-  } ctx{&f, 0};
+  } ctx{&objective, 0};
   opt.set_max_objective(
-      [](unsigned, const double* u, double*, void* data) {
+      [](unsigned, const double* u, double* slope, void* data) {
         auto* c = static_cast<Context*>(data);
         ++c->evaluations;
-        return (*c->f)(std::exp(u[0]));
+        return (*c->objective)(u[0], slope);
       },
       &ctx);
   const double u0 = std::clamp(std::log(x0), u_lo, u_hi);
@@ -72,7 +84,7 @@ ScalarOptimum maximize_bounded(const std::function<double(double)>& f, double lo
     code = opt.optimize(u, best);
   } catch (const nlopt::roundoff_limited&) {
     code = nlopt::ROUNDOFF_LIMITED;
-    best = f(std::exp(u[0]));
+    best = objective(u[0], nullptr);
     ++ctx.evaluations;
   } catch (const nlopt::forced_stop&) {
     throw PhysicsError("the NLopt search was stopped by its objective");
@@ -81,7 +93,7 @@ ScalarOptimum maximize_bounded(const std::function<double(double)>& f, double lo
     // objective's own PhysicsError passes through unchanged above this handler's type.
     if (dynamic_cast<const PhysicsError*>(&e) != nullptr)
       throw;
-    throw PhysicsError(fmt::format("the NLopt search failed: {}", e.what()));
+    throw NloptFailure(fmt::format("the NLopt search failed: {}", e.what()));
   }
   out.x = std::exp(u[0]);
   out.f = best;
@@ -91,6 +103,47 @@ ScalarOptimum maximize_bounded(const std::function<double(double)>& f, double lo
   constexpr double kBoundTolerance = 1e-6;
   out.at_lower_bound = u[0] - u_lo < kBoundTolerance;
   out.at_upper_bound = u_hi - u[0] < kBoundTolerance;
+  return out;
+}
+
+}  // namespace
+
+ScalarOptimum maximize_bounded(const std::function<double(double)>& f, double lo, double hi,
+                               double x0, const SearchSettings& settings) {
+  return search_in_log(
+      nlopt::LN_BOBYQA, [&f](double u, double*) { return f(std::exp(u)); }, lo, hi, x0, settings);
+}
+
+ScalarOptimum maximize_bounded_smooth(const std::function<ValueAndSlope(double)>& f, double lo,
+                                      double hi, double x0, const SearchSettings& settings) {
+  // LD_LBFGS fails (NLOPT_FAILURE) when its line search cannot progress, e.g. on a slope that is
+  // not finite (an extreme model) or one that round-off makes inconsistent with a very flat
+  // objective. The values alone then decide, from the best point seen.
+  double best_x = x0;
+  double best_f = -std::numeric_limits<double>::infinity();
+  int evaluations = 0;
+  try {
+    return search_in_log(
+        nlopt::LD_LBFGS,
+        [&](double u, double* slope) {
+          const double x = std::exp(u);
+          const ValueAndSlope v = f(x);
+          ++evaluations;
+          if (v.value > best_f) {
+            best_f = v.value;
+            best_x = x;
+          }
+          if (slope != nullptr)
+            *slope = x * v.slope;  // df/du = x df/dx
+          return v.value;
+        },
+        lo, hi, x0, settings);
+  } catch (const NloptFailure&) {
+  }
+  ScalarOptimum out =
+      maximize_bounded([&f](double x) { return f(x).value; }, lo, hi, best_x, settings);
+  out.evaluations += evaluations;
+  out.status += " (derivative-free, after LD_LBFGS failed)";
   return out;
 }
 

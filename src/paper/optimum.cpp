@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string_view>
 
 #include <fmt/format.h>
@@ -54,6 +55,32 @@ Trajectory approximate_flow_trajectory(const PaperModel& model, double mass_flow
 }
 
 namespace {
+
+// The first bracket of an Eq. 19 root about the search's optimum, x (1 +- 1e-6): the gradient
+// search lands within ~1e-12 of it, and the bracket grows (squaring the factor) if not.
+constexpr double kRootBracketGrowth = 1.0 + 1e-6;
+
+// The result computed at a search's best evaluation, so that the optimum is not flown again.
+template <class T>
+class BestPoint {
+ public:
+  void offer(double x, double f, const T& value) {
+    if (!value_ || f > f_) {
+      x_ = x;
+      f_ = f;
+      value_ = value;
+    }
+  }
+  //! The kept value if it was computed at x, else compute().
+  template <class Compute>
+  T at(double x, Compute compute) const {
+    return value_ && x_ == x ? *value_ : compute();
+  }
+
+ private:
+  double x_ = 0.0, f_ = 0.0;
+  std::optional<T> value_;
+};
 
 // Richardson extrapolation of a result of order p computed at resolution n and n/2.
 ErrorEstimate richardson(double fine, double coarse, int order) {
@@ -123,11 +150,18 @@ ConstantQOptimum optimize_constant_q(const PaperModel& model, const SolverSettin
   const double x0 =
       model.K > 0.0 ? terminal * (1.0 + 0.44 * std::log(model.mass_ratio())) : out.q_hi;
   const int P = s.simpson_panels;
-  out.search =
-      maximize_bounded([&](double q) { return constant_q_trajectory(model, q, P).apogee_m; },
-                       out.q_lo, out.q_hi, x0, s.search);
+  // The search uses the slope dh/dq of Eq. 19 (§9.6, corrected); the trajectory of its best
+  // point is kept, not flown again.
+  BestPoint<Trajectory> best;
+  out.search = maximize_bounded_smooth(
+      [&](double q) {
+        const Trajectory t = constant_q_trajectory(model, q, P);
+        best.offer(q, t.apogee_m, t);
+        return ValueAndSlope{t.apogee_m, constant_q_altitude_derivative(model, q, P).total()};
+      },
+      out.q_lo, out.q_hi, x0, s.search);
   const double q = out.search.x;
-  out.trajectory = constant_q_trajectory(model, q, P);
+  out.trajectory = best.at(q, [&] { return constant_q_trajectory(model, q, P); });
   if (P >= 4 && P % 4 == 0) {
     out.simpson_error =
         richardson(out.trajectory.apogee_m, constant_q_trajectory(model, q, P / 2).apogee_m, 4);
@@ -136,12 +170,12 @@ ConstantQOptimum optimize_constant_q(const PaperModel& model, const SolverSettin
         richardson(constant_q_trajectory(model, q, 2 * P).apogee_m, out.trajectory.apogee_m, 4);
     out.simpson_error = {e.extrapolated, out.trajectory.apogee_m - e.extrapolated};
   }
-  // The bracket of the Eq. 19 root is grown from the search's optimum (1 % first): a good
-  // bracket, few evaluations. The root is still located by dh/dq alone; the search only says
-  // where to look, and a wrong guess costs evaluations, not correctness.
+  // The bracket of the Eq. 19 root is grown from the search's optimum (kRootBracketGrowth
+  // first): a tight bracket, few evaluations. The root is still located by dh/dq alone; the
+  // search only says where to look, and a wrong guess costs evaluations, not correctness.
   out.root = find_descending_root_near(
       [&](double x) { return constant_q_altitude_derivative(model, x, P).total(); }, out.q_lo,
-      out.q_hi, q, 1.01);
+      out.q_hi, q, kRootBracketGrowth);
   if (out.root.found) {
     out.root_trajectory = constant_q_trajectory(model, out.root.x, P);
   }
@@ -177,10 +211,22 @@ ConstantFlowOptimum optimize_constant_flow(const PaperModel& model, const Solver
                 std::sqrt(model.g / model.k_r()) * (0.75 + 1.05 * std::log(model.mass_ratio())),
                 s.correction.phi_r)
           : out.mass_flow_hi;
-  out.search = maximize_bounded(
-      [&](double mdot) { return constant_flow_implicit_trajectory(model, mdot, N).apogee_m; },
+  // The search uses the scheme's exact slope dh/dmdot (§5.1).
+  BestPoint<Trajectory> best;
+  out.search = maximize_bounded_smooth(
+      [&](double mdot) {
+        check_liftoff(mdot * model.v_j, model.m_o * model.g,
+                      fmt::format("constant mass flow {} kg/s", mdot));
+        const ImplicitFlowSlope b = constant_flow_implicit_slope(model, mdot, N);
+        const Trajectory t = with_coast(model, b.burnout);
+        best.offer(mdot, t.apogee_m, t);
+        return ValueAndSlope{
+            t.apogee_m,
+            b.dh_r_dmdot + coast_height_derivative(model, t.burnout_velocity_m_s) * b.dv_r_dmdot};
+      },
       out.mass_flow_lo, out.mass_flow_hi, x0, s.search);
-  out.trajectory = constant_flow_implicit_trajectory(model, out.search.x, N);
+  out.trajectory = best.at(
+      out.search.x, [&] { return constant_flow_implicit_trajectory(model, out.search.x, N); });
   out.implicit_error = implicit_estimate(
       [&](int n) { return constant_flow_implicit_trajectory(model, out.search.x, n).apogee_m; }, N,
       out.trajectory.apogee_m);

@@ -130,14 +130,15 @@ run_compare base.json base.json --rtol -1
 
 # CI use: two runs whose solver settings differ agree in their results; compare ignores the
 # bookkeeping the output declares (meta.bookkeeping: evaluation counts, status words, the solver
-# settings, the spec's path) and still catches a real change of a result.
+# settings, the spec's path) and still catches a real change of a result. (The gradient searches
+# stop on their slope well inside xtol_rel 1e-9; at 1e-3 they stop earlier, results within 1e-6.)
 for format in json jsonl csv; do
   "$APOGEE" optimize --quiet --format $format -o "xtol9.$format" || fail "optimize $format"
-  "$APOGEE" optimize --quiet --format $format --set solver.xtol_rel=1e-11 -o "xtol11.$format" \
-    || fail "optimize $format xtol 1e-11"
-  run_compare "xtol9.$format" "xtol11.$format" --rtol 1e-6
-  [ "$rc" -eq 0 ] || fail "$format: xtol_rel 1e-9 vs 1e-11 at --rtol 1e-6: exit $rc ($(head -c 300 out.txt))"
-  run_compare "xtol9.$format" "xtol11.$format" --rtol 1e-6 --all-fields
+  "$APOGEE" optimize --quiet --format $format --set solver.xtol_rel=1e-3 -o "xtol3.$format" \
+    || fail "optimize $format xtol 1e-3"
+  run_compare "xtol9.$format" "xtol3.$format" --rtol 1e-6
+  [ "$rc" -eq 0 ] || fail "$format: xtol_rel 1e-9 vs 1e-3 at --rtol 1e-6: exit $rc ($(head -c 300 out.txt))"
+  run_compare "xtol9.$format" "xtol3.$format" --rtol 1e-6 --all-fields
   [ "$rc" -eq 1 ] || fail "$format: --all-fields must see the evaluation counts: exit $rc"
   "$APOGEE" optimize --quiet --format $format --set vehicle.diameter_m=0.3001 -o "wider.$format"
   run_compare "xtol9.$format" "wider.$format" --rtol 1e-6
@@ -149,7 +150,7 @@ python3 -c 'import json,sys; m=json.load(open(sys.argv[1]))["meta"]; assert "met
 # - reads one side from standard input; --strict compares bytes.
 "$APOGEE" optimize --quiet | "$APOGEE" compare xtol9.json - --strict 2>err.txt
 [ "$?" -eq 0 ] || fail "compare FILE - --strict on the same run: $(cat err.txt)"
-"$APOGEE" compare xtol9.json xtol11.json --strict 2>err.txt
+"$APOGEE" compare xtol9.json xtol3.json --strict 2>err.txt
 rc=$?
 [ "$rc" -eq 1 ] && grep -q "differ at byte" err.txt || fail "--strict on two runs: exit $rc, $(cat err.txt)"
 "$APOGEE" compare - - </dev/null 2>err.txt

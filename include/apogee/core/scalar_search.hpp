@@ -34,6 +34,21 @@ struct SearchSettings {
 ScalarOptimum maximize_bounded(const std::function<double(double)>& f, double lo, double hi,
                                double x0, const SearchSettings& settings = {});
 
+//! A smooth objective's value and its derivative at one x.
+struct ValueAndSlope {
+  double value = 0.0;
+  double slope = 0.0;  //!< df/dx
+};
+
+//! The same search for a smooth f whose derivative is known: NLopt's LD_LBFGS (bounded) in
+//! ln x. Near the optimum the gradient still locates x where the values no longer can (they
+//! differ by round-off there), so it converges in a few evaluations to a far tighter x.
+//! When LD_LBFGS fails (a slope that is not finite, or one round-off makes inconsistent with a
+//! very flat f), maximize_bounded continues on the values alone from the best point seen; the
+//! status says so.
+ScalarOptimum maximize_bounded_smooth(const std::function<ValueAndSlope(double)>& f, double lo,
+                                      double hi, double x0, const SearchSettings& settings = {});
+
 //! Result of a bracketing root search.
 struct ScalarRoot {
   bool found = false;

@@ -16,6 +16,23 @@ struct ImplicitSeries {
   std::vector<double> t, m, mass_flow, v, h;
 };
 
+//! The checks of one step of the scheme (C of Eq. 17d, v^{n+1} of Eq. 17b at t^{n+1}).
+//! @throw PhysicsError if C overflowed or the velocity would become negative.
+inline void check_implicit_step(double C, double v_next, double t_next, double m_next,
+                                double mdot_next, double thrust_N) {
+  if (!std::isfinite(C)) {
+    throw PhysicsError(fmt::format(
+        "the implicit scheme overflows at t = {} s (mass {} kg, mass flow {} kg/s, thrust {} "
+        "N): the burn is beyond the range of doubles",
+        t_next, m_next, mdot_next, thrust_N));
+  }
+  if (!(v_next >= 0.0)) {
+    throw PhysicsError(fmt::format(
+        "thrust below weight at t = {} s (mass {} kg, mass flow {} kg/s): the rocket cannot rise",
+        t_next, m_next, mdot_next));
+  }
+}
+
 //! Integrates Eq. 1a over the burn of `program` with N equal steps of the paper's scheme.
 //!
 //! Eq. 17a as printed writes the drag as (K/4)(v^k)^2; with v^k = (v^n + v^{n+1})/2 the
@@ -54,17 +71,7 @@ BurnoutState integrate_implicit(const PaperModel& model, const Program& program,
     const double B = 2.0 * m_k / dt + K * v;  // Eq. 17c
     const double C = 4.0 * (m_k * v / dt + mdot_k * model.v_j - m_k * model.g) - K * v * v;  // 17d
     const double v_next = C / (B + std::sqrt(B * B + K * C));  // Eq. 17b
-    if (!std::isfinite(C)) {
-      throw PhysicsError(fmt::format(
-          "the implicit scheme overflows at t = {} s (mass {} kg, mass flow {} kg/s, thrust {} "
-          "N): the burn is beyond the range of doubles",
-          t_next, m_next, mdot_next, mdot_k * model.v_j));
-    }
-    if (!(v_next >= 0.0)) {
-      throw PhysicsError(fmt::format(
-          "thrust below weight at t = {} s (mass {} kg, mass flow {} kg/s): the rocket cannot rise",
-          t_next, m_next, mdot_next));
-    }
+    check_implicit_step(C, v_next, t_next, m_next, mdot_next, mdot_k * model.v_j);
     h += 0.5 * dt * (v + v_next);
     v = v_next;
     m_prev = m_next;
@@ -79,5 +86,20 @@ BurnoutState integrate_implicit(const PaperModel& model, const Program& program,
   }
   return {t_r, v, h};
 }
+
+//! A constant-flow burn of the scheme and the derivatives of its burnout state with respect to
+//! the mass flow.
+struct ImplicitFlowSlope {
+  BurnoutState burnout;
+  double dv_r_dmdot = 0;  //!< (m/s) per (kg/s)
+  double dh_r_dmdot = 0;  //!< m per (kg/s)
+};
+
+//! integrate_implicit for ConstantFlowProgram(model, mass_flow), each step differentiated with
+//! respect to the flow (forward sensitivities, docs/derivation.md §5.1): the exact derivative
+//! of the scheme's burnout state at this N, not an approximation of the ODE's.
+//! @throw PhysicsError as integrate_implicit.
+ImplicitFlowSlope constant_flow_implicit_slope(const PaperModel& model, double mass_flow,
+                                               int intervals);
 
 }  // namespace apogee
