@@ -144,6 +144,28 @@ TEST(StationarityConstantQ, AltitudeDerivativeMatchesFdOfApogee) {
   }
 }
 
+// The search's fused pass (one exp per node for both integrands) gives the trajectory of
+// constant_q_trajectory to the bit, and the Eq. 20b integral of the per-node sensitivities of
+// constant_q_sensitivity (mass by its own exp, not by the recurrence: 1e-12) at every scale of q.
+TEST(StationarityConstantQ, FusedApogeeAndSlopeEqualTheSeparatePasses) {
+  for (int i = 0; i < 3; ++i) {
+    const PaperModel m = paper_model(kRatios[i]);
+    for (double s : kScales) {
+      const double q = s * kQOpt[i];
+      const ConstantQApogeeSlope fused = constant_q_apogee_and_slope(m, q, 64);
+      const Trajectory t = constant_q_trajectory(m, q, 64);
+      EXPECT_EQ(fused.trajectory.apogee_m, t.apogee_m);
+      EXPECT_EQ(fused.trajectory.burnout_altitude_m, t.burnout_altitude_m);
+      EXPECT_EQ(fused.trajectory.burnout_velocity_m_s, t.burnout_velocity_m_s);
+      const ConstantQBurn burn(m, q);
+      const double integral = burn.integrate_over_burn(
+          burn.burn_time(), 64,
+          [&](double t_i, double, double) { return constant_q_sensitivity(m, q, t_i).dv_dq; });
+      EXPECT_NEAR(fused.slope.integral, integral, 1e-12 * std::abs(integral));
+    }
+  }
+}
+
 // ---- approximate constant flow ------------------------------------------------------------------
 
 // v_r points of the approximate model: 0.6 x the optimum lies below the smallest v_r the model

@@ -28,6 +28,12 @@ const char* strategy_id(Strategy s) {
   return "?";
 }
 
+void TimeSeries::reserve(std::size_t n) {
+  phase.reserve(n);
+  for (std::vector<double>* column : {&t_s, &mass_kg, &mass_flow_kg_s, &thrust_N, &v_m_s, &h_m})
+    column->reserve(n);
+}
+
 void TimeSeries::push(const char* phase_name, double t, double m, double mdot, double thrust,
                       double v, double h) {
   phase.emplace_back(phase_name);

@@ -103,6 +103,7 @@ FlightLoads PaperCaseSolver::implicit_loads(const Program& program,
   ImplicitSeries nodes;
   integrate_implicit(model_, program, spec_.solver.intervals, &nodes);
   TimeSeries out;
+  out.reserve(nodes.t.size());
   for (std::size_t n = 0; n < nodes.t.size(); ++n)
     out.push("burn", nodes.t[n], nodes.m[n], nodes.mass_flow[n], nodes.mass_flow[n] * model_.v_j,
              nodes.v[n], nodes.h[n]);

@@ -155,9 +155,9 @@ ConstantQOptimum optimize_constant_q(const PaperModel& model, const SolverSettin
   BestPoint<Trajectory> best;
   out.search = maximize_bounded_smooth(
       [&](double q) {
-        const Trajectory t = constant_q_trajectory(model, q, P);
-        best.offer(q, t.apogee_m, t);
-        return ValueAndSlope{t.apogee_m, constant_q_altitude_derivative(model, q, P).total()};
+        const ConstantQApogeeSlope a = constant_q_apogee_and_slope(model, q, P);
+        best.offer(q, a.trajectory.apogee_m, a.trajectory);
+        return ValueAndSlope{a.trajectory.apogee_m, a.slope.total()};
       },
       out.q_lo, out.q_hi, x0, s.search);
   const double q = out.search.x;

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <Eigen/Core>
+
 #include "apogee/core/simpson.hpp"
 #include "apogee/paper/coast.hpp"
 #include "apogee/paper/constant_q.hpp"
@@ -67,23 +69,35 @@ double constant_q_burnout_velocity_derivative(const PaperModel& model, double q)
   return ht.tanh_half + ht.half_sech2 * q_dL_dq;
 }
 
-AltitudeDerivative constant_q_altitude_derivative(const PaperModel& model, double q, int panels) {
+ConstantQApogeeSlope constant_q_apogee_and_slope(const PaperModel& model, double q, int panels) {
   const ConstantQBurn burn(model, q);
   const double t_r = burn.burn_time();
   const double Kq = model.K * q;
   const double denom_o = model.m_o * model.g + Kq * q;
-  // Eq. 22 with the corrected Eq. 23 at each node.
-  auto integrand = [&](double, double m, double L) {
-    const double q_dL_dq = -L + 4.0 * Kq * model.v_j * (model.m_o - m) / (m * denom_o);
-    const HalfTanh ht = half_tanh(L);
-    return ht.tanh_half + ht.half_sech2 * q_dL_dq;
-  };
+  // Both integrands at each node from one exp: the velocity q tanh(L/2) (as
+  // ConstantQBurn::altitude) and Eq. 22 with the corrected Eq. 23.
+  const Eigen::Array2d sums =
+      burn.integrate_over_burn(t_r, panels, [&](double, double m, double L) {
+        const double e = std::exp(-L);
+        const double v = q * (1.0 - e) / (1.0 + e);
+        const HalfTanh ht = L >= 0.0
+                                ? HalfTanh{(1.0 - e) / (1.0 + e), 2.0 * e / ((1.0 + e) * (1.0 + e))}
+                                : half_tanh(L);
+        const double q_dL_dq = -L + 4.0 * Kq * model.v_j * (model.m_o - m) / (m * denom_o);
+        return Eigen::Array2d(v, ht.tanh_half + ht.half_sech2 * q_dL_dq);
+      });
   const double v_r = burn.burnout_velocity();
-  AltitudeDerivative d{};
-  d.integral = burn.integrate_over_burn(t_r, panels, integrand);  // Eq. 20b, first term
-  d.burn_end = v_r * constant_q_burn_time_derivative(model, q);   // Eq. 20b, Leibniz term
-  d.coast = coast_height_derivative(model, v_r) * constant_q_burnout_velocity_derivative(model, q);
-  return d;
+  ConstantQApogeeSlope out;
+  out.trajectory = with_coast(model, {t_r, v_r, sums[0]});
+  out.slope.integral = sums[1];                                          // Eq. 20b, first term
+  out.slope.burn_end = v_r * constant_q_burn_time_derivative(model, q);  // Eq. 20b, Leibniz term
+  out.slope.coast =
+      coast_height_derivative(model, v_r) * constant_q_burnout_velocity_derivative(model, q);
+  return out;
+}
+
+AltitudeDerivative constant_q_altitude_derivative(const PaperModel& model, double q, int panels) {
+  return constant_q_apogee_and_slope(model, q, panels).slope;
 }
 
 // ---- approximate constant flow ----------------------------------------------------------------

@@ -167,6 +167,8 @@ struct TimeSeries {
   };
   std::vector<Extra> extras;
   std::size_t size() const { return t_s.size(); }
+  //! Room for n rows in the state columns.
+  void reserve(std::size_t n);
   //! Appends a row of the state columns (the derived ones are filled in by the solver).
   void push(const char* phase_name, double t, double m, double mdot, double thrust, double v,
             double h);

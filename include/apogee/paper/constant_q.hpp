@@ -45,7 +45,7 @@ class ConstantQBurn {
   //! factor exp(-g dt / v_j) (relative drift below 1e-13 for 1e3 nodes), so each node costs
   //! one logarithm; used by the altitude and by the Eq. 20b integral.
   template <class F>
-  double integrate_over_burn(double t, int panels, F&& f) const;
+  auto integrate_over_burn(double t, int panels, F&& f) const;
   //! Burn time, burnout velocity and altitude (h_r by Simpson's rule, Eq. 3).
   BurnoutState burnout(int panels) const;
 
@@ -57,7 +57,7 @@ class ConstantQBurn {
 };
 
 template <class F>
-double ConstantQBurn::integrate_over_burn(double t, int panels, F&& f) const {
+auto ConstantQBurn::integrate_over_burn(double t, int panels, F&& f) const {
   const double g = model_.g;
   const double c = Kq2_ / g;
   const double decay = std::exp(-g * (t / panels) / model_.v_j);

@@ -56,6 +56,9 @@ BurnoutState integrate_implicit(const PaperModel& model, const Program& program,
   double mdot_prev = program.mass_flow(0.0);
   if (series != nullptr) {
     *series = ImplicitSeries{};
+    for (std::vector<double>* column :
+         {&series->t, &series->m, &series->mass_flow, &series->v, &series->h})
+      column->reserve(static_cast<std::size_t>(intervals) + 1);
     series->t.push_back(0.0);
     series->m.push_back(m_prev);
     series->mass_flow.push_back(mdot_prev);

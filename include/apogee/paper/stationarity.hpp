@@ -5,6 +5,7 @@
 
 #include "apogee/models/paper_model.hpp"
 #include "apogee/paper/constant_flow.hpp"
+#include "apogee/paper/optimum.hpp"
 
 namespace apogee {
 
@@ -19,6 +20,14 @@ struct AltitudeDerivative {
 //! dh/dq for the constant-q burn at q (m per m/s), Eqs. 20b, 22, 23 (23b corrected), 24
 //! (corrected) and 21 (corrected), with the exact dv_r/dq (not the paper's dv_r/dq ~ 1).
 AltitudeDerivative constant_q_altitude_derivative(const PaperModel& model, double q, int panels);
+
+//! The constant-q trajectory (as constant_q_trajectory) and dh/dq (as
+//! constant_q_altitude_derivative), both to the bit, from one pass over the Simpson nodes.
+struct ConstantQApogeeSlope {
+  Trajectory trajectory;
+  AltitudeDerivative slope;
+};
+ConstantQApogeeSlope constant_q_apogee_and_slope(const PaperModel& model, double q, int panels);
 
 //! Pieces of the constant-q derivative at time t, for tests against finite differences.
 struct ConstantQSensitivity {
