@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include <fmt/format.h>
 
 #include "apogee/core/error.hpp"
+#include "apogee/core/roots.hpp"
 #include "apogee/core/scalar_search.hpp"
 #include "apogee/models/ascent_steppers.hpp"
 #include "apogee/models/liftoff.hpp"
@@ -73,7 +75,7 @@ double GoddardArc::altitude_at_velocity(double v) const {
                     model_.g;
 }
 
-double GoddardArc::velocity_at_time(double t) const {
+double GoddardArc::velocity_at_time(double t, double guess) const {
   if (t <= t_1_) {
     return v_1_;
   }
@@ -84,14 +86,16 @@ double GoddardArc::velocity_at_time(double t) const {
   while (f(lo) < 0.0) {
     lo *= 0.5;
   }
-  const ScalarRoot root = find_root_bracketed(f, lo, v_1_);
-  if (!root.found) {
-    throw PhysicsError(fmt::format("GoddardArc::velocity_at_time: {}", root.message));
-  }
-  double v = root.x;
-  // Newton polish: dt/dv = -(1 + c/v + c/(2c + v)) / g.
-  const double d = -(1.0 + c / v + c / (2.0 * c + v)) / model_.g;
-  v -= f(v) / d;
+  // dt/dv = -(1 + c/v + c/(2c + v)) / g.
+  const auto slope = [&](double v) { return -(1.0 + c / v + c / (2.0 * c + v)) / model_.g; };
+  // Newton safeguarded by the bracket (Boost.Math newton_raphson_iterate: a step leaving the
+  // bracket is replaced by bisection), from the caller's guess (e.g. the previous sample).
+  std::uintmax_t iterations = kRootMaxIterations;
+  const double start = guess > lo && guess < v_1_ ? guess : 0.5 * (lo + v_1_);
+  double v = boost::math::tools::newton_raphson_iterate(
+      [&](double x) { return std::make_pair(f(x), slope(x)); }, start, lo, v_1_, kRootBits,
+      iterations);
+  v -= f(v) / slope(v);  // a last Newton step: round-off
   return v;
 }
 
@@ -303,9 +307,12 @@ void sample_arc(const PaperModel& model, const GoddardResult& result, int n,
   const GoddardState& b = result.boost_end;
   const GoddardArc arc(model, b.t, b.v, b.h);
   const double t_r = result.burnout.t_r;
+  double v_previous = b.v;
   for (int i = 0; i <= n; ++i) {
     const double t_i = b.t + (t_r - b.t) * i / n;
-    const double v = i == 0 ? b.v : (i == n ? result.burnout.v_r : arc.velocity_at_time(t_i));
+    const double v =
+        i == 0 ? b.v : (i == n ? result.burnout.v_r : arc.velocity_at_time(t_i, v_previous));
+    v_previous = v;
     GoddardSample s;
     s.t = t_i;
     s.v = v;

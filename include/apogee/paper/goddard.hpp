@@ -13,6 +13,7 @@
 // the singular arc on it until m = m_r, then the coast (Eqs. 14-16). When the propellant runs out
 // before the surface is met, the optimum is maximal thrust throughout.
 
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -42,8 +43,9 @@ class GoddardArc {
   double time_at_velocity(double v) const;
   double altitude_at_velocity(double v) const;
   double mass_at_velocity(double v) const { return goddard_surface_mass(model_, v); }
-  //! Inverse of time_at_velocity for t >= t_1 (TOMS 748 on the monotonic t(v)).
-  double velocity_at_time(double t) const;
+  //! Inverse of time_at_velocity for t >= t_1: Newton on the monotonic t(v), safeguarded by a
+  //! bracket, from `guess` when it lies inside the bracket (e.g. the previous sample's v).
+  double velocity_at_time(double t, double guess = std::numeric_limits<double>::quiet_NaN()) const;
   double start_velocity() const { return v_1_; }
   double start_time() const { return t_1_; }
 
