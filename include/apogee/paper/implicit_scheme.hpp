@@ -2,6 +2,8 @@
 // The paper's implicit, Crank-Nicolson-like scheme for Eq. 1a (section 2.4, Eq. 17).
 
 #include <cmath>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -15,6 +17,25 @@ namespace apogee {
 struct ImplicitSeries {
   std::vector<double> t, m, mass_flow, v, h;
 };
+
+//! True when a program gives its mass flow from its mass (ConstantQBurn::mass_flow_at_mass).
+template <class Program, class = void>
+struct HasMassFlowAtMass : std::false_type {};
+template <class Program>
+struct HasMassFlowAtMass<
+    Program, std::void_t<decltype(std::declval<const Program&>().mass_flow_at_mass(0.0))>>
+    : std::true_type {};
+
+//! The program's mass flow at t, where its mass is m: from the mass when the program can (Eq. 5
+//! for constant q: the same value without a second exp), else mass_flow(t).
+template <class Program>
+double mass_flow_of(const Program& program, double t, double m) {
+  if constexpr (HasMassFlowAtMass<Program>::value) {
+    return program.mass_flow_at_mass(m);
+  } else {
+    return program.mass_flow(t);
+  }
+}
 
 //! The checks of one step of the scheme (C of Eq. 17d, v^{n+1} of Eq. 17b at t^{n+1}).
 //! @throw PhysicsError if C overflowed or the velocity would become negative.
@@ -68,7 +89,7 @@ BurnoutState integrate_implicit(const PaperModel& model, const Program& program,
   for (int n = 0; n < intervals; ++n) {
     const double t_next = (n + 1 == intervals) ? t_r : (n + 1) * dt;
     const double m_next = program.mass(t_next);
-    const double mdot_next = program.mass_flow(t_next);
+    const double mdot_next = mass_flow_of(program, t_next, m_next);
     const double m_k = 0.5 * (m_prev + m_next);
     const double mdot_k = 0.5 * (mdot_prev + mdot_next);
     const double B = 2.0 * m_k / dt + K * v;  // Eq. 17c
