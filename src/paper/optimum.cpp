@@ -187,6 +187,60 @@ ConstantQOptimum optimize_constant_q(const PaperModel& model, const SolverSettin
   return out;
 }
 
+namespace {
+
+// The approximate model (Eqs. 10-13) beside the numerical optimum in `out`: the root of its
+// corrected dh/dv_r (Eq. 19) over the burnout velocity v_r of Eq. 13, and its flow flown
+// with the implicit scheme; or why it is unavailable.
+void attach_approximate(const PaperModel& model, const SolverSettings& s,
+                        ConstantFlowOptimum& out) {
+  if (!(model.K > 0.0)) {
+    out.approximate_unavailable = "the approximate model (Eqs. 10-13) needs drag (K > 0)";
+    return;
+  }
+  const double phi_r = s.correction.phi_r;
+  const double v_of_mdot_lo = std::sqrt(std::max(
+      0.0,
+      (phi_r * ApproximateConstantFlowBurn::minimum_mass_flow(model, s.correction) * model.v_j -
+       model.m_r * model.g) /
+          model.K));
+  const double v_lo =
+      std::max(v_of_mdot_lo * (1.0 + 1e-9),
+               std::sqrt(std::max(
+                   0.0, (phi_r * out.mass_flow_lo * model.v_j - model.m_r * model.g) / model.K)));
+  // Eq. 13 lets v_r grow without limit with the flow, past what any burn reaches: the upper
+  // end is the impulsive limit v_j ln r (beyond it the approximate h(v_r) rises again, an
+  // artefact of the approximation).
+  const double v_hi =
+      std::min(model.ideal_delta_v(),
+               std::sqrt((phi_r * out.mass_flow_hi * model.v_j - model.m_r * model.g) / model.K));
+  const int P = s.simpson_panels;
+  // Bracket grown from the numerical optimum's burnout velocity (the two models' optima lie within
+  // a few per cent of each other for the paper's cases).
+  const double v_guess = out.trajectory.burnout_velocity_m_s;
+  if (!(v_hi > v_lo)) {
+    out.approximate_unavailable =
+        "the approximate model is not defined inside the mass-flow bounds";
+    return;
+  }
+  out.approximate_root = find_descending_root_near(
+      [&](double v_r) {
+        return approximate_flow_altitude_derivative(model, v_r, s.correction, P).total();
+      },
+      v_lo, v_hi, v_guess, 1.02);
+  if (!out.approximate_root.found) {
+    out.approximate_unavailable = out.approximate_root.message;
+    return;
+  }
+  out.approximate_mass_flow = ApproximateConstantFlowBurn::mass_flow_for_burnout_velocity(
+      model, out.approximate_root.x, phi_r);
+  out.approximate = approximate_flow_trajectory(model, out.approximate_mass_flow, s);
+  out.flown_at_approximate =
+      constant_flow_implicit_trajectory(model, out.approximate_mass_flow, s.intervals);
+}
+
+}  // namespace
+
 ConstantFlowOptimum optimize_constant_flow(const PaperModel& model, const SolverSettings& s,
                                            const SearchBounds& bounds) {
   ConstantFlowOptimum out;
@@ -231,49 +285,7 @@ ConstantFlowOptimum optimize_constant_flow(const PaperModel& model, const Solver
       [&](int n) { return constant_flow_implicit_trajectory(model, out.search.x, n).apogee_m; }, N,
       out.trajectory.apogee_m);
 
-  // The approximate model and its Eq. 19 root, over the burnout velocity v_r of Eq. 13.
-  if (!(model.K > 0.0)) {
-    out.approximate_unavailable = "the approximate model (Eqs. 10-13) needs drag (K > 0)";
-    return out;
-  }
-  const double phi_r = s.correction.phi_r;
-  const double v_of_mdot_lo = std::sqrt(std::max(
-      0.0,
-      (phi_r * ApproximateConstantFlowBurn::minimum_mass_flow(model, s.correction) * model.v_j -
-       model.m_r * model.g) /
-          model.K));
-  const double v_lo =
-      std::max(v_of_mdot_lo * (1.0 + 1e-9),
-               std::sqrt(std::max(
-                   0.0, (phi_r * out.mass_flow_lo * model.v_j - model.m_r * model.g) / model.K)));
-  // Eq. 13 lets v_r grow without limit with the flow, past what any burn reaches: the upper
-  // end is the impulsive limit v_j ln r (beyond it the approximate h(v_r) rises again, an
-  // artefact of the approximation).
-  const double v_hi =
-      std::min(model.ideal_delta_v(),
-               std::sqrt((phi_r * out.mass_flow_hi * model.v_j - model.m_r * model.g) / model.K));
-  const int P = s.simpson_panels;
-  // Bracket grown from the numerical optimum's burnout velocity (the two models' optima lie within
-  // a few per cent of each other for the paper's cases).
-  const double v_guess = out.trajectory.burnout_velocity_m_s;
-  if (!(v_hi > v_lo)) {
-    out.approximate_unavailable =
-        "the approximate model is not defined inside the mass-flow bounds";
-    return out;
-  }
-  out.approximate_root = find_descending_root_near(
-      [&](double v_r) {
-        return approximate_flow_altitude_derivative(model, v_r, s.correction, P).total();
-      },
-      v_lo, v_hi, v_guess, 1.02);
-  if (!out.approximate_root.found) {
-    out.approximate_unavailable = out.approximate_root.message;
-    return out;
-  }
-  out.approximate_mass_flow = ApproximateConstantFlowBurn::mass_flow_for_burnout_velocity(
-      model, out.approximate_root.x, phi_r);
-  out.approximate = approximate_flow_trajectory(model, out.approximate_mass_flow, s);
-  out.flown_at_approximate = constant_flow_implicit_trajectory(model, out.approximate_mass_flow, N);
+  attach_approximate(model, s, out);
   return out;
 }
 
