@@ -32,6 +32,19 @@ Trajectory with_coast(const PaperModel& model, const BurnoutState& b) {
   return t;
 }
 
+namespace {
+
+// check_liftoff for a constant flow; the burn's name is formatted only when the check fails
+// (this runs at every evaluation of the constant-flow search).
+void check_flow_liftoff(const PaperModel& model, double mass_flow) {
+  const double thrust = mass_flow * model.v_j;
+  const double weight = model.m_o * model.g;
+  if (!(thrust > weight))
+    check_liftoff(thrust, weight, fmt::format("constant mass flow {} kg/s", mass_flow));
+}
+
+}  // namespace
+
 Trajectory constant_q_trajectory(const PaperModel& model, double q, int panels) {
   return with_coast(model, ConstantQBurn(model, q).burnout(panels));
 }
@@ -42,8 +55,7 @@ Trajectory constant_q_implicit_trajectory(const PaperModel& model, double q, int
 
 Trajectory constant_flow_implicit_trajectory(const PaperModel& model, double mass_flow,
                                              int intervals) {
-  check_liftoff(mass_flow * model.v_j, model.m_o * model.g,
-                fmt::format("constant mass flow {} kg/s", mass_flow));
+  check_flow_liftoff(model, mass_flow);
   return with_coast(model,
                     integrate_implicit(model, ConstantFlowProgram(model, mass_flow), intervals));
 }
@@ -269,8 +281,7 @@ ConstantFlowOptimum optimize_constant_flow(const PaperModel& model, const Solver
   BestPoint<Trajectory> best;
   out.search = maximize_bounded_smooth(
       [&](double mdot) {
-        check_liftoff(mdot * model.v_j, model.m_o * model.g,
-                      fmt::format("constant mass flow {} kg/s", mdot));
+        check_flow_liftoff(model, mdot);
         const ImplicitFlowSlope b = constant_flow_implicit_slope(model, mdot, N);
         const Trajectory t = with_coast(model, b.burnout);
         best.offer(mdot, t.apogee_m, t);
