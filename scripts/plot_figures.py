@@ -423,8 +423,8 @@ def us1976_supported(ctx):
 def fig7_dispersion(ctx):
     """The apogee's dispersion on the paper's case at r = 6 (README "Dispersion and sizing"):
     Cd ~ N(0.9, 0.05^2), dry mass ~ U(190, 210) kg, 10,000 samples, each strategy's burn fixed at
-    its nominal optimum; histograms with the 1, 10, 50, 90 and 99th percentiles and the nominal
-    apogee marked."""
+    its nominal optimum; histograms with the 1, 5, 10, 50, 90, 95 and 99th percentiles (the
+    summary's) and the nominal apogee marked."""
     import csv
     import tempfile
     with tempfile.TemporaryDirectory() as work:
@@ -445,18 +445,19 @@ def fig7_dispersion(ctx):
         h = [float(r[f"{key}_apogee_m"]) * 1e-3 for r in rows if r[f"{key}_apogee_m"]]
         ax.hist(h, bins=48, color=colour(i), alpha=0.75)
         stats = summary[key]["apogee_m"]
-        for p in ("p1", "p10", "p50", "p90", "p99"):
+        for j, p in enumerate(("p1", "p5", "p10", "p50", "p90", "p95", "p99")):
             ax.axvline(stats[p] * 1e-3, color="black", linewidth=0.8, linestyle=":")
-            ax.annotate(p.upper(), (stats[p] * 1e-3, 1.0), xycoords=("data", "axes fraction"),
-                        ha="center", va="bottom", fontsize=8)
+            # Two rows of labels: neighbouring percentiles (P1, P5) do not overlap.
+            ax.annotate(p.upper(), (stats[p] * 1e-3, 1.0 + 0.07 * (j % 2)),
+                        xycoords=("data", "axes fraction"), ha="center", va="bottom", fontsize=8)
         ax.axvline(summary[key]["nominal_apogee_m"] * 1e-3, **OPTIMUM_STYLE)
         ax.set_xlabel("Apogee (km)")
         ax.set_ylabel("Samples")
         ax.set_title(f"{name}: mean {stats['mean'] * 1e-3:.2f} km, SD {stats['sd'] * 1e-3:.2f} km",
-                     pad=14)
+                     pad=24)
     fig.suptitle("Apogee dispersion, r = 6: Cd ~ N(0.9, 0.05^2), dry mass ~ U(190, 210) kg "
                  "(dashed: nominal)", y=0.99)
-    fig.subplots_adjust(top=0.80, wspace=0.25)
+    fig.subplots_adjust(top=0.76, wspace=0.25)
     return fig
 
 

@@ -7,8 +7,11 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
+#include <Eigen/Eigenvalues>
 #include <boost/math/constants/constants.hpp>
 #include <boost/math/quadrature/gauss.hpp>
 
@@ -35,6 +38,22 @@ DispersionSettings cd_settings(std::size_t n, double sd = 0.05) {
   return s;
 }
 
+// E[f(X)] for X ~ N(mu, sigma^2) by the n-point Gauss-Hermite rule (probabilists' weight
+// exp(-x^2 / 2)), its nodes and weights from the Jacobi matrix of the Hermite recurrence
+// (Golub and Welsch 1969: off-diagonal sqrt(k); node = eigenvalue, weight = the first component
+// of its unit eigenvector, squared). Exact for polynomials of degree 2n - 1.
+template <class F>
+double gauss_hermite_expectation(F&& f, double mu, double sigma, int n) {
+  Eigen::MatrixXd jacobi = Eigen::MatrixXd::Zero(n, n);
+  for (int k = 1; k < n; ++k)
+    jacobi(k, k - 1) = jacobi(k - 1, k) = std::sqrt(static_cast<double>(k));
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(jacobi);
+  double sum = 0;
+  for (int i = 0; i < n; ++i)
+    sum += std::pow(eigen.eigenvectors()(0, i), 2) * f(mu + sigma * eigen.eigenvalues()(i));
+  return sum;
+}
+
 DispersionResult run(const Spec& spec, const DispersionSettings& s) {
   const SampleCase sample = [&spec](const CaseParameters& v) {
     return spec.sample(v, "test").spec;
@@ -45,11 +64,12 @@ DispersionResult run(const Spec& spec, const DispersionSettings& s) {
 TEST(Dispersion, MeanAndSpreadAgainstAQuadratureOverTheNormalCd) {
   // The paper's case at r = 6, constant q at its nominal optimum q*, Cd ~ N(0.9, 0.05^2). The
   // reference: E[h] and E[h^2] of the closed-form apogee h(Cd) = constant_q_trajectory(model(Cd),
-  // q*) under the normal density, by 30-point Gauss-Legendre on mu +- 8 sigma (Boost.Math; the
-  // tails beyond carry 1e-15 of the mass; h is smooth, so the rule is exact to round-off, as a
-  // Gauss-Hermite rule would be). The Monte Carlo mean must be within 3 standard errors of
-  // E[h] (a 0.3 % chance of a false alarm, the seed fixed), its standard deviation within 5 %
-  // of the quadrature's (the sample SD's own relative error is 1 / sqrt(2 N) = 1.1 %).
+  // q*) under the normal density by a 20-point Gauss-Hermite rule (h is smooth in Cd: the rule
+  // is exact to round-off), checked against a 30-point Gauss-Legendre rule on mu +- 8 sigma
+  // (Boost.Math; the tails beyond carry 1e-15 of the mass). The Monte Carlo mean must be within
+  // 3 standard errors of E[h] (a 0.3 % chance of a false alarm, the seed fixed), its standard
+  // deviation within 5 % of the quadrature's (the sample SD's own relative error is
+  // 1 / sqrt(2 N) = 1.1 %).
   const Spec spec = paper_spec(6);
   const DispersionResult r = run(spec, cd_settings(4000));
   const StrategyDispersion& d = r.strategies.at(0);
@@ -60,18 +80,19 @@ TEST(Dispersion, MeanAndSpreadAgainstAQuadratureOverTheNormalCd) {
     const CaseSpec c = spec.sample({{"vehicle.drag_coefficient", cd}}, "test").spec;
     return constant_q_trajectory(c.paper_model(), q, c.solver.simpson_panels).apogee_m;
   };
+  const double m1 = gauss_hermite_expectation(h, mu, sigma, 20);
+  const double m2 = gauss_hermite_expectation([&](double x) { return h(x) * h(x); }, mu, sigma, 20);
+  const double sd = std::sqrt(m2 - m1 * m1);
   const double root_2pi = std::sqrt(2.0 * boost::math::constants::pi<double>());
   auto pdf = [&](double x) {
     return std::exp(-0.5 * std::pow((x - mu) / sigma, 2)) / (sigma * root_2pi);
   };
   using Rule = boost::math::quadrature::gauss<double, 30>;
-  const double m1 =
+  const double m1_legendre =
       Rule::integrate([&](double x) { return h(x) * pdf(x); }, mu - 8 * sigma, mu + 8 * sigma);
-  const double m2 = Rule::integrate([&](double x) { return h(x) * h(x) * pdf(x); }, mu - 8 * sigma,
-                                    mu + 8 * sigma);
-  const double sd = std::sqrt(m2 - m1 * m1);
-  std::printf("E[h] %.3f m (MC %.3f +- %.3f), SD %.3f m (MC %.3f)\n", m1, d.apogee->mean,
-              d.apogee->sem, sd, d.apogee->sd);
+  std::printf("E[h] %.6f m (Gauss-Legendre %.6f; MC %.3f +- %.3f), SD %.3f m (MC %.3f)\n", m1,
+              m1_legendre, d.apogee->mean, d.apogee->sem, sd, d.apogee->sd);
+  EXPECT_NEAR(m1_legendre, m1, 1e-9 * m1);
   EXPECT_LT(std::abs(d.apogee->mean - m1), 3 * d.apogee->sem);
   EXPECT_NEAR(d.apogee->sd, sd, 0.05 * sd);
   EXPECT_NEAR(d.nominal_apogee_m, h(0.9), 1e-9 * h(0.9));
@@ -200,6 +221,32 @@ TEST(Dispersion, TheRobustBurnRaisesItsPercentileAndCostsNominalApogee) {
               b.percentile_apogee_m, b.nominal_cost_m);
   EXPECT_GE(b.percentile_apogee_m, b.nominal_percentile_apogee_m - 1e-9);
   EXPECT_GE(b.nominal_cost_m, -1e-6);
+  // An independent reference: P10 of the closed-form apogees of the same samples, scanned over
+  // a grid of q in [q*/2, 2 q*] (the search's interval). The search's P10 is at least the
+  // grid's best (a grid point is a candidate the search must not lose to), and its decision is
+  // within two grid steps of the grid's best.
+  std::vector<PaperModel> models;
+  for (const CaseParameters& v : r.values)
+    models.push_back(sample(v).paper_model());
+  auto p10_at = [&](double q) {
+    std::vector<double> h;
+    for (const PaperModel& m : models)
+      h.push_back(constant_q_trajectory(m, q, nominal.solver.simpson_panels).apogee_m);
+    return percentile(h, 10.0);
+  };
+  const double q_nominal = r.strategies[0].decision;
+  const int steps = 300;
+  const double step = 1.5 * q_nominal / steps;
+  double best_q = 0, best_p10 = -1;
+  for (int i = 0; i <= steps; ++i) {
+    const double q = 0.5 * q_nominal + i * step, p = p10_at(q);
+    if (p > best_p10)
+      std::tie(best_q, best_p10) = std::pair{q, p};
+  }
+  std::printf("grid: best q %.3f -> P10 %.3f m\n", best_q, best_p10);
+  EXPECT_GE(b.percentile_apogee_m, best_p10 - 1e-9 * best_p10);
+  EXPECT_NEAR(b.decision, best_q, 2 * step);
+  EXPECT_NEAR(p10_at(b.decision), b.percentile_apogee_m, 1e-9 * b.percentile_apogee_m);
   EXPECT_NEAR(b.nominal_percentile_apogee_m,
               percentile(
                   [&] {
@@ -246,6 +293,35 @@ TEST(Sizing, ADiameterTheApogeeFallsWithAndAnUnreachableTarget) {
   EXPECT_THROW(
       size_for_apogee(case_at, Strategy::kConstantQ, "vehicle.diameter_m", 0.3, 1e9, 0.01, 3),
       PhysicsError);
+}
+
+TEST(Sizing, ANominalValueOnABoundAndATargetReachedUpToTheBound) {
+  // The spec's value on the upper bound: the bracket probes inwards (x / 2) and finds the same
+  // root as from inside the bounds. A target the whole range beyond the root reaches: the bound
+  // itself is the answer (on_bound), the smallest mass ratio or the largest diameter.
+  const Spec spec = paper_spec(6);
+  auto ratio_at = [&](double r) { return spec.sample({{"vehicle.mass_ratio", r}}, "test").spec; };
+  const SizingResult inside = size_for_apogee(ratio_at, Strategy::kConstantQ, "vehicle.mass_ratio",
+                                              6.0, 40000.0, 1.001, 1000);
+  const SizingResult on_hi = size_for_apogee(ratio_at, Strategy::kConstantQ, "vehicle.mass_ratio",
+                                             6.0, 40000.0, 1.001, 6.0);
+  EXPECT_NEAR(on_hi.value, inside.value, 1e-9 * inside.value);
+  EXPECT_FALSE(on_hi.on_bound);
+  EXPECT_TRUE(on_hi.apogee_grows);
+  const SizingResult reached = size_for_apogee(ratio_at, Strategy::kConstantQ, "vehicle.mass_ratio",
+                                               6.0, 40000.0, 5.0, 10.0);
+  EXPECT_TRUE(reached.on_bound);
+  EXPECT_EQ(reached.value, 5.0);
+  EXPECT_GT(reached.apogee_m, 40000.0);
+  auto diameter_at = [&](double d) {
+    return spec.sample({{"vehicle.diameter_m", d}}, "test").spec;
+  };
+  const SizingResult widest = size_for_apogee(diameter_at, Strategy::kConstantQ,
+                                              "vehicle.diameter_m", 0.3, 40000.0, 0.1, 0.3);
+  EXPECT_TRUE(widest.on_bound);
+  EXPECT_FALSE(widest.apogee_grows);
+  EXPECT_EQ(widest.value, 0.3);
+  EXPECT_NEAR(widest.apogee_m, optimal_apogee(diameter_at(0.3), Strategy::kConstantQ), 1e-9);
 }
 
 }  // namespace

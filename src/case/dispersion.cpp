@@ -117,7 +117,13 @@ Variation parse_variation(const std::string& text) {
                     "vehicle.drag_coefficient=normal:0.9:0.05",
                     text));
   }
-  return {text.substr(0, eq), parse_distribution(text.substr(eq + 1))};
+  // The message names the option and the leaf: with several --vary options, the one at fault.
+  std::string path = text.substr(0, eq);
+  try {
+    return {path, parse_distribution(text.substr(eq + 1))};
+  } catch (const UsageError& e) {
+    throw UsageError(fmt::format("--vary {:.100}: {}", path, e.what()));
+  }
 }
 
 namespace {

@@ -10,6 +10,31 @@
 
 namespace apogee {
 
+namespace {
+
+struct Probe {
+  double x, f;  // the leaf's value, the optimal apogee minus the target there
+};
+
+// The bracket's second probe: 2x, or x/2 where 2x is beyond the bounds, or the farther bound.
+double second_probe(double x, double lo, double hi) {
+  if (2.0 * x <= hi)
+    return 2.0 * x;
+  if (0.5 * x >= lo)
+    return 0.5 * x;
+  return hi - x > x - lo ? hi : lo;
+}
+
+PhysicsError out_of_reach(double target, Strategy strategy, const std::string& path, double lo,
+                          double hi, const Probe& a, const Probe& b) {
+  return PhysicsError(fmt::format(
+      "the target apogee {} m is out of reach for {} with {} in [{}, {}]: the optimal apogee is "
+      "{:.6g} m at {:.6g} and {:.6g} m at {:.6g} (widen --bounds)",
+      target, strategy_id(strategy), path, lo, hi, a.f + target, a.x, b.f + target, b.x));
+}
+
+}  // namespace
+
 double optimal_apogee(const CaseSpec& c, Strategy strategy) {
   if (strategy == Strategy::kThrustCurve)
     throw UsageError("sizing applies to constant-q, constant-mdot and optimal");
@@ -41,33 +66,36 @@ SizingResult size_for_apogee(const std::function<CaseSpec(double)>& case_at, Str
       return -target;
     }
   };
-  // The bracket: from the nominal value outwards by factors of 2 until the sign changes, on
-  // the side where the apogee moves towards the target.
-  double a = std::clamp(nominal, lo, hi);
-  double f_a = excess(a);
-  double b = std::min(hi, 2.0 * a), f_b = excess(b);
-  r.apogee_grows = f_b >= f_a;
-  const bool up = (f_a < 0.0) == r.apogee_grows;  // which way the target lies
-  if (!up) {
-    b = std::max(lo, 0.5 * a);
-    f_b = excess(b);
-  }
-  while ((f_a < 0.0) == (f_b < 0.0) && f_b != 0.0) {
-    const double next = up ? std::min(hi, 2.0 * b) : std::max(lo, 0.5 * b);
-    if (next == b) {
-      throw PhysicsError(fmt::format(
-          "the target apogee {} m is out of reach for {} with {} in [{}, {}]: the optimal "
-          "apogee is {:.6g} m at {:.6g} and {:.6g} m at {:.6g} (widen --bounds)",
-          target, strategy_id(strategy), path, lo, hi, f_a + target, a, f_b + target, b));
+  // Two distinct probes: the nominal value and its double (its half, or the far bound, where
+  // the double leaves the bounds). Their order gives the apogee's direction.
+  Probe a{std::clamp(nominal, lo, hi), 0.0};
+  a.f = excess(a.x);
+  Probe b{second_probe(a.x, lo, hi), 0.0};
+  b.f = excess(b.x);
+  r.apogee_grows = (b.f >= a.f) == (b.x > a.x);
+  if ((a.f < 0.0) == (b.f < 0.0) && b.f != 0.0) {
+    // Walk from the probe further towards the target by factors of 2 until the sign changes.
+    const bool up = (a.f < 0.0) == r.apogee_grows;
+    if ((b.x > a.x) != up)
+      std::swap(a, b);
+    while ((a.f < 0.0) == (b.f < 0.0) && b.f != 0.0) {
+      const double next = up ? std::min(hi, 2.0 * b.x) : std::max(lo, 0.5 * b.x);
+      if (next == b.x) {
+        if (b.f < 0.0)
+          throw out_of_reach(target, strategy, path, lo, hi, a, b);
+        // The target is exceeded up to the bound: the bound is the answer.
+        r.value = b.x;
+        r.apogee_m = b.f + target;
+        r.on_bound = true;
+        return r;
+      }
+      a = b;
+      b = Probe{next, excess(next)};
     }
-    a = b;
-    f_a = f_b;
-    b = next;
-    f_b = excess(b);
   }
-  r.value =
-      solve_bracketed(excess, std::min(a, b), std::max(a, b), a < b ? f_a : f_b, a < b ? f_b : f_a)
-          .root();
+  if (b.x < a.x)
+    std::swap(a, b);
+  r.value = solve_bracketed(excess, a.x, b.x, a.f, b.f).root();
   r.apogee_m = excess(r.value) + target;
   return r;
 }

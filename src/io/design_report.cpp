@@ -183,6 +183,7 @@ ordered_json sizing_json(const Spec& spec, const std::string& path, double targe
                           {"value", s.value},
                           {"apogee_m", s.apogee_m},
                           {"apogee_grows_with_value", s.apogee_grows},
+                          {"value_on_bound", s.on_bound},
                           {"optima_computed", s.evaluations}});
   }
   return {{"meta", meta_json(spec, kSizeSchema)},
@@ -193,11 +194,13 @@ ordered_json sizing_json(const Spec& spec, const std::string& path, double targe
 
 std::string sizing_csv(const std::string& path, double target_m,
                        const std::vector<SizingResult>& results) {
-  std::string out = "strategy,solve_for,target_apogee_m,value,apogee_m,apogee_grows_with_value\n";
+  std::string out =
+      "strategy,solve_for,target_apogee_m,value,apogee_m,apogee_grows_with_value,"
+      "value_on_bound\n";
   for (const SizingResult& s : results) {
-    out += fmt::format("{},{},{},{},{},{}\n", strategy_id(s.strategy), path,
+    out += fmt::format("{},{},{},{},{},{},{}\n", strategy_id(s.strategy), path,
                        format_number(target_m), format_number(s.value), format_number(s.apogee_m),
-                       s.apogee_grows ? "true" : "false");
+                       s.apogee_grows, s.on_bound);
   }
   return out;
 }

@@ -10,6 +10,7 @@
 #include "apogee/core/error.hpp"
 #include "apogee/core/units.hpp"
 #include "apogee/io/compare.hpp"
+#include "apogee/io/design_report.hpp"
 #include "apogee/io/json_writer.hpp"
 #include "apogee/version.hpp"
 
@@ -76,9 +77,11 @@ ordered_json case_head(const Case& c, const std::vector<std::string>& models) {
 }  // namespace
 
 // simulate 3 and curve 2: a case's "status" (and the CSV's status, error columns), failed
-// cases written in place.
+// cases written in place. size 2: "value_on_bound".
 int schema_version(const std::string& schema) {
-  return schema == kSimulateSchema ? 3 : schema == kCurveSchema ? 2 : 1;
+  if (schema == kSimulateSchema)
+    return 3;
+  return schema == kCurveSchema || schema == kSizeSchema ? 2 : 1;
 }
 
 ordered_json meta_json(const Spec& spec, const std::string& schema) {

@@ -57,6 +57,21 @@ for s in d["strategies"]:
 table = list(csv.DictReader(open(f"{w}/summary.csv")))
 assert {(r["strategy"], r["quantity"]) for r in table} >= {("constant_q", "apogee_m"), ("constant_mdot", "apogee_m")}
 PY
+# The robust burn: the same bytes for any --threads; its percentile at least the nominal
+# decision's, its nominal cost at least 0.
+robust=("$APOGEE" dispersion --set vehicle.mass_ratio=6 --vary vehicle.drag_coefficient=normal:0.9:0.05
+        --samples 200 --seed 5 --robust 10 --strategy constant-q,constant-mdot)
+"${robust[@]}" --threads 1 -o "$WORK/r1.json" || fail "robust, 1 thread"
+"${robust[@]}" --threads 2 -o "$WORK/r2.json" || fail "robust, 2 threads"
+cmp -s "$WORK/r1.json" "$WORK/r2.json" || fail "the robust burn differs between 1 and 2 threads"
+python3 -c "
+import json, sys
+for s in json.load(open(sys.argv[1]))['strategies']:
+    b = s['robust']
+    assert b['percentile'] == 10 and b['percentile_apogee_m'] >= b['nominal_decision_percentile_apogee_m'] - 1e-9, b
+    assert b['nominal_decision_percentile_apogee_m'] == s['apogee_m']['p10'], (b, s['apogee_m'])
+    assert b['nominal_apogee_cost_m'] >= -1e-6 and b['nominal_apogee_m'] <= s['nominal_apogee_m'] + 1e-6, b" \
+  "$WORK/r1.json" || fail "the robust burn's output"
 # The spec's "dispersion" section gives the same run as --vary; a --vary replaces its leaf.
 "$APOGEE" dispersion "$ROOT/configs/paper_tolerances.json" --samples 300 --seed 3 \
   -o "$WORK/spec.json" || fail "the spec's dispersion section"
@@ -78,7 +93,8 @@ import json, sys; s = json.load(open(sys.argv[1]))['strategies'][0]
 assert 0 < s['failed'] < 30 and 'drag_coefficient must be >= 0' in s['first_failure'], s
 assert s['apogee_m']['count'] == 100 - s['failed']" "$WORK/wide.json" || fail "the failed samples' counts"
 # Bad input: exit 2 with the rule; nothing written.
-expect 2 "normal takes 2 numbers" -- "$APOGEE" dispersion --set vehicle.mass_ratio=6 \
+expect 2 "--vary vehicle.drag_coefficient: distribution 'normal:0.9': normal takes 2 numbers" -- \
+  "$APOGEE" dispersion --set vehicle.mass_ratio=6 --vary vehicle.dry_mass_kg=uniform:190:210 \
   --vary vehicle.drag_coefficient=normal:0.9 -o "$WORK/bad.json"
 [ ! -e "$WORK/bad.json" ] || fail "a refused run wrote its output"
 expect 2 "SD must be > 0" -- "$APOGEE" dispersion --set vehicle.mass_ratio=6 \
@@ -108,6 +124,22 @@ v = [s['value'] for s in d['strategies']]
 assert v[2] < v[0] < v[1], v" "$WORK/size.json" || fail "the sizing's output"
 expect 3 "out of reach for constant_q with vehicle.mass_ratio" -- "$APOGEE" size \
   --set vehicle.mass_ratio=6 --target-apogee-m 1e9 --solve-for vehicle.mass_ratio
+# The spec's value on the upper bound: the same root; a target reached up to the bound: the bound.
+"$APOGEE" size --set vehicle.mass_ratio=6 --target-apogee-m 40000 --solve-for vehicle.mass_ratio \
+  --bounds 1.5:6 --strategy constant-q --format csv -o "$WORK/size_hi.csv" || fail "size, on the bound"
+"$APOGEE" size --set vehicle.mass_ratio=6 --target-apogee-m 40000 --solve-for vehicle.diameter_m \
+  --bounds 0.1:0.3 --strategy constant-q --format csv -o "$WORK/size_reached.csv" ||
+  fail "size, a target reached up to the bound"
+python3 - "$WORK" <<'PY' || fail "the sizing on a bound"
+import csv, json, sys
+w = sys.argv[1]
+inside = json.load(open(f"{w}/size.json"))["strategies"][0]
+[hi] = csv.DictReader(open(f"{w}/size_hi.csv"))
+assert abs(float(hi["value"]) - inside["value"]) < 1e-9 * inside["value"] and hi["value_on_bound"] == "false", hi
+[reached] = csv.DictReader(open(f"{w}/size_reached.csv"))
+assert reached["value"] == "0.3" and reached["value_on_bound"] == "true", reached
+assert reached["apogee_grows_with_value"] == "false" and float(reached["apogee_m"]) > 40000, reached
+PY
 expect 2 "the spec sweeps vehicle.mass_ratio" -- "$APOGEE" size --target-apogee-m 40000
 expect 2 "the spec gives no number there" -- "$APOGEE" size --set vehicle.mass_ratio=6 \
   --target-apogee-m 40000 --solve-for vehicle.propellant_mass_kg

@@ -63,6 +63,14 @@ PY
   if [ -s "$svg" ] && grep -q '<svg' "$svg"; then ok "$name.svg written"; else bad "$name.svg missing"; fi
 done
 
+# The dispersion's histograms mark the seven percentiles of the summary (matplotlib's SVG keeps
+# each label's text in a comment beside its glyphs): both panels, each label once per panel.
+svg=$tmp/out/fig7_dispersion.svg
+for p in P1 P5 P10 P50 P90 P95 P99; do
+  n=$(grep -c -- "<!-- $p -->" "$svg" 2>/dev/null || true)
+  if [ "$n" = 2 ]; then ok "fig7_dispersion marks $p in both panels"; else bad "fig7_dispersion: $p marked ${n:-0} times (expected 2)"; fi
+done
+
 # The same run twice gives the same bytes (fixed style, no dates in the metadata).
 if "$python" "$root/scripts/plot_figures.py" --apogee "$apogee" --out "$tmp/again" \
      --set vehicle.mass_ratio=4,6 --phi=-30:30:5 --only fig2_constant_q_phi >/dev/null 2>&1 &&

@@ -15,6 +15,7 @@ struct SizingResult {
   double value = 0;          //!< of the leaf
   double apogee_m = 0;       //!< the optimal apogee there (the target, to the root's tolerance)
   bool apogee_grows = true;  //!< with the leaf: then `value` is the smallest that reaches it
+  bool on_bound = false;     //!< the target is exceeded up to a bound: `value` is that bound
   int evaluations = 0;       //!< optima computed
 };
 //! The optimal apogee of `strategy` (constant_q, constant_mdot or optimal) on a case.
