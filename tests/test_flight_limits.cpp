@@ -169,6 +169,51 @@ TEST(FlightLimits, TheImpulseOfTheUnboundedOptimumIsFlagged) {
   EXPECT_TRUE(bounded.optimal->broken_limits.empty());
 }
 
+TEST(FlightLimits, ImpulseLikeBurnsByPeakAccelerationAndByPhaseLength) {
+  // The two thresholds besides an impulse (flight_limits.hpp): a peak above 100 g, a burn phase
+  // under 1 ms; a load just inside both is flyable. The direct method's program on the paper's
+  // unbounded case has a first segment of microseconds at an enormous flow: impulse-like.
+  FlightLoads l;
+  l.acceleration_m_s2.value = 99.9 * units::kStandardGravity;
+  l.shortest_phase_s = 1.1e-3;
+  EXPECT_FALSE(impulse_like(l));
+  l.acceleration_m_s2.value = 100.1 * units::kStandardGravity;
+  ASSERT_TRUE(impulse_like(l));
+  EXPECT_NE(impulse_like(l)->find("100.1 g (above 100 g)"), std::string::npos) << *impulse_like(l);
+  l.acceleration_m_s2.value = 10 * units::kStandardGravity;
+  l.shortest_phase_s = 0.9e-3;
+  ASSERT_TRUE(impulse_like(l));
+  EXPECT_NE(impulse_like(l)->find("0.0009 s (under 0.001 s)"), std::string::npos)
+      << *impulse_like(l);
+  const CaseResult direct =
+      solve_case(paper(4, {"solver.optimal_method=direct"}), {}, {false, false, true, false});
+  ASSERT_EQ(direct.optimal->method, "direct");
+  EXPECT_FALSE(direct.optimal->loads.impulse);
+  ASSERT_TRUE(impulse_like(direct.optimal->loads));
+  EXPECT_GT(direct.optimal->loads.acceleration_m_s2.value, 100 * units::kStandardGravity);
+}
+
+TEST(FlightLimits, AThrustBoundEqualToTheAccelerationLimitAtLaunch) {
+  // r = 6 within 4 g: the acceleration limit's thrust m a_max + D starts at m_o a_max and falls
+  // (the mass falls, the drag starts from 0), so a bound T_max = m_o a_max (4 launch weights)
+  // never binds: the optimum is the one with a looser bound (4.001), and within the limit. (The
+  // tie once started the bound's phase on its own switching root, which never fired: 4.63 g.)
+  auto optimal = [](const std::string& tw) {
+    return *solve_case(
+                paper(6, {"vehicle.max_acceleration_g=4", "engine.max_thrust_to_weight=" + tw}), {},
+                {false, false, true, false})
+                .optimal;
+  };
+  const auto tie = optimal("4"), looser = optimal("4.001");
+  ASSERT_TRUE(tie.indirect && looser.indirect);
+  EXPECT_EQ(tie.indirect->result.structure, "max_acceleration_arc_coast");
+  EXPECT_EQ(tie.indirect->result.structure, looser.indirect->result.structure);
+  EXPECT_NEAR(tie.trajectory.apogee_m, looser.trajectory.apogee_m,
+              1e-9 * looser.trajectory.apogee_m);
+  EXPECT_LE(tie.loads.acceleration_m_s2.value, 4 * units::kStandardGravity * (1 + 1e-6));
+  EXPECT_TRUE(tie.broken_limits.empty());
+}
+
 TEST(FlightLimits, TheMotorsBestTimeScaleUnderAnAccelerationLimit) {
   // The M1670 on a 5 kg rocket (configs/motor_m1670.json in sea-level air): faster burns load
   // more, so a limit below the best scale's peak moves the best scale up (slower) onto it.

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <limits>
@@ -13,6 +14,7 @@
 
 #include <fmt/format.h>
 
+#include "apogee/case/flight_limits.hpp"
 #include "apogee/case/general_optimum.hpp"
 #include "apogee/core/error.hpp"
 #include "apogee/io/atomic_file.hpp"
@@ -129,12 +131,15 @@ struct CaseRequest {
 
 // One case as text in the output's format (JSON: indented inside the cases array). A case whose
 // physics fails is written in its place, marked failed, unless the run fails fast.
-std::string case_text(const CaseRequest& q, std::size_t i, FailureLog& failures) {
+std::string case_text(const CaseRequest& q, std::size_t i, FailureLog& failures,
+                      std::atomic<std::size_t>& impulse_like_programs) {
   const Case c = q.spec.at(i);
   nlohmann::ordered_json j;
   std::string csv;
   try {
     const CaseResult r = solve_case(c.spec, q.bounds, q.selection);
+    if (r.optimal && impulse_like(r.optimal->loads))
+      ++impulse_like_programs;
     if (q.format == Format::kCsv)
       return optimum_csv_rows(c, r);
     j = optimum_json(c, r);
@@ -147,6 +152,17 @@ std::string case_text(const CaseRequest& q, std::size_t i, FailureLog& failures)
   if (q.format == Format::kJsonl)
     return to_json_text(j, -1) + "\n";
   return (i == 0 ? "\n    " : ",\n    ") + indented(to_json_text(j), 4);
+}
+
+// The CSV has no room for the JSON's "flyable" and "warning": a note on stderr, for every format.
+void note_impulse_like(std::size_t programs, std::size_t cases) {
+  if (programs == 0)
+    return;
+  fmt::print(stderr,
+             "apogee: note: the optimal program of {} of {} case(s) is impulse-like (an impulse, a "
+             "peak above {} g or a phase under {} s): a mathematical optimum, not a flyable burn "
+             "(\"flyable\": false in JSON); bound it with engine.max_thrust_to_weight\n",
+             programs, cases, kImpulseLikeAcceleration_g, kImpulseLikePhase_s);
 }
 
 int run_optimize(const OptimizeOptions& o) {
@@ -173,8 +189,9 @@ int run_optimize(const OptimizeOptions& o) {
   FailureLog failures;
   ProgressBar bar(!o.quiet && (o.progress || ::isatty(STDERR_FILENO)), o.progress,
                   shard.last - shard.first);
+  std::atomic<std::size_t> impulse_like_programs{0};
   auto compute = [&](std::size_t i) {
-    std::string text = case_text(request, i, failures);
+    std::string text = case_text(request, i, failures, impulse_like_programs);
     bar.tick();
     return text;
   };
@@ -186,6 +203,7 @@ int run_optimize(const OptimizeOptions& o) {
     out.write(n ? "\n  ]\n}\n" : "]\n}\n");
   }
   out.commit();
+  note_impulse_like(impulse_like_programs, shard.last - shard.first);
   return failures.exit_code(shard.last - shard.first);
 }
 

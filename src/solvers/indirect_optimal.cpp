@@ -61,6 +61,8 @@ double singular_mass_flow(const DynamicsPartials& p, const SurfacePoint& s, doub
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Relative tie between the acceleration limit's flow and the bound (Context::full_phase).
+constexpr double kFullFlowTie = 1e-12;
 
 // The problem with its scales: finite-difference steps and the relaxation time.
 struct Context {
@@ -104,11 +106,15 @@ struct Context {
   }
   bool bounded() const { return std::isfinite(u_max) || std::isfinite(a_max); }
   // The bounded phase at x: kMaxAcceleration where the acceleration limit is the tighter one.
+  // A tie (a bound of exactly m_o a_max at launch, where D = 0) is the limit's: there the limit's
+  // flow falls as the mass does, so the limit is the tighter one from the first instant (on the
+  // bound, the switching event would start on its own root and never fire).
   GoddardPhase full_phase(const AscentState& x) const {
     if (!std::isfinite(a_max))
       return GoddardPhase::kBoost;
     const LocalConditions c = local_conditions(problem.dynamics, x);
-    return acceleration_flow(c.drag_N, c.exhaust_velocity_m_s, x[kMass]) < u_max
+    return acceleration_flow(c.drag_N, c.exhaust_velocity_m_s, x[kMass]) <=
+                   u_max * (1.0 + kFullFlowTie)
                ? GoddardPhase::kMaxAcceleration
                : GoddardPhase::kBoost;
   }

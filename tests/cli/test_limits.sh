@@ -26,6 +26,12 @@ fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
   --set vehicle.max_dynamic_pressure_Pa=50000 --strategy optimal --format json \
   -o "$WORK/maxq_us1976.json" || fail "simulate the max-q optimum in U.S. 1976 air"
 "$APOGEE" optimize --set vehicle.mass_ratio=1.5:2:0.5 -o "$WORK/free.json" || fail "no limits"
+# A range sweep of limit keys (LO:HI:STEP; the cases in schema order, vehicle before engine):
+# each case keeps within its own limits, and the bounded optimal programs are flyable.
+"$APOGEE" optimize --set vehicle.mass_ratio=6 --set engine.max_thrust_to_weight=3:5:1 \
+  --set vehicle.max_acceleration_g=4:6:2 -o "$WORK/range.json" 2>"$WORK/range.err" ||
+  fail "a range sweep of the limits"
+[ ! -s "$WORK/range.err" ] || fail "a bounded sweep notes impulse-like programs: $(cat "$WORK/range.err")"
 python3 - "$WORK" <<'PY' || fail "the limits' outputs"
 import csv, json, sys
 w = sys.argv[1]
@@ -58,6 +64,15 @@ s = sim["series"]
 on_limit = [q for q, p in zip(s["dynamic_pressure_Pa"], s["phase"]) if p == "max_q"]
 assert len(on_limit) > 10 and all(abs(q / 50000 - 1) < 1e-6 for q in on_limit), on_limit[:5]
 assert max(s["dynamic_pressure_Pa"]) <= 50000 * (1 + 1e-6)
+cases = json.load(open(f"{w}/range.json"))["cases"]
+assert [(c["parameters"]["engine.max_thrust_to_weight"], c["parameters"]["vehicle.max_acceleration_g"])
+        for c in cases] == [(3, 4), (4, 4), (5, 4), (3, 6), (4, 6), (5, 6)], [c["parameters"] for c in cases]
+for c in cases:
+    tw, ag = c["parameters"]["engine.max_thrust_to_weight"], c["parameters"]["vehicle.max_acceleration_g"]
+    for s in ("constant_q", "constant_mdot", "optimal"):
+        loads = c[s]["loads"]
+        assert loads["max_acceleration_g"] <= ag * (1 + 1e-5), (tw, ag, s, loads)
+    assert c["optimal"]["flyable"] is True and not c["optimal"].get("broken_limits"), c["optimal"]
 for c in json.load(open(f"{w}/free.json"))["cases"]:
     for s in ("constant_q", "constant_mdot", "optimal"):
         loads = c[s]["loads"]

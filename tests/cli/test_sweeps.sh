@@ -63,6 +63,8 @@ done
 "$apogee" optimize --set vehicle.mass_ratio=2:3:0.5 --format csv --progress >/dev/null 2>"$work/err"
 check "--progress draws the bar and its last state" grep -q "100.0% 3/3 cases" "$work/err"
 "$apogee" optimize --set vehicle.mass_ratio=2:3:0.5 --format csv >/dev/null 2>"$work/err"
-check "no progress bar when stderr is not a terminal" test ! -s "$work/err"
+check "no progress bar when stderr is not a terminal" test "$(grep -c "cases/s" "$work/err")" = 0
+# The paper's unbounded optimal programs are impulses: one note for the run, counting them.
+check "one note counts the impulse-like programs" grep -q "the optimal program of 3 of 3 case(s) is impulse-like" "$work/err"
 echo "$passed passed, $failed failed"
 [[ $failed -eq 0 ]]
