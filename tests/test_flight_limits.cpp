@@ -359,36 +359,6 @@ TEST(FlightLimits, IndirectMaxQStructureInConstantAirIsTheClosedForm) {
   EXPECT_LE(r.checks.max_dynamic_pressure_excess, 1e-8);
 }
 
-// The indirect program on n segments for the direct method's warm start: an impulse as a
-// segment of 1e-4 of the burn time (as goddard_warm_start), the rest of the burn in equal
-// times, each burning the propellant the program burns in it (its mass linear between steps).
-std::vector<DirectSegment> segments_of(const DirectProblem& problem, const IndirectResult& r,
-                                       int n) {
-  std::vector<IndirectSample> samples;
-  solve_indirect(problem, {}, &samples);
-  auto mass_at = [&](double t) {
-    for (std::size_t k = 1; k < samples.size(); ++k) {
-      if (samples[k].t >= t) {
-        const IndirectSample &a = samples[k - 1], &b = samples[k];
-        return b.t > a.t ? a.m + (b.m - a.m) * (t - a.t) / (b.t - a.t) : b.m;
-      }
-    }
-    return problem.m_r;
-  };
-  const double t_r = r.flight.burn_time_s, t_tiny = 1e-4 * t_r;
-  std::vector<DirectSegment> out;
-  if (r.impulse_mass > 0.0)
-    out.push_back({t_tiny, r.impulse_mass / t_tiny});
-  const int rest = n - static_cast<int>(out.size());
-  double m_prev = problem.m_o - r.impulse_mass;
-  for (int i = 1; i <= rest; ++i) {
-    const double m_i = i == rest ? problem.m_r : mass_at(t_r * i / rest);
-    out.push_back({t_r / rest, (m_prev - m_i) / (t_r / rest)});
-    m_prev = m_i;
-  }
-  return out;
-}
-
 // configs/us1976.json with `sets`: the pipeline's optimal program is the indirect `structure`
 // with its conditions met, each limit given reached (the boundary arcs hold it) and never
 // passed. The direct method with the same path constraints flies feasible programs of the same
@@ -423,7 +393,8 @@ void check_structure(const std::vector<std::string>& sets, const std::string& st
     DirectSettings settings = general_direct_settings();
     settings.segments = n;
     const double gap =
-        apogee - solve_direct(problem, settings, segments_of(problem, ind, n)).flight.apogee_m;
+        apogee -
+        solve_direct(problem, settings, indirect_warm_start(problem, {}, ind, n)).flight.apogee_m;
     std::printf("%s %.6f m, direct N = %d gap %.4f m\n", structure.c_str(), apogee, n, gap);
     EXPECT_GT(gap, -1e-6 * apogee) << n;
     EXPECT_LT(gap, previous_gap) << n;
@@ -506,6 +477,30 @@ TEST(FlightLimits, IndirectAccelerationAndMaxQLimitsInStandardAir) {
   check_structure({"vehicle.mass_ratio=4", "vehicle.max_acceleration_g=10",
                    "vehicle.max_dynamic_pressure_Pa=50000"},
                   "max_acceleration_max_q_arc_max_acceleration_coast", {12, 24}, 200.0);
+}
+
+TEST(FlightLimits, TheFallbackStartsFromTheFailedIndirectProgram) {
+  // U.S. 1976 air, r = 4, 5 g: at 50 kPa the structure (a second boundary arc after a short
+  // singular one) is not built, the indirect program passes the limit and the direct method
+  // takes over from it. Its optimum can be no lower than that of a tighter limit (45 kPa) and
+  // no higher than a looser one's (55 kPa), both from the necessary conditions. (From the launch
+  // model's program SLSQP stopped at 197172.8 m, below the 45 kPa optimum of 197185.8 m.)
+  auto optimal = [](const std::string& q_max) {
+    const Spec s = Spec::from_file(std::string(APOGEE_SOURCE_DIR) + "/configs/us1976.json",
+                                   {"vehicle.mass_ratio=4", "vehicle.max_acceleration_g=5",
+                                    "vehicle.max_dynamic_pressure_Pa=" + q_max});
+    return *solve_case(s.at(0).spec, {}, {false, false, true, false}).optimal;
+  };
+  const OptimalProgram tight = optimal("45000"), band = optimal("50000"), loose = optimal("55000");
+  ASSERT_EQ(tight.method, "indirect");
+  ASSERT_EQ(loose.method, "indirect");
+  ASSERT_EQ(band.method, "direct");
+  EXPECT_NE(band.fallback_reason.value_or("").find("dynamic pressure"), std::string::npos);
+  std::printf("45 kPa %.3f m, 50 kPa (direct) %.3f m from %.3f m, 55 kPa %.3f m\n",
+              tight.trajectory.apogee_m, band.trajectory.apogee_m,
+              band.direct->result.warm_start_apogee_m, loose.trajectory.apogee_m);
+  EXPECT_GT(band.trajectory.apogee_m, tight.trajectory.apogee_m);
+  EXPECT_LT(band.trajectory.apogee_m, loose.trajectory.apogee_m);
 }
 
 }  // namespace

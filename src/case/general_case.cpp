@@ -92,7 +92,8 @@ std::string direct_method_text(const DirectSettings& s) {
       "and free duration, fixed-step RK4 (>= {} burn steps, then {} coast steps in the "
       "velocity), NLopt LD_SLSQP with central-difference gradients (xtol_rel {}, ftol_rel {}, at "
       "most {} flights), warm start from the semi-analytic optimum of the model frozen at "
-      "launch; thrust bound engine.max_thrust_to_weight as the mass flow T_max / c(0) "
+      "launch (as the fallback of an indirect program that fails its conditions: from that "
+      "program); thrust bound engine.max_thrust_to_weight as the mass flow T_max / c(0) "
       "(unbounded when absent)",
       s.segments, s.min_burn_steps, s.coast_steps, tolerance_text(s.xtol_rel),
       tolerance_text(s.ftol_rel), s.max_evaluations);
@@ -151,6 +152,10 @@ OptimalProgram numerical_optimal_program(const FlightModel& model, const CaseSpe
   OptimalProgram o;
   o.dry_mass_kg = model.m_r;
   const OptimalMethod method = spec.models.optimal_method;
+  // Where the indirect program fails its conditions (e.g. a limit passed on a structure the
+  // solver does not build), the direct method starts from it, not from the launch model's
+  // program: SLSQP then finds the optimum next to it instead of a local one far below.
+  std::vector<DirectSegment> warm_start;
   if (method != OptimalMethod::kDirect) {
     try {
       GeneralIndirectOptimum ind = optimize_general_indirect(model, spec);
@@ -158,6 +163,9 @@ OptimalProgram numerical_optimal_program(const FlightModel& model, const CaseSpe
         o.indirect = std::move(ind);
       } else {
         o.fallback_reason = "the necessary conditions do not hold: " + ind.result.checks.failure;
+        const DirectProblem problem = general_direct_problem(model, spec);
+        warm_start = indirect_warm_start(problem, indirect_settings(spec), ind.result,
+                                         general_direct_settings().segments);
       }
     } catch (const LiftoffError&) {
       throw;  // the direct method would fail the same way
@@ -166,7 +174,7 @@ OptimalProgram numerical_optimal_program(const FlightModel& model, const CaseSpe
     }
   }
   if (method != OptimalMethod::kIndirect || !o.indirect)
-    attach_direct(o, model, spec);
+    attach_direct(o, model, spec, warm_start);
   if (o.indirect) {
     o.method = "indirect";
     o.trajectory = o.indirect->trajectory();
@@ -209,8 +217,9 @@ void optimal_series(const OptimalProgram& o, const FlightModel& model, const Cas
   out.extras = {std::move(impulse)};
 }
 
-void attach_direct(OptimalProgram& o, const FlightModel& model, const CaseSpec& spec) {
-  o.direct = optimize_general_direct(model, spec);
+void attach_direct(OptimalProgram& o, const FlightModel& model, const CaseSpec& spec,
+                   const std::vector<DirectSegment>& warm_start) {
+  o.direct = optimize_general_direct(model, spec, warm_start);
 }
 
 FamilyFlight GeneralCaseSolver::fly(Strategy strategy, double decision) const {

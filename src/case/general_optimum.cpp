@@ -233,7 +233,8 @@ DirectSettings general_direct_settings() {
   return s;
 }
 
-GeneralDirectOptimum optimize_general_direct(const FlightModel& model, const CaseSpec& spec) {
+GeneralDirectOptimum optimize_general_direct(const FlightModel& model, const CaseSpec& spec,
+                                             const std::vector<DirectSegment>& warm_start) {
   GeneralDirectOptimum o;
   // Measured on configs/us1976.json (r = 4, 6, 8): about 1-1.5 s a case, integration error
   // (apogee_error_estimate_m) below 2 m, i.e. a few 1e-6 of the apogee.
@@ -241,7 +242,7 @@ GeneralDirectOptimum optimize_general_direct(const FlightModel& model, const Cas
   o.max_thrust = spec.max_thrust_N();
   const DirectProblem problem = general_direct_problem(model, spec);
   o.max_mass_flow = problem.max_mass_flow;
-  o.result = solve_direct(problem, o.settings);
+  o.result = solve_direct(problem, o.settings, warm_start);
   DirectSettings fine = o.settings;
   fine.steps_per_segment *= 2;
   fine.min_burn_steps *= 2;

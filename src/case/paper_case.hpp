@@ -54,8 +54,10 @@ class GeneralCaseSolver final : public CaseSolver {
 };
 
 //! Runs the direct method on the case's flight model into o.direct (a check of the optimum
-//! found, or the result). @throw PhysicsError as solve_direct.
-void attach_direct(OptimalProgram& o, const FlightModel& model, const CaseSpec& spec);
+//! found, or the result), from `warm_start` (empty: solve_direct's own). @throw PhysicsError as
+//! solve_direct.
+void attach_direct(OptimalProgram& o, const FlightModel& model, const CaseSpec& spec,
+                   const std::vector<DirectSegment>& warm_start = {});
 
 //! The optimal program of a flight model by the numerical methods: the indirect one (the
 //! necessary conditions, the arcs of the max-q and acceleration limits included) unless

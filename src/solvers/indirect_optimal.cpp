@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <stdexcept>
 #include <tuple>
@@ -674,6 +675,40 @@ IndirectResult solve_indirect(const DirectProblem& problem, const IndirectSettin
   if (settings.check)
     r.checks = check_optimality(problem, r, settings);
   return r;
+}
+
+std::vector<DirectSegment> indirect_warm_start(const DirectProblem& problem,
+                                               const IndirectSettings& settings,
+                                               const IndirectResult& result, int segments) {
+  if (segments < 2)
+    throw std::invalid_argument("indirect_warm_start: segments must be >= 2");
+  IndirectSettings again = settings;
+  again.arc_exit_time = result.arc_exit_time;
+  again.check = false;
+  std::vector<IndirectSample> samples;
+  solve_indirect(problem, again, &samples);
+  auto mass_at = [&](double t) {
+    const auto after = std::find_if(samples.begin(), samples.end(),
+                                    [t](const IndirectSample& s) { return s.t >= t; });
+    if (after == samples.end())
+      return problem.m_r;
+    if (after == samples.begin() || after->t <= std::prev(after)->t)
+      return after->m;
+    const IndirectSample &a = *std::prev(after), &b = *after;
+    return a.m + (b.m - a.m) * (t - a.t) / (b.t - a.t);
+  };
+  const double t_r = result.flight.burn_time_s, t_tiny = 1e-4 * t_r;
+  std::vector<DirectSegment> out;
+  if (result.impulse_mass > 0.0)
+    out.push_back({t_tiny, result.impulse_mass / t_tiny});
+  const int rest = segments - static_cast<int>(out.size());
+  double m_prev = problem.m_o - result.impulse_mass;
+  for (int i = 1; i <= rest; ++i) {
+    const double m_i = i == rest ? problem.m_r : mass_at(t_r * i / rest);
+    out.push_back({t_r / rest, (m_prev - m_i) / (t_r / rest)});
+    m_prev = m_i;
+  }
+  return out;
 }
 
 }  // namespace apogee

@@ -75,9 +75,10 @@ inline constexpr int kGeneralDirectSegments = 12;
 //! the mass-flow bound max_thrust_N / c(0).
 DirectProblem general_direct_problem(const FlightModel& model, const CaseSpec& spec);
 
-//! Solves the Goddard problem of a case by solve_direct (warm start: goddard_warm_start of the
-//! launch paper model). @throw PhysicsError as solve_direct.
-GeneralDirectOptimum optimize_general_direct(const FlightModel& model, const CaseSpec& spec);
+//! Solves the Goddard problem of a case by solve_direct from `warm_start` (empty:
+//! goddard_warm_start of the launch paper model). @throw PhysicsError as solve_direct.
+GeneralDirectOptimum optimize_general_direct(const FlightModel& model, const CaseSpec& spec,
+                                             const std::vector<DirectSegment>& warm_start = {});
 
 //! Integrator settings of a case (solver.rtol, solver.atol_m).
 AdaptiveSettings adaptive_settings(const CaseSpec& spec);

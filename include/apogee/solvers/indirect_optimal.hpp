@@ -120,6 +120,17 @@ struct IndirectResult {
 IndirectResult solve_indirect(const DirectProblem& problem, const IndirectSettings& settings = {},
                               std::vector<IndirectSample>* samples = nullptr);
 
+//! A program of the indirect method on `segments` segments of constant flow, the direct method's
+//! warm start (solve_direct): an impulse as a segment of 1e-4 of the burn time (as
+//! goddard_warm_start), the rest of the burn in equal times, each burning the propellant the
+//! program burns in it (the mass linear between the accepted steps of `result`, re-flown at
+//! `settings` with its arc exit). Used where the indirect program fails its conditions (a limit
+//! passed on a structure the solver does not build): the direct method starts next to it.
+//! @throw std::invalid_argument if segments < 2.
+std::vector<DirectSegment> indirect_warm_start(const DirectProblem& problem,
+                                               const IndirectSettings& settings,
+                                               const IndirectResult& result, int segments);
+
 //! The checks of the necessary conditions along `result` (the costates integrated along it by the
 //! controlled Dormand-Prince stepper).
 OptimalityChecks check_optimality(const DirectProblem& problem, const IndirectResult& result,
