@@ -365,7 +365,8 @@ TEST(FlightLimits, IndirectMaxQStructureInConstantAirIsTheClosedForm) {
 // problem: below the structure (to its integration error) and closer as N grows. SLSQP runs
 // from the structure itself on N segments (infeasible: constant flow cannot hold q or the
 // acceleration on a boundary arc), so a better program near it would be found: none is. The
-// last gap must be below `last_gap`.
+// last gap must be below `last_gap`. The direct program's segments, named by what holds them
+// (direct_arcs: the bound, an active limit, neither), give the same structure at every N.
 void check_structure(const std::vector<std::string>& sets, const std::string& structure,
                      const std::vector<int>& segments, double last_gap) {
   const Spec s = Spec::from_file(std::string(APOGEE_SOURCE_DIR) + "/configs/us1976.json", sets);
@@ -392,10 +393,13 @@ void check_structure(const std::vector<std::string>& sets, const std::string& st
   for (int n : segments) {
     DirectSettings settings = general_direct_settings();
     settings.segments = n;
-    const double gap =
-        apogee -
-        solve_direct(problem, settings, indirect_warm_start(problem, {}, ind, n)).flight.apogee_m;
-    std::printf("%s %.6f m, direct N = %d gap %.4f m\n", structure.c_str(), apogee, n, gap);
+    const DirectResult d =
+        solve_direct(problem, settings, indirect_warm_start(problem, {}, ind, n));
+    const double gap = apogee - d.flight.apogee_m;
+    std::printf("%s %.6f m, direct N = %d gap %.4f m, its arcs %s\n", structure.c_str(), apogee, n,
+                gap, direct_structure(d.arcs).c_str());
+    // The direct program's active bounds and limits name the same arcs, in the same order.
+    EXPECT_EQ(direct_structure(d.arcs), structure) << n;
     EXPECT_GT(gap, -1e-6 * apogee) << n;
     EXPECT_LT(gap, previous_gap) << n;
     previous_gap = gap;

@@ -221,7 +221,7 @@ ordered_json direct_json(const GeneralDirectOptimum& o) {
   const DirectResult& d = o.result;
   ordered_json j;
   j["method"] = "direct";
-  j["structure"] = "direct_segments";
+  j["structure"] = direct_structure(d.arcs);
   j["segments"] = o.settings.segments;
   j["max_thrust_N"] = o.max_thrust ? ordered_json(*o.max_thrust) : ordered_json(nullptr);
   j["max_mass_flow_kg_s"] =
@@ -239,7 +239,7 @@ ordered_json direct_json(const GeneralDirectOptimum& o) {
     durations.push_back(s.duration_s);
     flows.push_back(s.mass_flow_kg_s);
   }
-  j["program"] = {{"duration_s", durations}, {"mass_flow_kg_s", flows}};
+  j["program"] = {{"duration_s", durations}, {"mass_flow_kg_s", flows}, {"arc", d.arcs}};
   return j;
 }
 

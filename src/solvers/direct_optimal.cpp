@@ -487,7 +487,50 @@ DirectResult solve_direct(const DirectProblem& problem, const DirectSettings& se
   out.nlopt_code = static_cast<int>(code);
   out.status = nlopt_result_text(out.nlopt_code);
   out.evaluations = tr.evaluations;
+  out.arcs = direct_arcs(problem, out.program, out.flight);
   return out;
+}
+
+std::vector<std::string> direct_arcs(const DirectProblem& problem,
+                                     const std::vector<DirectSegment>& program,
+                                     const DirectFlight& flight) {
+  const double propellant = problem.m_o - problem.m_r;
+  const double burn = flight.burn_time_s;
+  auto on = [](const std::vector<double>& peaks, std::size_t i,
+               const std::optional<double>& limit) {
+    return limit && i < peaks.size() && peaks[i] >= *limit * (1.0 - kActiveLimit);
+  };
+  std::vector<std::string> arcs;
+  for (std::size_t i = 0; i < program.size(); ++i) {
+    const DirectSegment& s = program[i];
+    const double burnt = s.mass_flow_kg_s * s.duration_s;
+    std::string arc;
+    if (s.duration_s < 1e-6 * burn && burnt < 1e-6 * propellant)
+      arc = "";
+    else if (!problem.max_mass_flow && s.duration_s < 1e-3 * burn && burnt > 1e-3 * propellant)
+      arc = "impulse";
+    else if (problem.max_mass_flow && s.mass_flow_kg_s >= *problem.max_mass_flow * (1.0 - 1e-9))
+      arc = "full_thrust";
+    else if (on(flight.segment_max_a_m_s2, i, problem.max_acceleration_m_s2))
+      arc = "max_acceleration";
+    else if (on(flight.segment_max_q_Pa, i, problem.max_dynamic_pressure_Pa))
+      arc = "max_q";
+    else
+      arc = s.mass_flow_kg_s > 0.0 ? "arc" : "coast";
+    arcs.push_back(std::move(arc));
+  }
+  return arcs;
+}
+
+std::string direct_structure(const std::vector<std::string>& arcs) {
+  std::string out, last;
+  for (const std::string& a : arcs) {
+    if (a.empty() || a == last)
+      continue;
+    out += a + "_";
+    last = a;
+  }
+  return out + "coast";
 }
 
 }  // namespace apogee

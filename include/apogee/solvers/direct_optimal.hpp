@@ -118,8 +118,28 @@ struct DirectResult {
   int nlopt_code = 0;                  //!< NLopt's nlopt_result
   std::string status;                  //!< in words (nlopt_result_text)
   int evaluations = 0;                 //!< flights computed (objective and gradients)
+  std::vector<std::string> arcs;       //!< what holds each segment (direct_arcs)
   bool converged() const { return nlopt_code > 0; }
 };
+
+//! What holds each segment of a direct program, in the indirect structures' names (README "The
+//! true optimum"): "impulse" (an unbounded problem's segment shorter than 1e-3 of the burn that
+//! burns more than 1e-3 of the propellant), "full_thrust" (the flow on its bound), then the path
+//! constraint the segment's peak holds to kActiveLimit, "max_acceleration" before "max_q" (a
+//! segment entering or leaving a boundary arc touches q_max at its end node; on the acceleration
+//! limit the peak is the segment's own), "coast" (no flow), else "arc" (the flow inside its bounds
+//! and no limit active: the singular arc's discretisation); "" for a segment the optimiser shrank
+//! to nothing (under 1e-6 of the burn and of the propellant). `flight` is the program's
+//! (fly_program: its segment peaks).
+std::vector<std::string> direct_arcs(const DirectProblem& problem,
+                                     const std::vector<DirectSegment>& program,
+                                     const DirectFlight& flight);
+//! A constraint is active on a segment whose peak is within this of the limit (relative): SLSQP
+//! holds an active one to ~1e-8, and a segment next to a boundary arc stays 1e-3 or more below.
+inline constexpr double kActiveLimit = 1e-5;
+//! The arcs of direct_arcs joined with "_", consecutive equal names once, "" dropped, "_coast"
+//! appended: e.g. "max_acceleration_max_q_arc_max_acceleration_coast".
+std::string direct_structure(const std::vector<std::string>& arcs);
 
 //! The semi-analytic optimum of `model` mapped onto `segments` segments: the boost (impulse or
 //! full thrust) as the first segment, the singular arc split into equal times.
