@@ -57,27 +57,36 @@ CaseResult solve_case(const CaseSpec& spec, const SearchBounds& bounds,
   return make_case_solver(spec)->optimize(bounds, selection);
 }
 
+DerivedColumns derived_columns(const FlightModel& model, bool on_pad, double mass_kg,
+                               double thrust_N, double v_m_s, double h_m) {
+  const double v = v_m_s;
+  const AirState air = model.atmosphere->at(
+      std::clamp(h_m, model.atmosphere->min_altitude_m(), model.atmosphere->max_altitude_m()));
+  DerivedColumns d{};
+  d.drag_N = model.drag_constant(air, v) * v * std::abs(v);  // Eq. 1b
+  d.dynamic_pressure_Pa = 0.5 * air.density_kg_m3 * v * v;
+  d.mach = std::isfinite(air.speed_of_sound_m_s) && air.speed_of_sound_m_s > 0.0
+               ? std::abs(v) / air.speed_of_sound_m_s
+               : std::numeric_limits<double>::quiet_NaN();
+  // What an accelerometer reads: (T - D) / m in flight; on the pad the pad's reaction m g - T
+  // adds to the thrust, so it reads g.
+  d.a_m_s2 = on_pad ? model.gravity->at(h_m) : (thrust_N - d.drag_N) / mass_kg;
+  return d;
+}
+
 void fill_derived_columns(const FlightModel& model, TimeSeries& s) {
-  const double h_lo = model.atmosphere->min_altitude_m();
-  const double h_hi = model.atmosphere->max_altitude_m();
   const std::size_t n = s.size();
   s.a_m_s2.resize(n);
   s.mach.resize(n);
   s.dynamic_pressure_Pa.resize(n);
   s.drag_N.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const double v = s.v_m_s[i];
-    const AirState air = model.atmosphere->at(std::clamp(s.h_m[i], h_lo, h_hi));
-    const double drag = model.drag_constant(air, v) * v * std::abs(v);  // Eq. 1b
-    s.drag_N[i] = drag;
-    s.dynamic_pressure_Pa[i] = 0.5 * air.density_kg_m3 * v * v;
-    s.mach[i] = std::isfinite(air.speed_of_sound_m_s) && air.speed_of_sound_m_s > 0.0
-                    ? std::abs(v) / air.speed_of_sound_m_s
-                    : std::numeric_limits<double>::quiet_NaN();
-    // What an accelerometer reads: (T - D) / m in flight; on the pad the pad's reaction
-    // m g - T adds to the thrust, so it reads g.
-    s.a_m_s2[i] =
-        s.phase[i] == "pad" ? model.gravity->at(s.h_m[i]) : (s.thrust_N[i] - drag) / s.mass_kg[i];
+    const DerivedColumns d = derived_columns(model, s.phase[i] == "pad", s.mass_kg[i],
+                                             s.thrust_N[i], s.v_m_s[i], s.h_m[i]);
+    s.a_m_s2[i] = d.a_m_s2;
+    s.mach[i] = d.mach;
+    s.dynamic_pressure_Pa[i] = d.dynamic_pressure_Pa;
+    s.drag_N[i] = d.drag_N;
   }
 }
 

@@ -13,23 +13,10 @@
 namespace apogee {
 namespace {
 
-// The largest sample of `y` (NaN samples skipped), refined by the parabola through it and its
-// neighbours when all three lie in one phase and the vertex falls between them.
-Peak peak_of(const std::vector<double>& t, const std::vector<double>& y,
-             const std::vector<std::string>& phase) {
-  Peak p;
-  std::size_t k = y.size();
-  for (std::size_t i = 0; i < y.size(); ++i) {
-    if (std::isfinite(y[i]) && (k == y.size() || y[i] > y[k]))
-      k = i;
-  }
-  if (k == y.size())
-    return p;
-  p = {y[k], t[k]};
-  if (k == 0 || k + 1 >= y.size() || phase[k - 1] != phase[k] || phase[k + 1] != phase[k])
-    return p;
-  const double t0 = t[k - 1], t1 = t[k], t2 = t[k + 1];
-  const double y0 = y[k - 1], y1 = y[k], y2 = y[k + 1];
+// The peak at the sample (t1, y1), refined by the parabola through it and its neighbours
+// (t0, y0) and (t2, y2) (all in one phase) when the vertex falls between them.
+Peak refined_peak(double t0, double y0, double t1, double y1, double t2, double y2) {
+  const Peak p{y1, t1};
   // Equal times mark a step of the thrust (the direct method samples both sides): no parabola.
   if (!(t0 < t1 && t1 < t2) || !std::isfinite(y0) || !std::isfinite(y2))
     return p;
@@ -47,8 +34,24 @@ Peak peak_of(const std::vector<double>& t, const std::vector<double>& y,
   // A parabola on very unequal spacings can overshoot wildly: refine by at most the three
   // samples' own spread.
   if (y_star > y1 && y_star - y1 <= y1 - std::min(y0, y2))
-    p = {y_star, t_star};
+    return {y_star, t_star};
   return p;
+}
+
+// The largest sample of `y` (NaN samples skipped), refined by the parabola through it and its
+// neighbours when all three lie in one phase and the vertex falls between them.
+Peak peak_of(const std::vector<double>& t, const std::vector<double>& y,
+             const std::vector<std::string>& phase) {
+  std::size_t k = y.size();
+  for (std::size_t i = 0; i < y.size(); ++i) {
+    if (std::isfinite(y[i]) && (k == y.size() || y[i] > y[k]))
+      k = i;
+  }
+  if (k == y.size())
+    return {};
+  if (k == 0 || k + 1 >= y.size() || phase[k - 1] != phase[k] || phase[k + 1] != phase[k])
+    return {y[k], t[k]};
+  return refined_peak(t[k - 1], y[k - 1], t[k], y[k], t[k + 1], y[k + 1]);
 }
 
 double shortest_burn_phase(const TimeSeries& s) {
@@ -69,6 +72,28 @@ double shortest_burn_phase(const TimeSeries& s) {
 }
 
 }  // namespace
+
+void PeakTracker::add(double t, double y) {
+  if (std::isfinite(y) && (!found_ || y > best_.y)) {
+    before_ = last_;
+    best_ = {t, y};
+    after_ = {};
+    found_ = true;
+    awaiting_after_ = true;
+  } else if (awaiting_after_) {
+    after_ = {t, y};
+    awaiting_after_ = false;
+  }
+  last_ = {t, y};
+}
+
+Peak PeakTracker::peak() const {
+  if (!found_)
+    return {};
+  if (!before_ || !after_)
+    return {best_.y, best_.t};
+  return refined_peak(before_->t, before_->y, best_.t, best_.y, after_->t, after_->y);
+}
 
 FlightLoads loads_of(const TimeSeries& s) {
   FlightLoads l;

@@ -102,13 +102,24 @@ FlightLoads PaperCaseSolver::implicit_loads(const Program& program,
                                             const FlightModel& flight) const {
   ImplicitSeries nodes;
   integrate_implicit(model_, program, spec_.solver.intervals, &nodes);
-  TimeSeries out;
-  out.reserve(nodes.t.size());
-  for (std::size_t n = 0; n < nodes.t.size(); ++n)
-    out.push("burn", nodes.t[n], nodes.m[n], nodes.mass_flow[n], nodes.mass_flow[n] * model_.v_j,
-             nodes.v[n], nodes.h[n]);
-  fill_derived_columns(flight, out);
-  return loads_of(out);
+  // The derived columns at each node, their peaks taken as they come (no series kept).
+  PeakTracker thrust, acceleration, dynamic_pressure, mach;
+  for (std::size_t n = 0; n < nodes.t.size(); ++n) {
+    const double t = nodes.t[n], thrust_N = nodes.mass_flow[n] * model_.v_j;
+    const DerivedColumns d =
+        derived_columns(flight, false, nodes.m[n], thrust_N, nodes.v[n], nodes.h[n]);
+    thrust.add(t, thrust_N);
+    acceleration.add(t, d.a_m_s2);
+    dynamic_pressure.add(t, d.dynamic_pressure_Pa);
+    mach.add(t, d.mach);
+  }
+  FlightLoads l;
+  l.thrust_N = thrust.peak();
+  l.acceleration_m_s2 = acceleration.peak();
+  l.dynamic_pressure_Pa = dynamic_pressure.peak();
+  l.mach = mach.peak();
+  l.shortest_phase_s = nodes.t.back() - nodes.t.front();  // one phase, the burn
+  return l;
 }
 
 PaperCaseSolver::PaperCaseSolver(const CaseSpec& spec) : spec_(spec), model_(spec.paper_model()) {

@@ -239,6 +239,13 @@ CaseResult solve_case(const CaseSpec& spec, const SearchBounds& bounds = {},
 //! Fills a series' derived columns (acceleration, Mach, dynamic pressure, drag) from its state
 //! columns through the flight model.
 void fill_derived_columns(const FlightModel& model, TimeSeries& series);
+//! The derived columns at one state (fill_derived_columns row by row): the sensed acceleration
+//! (g on the pad), the Mach number (NaN without a speed of sound), 1/2 rho v^2 and the drag.
+struct DerivedColumns {
+  double a_m_s2, mach, dynamic_pressure_Pa, drag_N;
+};
+DerivedColumns derived_columns(const FlightModel& model, bool on_pad, double mass_kg,
+                               double thrust_N, double v_m_s, double h_m);
 
 //! The series of flight samples (derived columns filled in).
 TimeSeries series_of(const FlightModel& model, const std::vector<FlightSample>& samples);

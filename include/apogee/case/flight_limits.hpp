@@ -40,6 +40,22 @@ struct FlightLoads {
 //! propellant (the extra column impulse_propellant_kg > 0) marks an impulse.
 FlightLoads loads_of(const TimeSeries& series);
 
+//! loads_of's peak of one column over samples of one phase, taken as they come (no series kept):
+//! the same largest sample and the same parabola through its neighbours.
+class PeakTracker {
+ public:
+  void add(double t, double y);
+  Peak peak() const;
+
+ private:
+  struct Sample {
+    double t, y;
+  };
+  std::optional<Sample> last_, before_, after_;
+  Sample best_{0, 0};
+  bool found_ = false, awaiting_after_ = false;
+};
+
 //! The spec's limits on the loads (engine.max_thrust_to_weight, vehicle.max_acceleration_g,
 //! vehicle.max_dynamic_pressure_Pa) in SI units; empty members: no limit.
 struct FlightLimits {
