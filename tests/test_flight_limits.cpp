@@ -64,6 +64,37 @@ TEST(FlightLoads, PaperConstantFlowPeaksAtBurnoutAtHalfRhoVSquared) {
   }
 }
 
+TEST(FlightLoads, APeakTakenAsTheSamplesComeIsTheSeriesPeak) {
+  // PeakTracker against loads_of on the same one-phase series: peaks inside (refined by the
+  // parabola), at either end (not refined), ties (the first), NaN neighbours (not refined).
+  const std::vector<std::vector<double>> cases = {{1.0, 3.0, 4.0, 3.5, 2.0},
+                                                  {5.0, 4.0, 3.0},
+                                                  {1.0, 2.0, 7.0},
+                                                  {1.0, 4.0, 4.0, 1.0},
+                                                  {NAN, 4.0, 3.0, 1.0},
+                                                  {1.0, 2.0, 5.0, NAN, 2.0},
+                                                  {NAN, NAN},
+                                                  {2.0},
+                                                  {0.0, 1.0, 1.5, 1.4, 1.6, 0.1}};
+  for (const std::vector<double>& y : cases) {
+    TimeSeries s;
+    PeakTracker tracker;
+    for (std::size_t i = 0; i < y.size(); ++i) {
+      const double t = 0.5 * static_cast<double>(i * i) + static_cast<double>(i);  // unequal steps
+      s.push("burn", t, 1.0, 1.0, y[i], 0.0, 0.0);
+      tracker.add(t, y[i]);
+    }
+    s.a_m_s2 = s.mach = s.dynamic_pressure_Pa = s.drag_N = std::vector<double>(y.size(), 0.0);
+    const Peak series = loads_of(s).thrust_N, streamed = tracker.peak();
+    if (std::isnan(series.value)) {
+      EXPECT_TRUE(std::isnan(streamed.value));
+      continue;
+    }
+    EXPECT_EQ(streamed.value, series.value) << y.size();
+    EXPECT_EQ(streamed.time_s, series.time_s) << y.size();
+  }
+}
+
 TEST(FlightLimits, MaxQBelowThePeakPutsBurnoutAtTheLimitSpeed) {
   // r = 6 with max-q at 90 % of the constant-flow optimum's peak: the limited optimum burns
   // out exactly at v_lim = sqrt(2 q_max / rho). Independently: the flow whose implicit-scheme
