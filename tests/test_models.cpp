@@ -107,6 +107,18 @@ TEST(DragTable, LinearInsideClampedOutside) {
   EXPECT_DOUBLE_EQ(t.at(9.0), 0.4);  // clamped above
 }
 
+TEST(DragTable, KinksAreTheRowsWhereTheSlopeChanges) {
+  // Interior rows where the two slopes differ, and the ends where the table's slope meets the
+  // clamped (flat) outside; Mach 0 is never a kink (speeds are >= 0).
+  using V = std::vector<double>;
+  EXPECT_EQ(MachTableDragCoefficient({0, 0.8, 1.2, 3}, {0.3, 0.35, 0.6, 0.4}).kinks(),
+            (V{0.8, 1.2, 3}));
+  EXPECT_EQ(MachTableDragCoefficient({0, 1, 2}, {0.3, 0.4, 0.5}).kinks(), (V{2}));
+  EXPECT_EQ(MachTableDragCoefficient({0.5, 1, 2}, {0.3, 0.3, 0.3}).kinks(), V{});
+  EXPECT_EQ(MachTableDragCoefficient({0.5, 1}, {0.3, 0.4}).kinks(), (V{0.5, 1}));
+  EXPECT_EQ(ConstantDragCoefficient(0.3).kinks(), V{});
+}
+
 TEST(DragTable, ValidationNamesTheRow) {
   std::size_t i = 99;
   bool in_mach = false;

@@ -199,6 +199,12 @@ AscentDynamics flight_dynamics(const FlightModel& model) {
       return p;
     };
   }
+  d.kink_mach = model.drag->kinks();
+  if (!d.kink_mach.empty()) {
+    d.speed_of_sound = [m, h_lo, h_hi](double h) {
+      return m->atmosphere->at(std::clamp(h, h_lo, h_hi)).speed_of_sound_m_s;
+    };
+  }
   d.exhaust_velocity = [m, h_lo, h_hi](double h) {
     return m->thrust->is_constant() ? m->thrust->exhaust_velocity(0.0)
                                     : m->thrust->exhaust_velocity(

@@ -251,6 +251,7 @@ ordered_json conditions_json(const OptimalityChecks& c) {
   return {{"satisfied", c.satisfied},
           {"failure", c.failure.empty() ? ordered_json(nullptr) : ordered_json(c.failure)},
           {"surface_residual_max", c.max_surface_residual},
+          {"mach_hold_residual_max", c.max_mach_hold_residual},
           {"legendre_clebsch_min", c.min_legendre_clebsch},
           {"arc_switching_max", c.max_arc_switching},
           {"full_thrust_switching_min", c.min_boost_switching},

@@ -64,6 +64,21 @@ double MachTableDragCoefficient::at(double mach) const {
   return cd_[lo] + w * (cd_[hi] - cd_[lo]);  // exact when the rows are equal
 }
 
+std::vector<double> MachTableDragCoefficient::kinks() const {
+  const std::size_t n = mach_.size();
+  auto slope = [&](std::size_t i) {  // of interval i: [mach_[i-1], mach_[i]]; 0 when clamped
+    return i == 0 || i == n ? 0.0 : (cd_[i] - cd_[i - 1]) / (mach_[i] - mach_[i - 1]);
+  };
+  // Slopes equal to 1e-9 (collinear rows, up to the round-off of the differences) are one.
+  std::vector<double> out;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a = slope(i), b = slope(i + 1);
+    if (mach_[i] > 0.0 && std::abs(a - b) > 1e-9 * std::max(std::abs(a), std::abs(b)))
+      out.push_back(mach_[i]);
+  }
+  return out;
+}
+
 std::string MachTableDragCoefficient::description() const {
   return fmt::format("Cd(Mach) table of {} rows, Mach {} to {}, linear, clamped at the ends",
                      mach_.size(), mach_.front(), mach_.back());

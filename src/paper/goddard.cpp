@@ -129,6 +129,8 @@ const char* to_string(GoddardPhase p) {
       return "max_q";
     case GoddardPhase::kMaxAcceleration:
       return "max_acceleration";
+    case GoddardPhase::kMachHold:
+      return "mach_hold";
   }
   return "?";
 }

@@ -19,8 +19,11 @@ namespace apogee {
 
 AscentDynamics paper_dynamics(const PaperModel& model) {
   const double K = model.K, g = model.g, c = model.v_j;
-  return {[K](double, double v) { return K * v * std::abs(v); }, [g](double) { return g; },
-          [c](double) { return c; }};
+  AscentDynamics d;
+  d.drag = [K](double, double v) { return K * v * std::abs(v); };
+  d.gravity = [g](double) { return g; };
+  d.exhaust_velocity = [c](double) { return c; };
+  return d;
 }
 
 DirectProblem paper_direct_problem(const PaperModel& model, std::optional<double> max_thrust) {

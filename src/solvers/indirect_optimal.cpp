@@ -64,6 +64,12 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Relative tie between the acceleration limit's flow and the bound (Context::full_phase).
 constexpr double kFullFlowTie = 1e-12;
+// Within this many speed steps dv of a Cd(Mach) kink the partials are one-sided (Context).
+constexpr double kKinkReach = 1.5;
+// Where an arc leaves a kink, its speed is set this far (relative) to the arc's side.
+constexpr double kKinkNudge = 1e-9;
+// A state this close to a kink (relative speed) is on it for the checks (Context::arc_surface).
+constexpr double kKinkBand = 1e-6;
 
 // The problem with its scales: finite-difference steps and the relaxation time.
 struct Context {
@@ -86,11 +92,103 @@ struct Context {
     dv = s.fd_speed * c;
     tau = s.relaxation * c / g;
   }
+  // The partials at x; within kKinkReach dv of a kink of Cd(Mach) from x's side of it (the
+  // central differences would blend both slopes there).
   DynamicsPartials partials(const AscentState& x) const {
     ++evaluations;
+    const double h = x[kAltitude], v = x[kVelocity];
+    if (has_kinks()) {
+      const std::size_t k = nearest_kink(h, v);
+      const double v_k = kink_speed(k, h);
+      if (std::abs(v - v_k) < kKinkReach * dv)
+        return one_sided_partials(h, k, v >= v_k ? 1 : -1, v);
+    }
+    return raw_partials(h, v);
+  }
+  DynamicsPartials raw_partials(double h, double v) const {
     const AscentDynamics& d = problem.dynamics;
-    return d.partials ? d.partials(x[kAltitude], x[kVelocity], dh, dv)
-                      : partials_by_differences(d, x[kAltitude], x[kVelocity], dh, dv);
+    return d.partials ? d.partials(h, v, dh, dv) : partials_by_differences(d, h, v, dh, dv);
+  }
+  // Cd(Mach) kinks (docs/goddard.md, "Cd(Mach) tables"): kink k lies at v_k(h) = M_k a(h).
+  bool has_kinks() const { return !problem.dynamics.kink_mach.empty(); }
+  // Kinks held on (Mach holds): the unbounded burn without a max-q limit (the bounded arcs and
+  // the boundary arcs are not joined to holds).
+  bool holds_kinks() const { return has_kinks() && !bounded() && !limits_q(); }
+  double kink_speed(std::size_t k, double h) const {
+    return problem.dynamics.kink_mach[k] * problem.dynamics.speed_of_sound(h);
+  }
+  std::size_t nearest_kink(double h, double v) const {
+    const double mach = v / problem.dynamics.speed_of_sound(h);
+    const std::vector<double>& rows = problem.dynamics.kink_mach;
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < rows.size(); ++k) {
+      if (std::abs(rows[k] - mach) < std::abs(rows[best] - mach))
+        best = k;
+    }
+    return best;
+  }
+  // The partials of the side `side` (+1 above, -1 below) of kink k, at speed v near it: taken
+  // at v_k + side kKinkReach dv, where the differences stay on that side, and carried to v
+  // along the side's smooth D (first order in v - that speed: D_v and D_h from D_vv and D_hv).
+  DynamicsPartials one_sided_partials(double h, std::size_t k, int side, double v) const {
+    const double v_s = kink_speed(k, h) + side * kKinkReach * dv;
+    DynamicsPartials p = raw_partials(h, v_s);
+    p.D = problem.dynamics.drag(h, v);
+    p.D_v += (v - v_s) * p.D_vv;
+    p.D_h += (v - v_s) * p.D_hv;
+    return p;
+  }
+  // The singular surface at (h, v_k(h), m) on the kink nearest x, from the side `side`.
+  SurfacePoint kink_surface(const AscentState& x, int side) const {
+    const double h = x[kAltitude];
+    const std::size_t k = nearest_kink(h, x[kVelocity]);
+    const double v_k = kink_speed(k, h);
+    return singular_surface(one_sided_partials(h, k, side, v_k), v_k, x[kMass]);
+  }
+  // On a Mach hold: the partials of the generalized gradient that keeps the surface at 0 on the
+  // kink nearest x, w (below) + (1 - w) (above) with w = S_above / (S_above - S_below)
+  // (docs/goddard.md, Eq. G6); w in [0, 1] on a hold that satisfies the conditions.
+  DynamicsPartials hold_partials(const AscentState& x) const {
+    const double h = x[kAltitude], v = x[kVelocity], m = x[kMass];
+    const std::size_t k = nearest_kink(h, v);
+    const DynamicsPartials lo = one_sided_partials(h, k, -1, v),
+                           hi = one_sided_partials(h, k, 1, v);
+    const double s_lo = singular_surface(lo, v, m).S, s_hi = singular_surface(hi, v, m).S;
+    const double w = s_hi / (s_hi - s_lo);
+    auto mix = [w](double below, double above) { return w * below + (1.0 - w) * above; };
+    DynamicsPartials p = hi;
+    p.D_v = mix(lo.D_v, hi.D_v);
+    p.D_h = mix(lo.D_h, hi.D_h);
+    p.D_vv = mix(lo.D_vv, hi.D_vv);
+    p.D_hv = mix(lo.D_hv, hi.D_hv);
+    return p;
+  }
+  // The surface at a state of an arc. An arc that ends on a kink ends on it only to within the
+  // event's location, possibly just across it: within kKinkBand of a kink, the side nearer to 0
+  // (the arc's own, the other lies at least the jump of S away).
+  SurfacePoint arc_surface(const AscentState& x) const {
+    if (has_kinks()) {
+      const double h = x[kAltitude], v = x[kVelocity];
+      const double v_k = kink_speed(nearest_kink(h, v), h);
+      if (std::abs(v - v_k) <= kKinkBand * v_k) {
+        const SurfacePoint below = kink_surface(x, -1), above = kink_surface(x, 1);
+        return std::abs(below.S) < std::abs(above.S) ? below : above;
+      }
+    }
+    return surface(x);
+  }
+  // The flow that holds M = M_k on the kink nearest x (docs/goddard.md, Eq. G5):
+  // dv/dt = M_k a_h v - (v - v_k) / tau and u c = D + m (g + dv/dt); a_h by central differences
+  // at dh / 1000 (a's slope jumps at a standard atmosphere's layers). Not clipped.
+  double hold_flow(const LocalConditions& c, const AscentState& x) const {
+    const double h = x[kAltitude], v = x[kVelocity];
+    const std::size_t k = nearest_kink(h, v);
+    const auto& a = problem.dynamics.speed_of_sound;
+    const double step = 1e-3 * dh;
+    const double a_h = (a(h + step) - a(h - step)) / (2.0 * step);
+    const double M_k = problem.dynamics.kink_mach[k];
+    const double dv_dt = M_k * a_h * v - (v - M_k * a(h)) / tau;
+    return (c.drag_N + x[kMass] * (c.gravity_m_s2 + dv_dt)) / c.exhaust_velocity_m_s;
   }
   SurfacePoint surface(const AscentState& x) const {
     return singular_surface(partials(x), x[kVelocity], x[kMass]);
@@ -160,6 +258,9 @@ double phase_flow(const Context& ctx, GoddardPhase phase, const DynamicsPartials
     case GoddardPhase::kMaxQ:
       return std::min(ctx.boundary_flow({p.c, std::nan(""), p.D, p.g}, x),
                       ctx.full_flow(p.D, p.c, x[kMass]));
+    case GoddardPhase::kMachHold:
+      return std::clamp(ctx.hold_flow({p.c, std::nan(""), p.D, p.g}, x), 0.0,
+                        ctx.full_flow(p.D, p.c, x[kMass]));
     default:
       return 0.0;
   }
@@ -267,20 +368,51 @@ PhaseEnd run_phase(const Context& ctx, GoddardPhase phase, const AscentState& x0
   }
 }
 
-// The impulse at t = 0 onto the surface: v_0 = c ln(m_o / m_1) with S(h_o, v_0, m_1) = 0, or
-// the whole propellant (pure impulse) when the surface lies beyond c ln(m_o / m_r).
-AscentState impulse(const Context& ctx, bool& reaches_surface) {
+// Where the impulse at t = 0 ends: at v_0 = c ln(m_o / m_1) on the surface, on a Cd(Mach) kink
+// to hold it (`kink` >= 0), or with the whole propellant burnt (pure impulse, no surface).
+struct ImpulseEnd {
+  double v0 = 0;
+  bool reaches_surface = true;
+  int kink = -1;
+};
+
+// The ends of the impulse: where G(v_0) = S(h_o, v_0, m_o exp(-v_0 / c)) changes sign from + to
+// -. Without kinks the one root on [0, c ln(m_o / m_r)], or the pure impulse where G stays >= 0.
+// With kinks G jumps at each of them, and every change of sign is an extremal's start: a root
+// between two kinks, or a kink where G jumps from >= 0 to < 0 (docs/goddard.md, "Cd(Mach)
+// tables"); the pure impulse where G ends >= 0.
+std::vector<ImpulseEnd> impulse_ends(const Context& ctx) {
   const DirectProblem& p = ctx.problem;
   const double c = p.dynamics.exhaust_velocity(p.h_o);
   auto state = [&](double v0) { return AscentState(p.h_o, v0, p.m_o * std::exp(-v0 / c)); };
   auto G = [&](double v0) { return ctx.surface(state(v0)).S; };
   const double v_max = c * std::log(p.m_o / p.m_r);
-  reaches_surface = G(v_max) < 0.0;
-  if (!reaches_surface) {
-    return {p.h_o, v_max, p.m_r};
+  const double g_max = G(v_max);
+  if (!ctx.holds_kinks()) {
+    if (g_max >= 0.0)
+      return {{v_max, false, -1}};
+    return {{solve_bracketed(G, 0.0, v_max).root(), true, -1}};
   }
-  AscentState x = state(solve_bracketed(G, 0.0, v_max).root());
-  return x;
+  std::vector<ImpulseEnd> out;
+  double lo = 0.0, g_lo = G(0.0);
+  for (std::size_t k = 0; k < p.dynamics.kink_mach.size(); ++k) {
+    const double v_k = ctx.kink_speed(k, p.h_o);
+    if (!(v_k < v_max))
+      break;
+    const AscentState x_k = state(v_k);
+    const double g_below = ctx.kink_surface(x_k, -1).S, g_above = ctx.kink_surface(x_k, 1).S;
+    if (g_lo > 0.0 && g_below < 0.0)
+      out.push_back({solve_bracketed(G, lo, v_k, g_lo, g_below).root(), true, -1});
+    if (g_below >= 0.0 && g_above < 0.0)
+      out.push_back({v_k, true, static_cast<int>(k)});
+    lo = v_k;
+    g_lo = g_above;
+  }
+  if (g_lo > 0.0 && g_max < 0.0)
+    out.push_back({solve_bracketed(G, lo, v_max, g_lo, g_max).root(), true, -1});
+  if (g_max >= 0.0)
+    out.push_back({v_max, false, -1});
+  return out;
 }
 
 std::string structure_of(const std::vector<IndirectPhase>& phases) {
@@ -345,7 +477,8 @@ Conditions conditions_at(const Context& ctx, GoddardPhase phase, const Augmented
 // d/dt of the state and the costates under the phase's law (docs/goddard.md, Eq. G4).
 Augmented augmented_rate(const Context& ctx, GoddardPhase phase, const Augmented& y) {
   const AscentState x = y.head<3>();
-  const DynamicsPartials p = ctx.partials(x);
+  const DynamicsPartials p =
+      phase == GoddardPhase::kMachHold ? ctx.hold_partials(x) : ctx.partials(x);
   const double u = phase_flow(ctx, phase, p, x);
   const double m = x[kMass];
   const double lh = y[3], lv = y[4];
@@ -498,9 +631,68 @@ class ArcExit {
 // burnout unless its flow would exceed the bound first; then the arc ends earlier, at the exit
 // where the switching function returns to 0 at burnout (docs/goddard.md, "General models",
 // bounded arcs), and full flow follows to burnout.
-void burn_along_surface(const Context& ctx, IndirectResult& r, AscentState& x, double& t,
+// The unbounded burn from the surface or a kink (`kink` >= 0: held from the start) to burnout
+// across the kinks of Cd(Mach) (docs/goddard.md, "Cd(Mach) tables"): the arc until its speed
+// reaches a kink. On a forward kink (S above it < S below it: the slope of D in v jumps up) the
+// Mach number is held (kMachHold) until the surface of one side reaches the kink (S above = 0:
+// the arc above it; S below = 0: the arc below), then the arc again. A backward kink is
+// crossed on the arc: that structure (a jump between the two surfaces) is not built, and the
+// checks say so.
+void burn_across_kinks(const Context& ctx, IndirectResult& r, AscentState& x, double& t, int kink,
+                       std::vector<IndirectSample>* samples) {
+  const double m_r = ctx.problem.m_r;
+  const double dt0 = 1e-6 * ctx.tau / ctx.settings.relaxation;
+  const Event burnt_out = [m_r](const AscentState& y, double) { return y[kMass] - m_r; };
+  GoddardPhase phase = kink >= 0 ? GoddardPhase::kMachHold : GoddardPhase::kArc;
+  for (int switches = 0;; ++switches) {
+    std::vector<Event> events = {burnt_out};
+    if (phase == GoddardPhase::kArc) {
+      for (std::size_t k = 0; k < ctx.problem.dynamics.kink_mach.size(); ++k) {
+        const double side = x[kVelocity] >= ctx.kink_speed(k, x[kAltitude]) ? 1.0 : -1.0;
+        events.emplace_back([&ctx, k, side](const AscentState& y, double) {
+          return side * (y[kVelocity] - ctx.kink_speed(k, y[kAltitude]));
+        });
+      }
+    } else {
+      events.emplace_back(
+          [&ctx](const AscentState& y, double) { return -ctx.kink_surface(y, 1).S; });
+      events.emplace_back(
+          [&ctx](const AscentState& y, double) { return ctx.kink_surface(y, -1).S; });
+    }
+    const PhaseEnd e = run_phase(ctx, phase, x, t, dt0, events, samples);
+    r.phases.push_back({phase, t, e.t, x, e.x});
+    x = e.x;
+    t = e.t;
+    if (e.event == 0)
+      return;
+    if (switches > 32) {
+      throw PhysicsError(fmt::format(
+          "the optimal program switches between arcs and Mach holds more than 32 times before "
+          "t = {} s",
+          t));
+    }
+    const double v_k = ctx.kink_speed(ctx.nearest_kink(x[kAltitude], x[kVelocity]), x[kAltitude]);
+    if (phase == GoddardPhase::kMachHold) {  // onto the arc above (event 1) or below (event 2)
+      x[kVelocity] = v_k * (1.0 + (e.event == 1 ? kKinkNudge : -kKinkNudge));
+      phase = GoddardPhase::kArc;
+    } else if (ctx.kink_surface(x, 1).S < ctx.kink_surface(x, -1).S) {  // a forward kink: held
+      x[kVelocity] = v_k;
+      phase = GoddardPhase::kMachHold;
+    } else {  // a backward kink: the arc goes on across it
+      x[kVelocity] =
+          v_k *
+          (1.0 + (x[kVelocity] > r.phases.back().x_start[kVelocity] ? kKinkNudge : -kKinkNudge));
+    }
+  }
+}
+
+void burn_along_surface(const Context& ctx, IndirectResult& r, AscentState& x, double& t, int kink,
                         std::vector<IndirectSample>* samples) {
   const double m_r = ctx.problem.m_r;
+  if (ctx.holds_kinks()) {
+    burn_across_kinks(ctx, r, x, t, kink, samples);
+    return;
+  }
   if (!ctx.bounded()) {  // unbounded: the arc runs to burnout
     const Event burnt_out = [m_r](const AscentState& y, double) { return y[kMass] - m_r; };
     const PhaseEnd arc = run_phase(ctx, GoddardPhase::kArc, x, t,
@@ -556,11 +748,13 @@ namespace {
 
 // The impulse at t = 0: onto the surface, or onto the limit speed v_l = sqrt(2 q_max /
 // rho(h_o)) where the surface lies beyond it (`on_limit`). True when the surface was reached.
-bool impulse_phase(const Context& ctx, IndirectResult& r, AscentState& x, bool& on_limit,
-                   std::vector<IndirectSample>* samples) {
+bool impulse_phase(const Context& ctx, const ImpulseEnd& end, IndirectResult& r, AscentState& x,
+                   bool& on_limit, std::vector<IndirectSample>* samples) {
   const DirectProblem& problem = ctx.problem;
-  bool reaches_surface = true;
-  x = impulse(ctx, reaches_surface);
+  const bool reaches_surface = end.reaches_surface;
+  const double c_o = problem.dynamics.exhaust_velocity(problem.h_o);
+  x = reaches_surface ? AscentState(problem.h_o, end.v0, problem.m_o * std::exp(-end.v0 / c_o))
+                      : AscentState(problem.h_o, end.v0, problem.m_r);
   on_limit = ctx.limits_q() && ctx.dynamic_pressure(x) > ctx.q_max;
   if (on_limit) {
     const double v_l = std::sqrt(2.0 * ctx.q_max / problem.dynamics.density(problem.h_o));
@@ -582,13 +776,13 @@ bool impulse_phase(const Context& ctx, IndirectResult& r, AscentState& x, bool& 
 // (S = 0), burnout or the limit; the boundary arc until the surface, burnout or where holding
 // q needs more than the bound (full flow again, q then falls below the limit). True when the
 // singular arc follows, false at burnout.
-bool boost(const Context& ctx, IndirectResult& r, AscentState& x, double& t, double dt0,
-           std::vector<IndirectSample>* samples) {
+bool boost(const Context& ctx, const ImpulseEnd& end, IndirectResult& r, AscentState& x, double& t,
+           double dt0, std::vector<IndirectSample>* samples) {
   const double m_r = ctx.problem.m_r;
   GoddardPhase phase = GoddardPhase::kBoost;
   if (!ctx.bounded()) {
     bool on_limit = false;
-    const bool reaches_surface = impulse_phase(ctx, r, x, on_limit, samples);
+    const bool reaches_surface = impulse_phase(ctx, end, r, x, on_limit, samples);
     if (!on_limit)
       return reaches_surface;
     phase = GoddardPhase::kMaxQ;
@@ -631,22 +825,22 @@ bool boost(const Context& ctx, IndirectResult& r, AscentState& x, double& t, dou
 
 }  // namespace
 
-IndirectResult solve_indirect(const DirectProblem& problem, const IndirectSettings& settings,
-                              std::vector<IndirectSample>* samples) {
-  check_problem(problem);
-  if (problem.max_dynamic_pressure_Pa && !problem.dynamics.density) {
-    throw std::invalid_argument("solve_indirect: a max-q limit needs dynamics.density");
-  }
-  const Context ctx(problem, settings);
+namespace {
+
+// The program from one end of the impulse (unbounded) or from full flow at launch (bounded),
+// without the checks.
+IndirectResult fly_from(const Context& ctx, const ImpulseEnd& start,
+                        std::vector<IndirectSample>* samples) {
+  const DirectProblem& problem = ctx.problem;
   const double m_r = problem.m_r;
-  const double dt0 = 1e-6 * ctx.tau / settings.relaxation;
+  const double dt0 = 1e-6 * ctx.tau / ctx.settings.relaxation;
   const Event apogee = [](const AscentState& x, double) { return x[kVelocity]; };
 
   IndirectResult r;
   AscentState x(problem.h_o, 0.0, problem.m_o);
   double t = 0.0;
-  if (boost(ctx, r, x, t, dt0, samples)) {
-    burn_along_surface(ctx, r, x, t, samples);
+  if (boost(ctx, start, r, x, t, dt0, samples)) {
+    burn_along_surface(ctx, r, x, t, start.kink, samples);
     merge_phases(r.phases);
   }
   r.boost_end = r.phases.front().x_end;
@@ -671,6 +865,46 @@ IndirectResult solve_indirect(const DirectProblem& problem, const IndirectSettin
   if (samples)
     samples->back().v = 0.0;  // the event: v(t_a) = 0
   r.structure = structure_of(r.phases);
+  return r;
+}
+
+}  // namespace
+
+IndirectResult solve_indirect(const DirectProblem& problem, const IndirectSettings& settings,
+                              std::vector<IndirectSample>* samples) {
+  check_problem(problem);
+  if (problem.max_dynamic_pressure_Pa && !problem.dynamics.density) {
+    throw std::invalid_argument("solve_indirect: a max-q limit needs dynamics.density");
+  }
+  if (!problem.dynamics.kink_mach.empty() && !problem.dynamics.speed_of_sound) {
+    throw std::invalid_argument("solve_indirect: kinks of Cd(Mach) need dynamics.speed_of_sound");
+  }
+  const Context ctx(problem, settings);
+  // Each end of the impulse starts an extremal (several only across Cd(Mach) kinks): the
+  // highest apogee is the optimum; a start whose flight fails is passed over while another
+  // flies.
+  const std::vector<ImpulseEnd> starts =
+      ctx.bounded() ? std::vector<ImpulseEnd>{ImpulseEnd{}} : impulse_ends(ctx);
+  std::optional<IndirectResult> best;
+  std::vector<IndirectSample> best_samples, trial_samples;
+  for (const ImpulseEnd& start : starts) {
+    trial_samples.clear();
+    IndirectResult r;
+    try {
+      r = fly_from(ctx, start, samples != nullptr ? &trial_samples : nullptr);
+    } catch (const PhysicsError&) {
+      if (starts.size() == 1 || (&start == &starts.back() && !best))
+        throw;
+      continue;
+    }
+    if (!best || r.flight.apogee_m > best->flight.apogee_m) {
+      best = std::move(r);
+      best_samples.swap(trial_samples);
+    }
+  }
+  IndirectResult r = std::move(*best);
+  if (samples != nullptr)
+    samples->insert(samples->end(), best_samples.begin(), best_samples.end());
   r.rhs_evaluations = ctx.evaluations;
   if (settings.check)
     r.checks = check_optimality(problem, r, settings);
@@ -724,11 +958,20 @@ void observe_phase(const Context& ctx, GoddardPhase phase, const Augmented& y, b
   if (phase == GoddardPhase::kArc) {
     const AscentState x = y.head<3>();
     const DynamicsPartials p = ctx.partials(x);
-    const SurfacePoint s = singular_surface(p, x[kVelocity], x[kMass]);
+    const SurfacePoint s = ctx.arc_surface(x);
     c.max_arc_switching = std::max(c.max_arc_switching, std::abs(k.switching));
     c.max_surface_residual = std::max(c.max_surface_residual, std::abs(s.S) / (x[kMass] * p.g));
     c.min_legendre_clebsch =
         std::min(c.min_legendre_clebsch, -(s.S_v * p.c / x[kMass] - s.S_m) / p.g);
+  } else if (phase == GoddardPhase::kMachHold) {
+    const AscentState x = y.head<3>();
+    const double h = x[kAltitude];
+    const double v_k = ctx.kink_speed(ctx.nearest_kink(h, x[kVelocity]), h);
+    const double outside = std::max({0.0, -ctx.kink_surface(x, -1).S, ctx.kink_surface(x, 1).S});
+    c.max_arc_switching = std::max(c.max_arc_switching, std::abs(k.switching));
+    c.max_mach_hold_residual =
+        std::max({c.max_mach_hold_residual, std::abs(x[kVelocity] - v_k) / v_k,
+                  outside / (x[kMass] * ctx.problem.dynamics.gravity(h))});
   } else if (is_full_flow(phase)) {
     c.min_boost_switching = std::min(c.min_boost_switching, k.switching);
   } else if (phase == GoddardPhase::kCoast && after_arc) {
@@ -740,6 +983,9 @@ void observe_phase(const Context& ctx, GoddardPhase phase, const Augmented& y, b
 std::string first_failure(const OptimalityChecks& c, bool has_arc, double tol) {
   if (c.max_surface_residual > tol)
     return fmt::format("surface residual {:.3g} on the singular arc", c.max_surface_residual);
+  if (c.max_mach_hold_residual > tol)
+    return fmt::format("Mach hold off its kink or outside the kink's two slopes by {:.3g}",
+                       c.max_mach_hold_residual);
   if (has_arc && !(c.min_legendre_clebsch > 0.0))
     return fmt::format("generalized Legendre-Clebsch condition fails ({:.3g})",
                        c.min_legendre_clebsch);
@@ -820,8 +1066,9 @@ OptimalityChecks check_optimality(const DirectProblem& problem, const IndirectRe
   OptimalityChecks c;
   c.min_legendre_clebsch = result.has_arc ? kInf : 0.0;
   const auto first_arc =
-      std::find_if(result.phases.begin(), result.phases.end(),
-                   [](const IndirectPhase& p) { return p.kind == GoddardPhase::kArc; });
+      std::find_if(result.phases.begin(), result.phases.end(), [](const IndirectPhase& p) {
+        return p.kind == GoddardPhase::kArc || p.kind == GoddardPhase::kMachHold;
+      });
   if (ctx.limits_q())
     check_max_q(ctx, result, c);
   if (first_arc == result.phases.end()) {

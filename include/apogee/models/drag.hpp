@@ -15,6 +15,8 @@ class DragCoefficient {
   virtual double at(double mach) const = 0;
   virtual bool is_constant() const = 0;
   virtual std::string description() const = 0;
+  //! The Mach numbers (> 0, ascending) where the slope dCd/dM jumps; none for a smooth Cd.
+  virtual std::vector<double> kinks() const { return {}; }
 };
 
 //! The paper's drag coefficient: the same Cd at every speed.
@@ -46,6 +48,9 @@ class MachTableDragCoefficient final : public DragCoefficient {
   double at(double mach) const override;
   bool is_constant() const override { return false; }
   std::string description() const override;
+  //! The rows (Mach > 0) where the slopes of the neighbouring intervals differ (by more than
+  //! 1e-9 of the larger), clamping included (slope 0 outside the table).
+  std::vector<double> kinks() const override;
 
  private:
   std::vector<double> mach_, cd_;

@@ -101,6 +101,7 @@ enum class GoddardPhase {
   kBurn,             //!< a direct-method segment
   kMaxQ,             //!< on a dynamic-pressure limit (goddard_max_q.hpp)
   kMaxAcceleration,  //!< on an acceleration limit, thrust m a_max + D (indirect_optimal.hpp)
+  kMachHold,         //!< on a kink of Cd(Mach), the Mach number held (indirect_optimal.hpp)
 };
 const char* to_string(GoddardPhase p);
 

@@ -43,6 +43,11 @@ struct AscentDynamics {
   //! (partials_by_differences, indirect_optimal.hpp). A model gives it to be faster (sharing
   //! one evaluation of the air between D, D_h and c), not different.
   std::function<DynamicsPartials(double h, double v, double dh, double dv)> partials;
+  //! Optional: the Mach numbers where D's slope in v jumps (a Cd(Mach) table's kinks, ascending)
+  //! and the speed of sound a(h) (m/s); the indirect method takes its partials from one side of
+  //! a kink and holds the Mach number on it (docs/goddard.md, "Cd(Mach) tables").
+  std::vector<double> kink_mach;
+  std::function<double(double h)> speed_of_sound;
 };
 
 //! The local conditions of the one equation of motion (equation_of_motion.hpp) at the state x:

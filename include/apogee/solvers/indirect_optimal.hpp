@@ -60,7 +60,8 @@ struct IndirectSettings {
 };
 
 //! One phase of the program: kImpulse (at t = 0), kBoost (full mass flow: at launch, or where
-//! the arc's flow would exceed the bound), kMaxQ (on the dynamic-pressure limit), kArc, kCoast.
+//! the arc's flow would exceed the bound), kMaxQ (on the dynamic-pressure limit), kArc,
+//! kMachHold (the Mach number held on a kink of Cd(Mach)), kCoast.
 struct IndirectPhase {
   GoddardPhase kind = GoddardPhase::kArc;
   double t_start = 0, t_end = 0;
@@ -81,6 +82,9 @@ struct OptimalityChecks {
   //! Largest |H| relative to lambda_h v (0 required), and lambda_v at the apogee relative to
   //! its value at burnout (0 required).
   double max_hamiltonian = 0, apogee_costate = 0;
+  //! On the Mach holds (Cd(Mach) kinks): the largest of |v - v_k| / v_k and of how far the
+  //! surface lies outside the kink's two slopes, max(0, -S_below, S_above) / (m g) (0 required).
+  double max_mach_hold_residual = 0;
   //! Under a max-q limit: the largest (q - q_max) / q_max over the flight (<= 0 required) and
   //! the largest |q - q_max| / q_max on the boundary arcs (0 required); 0 without the limit.
   double max_dynamic_pressure_excess = 0, max_boundary_residual = 0;
