@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include "apogee/case/case_solver.hpp"
 #include "apogee/case/general_optimum.hpp"
@@ -97,34 +98,43 @@ namespace {
 
 TEST(DirectGeneral, MachHoldsOfACdMachTableAgreeWithTheDirectMethod) {
   // A Cd(Mach) table (tests/regression/cd_mach_nozzle: U.S. 1976, inverse-square gravity, a
-  // nozzle): the indirect program holds M = 3 on the table's last row, where the slope of Cd
-  // jumps from -0.11 to 0 (docs/goddard.md, "Cd(Mach) tables"). The direct method knows nothing
-  // of kinks or holds. At N = 12, 24 and 48 segments (warm-started next to the indirect program)
-  // it must stay below the indirect optimum up to the two integration errors, and approach it:
-  // measured 6.4e-6, 2.3e-6 and 1.7e-7 of the apogee.
+  // nozzle; Cd 0.3, 0.35, 0.6, 0.4 at Mach 0, 0.8, 1.2, 3). At r = 4 the indirect program jumps
+  // from the transonic arc across Mach 1.2, where the slope of Cd falls, and holds Mach 3, where
+  // it rises from -0.11 to 0; at r = 6 it holds Mach 3 only (docs/goddard.md, "Cd(Mach)
+  // tables"). The direct method knows nothing of kinks, jumps or holds. At N = 12, 24 and 48
+  // segments (warm-started next to the indirect program) it must stay below the indirect
+  // optimum up to the integration errors, and approach it: measured at r = 4 2.1e-4, 2.5e-6,
+  // 1.8e-7 of the apogee, at r = 6 2.7e-6, 1.3e-6, 9.9e-7 (the direct method's own gap at
+  // N = 48: 2e-6 bounds it).
   const std::string spec =
       std::string(APOGEE_SOURCE_DIR) + "/tests/regression/cd_mach_nozzle/spec.json";
-  const CaseSpec c = Spec::from_file(spec, {}).at(0).spec;
-  const FlightModel model = flight_model(c);
-  const GeneralIndirectOptimum ind = optimize_general_indirect(model, c);
-  const IndirectResult& r = ind.result;
-  ASSERT_TRUE(r.checks.satisfied) << r.checks.failure;
-  EXPECT_EQ(r.structure, "impulse_arc_mach_hold_arc_coast");
-  EXPECT_LT(r.checks.max_mach_hold_residual, 1e-4);
-  const double h = r.flight.apogee_m;
-  const DirectProblem p = general_direct_problem(model, c);
-  double previous_gap = std::numeric_limits<double>::infinity();
-  for (int n : {12, 24, 48}) {
-    DirectSettings ds = general_direct_settings();
-    ds.segments = n;
-    const DirectResult d = solve_direct(p, ds, indirect_warm_start(p, indirect_settings(c), r, n));
-    const double gap = h - d.flight.apogee_m;
-    const double errors = 3.0 * std::abs(ind.apogee_error_estimate_m) + 1e-9 * h;
-    EXPECT_GT(gap, -errors) << n;
-    EXPECT_LT(gap, previous_gap) << n;
-    previous_gap = gap;
+  for (const auto& [ratio, structure] :
+       {std::pair<const char*, const char*>{"vehicle.mass_ratio=4",
+                                            "impulse_arc_impulse_arc_mach_hold_arc_coast"},
+        {"vehicle.mass_ratio=6", "impulse_arc_mach_hold_arc_coast"}}) {
+    const CaseSpec c = Spec::from_file(spec, {ratio}).at(0).spec;
+    const FlightModel model = flight_model(c);
+    const GeneralIndirectOptimum ind = optimize_general_indirect(model, c);
+    const IndirectResult& r = ind.result;
+    ASSERT_TRUE(r.checks.satisfied) << ratio << ": " << r.checks.failure;
+    EXPECT_EQ(r.structure, structure);
+    EXPECT_LT(r.checks.max_mach_hold_residual, 1e-4);
+    const double h = r.flight.apogee_m;
+    const DirectProblem p = general_direct_problem(model, c);
+    double previous_gap = std::numeric_limits<double>::infinity();
+    for (int n : {12, 24, 48}) {
+      DirectSettings ds = general_direct_settings();
+      ds.segments = n;
+      const DirectResult d =
+          solve_direct(p, ds, indirect_warm_start(p, indirect_settings(c), r, n));
+      const double gap = h - d.flight.apogee_m;
+      const double errors = 3.0 * std::abs(ind.apogee_error_estimate_m) + 1e-9 * h;
+      EXPECT_GT(gap, -errors) << ratio << ", N = " << n;
+      EXPECT_LT(gap, previous_gap) << ratio << ", N = " << n;
+      previous_gap = gap;
+    }
+    EXPECT_LT(previous_gap, 2e-6 * h) << ratio;
   }
-  EXPECT_LT(previous_gap, 1e-6 * h);
 }
 
 }  // namespace

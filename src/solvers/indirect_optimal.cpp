@@ -103,11 +103,12 @@ struct Context {
       if (std::abs(v - v_k) < kKinkReach * dv)
         return one_sided_partials(h, k, v >= v_k ? 1 : -1, v);
     }
-    return raw_partials(h, v);
+    return raw_partials(h, v, dv);
   }
-  DynamicsPartials raw_partials(double h, double v) const {
+  DynamicsPartials raw_partials(double h, double v, double speed_step) const {
     const AscentDynamics& d = problem.dynamics;
-    return d.partials ? d.partials(h, v, dh, dv) : partials_by_differences(d, h, v, dh, dv);
+    return d.partials ? d.partials(h, v, dh, speed_step)
+                      : partials_by_differences(d, h, v, dh, speed_step);
   }
   // Cd(Mach) kinks (docs/goddard.md, "Cd(Mach) tables"): kink k lies at v_k(h) = M_k a(h).
   bool has_kinks() const { return !problem.dynamics.kink_mach.empty(); }
@@ -128,14 +129,23 @@ struct Context {
     return best;
   }
   // The partials of the side `side` (+1 above, -1 below) of kink k, at speed v near it: taken
-  // at v_k + side kKinkReach dv, where the differences stay on that side, and carried to v
-  // along the side's smooth D (first order in v - that speed: D_v and D_h from D_vv and D_hv).
+  // at v_1 = v_k + side kKinkReach dv and v_2 = v_k + 2 side kKinkReach dv, where the
+  // differences stay on that side, and carried to v along the side's smooth D by Taylor's
+  // formula to second order (D_vvv and D_hvv from the two points; exact for a drag cubic in v,
+  // as a Cd linear in the Mach number makes it).
   DynamicsPartials one_sided_partials(double h, std::size_t k, int side, double v) const {
-    const double v_s = kink_speed(k, h) + side * kKinkReach * dv;
-    DynamicsPartials p = raw_partials(h, v_s);
+    const double v_1 = kink_speed(k, h) + side * kKinkReach * dv;
+    const double v_2 = v_1 + side * kKinkReach * dv;
+    DynamicsPartials p = raw_partials(h, v_1, dv);
+    const DynamicsPartials p_2 = raw_partials(h, v_2, dv);
+    const double D_vvv = (p_2.D_vv - p.D_vv) / (v_2 - v_1);
+    const double D_hvv = (p_2.D_hv - p.D_hv) / (v_2 - v_1);
+    const double e = v - v_1;
     p.D = problem.dynamics.drag(h, v);
-    p.D_v += (v - v_s) * p.D_vv;
-    p.D_h += (v - v_s) * p.D_hv;
+    p.D_v += e * p.D_vv + 0.5 * e * e * D_vvv;
+    p.D_h += e * p.D_hv + 0.5 * e * e * D_hvv;
+    p.D_vv += e * D_vvv;
+    p.D_hv += e * D_hvv;
     return p;
   }
   // The singular surface at (h, v_k(h), m) on the kink nearest x, from the side `side`.
@@ -631,6 +641,56 @@ class ArcExit {
 // burnout unless its flow would exceed the bound first; then the arc ends earlier, at the exit
 // where the switching function returns to 0 at burnout (docs/goddard.md, "General models",
 // bounded arcs), and full flow follows to burnout.
+// The jump across backward kink k from x on the arc below it (docs/goddard.md, Eq. G7): an
+// impulse at constant h to the surface above the kink (before the next kink), and the
+// Hamiltonian after it relative to lambda_h v at x. Through an impulse lambda_v and the
+// switching function stay, and lambda_h grows by lambda_v c_h ln(m_2 / m_1); H = 0 before it
+// (Eq. G3), so the arc jumps where H after it is 0 too. Empty where no such surface is in reach.
+struct Jump {
+  AscentState to = AscentState::Zero();
+  double hamiltonian = 0;
+};
+std::optional<Jump> jump_across(const Context& ctx, const AscentState& x, std::size_t k) {
+  const double h = x[kAltitude], v_1 = x[kVelocity], m_1 = x[kMass];
+  const DynamicsPartials p_1 = ctx.partials(x);
+  auto state = [&](double v) { return AscentState(h, v, m_1 * std::exp(-(v - v_1) / p_1.c)); };
+  const double v_k = ctx.kink_speed(k, h);
+  const double v_max = v_1 + p_1.c * std::log(m_1 / ctx.problem.m_r);
+  const std::vector<double>& kinks = ctx.problem.dynamics.kink_mach;
+  const double v_next = k + 1 < kinks.size() ? ctx.kink_speed(k + 1, h) : kInf;
+  if (!(v_k < v_max))
+    return std::nullopt;
+  const double v_hi = std::min(v_max, v_next);
+  const double g_lo = ctx.kink_surface(state(v_k), 1).S;
+  const double g_hi =
+      v_hi == v_max ? ctx.surface(state(v_hi)).S : ctx.kink_surface(state(v_hi), -1).S;
+  if (!(g_lo > 0.0 && g_hi < 0.0))
+    return std::nullopt;
+  auto G = [&](double v) { return ctx.surface(state(v)).S; };
+  const AscentState x_2 = state(solve_bracketed(G, v_k, v_hi, g_lo, g_hi).root());
+  const DynamicsPartials p_2 = ctx.partials(x_2);
+  const double lambda_v = v_1 / (p_1.D / m_1 + p_1.g);
+  const double lambda_h = 1.0 + lambda_v * p_1.c_h * std::log(x_2[kMass] / m_1);
+  const double H = lambda_h * x_2[kVelocity] - lambda_v * (p_2.D / x_2[kMass] + p_2.g);
+  return Jump{x_2, H / v_1};
+}
+
+// The backward kink just above an arc at x (the next kink up, if the slope of D falls there).
+std::optional<std::size_t> backward_kink_above(const Context& ctx, const AscentState& x) {
+  const std::vector<double>& kinks = ctx.problem.dynamics.kink_mach;
+  for (std::size_t k = 0; k < kinks.size(); ++k) {
+    const double v_k = ctx.kink_speed(k, x[kAltitude]);
+    if (v_k > x[kVelocity]) {
+      AscentState at = x;
+      at[kVelocity] = v_k;
+      if (ctx.kink_surface(at, 1).S > ctx.kink_surface(at, -1).S)
+        return k;
+      return std::nullopt;
+    }
+  }
+  return std::nullopt;
+}
+
 // The unbounded burn from the surface or a kink (`kink` >= 0: held from the start) to burnout
 // across the kinks of Cd(Mach) (docs/goddard.md, "Cd(Mach) tables"): the arc until its speed
 // reaches a kink. On a forward kink (S above it < S below it: the slope of D in v jumps up) the
@@ -646,11 +706,21 @@ void burn_across_kinks(const Context& ctx, IndirectResult& r, AscentState& x, do
   GoddardPhase phase = kink >= 0 ? GoddardPhase::kMachHold : GoddardPhase::kArc;
   for (int switches = 0;; ++switches) {
     std::vector<Event> events = {burnt_out};
+    const std::size_t kink_events = ctx.problem.dynamics.kink_mach.size();
+    std::optional<std::size_t> backward;
     if (phase == GoddardPhase::kArc) {
-      for (std::size_t k = 0; k < ctx.problem.dynamics.kink_mach.size(); ++k) {
+      for (std::size_t k = 0; k < kink_events; ++k) {
         const double side = x[kVelocity] >= ctx.kink_speed(k, x[kAltitude]) ? 1.0 : -1.0;
         events.emplace_back([&ctx, k, side](const AscentState& y, double) {
           return side * (y[kVelocity] - ctx.kink_speed(k, y[kAltitude]));
+        });
+      }
+      // Below a backward kink: the jump where the Hamiltonian after it is 0 (Eq. G7).
+      backward = backward_kink_above(ctx, x);
+      if (backward) {
+        events.emplace_back([&ctx, k = *backward](const AscentState& y, double) {
+          const std::optional<Jump> j = jump_across(ctx, y, k);
+          return j ? -j->hamiltonian : 1.0;
         });
       }
     } else {
@@ -670,6 +740,20 @@ void burn_across_kinks(const Context& ctx, IndirectResult& r, AscentState& x, do
           "the optimal program switches between arcs and Mach holds more than 32 times before "
           "t = {} s",
           t));
+    }
+    if (phase == GoddardPhase::kArc && backward && e.event == 1 + kink_events) {
+      const std::optional<Jump> jump = jump_across(ctx, x, *backward);
+      if (!jump)
+        throw PhysicsError(
+            fmt::format("the jump across a Cd(Mach) kink at t = {} s has no end", t));
+      const AscentState to = jump->to;
+      r.phases.push_back({GoddardPhase::kImpulse, t, t, x, to});
+      if (samples) {
+        samples->push_back({GoddardPhase::kImpulse, t, x[kAltitude], x[kVelocity], x[kMass], 0.0,
+                            0.0, x[kMass] - to[kMass]});
+      }
+      x = to;
+      continue;
     }
     const double v_k = ctx.kink_speed(ctx.nearest_kink(x[kAltitude], x[kVelocity]), x[kAltitude]);
     if (phase == GoddardPhase::kMachHold) {  // onto the arc above (event 1) or below (event 2)
@@ -979,6 +1063,19 @@ void observe_phase(const Context& ctx, GoddardPhase phase, const Augmented& y, b
   }
 }
 
+// The costates carried through an impulse from x_1 to x_2 at constant h (docs/goddard.md,
+// Eq. G7): lambda_v and the switching function stay, lambda_h grows by lambda_v c_h ln(m_2/m_1).
+Augmented across_impulse(const Context& ctx, const Augmented& y, const AscentState& x_1,
+                         const AscentState& x_2) {
+  const DynamicsPartials p = ctx.partials(x_1);
+  const double lambda_v = y[4];
+  const double phi = lambda_v * p.c / x_1[kMass] - y[5];
+  Augmented z;
+  z << x_2, y[3] + lambda_v * p.c_h * std::log(x_2[kMass] / x_1[kMass]), lambda_v,
+      lambda_v * p.c / x_2[kMass] - phi;
+  return z;
+}
+
 // The first condition that fails, in words, or nothing.
 std::string first_failure(const OptimalityChecks& c, bool has_arc, double tol) {
   if (c.max_surface_residual > tol)
@@ -1092,6 +1189,10 @@ OptimalityChecks check_optimality(const DirectProblem& problem, const IndirectRe
   Augmented y = at_arc;
   double lambda_v_burnout = 0.0;
   for (auto ph = first_arc; ph != result.phases.end(); ++ph) {
+    if (ph->kind == GoddardPhase::kImpulse) {  // a jump across a kink (Eq. G7)
+      y = across_impulse(ctx, y, ph->x_start, ph->x_end);
+      continue;
+    }
     y.head<3>() = ph->x_start;
     if (ph->kind == GoddardPhase::kCoast)
       lambda_v_burnout = std::abs(y[4]);

@@ -352,13 +352,15 @@ cdm = pinned("cd_mach_nozzle")
 tight_check("cd_mach_nozzle")
 optimum_beats("cd_mach_nozzle", "case 0", cdm[0])
 program_propellant("cd_mach_nozzle", cdm[0])
-# The optimal program from the necessary conditions with a Mach hold (docs/goddard.md, "Cd(Mach)
-# tables"), against a second method that knows nothing of kinks: the 12-segment direct method
-# (from the launch model's program, as `--optimal-method direct` starts it) is a restriction of the continuous problem, so it lies below the indirect optimum by its gap
-# (docs/goddard.md: 6.4e-6 of the apogee at N = 12) and never above it by more than the stated
-# integration errors.
-check("cd_mach_nozzle optimal.structure is impulse, arc, Mach hold, arc, coast",
-      float(cdm[0]["optimal"]["structure"] == "impulse_arc_mach_hold_arc_coast"), 1.0, 0)
+# The optimal program from the necessary conditions across the table's kinks (docs/goddard.md,
+# "Cd(Mach) tables": a jump across Mach 1.2, a hold at Mach 3), against a second method that
+# knows nothing of kinks: the 12-segment direct method (from the launch model's program, as
+# `--optimal-method direct` starts it) is a restriction of the continuous problem, so it lies
+# below the indirect optimum, never above it by more than the stated integration errors; its
+# gap at N = 12 is 2.1e-4 of the apogee (docs/goddard.md: 2.5e-6 at N = 24, 3.8e-7 at 48, in
+# DirectGeneral.MachHoldsOfACdMachTableAgreeWithTheDirectMethod), so 1e-3 bounds it.
+check("cd_mach_nozzle optimal.structure: impulse, arc, jump, arc, Mach hold, arc, coast",
+      float(cdm[0]["optimal"]["structure"] == "impulse_arc_impulse_arc_mach_hold_arc_coast"), 1.0, 0)
 # The tolerances / 100 run (rtol 1e-12): at rtol 1e-13 the arc of this nozzle exceeds the
 # solver's 200000 steps near the 20 km layer and the case falls back to the direct method (so it
 # does with a constant Cd: the nozzle's c(h), not the table).
@@ -371,9 +373,9 @@ check("cd_mach_nozzle optimal.apogee_m vs rtol 1e-12 run", cdm[0]["optimal"]["ap
       3 * err(cdm[0]["optimal"]) + 3 * err(cdm_fine) + 1e-9 * cdm[0]["optimal"]["apogee_m"])
 cdm_direct = run(spec_of("cd_mach_nozzle"), "--optimal-method", "direct")[0]["optimal"]
 h_opt = cdm[0]["optimal"]["apogee_m"]
-check_range("cd_mach_nozzle: (indirect - 12-segment direct) / indirect, in [-3 x errors, 1e-5]",
+check_range("cd_mach_nozzle: (indirect - 12-segment direct) / indirect, in [-3 x errors, 1e-3]",
             (h_opt - cdm_direct["apogee_m"]) / h_opt,
-            -3 * (err(cdm[0]["optimal"]) + err(cdm_direct)) / h_opt, 1e-5)
+            -3 * (err(cdm[0]["optimal"]) + err(cdm_direct)) / h_opt, 1e-3)
 
 print("== goddard_cops: the COPS 3.0 Goddard rocket")
 cops = pinned("goddard_cops")[0]

@@ -8,6 +8,10 @@
 // follows to burnout. Under a max-q limit (problem.max_dynamic_pressure_Pa) the boost ends on
 // the limit where it would pass it, and the boundary arc q = q_max (docs/limits.md §3, Eq. L1)
 // runs until it meets the surface, burnout, or (bounded) where it needs more than the bound.
+// Across the kinks of a Cd(Mach) table (unbounded, no max-q limit; docs/goddard.md, "Cd(Mach)
+// tables") the arc holds the Mach number on a kink where the slope of Cd rises (kMachHold) and
+// jumps across one where it falls (an impulse, Eq. G7); each end of the launch impulse starts an
+// extremal and the highest apogee is kept.
 // Every phase is integrated by Boost.Odeint's controlled Dormand-Prince 5(4) with dense output;
 // the switches (S = 0, m = m_r, v = 0) are located on the interpolant by TOMS 748.
 //
@@ -96,7 +100,7 @@ struct OptimalityChecks {
 struct IndirectSample {
   GoddardPhase phase = GoddardPhase::kArc;
   double t = 0, h = 0, v = 0, m = 0, mass_flow = 0, thrust = 0;
-  double impulse_mass = 0;  //!< on the first (kImpulse) sample only
+  double impulse_mass = 0;  //!< on the kImpulse samples only (at t = 0, and at each jump)
 };
 
 //! The optimal program of a problem.
