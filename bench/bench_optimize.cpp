@@ -41,6 +41,20 @@ void BM_OptimizeCaseUs1976(benchmark::State& state) {
 }
 BENCHMARK(BM_OptimizeCaseUs1976)->Arg(4)->Arg(6)->Arg(8)->Unit(benchmark::kMillisecond);
 
+// The Cd(Mach) table of tests/regression/cd_mach_nozzle (with a nozzle, launched at 1500 m,
+// r = 4), all three strategies: the optimal program across the table's kinks (a jump and a Mach
+// hold, docs/goddard.md "Cd(Mach) tables").
+void BM_OptimizeCaseCdMach(benchmark::State& state) {
+  const apogee::CaseSpec spec =
+      apogee::Spec::from_file(APOGEE_SOURCE_DIR "/tests/regression/cd_mach_nozzle/spec.json", {})
+          .at(0)
+          .spec;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(apogee::solve_case(spec));
+  }
+}
+BENCHMARK(BM_OptimizeCaseCdMach)->Unit(benchmark::kMillisecond);
+
 // Each strategy alone in U.S. 1976 air (r = 6): where the case's time goes.
 void BM_StrategyUs1976(benchmark::State& state) {
   const apogee::CaseSpec spec =
