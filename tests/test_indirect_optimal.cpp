@@ -5,7 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
+#include <vector>
 
+#include "apogee/models/drag.hpp"
 #include "apogee/paper/goddard.hpp"
 #include "apogee/solvers/direct_optimal.hpp"
 #include "apogee/solvers/indirect_optimal.hpp"
@@ -238,6 +241,58 @@ TEST(IndirectOptimal, BoundCuttingTheArcShortExitsWhereTheSwitchingFunctionRetur
   EXPECT_EQ(wrong.structure, "full_thrust_coast");
   EXPECT_FALSE(wrong.checks.satisfied);
   EXPECT_LT(wrong.flight.apogee_m, r.flight.apogee_m);
+}
+
+}  // namespace
+}  // namespace apogee
+
+namespace apogee {
+namespace {
+
+// The synthetic model with a drag factor of a Cd(Mach) table at a constant speed of sound of
+// 300 m/s: flat to Mach 2, rising by 0.5 per Mach above it (a forward kink at Mach 2, v = 600
+// m/s), so that the arc reaches the kink from below and holds it.
+constexpr double kSound = 300.0;
+DirectProblem kinked_problem() {
+  DirectProblem p = synthetic_problem();
+  const auto table = std::make_shared<MachTableDragCoefficient>(std::vector<double>{0.0, 2.0, 6.0},
+                                                                std::vector<double>{1.0, 1.0, 3.0});
+  p.dynamics.drag = [table](double h, double v) {
+    return kK0 * std::exp(-h / kH) * table->at(std::abs(v) / kSound) * v * std::abs(v);
+  };
+  p.dynamics.kink_mach = table->kinks();
+  p.dynamics.speed_of_sound = [](double) { return kSound; };
+  return p;
+}
+
+TEST(IndirectOptimal, AMachHoldFliesTheThrustThatHoldsTheSpeed) {
+  // On the hold M = 2 at a constant speed of sound, v = 600 m/s and dv/dt = 0: the thrust is
+  // D + m g exactly (Eq. G5 with a_h = 0), the closed form the samples are checked against. The
+  // direct method (24 segments, warm-started next to the program) knows nothing of kinks: it
+  // must lie below the indirect optimum by at most its gap (measured 1.5e-6 of the apogee), never
+  // above it by more than the integration errors (1e-9).
+  const DirectProblem p = kinked_problem();
+  ASSERT_EQ(p.dynamics.kink_mach, (std::vector<double>{2.0, 6.0}));
+  std::vector<IndirectSample> samples;
+  const IndirectResult r = solve_indirect(p, {}, &samples);
+  ASSERT_TRUE(r.checks.satisfied) << r.checks.failure;
+  EXPECT_EQ(r.structure, "impulse_arc_mach_hold_arc_coast");
+  int on_hold = 0;
+  for (const IndirectSample& s : samples) {
+    if (s.phase != GoddardPhase::kMachHold)
+      continue;
+    ++on_hold;
+    EXPECT_NEAR(s.v, 2.0 * kSound, 1e-8 * s.v);
+    const double thrust = p.dynamics.drag(s.h, s.v) + s.m * p.dynamics.gravity(s.h);
+    EXPECT_NEAR(s.thrust, thrust, 1e-6 * thrust) << s.t;
+  }
+  EXPECT_GT(on_hold, 5);
+  DirectSettings ds;
+  ds.segments = 24;
+  const DirectResult d = solve_direct(p, ds, indirect_warm_start(p, {}, r, ds.segments));
+  const double gap = r.flight.apogee_m - d.flight.apogee_m;
+  EXPECT_GT(gap, -1e-9 * r.flight.apogee_m);
+  EXPECT_LT(gap, 1e-5 * r.flight.apogee_m);
 }
 
 }  // namespace
