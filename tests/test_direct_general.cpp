@@ -4,9 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <string>
 #include <utility>
+
+#include <nlohmann/json.hpp>
 
 #include "apogee/case/case_solver.hpp"
 #include "apogee/case/general_optimum.hpp"
@@ -135,6 +138,29 @@ TEST(DirectGeneral, MachHoldsOfACdMachTableAgreeWithTheDirectMethod) {
     }
     EXPECT_LT(previous_gap, 2e-6 * h) << ratio;
   }
+}
+
+TEST(DirectGeneral, TheDirectMethodStandsInForALowerExtremalAcrossKinks) {
+  // A table whose kinks give several extremals (found in a sweep of random tables): the only
+  // program from the necessary conditions that flies (the impulse to Mach 5 and its hold,
+  // 200393 m) satisfies them, but the direct method from the launch model's program flies
+  // 293900 m. The case must report the direct method, and say why.
+  std::ifstream in(std::string(APOGEE_SOURCE_DIR) + "/tests/regression/cd_mach_nozzle/spec.json");
+  nlohmann::json j = nlohmann::json::parse(in);
+  j["vehicle"]["diameter_m"] = 0.4;
+  j["vehicle"]["drag_coefficient"] = {{"mach", {0, 1.2, 2, 4, 5}},
+                                      {"cd", {0.241, 0.256, 0.362, 0.618, 0.239}}};
+  const CaseSpec c = Spec::from_text(j.dump(), "extremals.json").at(0).spec;
+  const FlightModel model = flight_model(c);
+  const GeneralIndirectOptimum ind = optimize_general_indirect(model, c);
+  ASSERT_TRUE(ind.result.checks.satisfied) << ind.result.checks.failure;
+  const CaseResult r = solve_case(c);
+  ASSERT_TRUE(r.optimal && r.optimal->direct);
+  EXPECT_EQ(r.optimal->method, "direct");
+  EXPECT_GT(r.optimal->trajectory.apogee_m, 1.2 * ind.result.flight.apogee_m);
+  ASSERT_TRUE(r.optimal->fallback_reason.has_value());
+  EXPECT_NE(r.optimal->fallback_reason->find("another extremal"), std::string::npos)
+      << *r.optimal->fallback_reason;
 }
 
 }  // namespace

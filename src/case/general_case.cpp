@@ -82,7 +82,10 @@ constexpr const char* kIndirectMethodText =
     "vehicle.max_acceleration_g full thrust capped at m a_max + D (docs/limits.md section 3); "
     "Boost.Odeint runge_kutta_dopri5 at "
     "solver.rtol and solver.atol_m, switches by TOMS 748 on the dense output; the conditions "
-    "checked along the costates (optimal.conditions); the direct method when they fail "
+    "checked along the costates (optimal.conditions); across the kinks of a Cd(Mach) table "
+    "the Mach number held where the slope of Cd rises and an impulse across where it falls "
+    "(docs/goddard.md, \"Cd(Mach) tables\"), the direct method run beside it as a check that "
+    "gives the result where it flies higher; the direct method when they fail "
     "(optimal.indirect_failure)";
 
 // meta.solver.optimal: the direct method and the settings it runs with.
@@ -173,8 +176,25 @@ OptimalProgram numerical_optimal_program(const FlightModel& model, const CaseSpe
       o.fallback_reason = std::string("the indirect solve failed: ") + e.what();
     }
   }
-  if (method != OptimalMethod::kIndirect || !o.indirect)
+  // Across Cd(Mach) kinks the extremals are many (docs/goddard.md, "Cd(Mach) tables") and the
+  // one the conditions give need not be the optimum: the direct method (from the launch model's
+  // program) checks it, and stands in for it where it flies higher than both errors allow.
+  const bool kinked = !model.drag->kinks().empty();
+  if (method != OptimalMethod::kIndirect || !o.indirect || kinked)
     attach_direct(o, model, spec, warm_start);
+  if (o.indirect && kinked) {
+    const double h = o.indirect->result.flight.apogee_m;
+    const double above = o.direct->result.flight.apogee_m - h;
+    if (above > 3.0 * (std::abs(o.indirect->apogee_error_estimate_m) +
+                       std::abs(o.direct->apogee_error_estimate_m)) +
+                    1e-9 * h) {
+      o.fallback_reason = fmt::format(
+          "the necessary conditions hold on {} ({} m), but the direct method flies {:.6g} m "
+          "higher: another extremal across the Cd(Mach) kinks",
+          o.indirect->result.structure, h, above);
+      o.indirect.reset();
+    }
+  }
   if (o.indirect) {
     o.method = "indirect";
     o.trajectory = o.indirect->trajectory();
