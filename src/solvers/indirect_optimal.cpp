@@ -331,7 +331,14 @@ double locate_event(const Stepper& stepper, const Event& f) {
 PhaseEnd run_phase(const Context& ctx, GoddardPhase phase, const AscentState& x0, double t0,
                    double dt0, const std::vector<Event>& events,
                    std::vector<IndirectSample>* samples) {
-  auto rhs = [&](const AscentState& x, AscentState& dxdt, double) {
+  // A trial stage that has left the finite states stops the phase here, before the models see
+  // it (the atmosphere would report a NaN altitude as out of its range).
+  auto rhs = [&](const AscentState& x, AscentState& dxdt, double t) {
+    if (!x.allFinite()) {
+      throw PhysicsError(
+          fmt::format("the {} phase of the optimal program failed at t = {} s (non-finite state)",
+                      to_string(phase), t));
+    }
     dxdt = phase_rate(ctx, phase, x);
   };
   const double max_dt =
