@@ -98,10 +98,9 @@ struct Context {
     ++evaluations;
     const double h = x[kAltitude], v = x[kVelocity];
     if (has_kinks()) {
-      const std::size_t k = nearest_kink(h, v);
-      const double v_k = kink_speed(k, h);
+      const double v_k = nearest_kink(h, v).v_k;
       if (std::abs(v - v_k) < kKinkReach * dv)
-        return one_sided_partials(h, k, v >= v_k ? 1 : -1, v);
+        return one_sided_partials(h, v_k, v >= v_k ? 1 : -1, v);
     }
     return raw_partials(h, v, dv);
   }
@@ -118,23 +117,29 @@ struct Context {
   double kink_speed(std::size_t k, double h) const {
     return problem.dynamics.kink_mach[k] * problem.dynamics.speed_of_sound(h);
   }
-  std::size_t nearest_kink(double h, double v) const {
-    const double mach = v / problem.dynamics.speed_of_sound(h);
+  // The kink nearest (h, v) in Mach number, and its speed v_k(h) (one evaluation of a(h)).
+  struct Kink {
+    std::size_t k = 0;
+    double v_k = 0;
+  };
+  Kink nearest_kink(double h, double v) const {
+    const double a = problem.dynamics.speed_of_sound(h);
+    const double mach = v / a;
     const std::vector<double>& rows = problem.dynamics.kink_mach;
     std::size_t best = 0;
     for (std::size_t k = 1; k < rows.size(); ++k) {
       if (std::abs(rows[k] - mach) < std::abs(rows[best] - mach))
         best = k;
     }
-    return best;
+    return {best, rows[best] * a};
   }
-  // The partials of the side `side` (+1 above, -1 below) of kink k, at speed v near it: taken
-  // at v_1 = v_k + side kKinkReach dv and v_2 = v_k + 2 side kKinkReach dv, where the
+  // The partials of the side `side` (+1 above, -1 below) of the kink at v_k, at speed v near it:
+  // taken at v_1 = v_k + side kKinkReach dv and v_2 = v_k + 2 side kKinkReach dv, where the
   // differences stay on that side, and carried to v along the side's smooth D by Taylor's
   // formula to second order (D_vvv and D_hvv from the two points; exact for a drag cubic in v,
   // as a Cd linear in the Mach number makes it).
-  DynamicsPartials one_sided_partials(double h, std::size_t k, int side, double v) const {
-    const double v_1 = kink_speed(k, h) + side * kKinkReach * dv;
+  DynamicsPartials one_sided_partials(double h, double v_k, int side, double v) const {
+    const double v_1 = v_k + side * kKinkReach * dv;
     const double v_2 = v_1 + side * kKinkReach * dv;
     DynamicsPartials p = raw_partials(h, v_1, dv);
     const DynamicsPartials p_2 = raw_partials(h, v_2, dv);
@@ -151,18 +156,17 @@ struct Context {
   // The singular surface at (h, v_k(h), m) on the kink nearest x, from the side `side`.
   SurfacePoint kink_surface(const AscentState& x, int side) const {
     const double h = x[kAltitude];
-    const std::size_t k = nearest_kink(h, x[kVelocity]);
-    const double v_k = kink_speed(k, h);
-    return singular_surface(one_sided_partials(h, k, side, v_k), v_k, x[kMass]);
+    const double v_k = nearest_kink(h, x[kVelocity]).v_k;
+    return singular_surface(one_sided_partials(h, v_k, side, v_k), v_k, x[kMass]);
   }
   // On a Mach hold: the partials of the generalized gradient that keeps the surface at 0 on the
   // kink nearest x, w (below) + (1 - w) (above) with w = S_above / (S_above - S_below)
   // (docs/goddard.md, Eq. G6); w in [0, 1] on a hold that satisfies the conditions.
   DynamicsPartials hold_partials(const AscentState& x) const {
     const double h = x[kAltitude], v = x[kVelocity], m = x[kMass];
-    const std::size_t k = nearest_kink(h, v);
-    const DynamicsPartials lo = one_sided_partials(h, k, -1, v),
-                           hi = one_sided_partials(h, k, 1, v);
+    const double v_k = nearest_kink(h, v).v_k;
+    const DynamicsPartials lo = one_sided_partials(h, v_k, -1, v),
+                           hi = one_sided_partials(h, v_k, 1, v);
     const double s_lo = singular_surface(lo, v, m).S, s_hi = singular_surface(hi, v, m).S;
     const double w = s_hi / (s_hi - s_lo);
     auto mix = [w](double below, double above) { return w * below + (1.0 - w) * above; };
@@ -179,7 +183,7 @@ struct Context {
   SurfacePoint arc_surface(const AscentState& x) const {
     if (has_kinks()) {
       const double h = x[kAltitude], v = x[kVelocity];
-      const double v_k = kink_speed(nearest_kink(h, v), h);
+      const double v_k = nearest_kink(h, v).v_k;
       if (std::abs(v - v_k) <= kKinkBand * v_k) {
         const SurfacePoint below = kink_surface(x, -1), above = kink_surface(x, 1);
         return std::abs(below.S) < std::abs(above.S) ? below : above;
@@ -192,12 +196,12 @@ struct Context {
   // at dh / 1000 (a's slope jumps at a standard atmosphere's layers). Not clipped.
   double hold_flow(const LocalConditions& c, const AscentState& x) const {
     const double h = x[kAltitude], v = x[kVelocity];
-    const std::size_t k = nearest_kink(h, v);
+    const Kink kink = nearest_kink(h, v);
     const auto& a = problem.dynamics.speed_of_sound;
     const double step = 1e-3 * dh;
     const double a_h = (a(h + step) - a(h - step)) / (2.0 * step);
-    const double M_k = problem.dynamics.kink_mach[k];
-    const double dv_dt = M_k * a_h * v - (v - M_k * a(h)) / tau;
+    const double M_k = problem.dynamics.kink_mach[kink.k];
+    const double dv_dt = M_k * a_h * v - (v - kink.v_k) / tau;
     return (c.drag_N + x[kMass] * (c.gravity_m_s2 + dv_dt)) / c.exhaust_velocity_m_s;
   }
   SurfacePoint surface(const AscentState& x) const {
@@ -644,10 +648,6 @@ class ArcExit {
   std::vector<IndirectSample> steps_;
 };
 
-// The burn from the surface (the boost's end or the impulse) to burnout. The arc runs to
-// burnout unless its flow would exceed the bound first; then the arc ends earlier, at the exit
-// where the switching function returns to 0 at burnout (docs/goddard.md, "General models",
-// bounded arcs), and full flow follows to burnout.
 // The jump across backward kink k from x on the arc below it (docs/goddard.md, Eq. G7): an
 // impulse at constant h to the surface above the kink (before the next kink), and the
 // Hamiltonian after it relative to lambda_h v at x. Through an impulse lambda_v and the
@@ -702,9 +702,9 @@ std::optional<std::size_t> backward_kink_above(const Context& ctx, const AscentS
 // across the kinks of Cd(Mach) (docs/goddard.md, "Cd(Mach) tables"): the arc until its speed
 // reaches a kink. On a forward kink (S above it < S below it: the slope of D in v jumps up) the
 // Mach number is held (kMachHold) until the surface of one side reaches the kink (S above = 0:
-// the arc above it; S below = 0: the arc below), then the arc again. A backward kink is
-// crossed on the arc: that structure (a jump between the two surfaces) is not built, and the
-// checks say so.
+// the arc above it; S below = 0: the arc below), then the arc again. Below a backward kink the
+// arc jumps onto the surface above it where Eq. G7 holds (jump_across); an arc that reaches a
+// backward kink without jumping crosses it on the arc, and the checks say what fails.
 void burn_across_kinks(const Context& ctx, IndirectResult& r, AscentState& x, double& t, int kink,
                        std::vector<IndirectSample>* samples) {
   const double m_r = ctx.problem.m_r;
@@ -762,7 +762,7 @@ void burn_across_kinks(const Context& ctx, IndirectResult& r, AscentState& x, do
       x = to;
       continue;
     }
-    const double v_k = ctx.kink_speed(ctx.nearest_kink(x[kAltitude], x[kVelocity]), x[kAltitude]);
+    const double v_k = ctx.nearest_kink(x[kAltitude], x[kVelocity]).v_k;
     if (phase == GoddardPhase::kMachHold) {  // onto the arc above (event 1) or below (event 2)
       x[kVelocity] = v_k * (1.0 + (e.event == 1 ? kKinkNudge : -kKinkNudge));
       phase = GoddardPhase::kArc;
@@ -777,6 +777,10 @@ void burn_across_kinks(const Context& ctx, IndirectResult& r, AscentState& x, do
   }
 }
 
+// The burn from the surface (the boost's end or the impulse) to burnout. The arc runs to
+// burnout unless its flow would exceed the bound first; then the arc ends earlier, at the exit
+// where the switching function returns to 0 at burnout (docs/goddard.md, "General models",
+// bounded arcs), and full flow follows to burnout.
 void burn_along_surface(const Context& ctx, IndirectResult& r, AscentState& x, double& t, int kink,
                         std::vector<IndirectSample>* samples) {
   const double m_r = ctx.problem.m_r;
@@ -1057,7 +1061,7 @@ void observe_phase(const Context& ctx, GoddardPhase phase, const Augmented& y, b
   } else if (phase == GoddardPhase::kMachHold) {
     const AscentState x = y.head<3>();
     const double h = x[kAltitude];
-    const double v_k = ctx.kink_speed(ctx.nearest_kink(h, x[kVelocity]), h);
+    const double v_k = ctx.nearest_kink(h, x[kVelocity]).v_k;
     const double outside = std::max({0.0, -ctx.kink_surface(x, -1).S, ctx.kink_surface(x, 1).S});
     c.max_arc_switching = std::max(c.max_arc_switching, std::abs(k.switching));
     c.max_mach_hold_residual =
