@@ -56,10 +56,10 @@ TEST(AdaptiveFlight, AgreesWithRichardsonExtrapolatedImplicitSchemeOnThePaperMod
 
 TEST(AdaptiveFlight, ThrottleLawReproducesTheClosedFormConstantQ) {
   // On the paper's model, T = m g + K q^2 is the paper's constant-q burn (Eq. 4b): closed form
-  // Eqs. 5-9 with Simpson (2000 panels) and coast Eqs. 14-16.
+  // Eqs. 5-9 with Gauss-Legendre h_r and coast Eqs. 14-16.
   const CaseSpec c = paper_case(4);
   const double q = 368.5454333960932;
-  const Trajectory closed = constant_q_trajectory(c.paper_model(), q, 2000);
+  const Trajectory closed = constant_q_trajectory(c.paper_model(), q);
   const Trajectory a = fly_adaptive(flight_model(c), BurnProgram::kConstantQ, q, tol(1e-11, 1e-9));
   EXPECT_NEAR(a.burn_time_s, closed.burn_time_s, 1e-7);
   EXPECT_NEAR(a.burnout_velocity_m_s, closed.burnout_velocity_m_s, 1e-7);

@@ -140,10 +140,10 @@ TEST(ConstantQ, BurnoutAgreesWithRk4) {
       s.v += dt / 6.0 * (k1.v + 2.0 * k2.v + 2.0 * k3.v + k4.v);
       s.h += dt / 6.0 * (k1.h + 2.0 * k2.h + 2.0 * k3.h + k4.h);
     }
-    // RK4 at dt ~ 0.01 s is accurate to ~1e-9 relative; Simpson with 2000 panels to ~1e-12.
+    // RK4 at dt ~ 0.01 s is accurate to ~1e-9 relative; 20-node Gauss-Legendre to ~1e-12.
     // Tolerances 1e-7 relative leave margin for both.
     EXPECT_NEAR(s.m / m.m_r, 1.0, 1e-9);
-    const BurnoutState b = burn.burnout(2000);
+    const BurnoutState b = burn.burnout();
     EXPECT_NEAR(b.v_r, s.v, 1e-7 * s.v) << "r = " << c.r << ", q = " << c.q;
     EXPECT_NEAR(b.h_r, s.h, 1e-7 * s.h) << "r = " << c.r << ", q = " << c.q;
     // Eq. 9: v_r ~ q, with 1 - v_r/q = 2/(x_r + 1) > 0.
@@ -179,7 +179,7 @@ TEST(ConstantQ, NoOverflowForHugeX) {
         EXPECT_GE(v, -1e-9);
         EXPECT_LE(v, q);
       }
-      const BurnoutState b = burn.burnout(200);
+      const BurnoutState b = burn.burnout();
       EXPECT_TRUE(std::isfinite(b.v_r) && std::isfinite(b.h_r) && b.h_r > 0.0);
       if (L_r > 40.0) {
         EXPECT_NEAR(b.v_r, q, 1e-12 * q);  // tanh(L/2) = 1 to rounding

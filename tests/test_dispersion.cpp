@@ -78,7 +78,7 @@ TEST(Dispersion, MeanAndSpreadAgainstAQuadratureOverTheNormalCd) {
   const double q = d.decision, mu = 0.9, sigma = 0.05;
   auto h = [&](double cd) {
     const CaseSpec c = spec.sample({{"vehicle.drag_coefficient", cd}}, "test").spec;
-    return constant_q_trajectory(c.paper_model(), q, c.solver.simpson_panels).apogee_m;
+    return constant_q_trajectory(c.paper_model(), q).apogee_m;
   };
   const double m1 = gauss_hermite_expectation(h, mu, sigma, 20);
   const double m2 = gauss_hermite_expectation([&](double x) { return h(x) * h(x); }, mu, sigma, 20);
@@ -231,7 +231,7 @@ TEST(Dispersion, TheRobustBurnRaisesItsPercentileAndCostsNominalApogee) {
   auto p10_at = [&](double q) {
     std::vector<double> h;
     for (const PaperModel& m : models)
-      h.push_back(constant_q_trajectory(m, q, nominal.solver.simpson_panels).apogee_m);
+      h.push_back(constant_q_trajectory(m, q).apogee_m);
     return percentile(h, 10.0);
   };
   const double q_nominal = r.strategies[0].decision;

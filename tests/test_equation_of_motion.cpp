@@ -67,7 +67,7 @@ TEST(EquationOfMotion, ClosedFormConstantQ) {
       EXPECT_LT(rel(x[kVelocity], burn.velocity(t_i)), 1e-10) << r << " " << t_i;
       EXPECT_LT(rel(x[kMass], burn.mass(t_i)), 1e-12) << r << " " << t_i;
     }
-    EXPECT_LT(rel(x[kAltitude], burn.burnout(4000).h_r), 1e-10) << r;
+    EXPECT_LT(rel(x[kAltitude], burn.burnout().h_r), 1e-10) << r;
   }
 }
 

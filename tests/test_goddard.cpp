@@ -8,9 +8,9 @@
 
 #include <fmt/format.h>
 
+#include <boost/math/quadrature/gauss_kronrod.hpp>
 #include "apogee/core/error.hpp"
 #include "apogee/core/scalar_search.hpp"
-#include "apogee/core/simpson.hpp"
 #include "apogee/paper/coast.hpp"
 #include "apogee/paper/goddard.hpp"
 #include "apogee/paper/optimum.hpp"
@@ -99,6 +99,14 @@ TEST(Goddard, ArcStaysOnSurface) {
   }
 }
 
+// An independent quadrature: Boost's adaptive Gauss-Kronrod (61 points) to 1e-13, over [a, b]
+// in either order.
+template <class F>
+double integral(F f, double a, double b) {
+  using GK = boost::math::quadrature::gauss_kronrod<double, 61>;
+  return a <= b ? GK::integrate(f, a, b, 15, 1e-13) : -GK::integrate(f, b, a, 15, 1e-13);
+}
+
 TEST(Goddard, PropellantUsedIsExact) {
   for (double r : {2.0, 4.0, 6.0, 8.0, 10.0}) {
     const PaperModel model = paper_model(r);
@@ -113,13 +121,13 @@ TEST(Goddard, PropellantUsedIsExact) {
     const auto flow_dv = [&](double v) {
       return goddard_arc_thrust(model, v) / kVj / -goddard_arc_acceleration(model, v);
     };
-    const double burnt = simpson(flow_dv, res.burnout.v_r, res.boost_end.v, 2000);
+    const double burnt = integral(flow_dv, res.burnout.v_r, res.boost_end.v);
     EXPECT_NEAR(burnt, m1 - model.m_r, 1e-10 * model.propellant_mass());
     // The closed-form t(v) and h(v) against quadrature of dt/dv and v dt/dv.
     const auto dt_dv = [&](double v) { return 1.0 / -goddard_arc_acceleration(model, v); };
-    const double t_r = simpson(dt_dv, res.burnout.v_r, res.boost_end.v, 2000);
+    const double t_r = integral(dt_dv, res.burnout.v_r, res.boost_end.v);
     const double h_r =
-        simpson([&](double v) { return v * dt_dv(v); }, res.burnout.v_r, res.boost_end.v, 2000);
+        integral([&](double v) { return v * dt_dv(v); }, res.burnout.v_r, res.boost_end.v);
     EXPECT_NEAR(res.burnout.t_r, t_r, 1e-10 * t_r);
     EXPECT_NEAR(res.burnout.h_r, h_r, 1e-10 * h_r);
   }

@@ -27,7 +27,7 @@ double order(double e_coarse, double e_fine) {
 }
 
 TEST(Implicit, ConstantQConvergesAtSecondOrderToClosedForm) {
-  // Reference: the closed form (Eq. 8) with h_r by Simpson with 4000 panels (error ~ 1e-12 m,
+  // Reference: the closed form (Eq. 8) with h_r by 20-node Gauss-Legendre (error ~ 1e-11 m,
   // negligible against the scheme's ~1e-2 m at N = 400). Second order: error ratio 4 per halving;
   // the measured order must be in [1.9, 2.1] (the O(dt^3) remainder moves it by ~1/N).
   const double q_opt[] = {368.545, 407.787, 442.292};
@@ -35,7 +35,7 @@ TEST(Implicit, ConstantQConvergesAtSecondOrderToClosedForm) {
   for (int i = 0; i < 3; ++i) {
     const PaperModel m = paper_model(r[i]);
     const ConstantQBurn burn(m, q_opt[i]);
-    const BurnoutState exact = burn.burnout(4000);
+    const BurnoutState exact = burn.burnout();
     double ev[3], eh[3];
     const int N[3] = {100, 200, 400};
     for (int k = 0; k < 3; ++k) {

@@ -56,16 +56,14 @@ std::vector<SpecPoint> spread() {
 // search (Brent's method, Boost.Math, on the values alone). Why 1e-6 for it: near the maximum
 // h(q) = h* - |h''| dq^2 / 2, so a search that compares values rounded to eps h can only resolve
 // dq ~ sqrt(2 eps h / |h''|). For these specs that is ~1e-8 q..1e-7 q (the test prints it); the
-// Simpson (P = 400) discrepancy between the slope and the derivative of the Simpson apogee is
-// O(P^-4). 1e-6 is therefore a safe bound that still fails if the slope were wrong (the
-// misprinted Eq. 21 alone moves the root by 7-12 %).
+// discrepancy between the quadrature of the slope and the derivative of the quadrature of the
+// apogee is at the rule's error (20-node Gauss-Legendre: round-off). 1e-6 is therefore a safe bound
+// that still fails if the slope were wrong (the misprinted Eq. 21 alone moves the root by 7-12 %).
 TEST(OptimumConstantQ, SearchAndStationarityRootAgreeOverSpread) {
-  // The values are Simpson sums of h, the slope a Simpson sum of dh/dq. The two differ by the
-  // quadrature error, O(P^-4): at the default P = 64 that moves the maximum of the values from
-  // the zero of the slope by up to ~2e-6 for the heaviest-drag specs here. To test the claim
-  // about the METHODS, the quadrature error is made negligible with P = 400.
-  SolverSettings s;
-  s.simpson_panels = 400;
+  // The values are quadratures of h, the slope a quadrature of dh/dq. The two differ by the
+  // quadrature error, which the 20-node rule holds at round-off (Simpson's 64 panels moved the
+  // maximum of the values from the zero of the slope by up to ~2e-6 for the heaviest drag here).
+  const SolverSettings s;
   double worst_gap = 0.0, worst_resolution = 0.0;
   int on_bound = 0;
   for (const SpecPoint& p : spread()) {
@@ -82,7 +80,7 @@ TEST(OptimumConstantQ, SearchAndStationarityRootAgreeOverSpread) {
       std::cout << "[optimum constant-q] no interior optimum: r = " << p.r << ", Cd = " << p.cd
                 << ", d = " << p.d << ", p_c = " << p.p_c << "\n";
       EXPECT_TRUE(o.search.at_upper_bound);
-      EXPECT_GT(constant_q_altitude_derivative(m, o.q_hi, s.simpson_panels).total(), 0.0);
+      EXPECT_GT(constant_q_altitude_derivative(m, o.q_hi).total(), 0.0);
       EXPECT_FALSE(o.root.found);
       continue;
     }
@@ -91,19 +89,15 @@ TEST(OptimumConstantQ, SearchAndStationarityRootAgreeOverSpread) {
     EXPECT_LT(std::abs(o.root.x - q) / q, 1e-10);
     EXPECT_LE(o.search.evaluations, 25);  // BOBYQA took 15-30 here; the paper cases take 6
     const auto values_only = boost::math::tools::brent_find_minima(
-        [&](double x) { return -constant_q_trajectory(m, x, s.simpson_panels).apogee_m; },
-        std::max(o.q_lo, 0.8 * q), std::min(o.q_hi, 1.25 * q),
-        std::numeric_limits<double>::digits / 2);
+        [&](double x) { return -constant_q_trajectory(m, x).apogee_m; }, std::max(o.q_lo, 0.8 * q),
+        std::min(o.q_hi, 1.25 * q), std::numeric_limits<double>::digits / 2);
     const double gap = std::abs(o.root.x - values_only.first) / q;
-    // A near-impulsive burn (q_opt above 2 v_j ln r, a burn of seconds: r = 2, Cd 0.9, d 0.1 m)
-    // has the largest Simpson error; there the values' maximum sits up to 2.6e-6 from the
-    // slope's zero at P = 400 (measured), so the bound is 5e-6.
-    EXPECT_LT(gap, q > 2.0 * m.ideal_delta_v() ? 5e-6 : 1e-6);
+    EXPECT_LT(gap, 1e-6);
     // The resolution estimate sqrt(2 eps h / |h''|) / q, h'' by central differences.
     const double dq = 1e-2 * q;
-    const double h0 = constant_q_trajectory(m, q, s.simpson_panels).apogee_m;
-    const double hp = constant_q_trajectory(m, q + dq, s.simpson_panels).apogee_m;
-    const double hm = constant_q_trajectory(m, q - dq, s.simpson_panels).apogee_m;
+    const double h0 = constant_q_trajectory(m, q).apogee_m;
+    const double hp = constant_q_trajectory(m, q + dq).apogee_m;
+    const double hm = constant_q_trajectory(m, q - dq).apogee_m;
     const double h2 = (hp - 2.0 * h0 + hm) / (dq * dq);
     EXPECT_LT(h2, 0.0);
     // The optimum is a maximum: 1 % either side is lower (by ~|h''| (0.01 q)^2 / 2, far above
@@ -125,9 +119,8 @@ TEST(OptimumConstantQ, SearchAndStationarityRootAgreeOverSpread) {
 }
 
 TEST(OptimumConstantFlow, ApproximateSearchAndRootAgreeOverSpread) {
-  // Same argument as the constant-q case for the approximate model's h(v_r), P = 400 likewise.
-  SolverSettings s;
-  s.simpson_panels = 400;
+  // Same argument as the constant-q case for the approximate model's h(v_r).
+  const SolverSettings s;
   int available = 0, on_bound = 0;
   double worst_gap = 0.0, worst_flow_ratio = 0.0;
   for (const SpecPoint& p : spread()) {
@@ -164,10 +157,10 @@ TEST(OptimumConstantFlow, ApproximateSearchAndRootAgreeOverSpread) {
                        ApproximateConstantFlowBurn::minimum_mass_flow(m, s.correction) * m.v_j -
                    m.m_r * m.g) /
                   m.K);
-    const ScalarOptimum search = maximize_bounded(
-        [&](double v_r) { return approximate_flow_apogee(m, v_r, s.correction, s.simpson_panels); },
-        std::max(0.85 * v_root, v_min), std::min(1.15 * v_root, m.ideal_delta_v()), 0.95 * v_root,
-        s.search);
+    const ScalarOptimum search =
+        maximize_bounded([&](double v_r) { return approximate_flow_apogee(m, v_r, s.correction); },
+                         std::max(0.85 * v_root, v_min), std::min(1.15 * v_root, m.ideal_delta_v()),
+                         0.95 * v_root, s.search);
     // A local check: the approximate h(v_r) can rise again towards v_j ln r (an artefact of Eq.
     // 13, e.g. r = 4, Cd 1.2, d 0.1 m, 20 atm), so the search is confined to +/-15 % of the root.
     EXPECT_FALSE(search.on_bound());
@@ -269,8 +262,7 @@ TEST(Optimum, ConstantFlowReproducesDerivationTable) {
 // search and root agree as usual.
 TEST(Optimum, ConstantQOptimumAboveTwiceImpulsiveLimitWithUserBounds) {
   const PaperModel m = make_model(2.0, 0.9, 0.1, 20.0);
-  SolverSettings s;
-  s.simpson_panels = 400;  // quadrature error negligible, as in the spread test
+  const SolverSettings s;
   SearchBounds b;
   b.q_lo = 2.0 * m.ideal_delta_v();
   b.q_hi = 30.0 * m.ideal_delta_v();

@@ -242,12 +242,8 @@ const BadSpec kBadSpecs[] = {
        j["solver"]["intervals"] = {{"from", 2}, {"to", 3}, {"step", 0.5}};
      },
      "/solver/intervals", "whole number"},
-    {"SimpsonPanelsOdd", [](Json& j) { j["solver"]["simpson_panels"] = 201; },
-     "/solver/simpson_panels", "simpson_panels must be an even whole number"},
-    {"SimpsonPanelsZero", [](Json& j) { j["solver"]["simpson_panels"] = 0; },
-     "/solver/simpson_panels", "even whole number"},
-    {"SimpsonPanelsFraction", [](Json& j) { j["solver"]["simpson_panels"] = 10.5; },
-     "/solver/simpson_panels", "even whole number"},
+    {"SimpsonPanelsRetired", [](Json& j) { j["solver"]["simpson_panels"] = 64; },
+     "/solver/simpson_panels", "no longer a setting: h_r and the Eq. 20b integrals use 20-node"},
     {"PhiRZero", [](Json& j) { j["solver"]["phi_r"] = 0; }, "/solver/phi_r", "must be in (0, 1]"},
     {"PhiRAboveOne", [](Json& j) { j["solver"]["phi_r"] = 1.5; }, "/solver/phi_r",
      "must be in (0, 1]"},
@@ -409,10 +405,9 @@ TEST(SpecRules, DragCoefficientZeroIsAllowed) {
 
 TEST(SpecRules, SmallestAllowedSolverSettings) {
   Json j = base();
-  j["solver"] = {{"intervals", 2}, {"simpson_panels", 2}, {"phi_r", 1}, {"c_a", 0}};
+  j["solver"] = {{"intervals", 2}, {"phi_r", 1}, {"c_a", 0}};
   const Spec s = accepted(j);
   EXPECT_EQ(s.at(0).spec.solver.intervals, 2);
-  EXPECT_EQ(s.at(0).spec.solver.simpson_panels, 2);
 }
 
 TEST(SpecRules, SolverAndGravityAreOptional) {
@@ -422,7 +417,6 @@ TEST(SpecRules, SolverAndGravityAreOptional) {
   j.erase("description");
   const Spec s = accepted(j);
   EXPECT_EQ(s.at(0).spec.solver.intervals, 100);
-  EXPECT_EQ(s.at(0).spec.solver.simpson_panels, 64);
   EXPECT_DOUBLE_EQ(s.at(0).spec.gravity_m_s2, 9.80665);
 }
 
@@ -796,7 +790,6 @@ void expect_same_case(const CaseSpec& a, const CaseSpec& b) {
     EXPECT_DOUBLE_EQ(a.chamber->gas_constant_J_kgK, b.chamber->gas_constant_J_kgK);
   }
   EXPECT_EQ(a.solver.intervals, b.solver.intervals);
-  EXPECT_EQ(a.solver.simpson_panels, b.solver.simpson_panels);
   EXPECT_DOUBLE_EQ(a.solver.correction.phi_r, b.solver.correction.phi_r);
   EXPECT_DOUBLE_EQ(a.solver.correction.c_a, b.solver.correction.c_a);
   EXPECT_DOUBLE_EQ(a.solver.search.xtol_rel, b.solver.search.xtol_rel);
@@ -915,7 +908,6 @@ TEST(SpecSweep, ResolvedHoldsDefaultsAndValues) {
   const Spec s = accepted(j);
   const Json& r = s.resolved();
   EXPECT_EQ(r["vehicle"]["mass_ratio"], Json::array({4.0, 6.0}));
-  EXPECT_EQ(r["solver"]["simpson_panels"].get<double>(), 64.0);
   EXPECT_EQ(r["solver"]["intervals"].get<double>(), 100.0);
 }
 
@@ -999,7 +991,6 @@ TEST(SpecDefaults, AreReadFromTheStructsTheyBelongTo) {
   const ModelSpec models;
   const PaperDefaults paper;
   EXPECT_EQ(spec_default("solver.intervals"), solver.intervals);
-  EXPECT_EQ(spec_default("solver.simpson_panels"), solver.simpson_panels);
   EXPECT_EQ(spec_default("solver.phi_r"), solver.correction.phi_r);
   EXPECT_EQ(spec_default("solver.c_a"), solver.correction.c_a);
   EXPECT_EQ(spec_default("solver.xtol_rel"), solver.search.xtol_rel);
@@ -1023,7 +1014,7 @@ TEST(SpecDefaults, FillTheResolvedSpecAndTheCase) {
   j["solver"].erase("intervals");
   const Spec s = accepted(j);
   const Json& r = s.resolved();
-  for (const char* key : {"intervals", "simpson_panels", "phi_r", "c_a", "xtol_rel"}) {
+  for (const char* key : {"intervals", "phi_r", "c_a", "xtol_rel"}) {
     EXPECT_EQ(r["solver"][key].get<double>(), *spec_default(std::string("solver.") + key)) << key;
   }
   EXPECT_EQ(r["engine"]["gamma"].get<double>(), PaperDefaults{}.gamma);

@@ -118,19 +118,18 @@ TEST(StationarityConstantQ, PrintedEq21IsTwiceTheTrueDerivative) {
 }
 
 TEST(StationarityConstantQ, AltitudeDerivativeMatchesFdOfApogee) {
-  // h(q) = h_r (Simpson, P panels) + h_s. The analytic dh/dq applies Simpson to dv/dq on the
-  // same nodes, while FD differentiates a Simpson rule whose nodes move with t_r(q); the two
-  // differ by O(P^-4) of the Leibniz term: with P = 200 that is < 1e-8 m/(m/s). Apogee ~5e4 m,
+  // h(q) = h_r (Gauss-Legendre) + h_s. The analytic dh/dq applies the rule to dv/dq on the
+  // same nodes, while FD differentiates a rule whose nodes move with t_r(q); the two differ by
+  // the rule's error, at round-off for 20 nodes. Apogee ~5e4 m,
   // so FD rounding is ~1e-16 * 5e4 / 0.4 ~ 1e-11. |dh/dq| reaches ~100 m/(m/s) away from the
   // optimum and ~0 at it: tolerance 1e-7 relative + 1e-6 m/(m/s) absolute.
-  const int P = 200;
   for (int i = 0; i < 3; ++i) {
     const PaperModel m = paper_model(kRatios[i]);
     for (double s : kScales) {
       const double q = s * kQOpt[i];
       const double fd = richardson_fd(
-          [&](double x) { return constant_q_trajectory(m, x, P).apogee_m; }, q, 1e-3 * q);
-      const AltitudeDerivative d = constant_q_altitude_derivative(m, q, P);
+          [&](double x) { return constant_q_trajectory(m, x).apogee_m; }, q, 1e-3 * q);
+      const AltitudeDerivative d = constant_q_altitude_derivative(m, q);
       EXPECT_NEAR(d.total(), fd, kRel * std::abs(fd) + 1e-6)
           << "r = " << kRatios[i] << ", q = " << q;
       // Sign: a maximum near q_opt, so rising below and falling above.
@@ -146,20 +145,20 @@ TEST(StationarityConstantQ, AltitudeDerivativeMatchesFdOfApogee) {
 
 // The search's fused pass (one exp per node for both integrands) gives the trajectory of
 // constant_q_trajectory to the bit, and the Eq. 20b integral of the per-node sensitivities of
-// constant_q_sensitivity (mass by its own exp, not by the recurrence: 1e-12) at every scale of q.
+// constant_q_sensitivity (its own L by log_x, not log_x_at: 1e-12) at every scale of q.
 TEST(StationarityConstantQ, FusedApogeeAndSlopeEqualTheSeparatePasses) {
   for (int i = 0; i < 3; ++i) {
     const PaperModel m = paper_model(kRatios[i]);
     for (double s : kScales) {
       const double q = s * kQOpt[i];
-      const ConstantQApogeeSlope fused = constant_q_apogee_and_slope(m, q, 64);
-      const Trajectory t = constant_q_trajectory(m, q, 64);
+      const ConstantQApogeeSlope fused = constant_q_apogee_and_slope(m, q);
+      const Trajectory t = constant_q_trajectory(m, q);
       EXPECT_EQ(fused.trajectory.apogee_m, t.apogee_m);
       EXPECT_EQ(fused.trajectory.burnout_altitude_m, t.burnout_altitude_m);
       EXPECT_EQ(fused.trajectory.burnout_velocity_m_s, t.burnout_velocity_m_s);
       const ConstantQBurn burn(m, q);
       const double integral = burn.integrate_over_burn(
-          burn.burn_time(), 64,
+          burn.burn_time(),
           [&](double t_i, double, double) { return constant_q_sensitivity(m, q, t_i).dv_dq; });
       EXPECT_NEAR(fused.slope.integral, integral, 1e-12 * std::abs(integral));
     }
@@ -229,22 +228,21 @@ TEST(StationarityApproximateFlow, BurnTimeDerivative) {
 }
 
 TEST(StationarityApproximateFlow, AltitudeDerivativeMatchesFdOfApogee) {
-  // As the constant-q case: the Simpson node-motion discrepancy is O(P^-4); |dh/dv_r| up to ~30
-  // (docs/derivation.md §10.6). Tolerance 1e-7 relative + 1e-6 m/(m/s).
+  // As the constant-q case: the node-motion discrepancy is at the rule's error; |dh/dv_r| up to
+  // ~30 (docs/derivation.md §10.6). Tolerance 1e-7 relative + 1e-6 m/(m/s).
   const FlowCorrection c;
-  const int P = 200;
   for (int i = 0; i < 3; ++i) {
     const PaperModel m = paper_model(kRatios[i]);
     for (double v_r : flow_points(m, kVrOpt[i], c)) {
-      const double fd = richardson_fd([&](double x) { return approximate_flow_apogee(m, x, c, P); },
+      const double fd = richardson_fd([&](double x) { return approximate_flow_apogee(m, x, c); },
                                       v_r, 1e-4 * v_r);
-      const AltitudeDerivative d = approximate_flow_altitude_derivative(m, v_r, c, P);
+      const AltitudeDerivative d = approximate_flow_altitude_derivative(m, v_r, c);
       EXPECT_NEAR(d.total(), fd, kRel * std::abs(fd) + 1e-6)
           << "r = " << kRatios[i] << ", v_r = " << v_r;
     }
     // At the root of docs/derivation.md §10.6 (printed to 0.01 m/s) the derivative nearly vanishes:
     // |dh/dv_r| <= |h''| * 0.005 with |h''| well below 1 m/(m/s)^2.
-    EXPECT_NEAR(approximate_flow_altitude_derivative(m, kVrOpt[i], c, P).total(), 0.0, 5e-3);
+    EXPECT_NEAR(approximate_flow_altitude_derivative(m, kVrOpt[i], c).total(), 0.0, 5e-3);
   }
 }
 

@@ -27,7 +27,7 @@ StrategyOptimum from_paper(const ConstantQOptimum& q) {
   StrategyOptimum s;
   s.decision = q.search.x;
   s.trajectory = q.trajectory;
-  s.apogee_error_estimate_m = q.simpson_error.error;
+  s.apogee_error_estimate_m = q.quadrature_error.error;
   s.search = {q.search, q.q_lo, q.q_hi};
   s.constant_q_checks = ConstantQChecks{q.root, q.root_trajectory, q.implicit, q.implicit_error};
   return s;
@@ -79,7 +79,8 @@ std::vector<std::string> model_assumptions() {
                   "the paper)",
                   defaults.gamma, defaults.jet_gas_constant_J_kgK),
       "thrust = mass flow x jet velocity; air density from the ideal-gas law",
-      "constant q: closed form Eqs. 5-9 with the exact v_r = q tanh(L_r/2); h_r by Simpson's rule",
+      "constant q: closed form Eqs. 5-9 with the exact v_r = q tanh(L_r/2); h_r by 20-node "
+      "Gauss-Legendre quadrature (the paper uses Simpson's rule)",
       "constant mass flow: numerical optimum from the implicit scheme Eq. 17 (drag term read as "
       "K (v^k)^2); approximate model Eqs. 10-13 with q_r, q_o of Eq. 11b read as the uncorrected "
       "(phi = 1) values and a_r = phi_r in Eq. 13",
@@ -87,7 +88,7 @@ std::vector<std::string> model_assumptions() {
       "Eq. 19 roots use the corrected derivatives (Eqs. 21, 23b, 24, 26a, 26b, 27 as in "
       "docs/derivation.md section 14)",
       "apogee_error_estimate_m: Richardson estimate from N and N/2 intervals (implicit scheme) or "
-      "P and P/2 panels (Simpson)",
+      "the 20-node quadrature against the 30-node one (constant q)",
   };
 }
 
@@ -212,7 +213,7 @@ FamilyFlight PaperCaseSolver::fly(Strategy strategy, double decision) const {
   const SolverSettings& s = spec_.solver;
   switch (strategy) {
     case Strategy::kConstantQ:
-      return {constant_q_trajectory(model_, decision, s.simpson_panels),
+      return {constant_q_trajectory(model_, decision),
               implicit_loads(ConstantQBurn(model_, decision), flight_model(spec_))};
     case Strategy::kConstantMdot:
       return {constant_flow_implicit_trajectory(model_, decision, s.intervals),
@@ -229,7 +230,6 @@ Simulation PaperCaseSolver::simulate_burn(Strategy strategy, std::optional<doubl
                                           int coast_points) const {
   const SolverSettings& s = spec_.solver;
   const int N = s.intervals;
-  const int P = s.simpson_panels;
   Simulation sim;
   ImplicitSeries nodes;
   std::function<double(double)> v_model, h_model;
@@ -244,9 +244,9 @@ Simulation PaperCaseSolver::simulate_burn(Strategy strategy, std::optional<doubl
     sim.q_m_s = q;
     cq.emplace(model_, q);
     implicit_burnout = integrate_implicit(model_, *cq, N, &nodes);
-    reference = with_coast(model_, cq->burnout(P));
+    reference = with_coast(model_, cq->burnout());
     v_model = [&](double t) { return cq->velocity(t); };
-    h_model = [&](double t) { return cq->altitude(t, P); };
+    h_model = [&](double t) { return cq->altitude(t); };
   } else {
     name = "approximate";
     const double mdot = decision ? *decision : optimize_constant_flow(model_, s).search.x;
@@ -254,9 +254,9 @@ Simulation PaperCaseSolver::simulate_burn(Strategy strategy, std::optional<doubl
     implicit_burnout = integrate_implicit(model_, ConstantFlowProgram(model_, mdot), N, &nodes);
     try {
       approx.emplace(model_, mdot, s.correction);
-      reference = with_coast(model_, approx->burnout(P));
+      reference = with_coast(model_, approx->burnout());
       v_model = [&](double t) { return approx->velocity(t); };
-      h_model = [&](double t) { return approx->altitude(t, P); };
+      h_model = [&](double t) { return approx->altitude(t); };
     } catch (const PhysicsError&) {
       // The approximate model does not apply (e.g. thrust-to-weight too low): implicit only.
     }
@@ -347,7 +347,7 @@ Curve PaperCaseSolver::curve(Strategy strategy, const std::vector<double>& phis)
     c.optimum = optimize_constant_q(model_, s).search.x;  // Eq. 30: phi = (q - q_opt)/q_opt
     for (double phi : phis) {
       const double q = decision_at_phi(c.optimum, phi);
-      const Trajectory t = constant_q_trajectory(model_, q, s.simpson_panels);
+      const Trajectory t = constant_q_trajectory(model_, q);
       c.points.push_back({phi, q, t.burnout_velocity_m_s, t.apogee_m, std::nullopt});
     }
     return c;
@@ -370,7 +370,7 @@ Curve PaperCaseSolver::curve(Strategy strategy, const std::vector<double>& phis)
     if (!best.approximate_unavailable) {
       try {
         p.approximate_apogee_m = approximate_flow_apogee(
-            model_, best.approximate_root.x * (1.0 + phi / 100.0), s.correction, s.simpson_panels);
+            model_, best.approximate_root.x * (1.0 + phi / 100.0), s.correction);
       } catch (const PhysicsError&) {
         // below the approximate model's domain: left empty
       }
@@ -388,7 +388,7 @@ SolverDescription PaperCaseSolver::describe() const {
        "scheme's exact derivative (constant flow)"},
       {"root_finder", "TOMS 748 (Boost.Math) on the Eq. 19 derivative"},
       {"implicit_scheme", "Eq. 17, N = solver.intervals equal steps"},
-      {"quadrature", "composite Simpson, P = solver.simpson_panels panels"},
+      {"quadrature", "Gauss-Legendre, 20 nodes (Boost.Math); error estimate against 30 nodes"},
       {"optimal",
        optimal_method_text(
            spec_.models.optimal_method,

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iterator>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -38,7 +39,6 @@ enum class Rule {
   kNonNegative,     // >= 0
   kGreaterThanOne,  // > 1
   kIntervals,       // integer in [2, 1e8]
-  kEvenPanels,      // even integer in [2, 1e8]
   kFraction,        // in (0, 1]
   kTolerance,       // in [1e-15, 1e-2]
   kOdeRtol,         // in [1e-13, 1e-3]
@@ -107,8 +107,6 @@ const LeafDef kLeaves[] = {
      [](const Shape& s) { return s.inverse_square; }},
     {"solver", "intervals", Rule::kIntervals,
      [] { return int_default(&SolverSettings::intervals); }, always},
-    {"solver", "simpson_panels", Rule::kEvenPanels,
-     [] { return int_default(&SolverSettings::simpson_panels); }, always},
     {"solver", "phi_r", Rule::kFraction, [] { return SolverSettings{}.correction.phi_r; }, always},
     {"solver", "c_a", Rule::kNonNegative, [] { return SolverSettings{}.correction.c_a; }, always},
     {"solver", "xtol_rel", Rule::kTolerance, [] { return SolverSettings{}.search.xtol_rel; },
@@ -175,8 +173,6 @@ const char* rule_text(Rule r) {
       return "must be > 1";
     case Rule::kIntervals:
       return "must be a whole number from 2 to 100000000";
-    case Rule::kEvenPanels:
-      return "must be an even whole number from 2 to 100000000";
     case Rule::kFraction:
       return "must be in (0, 1]";
     case Rule::kTolerance:
@@ -202,8 +198,6 @@ bool satisfies(Rule r, double x) {
       return x > 1.0;
     case Rule::kIntervals:
       return whole;
-    case Rule::kEvenPanels:
-      return whole && std::fmod(x, 2.0) == 0.0;
     case Rule::kFraction:
       return x > 0.0 && x <= 1.0;
     case Rule::kTolerance:
@@ -382,6 +376,16 @@ ordered_json override_value(const std::string& text, const std::string& source,
   }
 }
 
+// Keys an earlier version read: the rule says what replaced them, not a near miss.
+std::optional<std::string> retired_key_rule(const std::string& path) {
+  if (path == "solver.simpson_panels") {
+    return std::string(
+        "no longer a setting: h_r and the Eq. 20b integrals use 20-node Gauss-Legendre "
+        "quadrature, exact to round-off (docs/derivation.md §3.5); remove the key");
+  }
+  return std::nullopt;
+}
+
 // One --set PATH=VALUE, split and its path checked against the schema.
 struct Assignment {
   std::string where;  // "--set PATH=VALUE", the source its errors name
@@ -390,6 +394,8 @@ struct Assignment {
 
 // A path the schema does not know: the closest path it knows (its leaves and `more`).
 [[noreturn]] void throw_unknown_path(const Assignment& a, const std::vector<std::string>& more) {
+  if (auto retired = retired_key_rule(a.path))
+    throw SpecError(a.where, a.pointer, "", *retired);
   std::vector<std::string> all;
   for (const auto& d : kLeaves)
     all.push_back(path_of(d));
@@ -569,6 +575,8 @@ std::vector<std::string> section_keys(const std::string& section) {
 }
 
 std::string unknown_key_rule(const std::string& key, const std::string& section) {
+  if (auto retired = retired_key_rule(section.empty() ? key : section + "." + key))
+    return *retired;
   const auto keys = section_keys(section);
   const std::string near = closest_name(key, keys);
   if (!near.empty())
@@ -1122,7 +1130,6 @@ void read_gravity(const CaseValues& v, CaseSpec& s) {
 
 void read_solver(const CaseValues& v, SolverSettings& solver) {
   solver.intervals = static_cast<int>(*v.get("solver.intervals"));
-  solver.simpson_panels = static_cast<int>(*v.get("solver.simpson_panels"));
   solver.correction.phi_r = *v.get("solver.phi_r");
   solver.correction.c_a = *v.get("solver.c_a");
   solver.search.xtol_rel = *v.get("solver.xtol_rel");

@@ -5,8 +5,8 @@
 #include <fmt/format.h>
 
 #include "apogee/core/error.hpp"
+#include "apogee/core/quadrature.hpp"
 #include "apogee/core/roots.hpp"
-#include "apogee/core/simpson.hpp"
 #include "apogee/models/liftoff.hpp"
 
 namespace apogee {
@@ -48,13 +48,13 @@ double ApproximateConstantFlowBurn::velocity_at_mass(double m) const {
   return q(m) * std::tanh(0.5 * log_x(m));  // Eq. 12a
 }
 
-double ApproximateConstantFlowBurn::altitude(double t, int panels) const {
-  return simpson([this](double s) { return velocity(s); }, 0.0, t, panels);
+double ApproximateConstantFlowBurn::altitude(double t, Quadrature rule) const {
+  return gauss_legendre([this](double s) { return velocity(s); }, 0.0, t, rule);
 }
 
-BurnoutState ApproximateConstantFlowBurn::burnout(int panels) const {
+BurnoutState ApproximateConstantFlowBurn::burnout(Quadrature rule) const {
   const double t_r = burn_time();
-  return {t_r, burnout_velocity(), altitude(t_r, panels)};
+  return {t_r, burnout_velocity(), altitude(t_r, rule)};
 }
 
 double ApproximateConstantFlowBurn::mass_flow_for_burnout_velocity(const PaperModel& model,

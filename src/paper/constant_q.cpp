@@ -5,7 +5,6 @@
 #include <fmt/format.h>
 
 #include "apogee/core/error.hpp"
-#include "apogee/core/simpson.hpp"
 
 namespace apogee {
 
@@ -46,17 +45,20 @@ double ConstantQBurn::velocity(double t) const {
   return q_ * std::tanh(0.5 * log_x_at(t, mass(t)));  // Eq. 8a
 }
 
-double ConstantQBurn::altitude(double t, int panels) const {
+double ConstantQBurn::altitude(double t, Quadrature rule) const {
   // q tanh(L/2) = q (1 - e^{-L}) / (1 + e^{-L}) with L >= 0 on the burn: one exp instead of a
   // tanh (half the cost); the absolute error stays below q eps.
-  return integrate_over_burn(t, panels, [this](double, double, double L) {
-    const double e = std::exp(-L);
-    return q_ * (1.0 - e) / (1.0 + e);
-  });
+  return integrate_over_burn(
+      t,
+      [this](double, double, double L) {
+        const double e = std::exp(-L);
+        return q_ * (1.0 - e) / (1.0 + e);
+      },
+      rule);
 }
 
-BurnoutState ConstantQBurn::burnout(int panels) const {
-  return {t_r_, burnout_velocity(), altitude(t_r_, panels)};
+BurnoutState ConstantQBurn::burnout(Quadrature rule) const {
+  return {t_r_, burnout_velocity(), altitude(t_r_, rule)};
 }
 
 }  // namespace apogee

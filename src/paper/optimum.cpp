@@ -45,8 +45,8 @@ void check_flow_liftoff(const PaperModel& model, double mass_flow) {
 
 }  // namespace
 
-Trajectory constant_q_trajectory(const PaperModel& model, double q, int panels) {
-  return with_coast(model, ConstantQBurn(model, q).burnout(panels));
+Trajectory constant_q_trajectory(const PaperModel& model, double q, Quadrature rule) {
+  return with_coast(model, ConstantQBurn(model, q).burnout(rule));
 }
 
 Trajectory constant_q_implicit_trajectory(const PaperModel& model, double q, int intervals) {
@@ -62,8 +62,7 @@ Trajectory constant_flow_implicit_trajectory(const PaperModel& model, double mas
 
 Trajectory approximate_flow_trajectory(const PaperModel& model, double mass_flow,
                                        const SolverSettings& s) {
-  return with_coast(
-      model, ApproximateConstantFlowBurn(model, mass_flow, s.correction).burnout(s.simpson_panels));
+  return with_coast(model, ApproximateConstantFlowBurn(model, mass_flow, s.correction).burnout());
 }
 
 namespace {
@@ -161,35 +160,28 @@ ConstantQOptimum optimize_constant_q(const PaperModel& model, const SolverSettin
   const double terminal = std::sqrt(model.g / model.k_r());
   const double x0 =
       model.K > 0.0 ? terminal * (1.0 + 0.44 * std::log(model.mass_ratio())) : out.q_hi;
-  const int P = s.simpson_panels;
   // The search uses the slope dh/dq of Eq. 19 (§9.6, corrected); the trajectory of its best
   // point is kept, not flown again.
   BestPoint<Trajectory> best;
   out.search = maximize_bounded_smooth(
       [&](double q) {
-        const ConstantQApogeeSlope a = constant_q_apogee_and_slope(model, q, P);
+        const ConstantQApogeeSlope a = constant_q_apogee_and_slope(model, q);
         best.offer(q, a.trajectory.apogee_m, a.trajectory);
         return ValueAndSlope{a.trajectory.apogee_m, a.slope.total()};
       },
       out.q_lo, out.q_hi, x0, s.search);
   const double q = out.search.x;
-  out.trajectory = best.at(q, [&] { return constant_q_trajectory(model, q, P); });
-  if (P >= 4 && P % 4 == 0) {
-    out.simpson_error =
-        richardson(out.trajectory.apogee_m, constant_q_trajectory(model, q, P / 2).apogee_m, 4);
-  } else {
-    const ErrorEstimate e =
-        richardson(constant_q_trajectory(model, q, 2 * P).apogee_m, out.trajectory.apogee_m, 4);
-    out.simpson_error = {e.extrapolated, out.trajectory.apogee_m - e.extrapolated};
-  }
+  out.trajectory = best.at(q, [&] { return constant_q_trajectory(model, q); });
+  const double check = constant_q_trajectory(model, q, Quadrature::kCheck).apogee_m;
+  out.quadrature_error = {check, out.trajectory.apogee_m - check};
   // The bracket of the Eq. 19 root is grown from the search's optimum (kRootBracketGrowth
   // first): a tight bracket, few evaluations. The root is still located by dh/dq alone; the
   // search only says where to look, and a wrong guess costs evaluations, not correctness.
   out.root = find_descending_root_near(
-      [&](double x) { return constant_q_altitude_derivative(model, x, P).total(); }, out.q_lo,
+      [&](double x) { return constant_q_altitude_derivative(model, x).total(); }, out.q_lo,
       out.q_hi, q, kRootBracketGrowth);
   if (out.root.found) {
-    out.root_trajectory = constant_q_trajectory(model, out.root.x, P);
+    out.root_trajectory = constant_q_trajectory(model, out.root.x);
   }
   const int N = s.intervals;
   out.implicit = constant_q_implicit_trajectory(model, q, N);
@@ -226,7 +218,6 @@ void attach_approximate(const PaperModel& model, const SolverSettings& s,
   const double v_hi =
       std::min(model.ideal_delta_v(),
                std::sqrt((phi_r * out.mass_flow_hi * model.v_j - model.m_r * model.g) / model.K));
-  const int P = s.simpson_panels;
   // Bracket grown from the numerical optimum's burnout velocity (the two models' optima lie within
   // a few per cent of each other for the paper's cases).
   const double v_guess = out.trajectory.burnout_velocity_m_s;
@@ -237,7 +228,7 @@ void attach_approximate(const PaperModel& model, const SolverSettings& s,
   }
   out.approximate_root = find_descending_root_near(
       [&](double v_r) {
-        return approximate_flow_altitude_derivative(model, v_r, s.correction, P).total();
+        return approximate_flow_altitude_derivative(model, v_r, s.correction).total();
       },
       v_lo, v_hi, v_guess, 1.02);
   if (!out.approximate_root.found) {

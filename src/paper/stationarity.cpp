@@ -4,7 +4,7 @@
 
 #include <Eigen/Core>
 
-#include "apogee/core/simpson.hpp"
+#include "apogee/core/quadrature.hpp"
 #include "apogee/paper/coast.hpp"
 #include "apogee/paper/constant_q.hpp"
 
@@ -69,23 +69,22 @@ double constant_q_burnout_velocity_derivative(const PaperModel& model, double q)
   return ht.tanh_half + ht.half_sech2 * q_dL_dq;
 }
 
-ConstantQApogeeSlope constant_q_apogee_and_slope(const PaperModel& model, double q, int panels) {
+ConstantQApogeeSlope constant_q_apogee_and_slope(const PaperModel& model, double q) {
   const ConstantQBurn burn(model, q);
   const double t_r = burn.burn_time();
   const double Kq = model.K * q;
   const double denom_o = model.m_o * model.g + Kq * q;
   // Both integrands at each node from one exp: the velocity q tanh(L/2) (as
   // ConstantQBurn::altitude) and Eq. 22 with the corrected Eq. 23.
-  const Eigen::Array2d sums =
-      burn.integrate_over_burn(t_r, panels, [&](double, double m, double L) {
-        const double e = std::exp(-L);
-        const double v = q * (1.0 - e) / (1.0 + e);
-        const HalfTanh ht = L >= 0.0
-                                ? HalfTanh{(1.0 - e) / (1.0 + e), 2.0 * e / ((1.0 + e) * (1.0 + e))}
-                                : half_tanh(L);
-        const double q_dL_dq = -L + 4.0 * Kq * model.v_j * (model.m_o - m) / (m * denom_o);
-        return Eigen::Array2d(v, ht.tanh_half + ht.half_sech2 * q_dL_dq);
-      });
+  const Eigen::Array2d sums = burn.integrate_over_burn(t_r, [&](double, double m, double L) {
+    const double e = std::exp(-L);
+    const double v = q * (1.0 - e) / (1.0 + e);
+    const HalfTanh ht = L >= 0.0
+                            ? HalfTanh{(1.0 - e) / (1.0 + e), 2.0 * e / ((1.0 + e) * (1.0 + e))}
+                            : half_tanh(L);
+    const double q_dL_dq = -L + 4.0 * Kq * model.v_j * (model.m_o - m) / (m * denom_o);
+    return Eigen::Array2d(v, ht.tanh_half + ht.half_sech2 * q_dL_dq);
+  });
   const double v_r = burn.burnout_velocity();
   ConstantQApogeeSlope out;
   out.trajectory = with_coast(model, {t_r, v_r, sums[0]});
@@ -96,8 +95,8 @@ ConstantQApogeeSlope constant_q_apogee_and_slope(const PaperModel& model, double
   return out;
 }
 
-AltitudeDerivative constant_q_altitude_derivative(const PaperModel& model, double q, int panels) {
-  return constant_q_apogee_and_slope(model, q, panels).slope;
+AltitudeDerivative constant_q_altitude_derivative(const PaperModel& model, double q) {
+  return constant_q_apogee_and_slope(model, q).slope;
 }
 
 // ---- approximate constant flow ----------------------------------------------------------------
@@ -166,22 +165,21 @@ double approximate_flow_burn_time_derivative(const PaperModel& model, double v_r
 }
 
 AltitudeDerivative approximate_flow_altitude_derivative(const PaperModel& model, double v_r,
-                                                        FlowCorrection corr, int panels) {
+                                                        FlowCorrection corr) {
   const FlowDesign d(model, v_r, corr);
   const double t_r = d.burn.burn_time();
   AltitudeDerivative out{};
-  out.integral = simpson([&](double t) { return d.at(t).dv_dvr; }, 0.0, t_r, panels);
+  out.integral = gauss_legendre([&](double t) { return d.at(t).dv_dvr; }, 0.0, t_r);
   out.burn_end = d.burn.velocity(t_r) * (-t_r * d.beta);  // v(t_r) dt_r/dv_r, Eq. 28
   out.coast = coast_height_derivative(model, v_r);        // Eq. 21 corrected; v_r is the variable
   return out;
 }
 
-double approximate_flow_apogee(const PaperModel& model, double v_r, FlowCorrection corr,
-                               int panels) {
+double approximate_flow_apogee(const PaperModel& model, double v_r, FlowCorrection corr) {
   const double mdot =
       ApproximateConstantFlowBurn::mass_flow_for_burnout_velocity(model, v_r, corr.phi_r);
   const ApproximateConstantFlowBurn burn(model, mdot, corr);
-  const BurnoutState b = burn.burnout(panels);
+  const BurnoutState b = burn.burnout();
   return b.h_r + Coast(model.k_r(), model.g, b.v_r).height();  // Eq. 18
 }
 

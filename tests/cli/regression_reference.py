@@ -266,11 +266,11 @@ def independent_flight_check(case):
 # air (density changes by h / H < 1e-13 over the flight; the drag's whole effect on the apogee
 # is < 1e6 m, so < 1e-7 m), but it is flown by the general path (adaptive integrator, NLopt on
 # the adaptive apogee, direct method), while the paper's case is pinned from the closed form +
-# Simpson, the implicit scheme and the semi-analytic Goddard solution. The two must agree:
-#  - constant q: the general apogee against the paper's Richardson-corrected Simpson apogee
-#    (apogee_m - apogee_error_estimate_m; the estimate is (A_64 - A_32)/15, so this removes the
-#    O(P^-4) term and leaves O(P^-6), far below 0.1 x the estimate), tolerance 3 x the general
-#    error estimate + 0.1 x the paper's + 1e-7 m (scale height) + 1e-9 relative (the searches);
+# Gauss-Legendre quadrature, the implicit scheme and the semi-analytic Goddard solution. The two must agree:
+#  - constant q: the general apogee against the paper's apogee with the 30-node quadrature
+#    (apogee_m - apogee_error_estimate_m; the estimate is A_20 - A_30, and A_30 is exact to
+#    round-off), tolerance 3 x the general error estimate + 0.1 x the paper's + 1e-7 m (scale
+#    height) + 1e-9 relative (the searches);
 #  - constant flow: the general apogee against the paper's apogee_extrapolated_m (Richardson from
 #    N = 100 and 50 removes the N^-2 term; the remainder is of order 1/N = 1 % of it), tolerance
 #    3 x the general estimate + 0.01 x the paper's estimate + the same;
@@ -298,7 +298,7 @@ def cross_path(name, general, paper, bound=None):
                   p["derived"][key], 1e-12 * abs(p["derived"][key]))
         a, b = g["constant_q"], p["constant_q"]
         ref = b["apogee_m"] - b["apogee_error_estimate_m"]
-        check(f"{name} r={r}: constant_q.apogee_m, exponential H={HUGE_H:g} vs paper's corrected Simpson",
+        check(f"{name} r={r}: constant_q.apogee_m, exponential H={HUGE_H:g} vs paper's 30-node quadrature",
               a["apogee_m"], ref, 3 * err(a) + 0.1 * err(b) + 1e-7 + 1e-9 * ref)
         a, b = g["constant_mdot"], p["constant_mdot"]
         ref = b["apogee_extrapolated_m"]

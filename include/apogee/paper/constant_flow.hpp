@@ -2,6 +2,7 @@
 // Burn at constant mass flow (paper section 2.2): the solid-motor case. No closed form exists;
 // the paper's approximate solution freezes a corrected q (Eqs. 10-13).
 
+#include "apogee/core/quadrature.hpp"
 #include "apogee/models/paper_model.hpp"
 
 namespace apogee {
@@ -59,8 +60,9 @@ class ApproximateConstantFlowBurn {
   double velocity(double t) const { return velocity_at_mass(mass(t)); }
   //! Burnout velocity, Eq. 13: v_r = q_r = sqrt((phi_r mdot v_j - m_r g)/K) (m/s).
   double burnout_velocity() const { return q(model_.m_r); }
-  double altitude(double t, int panels) const;
-  BurnoutState burnout(int panels) const;
+  //! Altitude at time t (Eq. 3 by Gauss-Legendre quadrature, core/quadrature.hpp) (m).
+  double altitude(double t, Quadrature rule = Quadrature::kValue) const;
+  BurnoutState burnout(Quadrature rule = Quadrature::kValue) const;
 
   //! Mass flow that gives burnout velocity v_r in the approximate model (Eq. 13 inverted).
   static double mass_flow_for_burnout_velocity(const PaperModel& model, double v_r, double phi_r);

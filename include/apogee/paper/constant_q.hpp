@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "apogee/core/simpson.hpp"
+#include "apogee/core/quadrature.hpp"
 #include "apogee/models/paper_model.hpp"
 
 namespace apogee {
@@ -38,16 +38,14 @@ class ConstantQBurn {
   }
   //! Burnout velocity v_r = q tanh(L_r/2), exact form of Eq. 9 (m/s).
   double burnout_velocity() const { return velocity_at_mass(model_.m_r); }
-  //! Altitude at time t by Simpson's rule with `panels` panels (m).
-  double altitude(double t, int panels) const;
-  //! Calls f(i, t_i, m_i, L_i) at the Simpson nodes t_i = i t / panels of [0, t] in order and
-  //! returns Simpson's sum of the values. The Eq. 6 exponential is advanced node to node by one
-  //! factor exp(-g dt / v_j) (relative drift below 1e-13 for 1e3 nodes), so each node costs
-  //! one logarithm; used by the altitude and by the Eq. 20b integral.
+  //! Altitude at time t (Eq. 3 by Gauss-Legendre quadrature, core/quadrature.hpp) (m).
+  double altitude(double t, Quadrature rule = Quadrature::kValue) const;
+  //! The Gauss-Legendre integral over [0, t] of f(t_i, m_i, L_i), with the mass m_i (Eq. 6)
+  //! and L_i = ln x at the nodes; used by the altitude and by the Eq. 20b integral.
   template <class F>
-  auto integrate_over_burn(double t, int panels, F&& f) const;
-  //! Burn time, burnout velocity and altitude (h_r by Simpson's rule, Eq. 3).
-  BurnoutState burnout(int panels) const;
+  auto integrate_over_burn(double t, F&& f, Quadrature rule = Quadrature::kValue) const;
+  //! Burn time, burnout velocity and altitude (h_r by Gauss-Legendre, Eq. 3).
+  BurnoutState burnout(Quadrature rule = Quadrature::kValue) const;
 
  private:
   PaperModel model_;
@@ -57,19 +55,13 @@ class ConstantQBurn {
 };
 
 template <class F>
-auto ConstantQBurn::integrate_over_burn(double t, int panels, F&& f) const {
-  const double g = model_.g;
-  const double c = Kq2_ / g;
-  const double decay = std::exp(-g * (t / panels) / model_.v_j);
-  double e = 1.0;  // exp(-g t_i / v_j)
-  return simpson_sequential(
-      [&](int i, double t_i) {
-        if (i > 0)
-          e *= decay;
-        const double m = (model_.m_o + c) * e - c;  // Eq. 6
+auto ConstantQBurn::integrate_over_burn(double t, F&& f, Quadrature rule) const {
+  return gauss_legendre(
+      [&](double t_i) {
+        const double m = mass(t_i);
         return f(t_i, m, log_x_at(t_i, m));
       },
-      0.0, t, panels);
+      0.0, t, rule);
 }
 
 }  // namespace apogee

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "apogee/core/quadrature.hpp"
 #include "apogee/core/scalar_search.hpp"
 #include "apogee/models/paper_model.hpp"
 #include "apogee/paper/constant_flow.hpp"
@@ -14,7 +15,6 @@ namespace apogee {
 //! Numerical settings of the paper's solvers.
 struct SolverSettings {
   int intervals = 100;        //!< steps of the implicit scheme, Eq. 17 (the paper's 100)
-  int simpson_panels = 64;    //!< panels of Simpson's rule for h_r and the Eq. 20b integrals
   FlowCorrection correction;  //!< phi_r and C_a of Eq. 11b
   SearchSettings search;
 };
@@ -36,21 +36,23 @@ struct Trajectory {
 //! Burn + coast (Eqs. 14-16) from a burnout state.
 Trajectory with_coast(const PaperModel& model, const BurnoutState& b);
 
-//! Closed-form constant-q trajectory (Eqs. 5-9, Simpson for h_r, Eqs. 14-16).
-Trajectory constant_q_trajectory(const PaperModel& model, double q, int panels);
+//! Closed-form constant-q trajectory (Eqs. 5-9, Gauss-Legendre for h_r, Eqs. 14-16).
+Trajectory constant_q_trajectory(const PaperModel& model, double q,
+                                 Quadrature rule = Quadrature::kValue);
 //! Implicit-scheme trajectory for the constant-q mass program (Eqs. 5-6, 17).
 Trajectory constant_q_implicit_trajectory(const PaperModel& model, double q, int intervals);
 //! Implicit-scheme trajectory at constant mass flow (Eqs. 12c-d, 17).
 Trajectory constant_flow_implicit_trajectory(const PaperModel& model, double mass_flow,
                                              int intervals);
-//! The paper's approximate constant-flow trajectory (Eqs. 11-13, Simpson, Eqs. 14-16).
+//! The paper's approximate constant-flow trajectory (Eqs. 11-13, Gauss-Legendre, Eqs. 14-16).
 Trajectory approximate_flow_trajectory(const PaperModel& model, double mass_flow,
                                        const SolverSettings& s);
 
-//! Richardson estimate for a second-order result computed with N and a coarser N/2.
+//! An error estimate of a reported value: Richardson from N and N/2 (the implicit scheme), or
+//! the 20-node quadrature against the 30-node one (core/quadrature.hpp).
 struct ErrorEstimate {
-  double extrapolated = 0;  //!< (4 h_N - h_{N/2}) / 3, or the order-4 analogue for Simpson
-  double error = 0;         //!< h_N - extrapolated: estimated error of the reported value
+  double extrapolated = 0;  //!< (4 h_N - h_{N/2}) / 3, or the 30-node value
+  double error = 0;         //!< reported - extrapolated: estimated error of the reported value
 };
 
 //! The constant-q strategy at its optimum.
@@ -58,7 +60,7 @@ struct ConstantQOptimum {
   double q_lo = 0, q_hi = 0;                  //!< search bounds (m/s)
   ScalarOptimum search;                       //!< NLopt over q, objective Eq. 18 (closed form)
   Trajectory trajectory;                      //!< at search.x
-  ErrorEstimate simpson_error;                //!< apogee error from Simpson's rule (P vs P/2)
+  ErrorEstimate quadrature_error;             //!< apogee error of h_r's quadrature (20 vs 30 nodes)
   ScalarRoot root;                            //!< zero of the corrected dh/dq (Eq. 19)
   std::optional<Trajectory> root_trajectory;  //!< at root.x
   Trajectory implicit;                        //!< implicit scheme with the Eq. 5 flow at search.x

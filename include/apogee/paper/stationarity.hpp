@@ -11,7 +11,7 @@ namespace apogee {
 
 //! The terms of dh/dp, p = q (constant q) or p = v_r (approximate constant flow).
 struct AltitudeDerivative {
-  double integral;  //!< int_0^t_r dv/dp|_t dt by Simpson's rule (Eq. 20b, first term)
+  double integral;  //!< int_0^t_r dv/dp|_t dt by Gauss-Legendre (Eq. 20b, first term)
   double burn_end;  //!< v(t_r) dt_r/dp (Eq. 20b, Leibniz term)
   double coast;     //!< dh_s/dv_r dv_r/dp (Eq. 21 corrected)
   double total() const { return integral + burn_end + coast; }
@@ -19,15 +19,15 @@ struct AltitudeDerivative {
 
 //! dh/dq for the constant-q burn at q (m per m/s), Eqs. 20b, 22, 23 (23b corrected), 24
 //! (corrected) and 21 (corrected), with the exact dv_r/dq (not the paper's dv_r/dq ~ 1).
-AltitudeDerivative constant_q_altitude_derivative(const PaperModel& model, double q, int panels);
+AltitudeDerivative constant_q_altitude_derivative(const PaperModel& model, double q);
 
 //! The constant-q trajectory (as constant_q_trajectory) and dh/dq (as
-//! constant_q_altitude_derivative), both to the bit, from one pass over the Simpson nodes.
+//! constant_q_altitude_derivative), both to the bit, from one pass over the quadrature nodes.
 struct ConstantQApogeeSlope {
   Trajectory trajectory;
   AltitudeDerivative slope;
 };
-ConstantQApogeeSlope constant_q_apogee_and_slope(const PaperModel& model, double q, int panels);
+ConstantQApogeeSlope constant_q_apogee_and_slope(const PaperModel& model, double q);
 
 //! Pieces of the constant-q derivative at time t, for tests against finite differences.
 struct ConstantQSensitivity {
@@ -46,7 +46,7 @@ double coast_height_derivative(const PaperModel& model, double v_r);
 //! Eqs. 20b, 25, 26a-b and 27 (corrected), 28, 21 (corrected); the mass flow follows from v_r
 //! by Eq. 13.
 AltitudeDerivative approximate_flow_altitude_derivative(const PaperModel& model, double v_r,
-                                                        FlowCorrection corr, int panels);
+                                                        FlowCorrection corr);
 
 //! Pieces of the approximate constant-flow derivative at time t.
 struct FlowSensitivity {
@@ -61,7 +61,6 @@ double approximate_flow_burn_time_derivative(const PaperModel& model, double v_r
                                              FlowCorrection corr);
 
 //! Approximate-model altitude h(v_r) = h_r + h_s (Eq. 18) with the flow of Eq. 13 (m).
-double approximate_flow_apogee(const PaperModel& model, double v_r, FlowCorrection corr,
-                               int panels);
+double approximate_flow_apogee(const PaperModel& model, double v_r, FlowCorrection corr);
 
 }  // namespace apogee
