@@ -50,12 +50,19 @@ class NloptFailure : public PhysicsError {
   using PhysicsError::PhysicsError;
 };
 
+// The seed of NLopt's generator, fixed so that a stochastic algorithm would be reproducible too.
+constexpr unsigned long kNloptSeed = 1;
+
 // One bounded NLopt search in u = ln x, so that the relative tolerance in x is uniform.
 // `objective(u, slope)` returns f(e^u) and, when slope is not null, stores df/du there.
 template <class Objective>
 ScalarOptimum search_in_log(nlopt::algorithm algorithm, Objective objective, double lo, double hi,
                             double x0, const SearchSettings& settings) {
   ScalarOptimum out;
+  // NLopt seeds its random generator from the clock at every optimize() unless the thread has
+  // seeded it once (2.4 % of a paper case); the algorithms used here draw no random numbers.
+  thread_local const bool seeded = (nlopt::srand(kNloptSeed), true);
+  (void)seeded;
   const double u_lo = std::log(lo);
   const double u_hi = std::log(hi);
   nlopt::opt opt(algorithm, 1);
