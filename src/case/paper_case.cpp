@@ -103,6 +103,11 @@ FlightLoads PaperCaseSolver::implicit_loads(const Program& program,
                                             const FlightModel& flight) const {
   ImplicitSeries nodes;
   integrate_implicit(model_, program, spec_.solver.intervals, &nodes);
+  return implicit_loads(nodes, flight);
+}
+
+FlightLoads PaperCaseSolver::implicit_loads(const ImplicitSeries& nodes,
+                                            const FlightModel& flight) const {
   // The derived columns at each node, their peaks taken as they come (no series kept).
   PeakTracker thrust, acceleration, dynamic_pressure, mach;
   for (std::size_t n = 0; n < nodes.t.size(); ++n) {
@@ -134,11 +139,12 @@ CaseResult PaperCaseSolver::optimize(const SearchBounds& bounds,
   const bool limits = flight_limits(spec_).any();
   CaseResult r;
   if (selection.constant_q) {
-    r.constant_q = from_paper(optimize_constant_q(model_, s, bounds));
+    const ConstantQOptimum q = optimize_constant_q(model_, s, bounds);
+    r.constant_q = from_paper(q);
     if (limits)
       apply_limits(*r.constant_q, flight, BurnProgram::kConstantQ, spec_);
     else
-      r.constant_q->loads = implicit_loads(ConstantQBurn(model_, r.constant_q->decision), flight);
+      r.constant_q->loads = implicit_loads(q.implicit_nodes, flight);  // the check's nodes
   }
   if (selection.constant_mdot) {
     r.constant_mdot = from_paper(optimize_constant_flow(model_, s, bounds));

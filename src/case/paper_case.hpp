@@ -28,6 +28,7 @@ class PaperCaseSolver final : public CaseSolver {
   Simulation optimal_simulation(OptimalProgram o, int coast_points, int phase_points) const;
   template <class Program>
   FlightLoads implicit_loads(const Program& program, const FlightModel& flight) const;
+  FlightLoads implicit_loads(const ImplicitSeries& nodes, const FlightModel& flight) const;
 
   CaseSpec spec_;
   PaperModel model_;

@@ -184,7 +184,8 @@ ConstantQOptimum optimize_constant_q(const PaperModel& model, const SolverSettin
     out.root_trajectory = constant_q_trajectory(model, out.root.x);
   }
   const int N = s.intervals;
-  out.implicit = constant_q_implicit_trajectory(model, q, N);
+  out.implicit =
+      with_coast(model, integrate_implicit(model, ConstantQBurn(model, q), N, &out.implicit_nodes));
   out.implicit_error =
       implicit_estimate([&](int n) { return constant_q_implicit_trajectory(model, q, n).apogee_m; },
                         N, out.implicit.apogee_m);

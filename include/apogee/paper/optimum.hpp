@@ -9,6 +9,7 @@
 #include "apogee/core/scalar_search.hpp"
 #include "apogee/models/paper_model.hpp"
 #include "apogee/paper/constant_flow.hpp"
+#include "apogee/paper/implicit_scheme.hpp"
 
 namespace apogee {
 
@@ -64,6 +65,7 @@ struct ConstantQOptimum {
   ScalarRoot root;                            //!< zero of the corrected dh/dq (Eq. 19)
   std::optional<Trajectory> root_trajectory;  //!< at root.x
   Trajectory implicit;                        //!< implicit scheme with the Eq. 5 flow at search.x
+  ImplicitSeries implicit_nodes;              //!< the nodes of `implicit` (the loads read them)
   ErrorEstimate implicit_error;               //!< Richardson on the implicit apogee
 };
 
