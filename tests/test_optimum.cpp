@@ -87,6 +87,18 @@ TEST(OptimumConstantQ, SearchAndStationarityRootAgreeOverSpread) {
     ASSERT_TRUE(o.root.found) << o.root.message;
     const double q = o.search.x;
     EXPECT_LT(std::abs(o.root.x - q) / q, 1e-10);
+    // The root is solved in the sign change the search saw; a bracket grown independently from
+    // 5 % above the optimum holds the same root. Both are TOMS 748 to 1.8e-15, but the slope's
+    // own round-off makes the root unique only to eps |terms of Eq. 20b| / |h''|: up to 1.3e-14 q
+    // on the near-impulsive burns (r = 2, d = 0.1 m; measured), so 1e-13. Either root is a sign
+    // change of dh/dq at 1e-12 q.
+    const auto slope = [&](double x) { return constant_q_altitude_derivative(m, x).total(); };
+    const ScalarRoot independent = find_descending_root_near(slope, o.q_lo, o.q_hi, 1.05 * q, 1.25);
+    ASSERT_TRUE(independent.found) << independent.message;
+    EXPECT_NEAR(o.root.x, independent.x, 1e-13 * q);
+    EXPECT_GT(slope(o.root.x * (1.0 - 1e-12)), 0.0);
+    EXPECT_LT(slope(o.root.x * (1.0 + 1e-12)), 0.0);
+    EXPECT_LT(o.root.evaluations, independent.evaluations);
     EXPECT_LE(o.search.evaluations, 25);  // BOBYQA took 15-30 here; the paper cases take 6
     const auto values_only = boost::math::tools::brent_find_minima(
         [&](double x) { return -constant_q_trajectory(m, x).apogee_m; }, std::max(o.q_lo, 0.8 * q),
@@ -355,6 +367,25 @@ TEST(ScalarSearch, SmoothSearchFallsBackWhenTheSlopeFails) {
   const ScalarOptimum og = maximize_bounded_smooth(g, 0.1, 100.0, 1.0);
   EXPECT_NEAR(og.x, std::exp(1.0), 1e-12);
   EXPECT_LT(og.evaluations, o.evaluations);
+}
+
+// With the ends of the bracket known, the root search does not evaluate them again.
+TEST(ScalarSearch, ARootWithKnownEndsEvaluatesOnlyInside) {
+  int calls = 0;
+  const auto f = [&calls](double x) {
+    ++calls;
+    return std::cos(x);
+  };
+  const ScalarRoot r = find_root_bracketed(f, 1.0, 2.0, std::cos(1.0), std::cos(2.0));
+  ASSERT_TRUE(r.found);
+  EXPECT_NEAR(r.x, 0.5 * M_PI, 4e-15);
+  EXPECT_EQ(r.evaluations, calls);
+  const ScalarRoot again = find_root_bracketed(f, 1.0, 2.0);
+  EXPECT_EQ(again.evaluations, r.evaluations + 2);  // the same steps, plus the two ends
+  EXPECT_EQ(again.x, r.x);
+  const ScalarRoot none = find_root_bracketed(f, 2.0, 3.0, std::cos(2.0), std::cos(3.0));
+  EXPECT_FALSE(none.found);
+  EXPECT_NE(none.message.find("no sign change"), std::string::npos) << none.message;
 }
 
 }  // namespace

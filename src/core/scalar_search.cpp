@@ -179,6 +179,11 @@ ScalarRoot find_root_bracketed(const std::function<double(double)>& f, double lo
   return solve_in_bracket(f, lo, hi, f(lo), f(hi), 2);
 }
 
+ScalarRoot find_root_bracketed(const std::function<double(double)>& f, double lo, double hi,
+                               double f_lo, double f_hi) {
+  return solve_in_bracket(f, lo, hi, f_lo, f_hi, 0);
+}
+
 ScalarRoot find_descending_root_near(const std::function<double(double)>& f, double lo, double hi,
                                      double x0, double growth) {
   double factor = growth;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <optional>
 #include <string_view>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -93,6 +94,26 @@ class BestPoint {
   std::optional<T> value_;
 };
 
+// The tightest bracket of a descending root among the points a search evaluated: the largest x
+// with f > 0 below the smallest x with f <= 0 (none if the search saw no such pair).
+class DescendingBracket {
+ public:
+  void offer(double x, double f) {
+    if (f > 0.0 && (!lo_ || x > lo_->first))
+      lo_ = {x, f};
+    if (f <= 0.0 && (!hi_ || x < hi_->first))
+      hi_ = {x, f};
+  }
+  bool found() const { return lo_ && hi_ && lo_->first < hi_->first; }
+  double lo() const { return lo_->first; }
+  double hi() const { return hi_->first; }
+  double f_lo() const { return lo_->second; }
+  double f_hi() const { return hi_->second; }
+
+ private:
+  std::optional<std::pair<double, double>> lo_, hi_;
+};
+
 // Richardson extrapolation of a result of order p computed at resolution n and n/2.
 ErrorEstimate richardson(double fine, double coarse, int order) {
   const double factor = std::pow(2.0, order);
@@ -161,12 +182,14 @@ ConstantQOptimum optimize_constant_q(const PaperModel& model, const SolverSettin
   const double x0 =
       model.K > 0.0 ? terminal * (1.0 + 0.44 * std::log(model.mass_ratio())) : out.q_hi;
   // The search uses the slope dh/dq of Eq. 19 (§9.6, corrected); the trajectory of its best
-  // point is kept, not flown again.
+  // point is kept, not flown again, and the slopes it saw bracket the Eq. 19 root.
   BestPoint<Trajectory> best;
+  DescendingBracket seen;
   out.search = maximize_bounded_smooth(
       [&](double q) {
         const ConstantQApogeeSlope a = constant_q_apogee_and_slope(model, q);
         best.offer(q, a.trajectory.apogee_m, a.trajectory);
+        seen.offer(q, a.slope.total());
         return ValueAndSlope{a.trajectory.apogee_m, a.slope.total()};
       },
       out.q_lo, out.q_hi, x0, s.search);
@@ -174,12 +197,14 @@ ConstantQOptimum optimize_constant_q(const PaperModel& model, const SolverSettin
   out.trajectory = best.at(q, [&] { return constant_q_trajectory(model, q); });
   const double check = constant_q_trajectory(model, q, Quadrature::kCheck).apogee_m;
   out.quadrature_error = {check, out.trajectory.apogee_m - check};
-  // The bracket of the Eq. 19 root is grown from the search's optimum (kRootBracketGrowth
-  // first): a tight bracket, few evaluations. The root is still located by dh/dq alone; the
-  // search only says where to look, and a wrong guess costs evaluations, not correctness.
-  out.root = find_descending_root_near(
-      [&](double x) { return constant_q_altitude_derivative(model, x).total(); }, out.q_lo,
-      out.q_hi, q, kRootBracketGrowth);
+  // The Eq. 19 root by dh/dq alone, in the tightest sign change of the slopes the search saw
+  // (the same function, so no end is evaluated again), else in a bracket grown from the
+  // search's optimum (kRootBracketGrowth first). The search only says where to look: a wrong
+  // guess costs evaluations, not correctness.
+  const auto slope = [&](double x) { return constant_q_altitude_derivative(model, x).total(); };
+  out.root = seen.found()
+                 ? find_root_bracketed(slope, seen.lo(), seen.hi(), seen.f_lo(), seen.f_hi())
+                 : find_descending_root_near(slope, out.q_lo, out.q_hi, q, kRootBracketGrowth);
   if (out.root.found) {
     out.root_trajectory = constant_q_trajectory(model, out.root.x);
   }

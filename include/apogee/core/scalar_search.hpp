@@ -61,6 +61,10 @@ struct ScalarRoot {
 //! in x). Needs f(lo) and f(hi) of opposite signs (or one of them 0); otherwise reports
 //! found = false with bracket_problem()'s message.
 ScalarRoot find_root_bracketed(const std::function<double(double)>& f, double lo, double hi);
+//! As above with f(lo) = f_lo and f(hi) = f_hi already known (they are not evaluated again and
+//! do not count in `evaluations`).
+ScalarRoot find_root_bracketed(const std::function<double(double)>& f, double lo, double hi,
+                               double f_lo, double f_hi);
 
 //! Root of a derivative f where it falls through zero (a maximum of its integral) nearest to
 //! the guess x0 in [lo, hi]: the bracket is grown geometrically from x0 (first by the factor
