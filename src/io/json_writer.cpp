@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include <fmt/format.h>
 
@@ -9,11 +10,17 @@
 
 namespace apogee {
 
-std::string format_number(double x) {
+void append_number(std::string& out, double x) {
   if (!std::isfinite(x)) {
     throw PhysicsError(fmt::format("a result is not a finite number ({})", x));
   }
-  return fmt::format("{}", x);
+  fmt::format_to(std::back_inserter(out), "{}", x);
+}
+
+std::string format_number(double x) {
+  std::string s;
+  append_number(s, x);
+  return s;
 }
 
 namespace {

@@ -613,15 +613,32 @@ struct CsvDecision {
   std::string q, mdot, time_scale;
 };
 
+// Appended field by field to one string: a sweep writes three rows a case.
 std::string csv_row(const std::string& prefix, const char* strategy, const CsvDecision& x,
                     const Trajectory& tr, const CsvTail& t) {
-  auto num = [](double v) { return format_number(v); };
-  return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},ok,\n", prefix,
-                     strategy, x.q, x.mdot, x.time_scale, num(tr.burnout_velocity_m_s),
-                     num(tr.burn_time_s), num(tr.burnout_altitude_m), num(tr.coast_altitude_m),
-                     num(tr.apogee_m), num(tr.apogee_time_s()), t.error, t.evaluations, t.on_bound,
-                     t.status, t.root_found, t.root_evaluations, t.root_v, t.root_mdot,
-                     t.root_apogee, t.flown);
+  std::string row;
+  row.reserve(384);
+  auto field = [&row](const std::string& text) {
+    row += text;
+    row += ',';
+  };
+  field(prefix);
+  row += strategy;
+  row += ',';
+  field(x.q);
+  field(x.mdot);
+  field(x.time_scale);
+  for (double v : {tr.burnout_velocity_m_s, tr.burn_time_s, tr.burnout_altitude_m,
+                   tr.coast_altitude_m, tr.apogee_m, tr.apogee_time_s()}) {
+    append_number(row, v);
+    row += ',';
+  }
+  for (const std::string* text :
+       {&t.error, &t.evaluations, &t.on_bound, &t.status, &t.root_found, &t.root_evaluations,
+        &t.root_v, &t.root_mdot, &t.root_apogee, &t.flown})
+    field(*text);
+  row += "ok,\n";
+  return row;
 }
 
 }  // namespace
