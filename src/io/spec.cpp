@@ -7,6 +7,7 @@
 #include <limits>
 #include <optional>
 #include <sstream>
+#include <string_view>
 
 #include <fmt/format.h>
 
@@ -1002,9 +1003,9 @@ struct CaseValues {
   const std::vector<Spec::Leaf>& leaves;
   const std::vector<std::size_t>& pick;
 
-  std::optional<double> get(const char* path) const {
+  std::optional<double> get(std::string_view path) const {
     for (std::size_t i = 0; i < leaves.size(); ++i) {
-      if (leaves[i].path == path)
+      if (std::string_view(leaves[i].path) == path)  // lengths first: a sweep reads every case
         return leaves[i].values[pick[i]];
     }
     return std::nullopt;
