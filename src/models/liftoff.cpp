@@ -16,6 +16,13 @@ void check_liftoff(double thrust_N, double weight_N, std::string_view burn) {
   }
 }
 
+void check_flow_liftoff(const PaperModel& model, double mass_flow) {
+  const double thrust = mass_flow * model.v_j;
+  const double weight = model.m_o * model.g;
+  if (!(thrust > weight))
+    check_liftoff(thrust, weight, fmt::format("constant mass flow {} kg/s", mass_flow));
+}
+
 double liftoff_mass_flow(const PaperModel& model) {
   return model.m_o * model.g / model.v_j;
 }

@@ -17,9 +17,9 @@ ApproximateConstantFlowBurn::ApproximateConstantFlowBurn(const PaperModel& model
   if (!(model.K > 0.0)) {
     throw PhysicsError("the approximate constant-flow solution (Eqs. 10-13) needs drag (K > 0)");
   }
+  check_flow_liftoff(model, mass_flow);
   const double thrust = mass_flow * model.v_j;
   const double weight = model.m_o * model.g;
-  check_liftoff(thrust, weight, fmt::format("constant mass flow {} kg/s", mass_flow));
   q_o_ = std::sqrt((thrust - weight) / model.K);               // Eq. 10b at launch
   q_r_ = std::sqrt((thrust - model.m_r * model.g) / model.K);  // Eq. 10b at burnout
   A_ = std::sqrt((q_r_ - q_o_) / q_r_);

@@ -33,19 +33,6 @@ Trajectory with_coast(const PaperModel& model, const BurnoutState& b) {
   return t;
 }
 
-namespace {
-
-// check_liftoff for a constant flow; the burn's name is formatted only when the check fails
-// (this runs at every evaluation of the constant-flow search).
-void check_flow_liftoff(const PaperModel& model, double mass_flow) {
-  const double thrust = mass_flow * model.v_j;
-  const double weight = model.m_o * model.g;
-  if (!(thrust > weight))
-    check_liftoff(thrust, weight, fmt::format("constant mass flow {} kg/s", mass_flow));
-}
-
-}  // namespace
-
 Trajectory constant_q_trajectory(const PaperModel& model, double q, Quadrature rule) {
   return with_coast(model, ConstantQBurn(model, q).burnout(rule));
 }

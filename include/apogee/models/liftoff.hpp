@@ -27,6 +27,10 @@ class FallBackError : public PhysicsError {
 //! thrust_N > weight_N (NaN fails). `burn` names the burn, e.g. "constant mass flow 5 kg/s".
 void check_liftoff(double thrust_N, double weight_N, std::string_view burn);
 
+//! check_liftoff for a constant mass flow of the paper's model, thrust mdot v_j against m_o g;
+//! the burn's name is formatted only when the check fails (searches and roots build many burns).
+void check_flow_liftoff(const PaperModel& model, double mass_flow);
+
 //! The mass flow whose thrust equals the launch weight in the paper's model, m_o g / v_j (kg/s):
 //! a constant flow must exceed it to lift off.
 double liftoff_mass_flow(const PaperModel& model);
