@@ -310,10 +310,13 @@ void sample_arc(const PaperModel& model, const GoddardResult& result, int n,
   const GoddardArc arc(model, b.t, b.v, b.h);
   const double t_r = result.burnout.t_r;
   double v_previous = b.v;
+  const double dt = (t_r - b.t) / n;
   for (int i = 0; i <= n; ++i) {
     const double t_i = b.t + (t_r - b.t) * i / n;
+    // Newton's guess: one Euler step from the previous sample (error O(dt^2), a step less).
+    const double guess = v_previous + dt * goddard_arc_acceleration(model, v_previous);
     const double v =
-        i == 0 ? b.v : (i == n ? result.burnout.v_r : arc.velocity_at_time(t_i, v_previous));
+        i == 0 ? b.v : (i == n ? result.burnout.v_r : arc.velocity_at_time(t_i, guess));
     v_previous = v;
     GoddardSample s;
     s.t = t_i;
