@@ -59,9 +59,14 @@ CaseResult solve_case(const CaseSpec& spec, const SearchBounds& bounds,
 
 DerivedColumns derived_columns(const FlightModel& model, bool on_pad, double mass_kg,
                                double thrust_N, double v_m_s, double h_m) {
-  const double v = v_m_s;
   const AirState air = model.atmosphere->at(
       std::clamp(h_m, model.atmosphere->min_altitude_m(), model.atmosphere->max_altitude_m()));
+  return derived_columns(model, air, on_pad, mass_kg, thrust_N, v_m_s, h_m);
+}
+
+DerivedColumns derived_columns(const FlightModel& model, const AirState& air, bool on_pad,
+                               double mass_kg, double thrust_N, double v_m_s, double h_m) {
+  const double v = v_m_s;
   DerivedColumns d{};
   d.drag_N = model.drag_constant(air, v) * v * std::abs(v);  // Eq. 1b
   d.dynamic_pressure_Pa = 0.5 * air.density_kg_m3 * v * v;

@@ -73,20 +73,6 @@ double shortest_burn_phase(const TimeSeries& s) {
 
 }  // namespace
 
-void PeakTracker::add(double t, double y) {
-  if (std::isfinite(y) && (!found_ || y > best_.y)) {
-    before_ = last_;
-    best_ = {t, y};
-    after_ = {};
-    found_ = true;
-    awaiting_after_ = true;
-  } else if (awaiting_after_) {
-    after_ = {t, y};
-    awaiting_after_ = false;
-  }
-  last_ = {t, y};
-}
-
 Peak PeakTracker::peak() const {
   if (!found_)
     return {};

@@ -44,7 +44,19 @@ FlightLoads loads_of(const TimeSeries& series);
 //! the same largest sample and the same parabola through its neighbours.
 class PeakTracker {
  public:
-  void add(double t, double y);
+  void add(double t, double y) {  // inline: the loads add four peaks a node
+    if (std::isfinite(y) && (!found_ || y > best_.y)) {
+      before_ = last_;
+      best_ = {t, y};
+      after_ = {};
+      found_ = true;
+      awaiting_after_ = true;
+    } else if (awaiting_after_) {
+      after_ = {t, y};
+      awaiting_after_ = false;
+    }
+    last_ = {t, y};
+  }
   Peak peak() const;
 
  private:
