@@ -71,6 +71,9 @@ ScalarOptimum search_in_log(nlopt::algorithm algorithm, Objective objective, dou
   // xtol_rel in x is an absolute tolerance in u = ln x.
   opt.set_xtol_abs(settings.xtol_rel);
   opt.set_maxeval(settings.max_evaluations);
+  // One correction pair: in one dimension L-BFGS's inverse Hessian is the latest secant s/y
+  // whatever the memory, and the default memory of 10 only costs its bookkeeping.
+  opt.set_vector_storage(1);
   struct Context {
     Objective* objective;
     int evaluations;
