@@ -57,25 +57,28 @@ CaseResult solve_case(const CaseSpec& spec, const SearchBounds& bounds,
   return make_case_solver(spec)->optimize(bounds, selection);
 }
 
-DerivedColumns derived_columns(const FlightModel& model, bool on_pad, double mass_kg,
-                               double thrust_N, double v_m_s, double h_m) {
-  const AirState air = model.atmosphere->at(
-      std::clamp(h_m, model.atmosphere->min_altitude_m(), model.atmosphere->max_altitude_m()));
-  return derived_columns(model, air, on_pad, mass_kg, thrust_N, v_m_s, h_m);
-}
-
-DerivedColumns derived_columns(const FlightModel& model, const AirState& air, bool on_pad,
-                               double mass_kg, double thrust_N, double v_m_s, double h_m) {
+DerivedColumns derived_columns(const AirState& air, double drag_constant_kg_m, double mass_kg,
+                               double thrust_N, double v_m_s) {
   const double v = v_m_s;
   DerivedColumns d{};
-  d.drag_N = model.drag_constant(air, v) * v * std::abs(v);  // Eq. 1b
+  d.drag_N = drag_constant_kg_m * v * std::abs(v);  // Eq. 1b
   d.dynamic_pressure_Pa = 0.5 * air.density_kg_m3 * v * v;
   d.mach = std::isfinite(air.speed_of_sound_m_s) && air.speed_of_sound_m_s > 0.0
                ? std::abs(v) / air.speed_of_sound_m_s
                : std::numeric_limits<double>::quiet_NaN();
-  // What an accelerometer reads: (T - D) / m in flight; on the pad the pad's reaction m g - T
-  // adds to the thrust, so it reads g.
-  d.a_m_s2 = on_pad ? model.gravity->at(h_m) : (thrust_N - d.drag_N) / mass_kg;
+  d.a_m_s2 = (thrust_N - d.drag_N) / mass_kg;  // what an accelerometer reads in flight
+  return d;
+}
+
+DerivedColumns derived_columns(const FlightModel& model, bool on_pad, double mass_kg,
+                               double thrust_N, double v_m_s, double h_m) {
+  const AirState air = model.atmosphere->at(
+      std::clamp(h_m, model.atmosphere->min_altitude_m(), model.atmosphere->max_altitude_m()));
+  DerivedColumns d =
+      derived_columns(air, model.drag_constant(air, v_m_s), mass_kg, thrust_N, v_m_s);
+  // On the pad the pad's reaction m g - T adds to the thrust, so the accelerometer reads g.
+  if (on_pad)
+    d.a_m_s2 = model.gravity->at(h_m);
   return d;
 }
 

@@ -109,13 +109,13 @@ FlightLoads PaperCaseSolver::implicit_loads(const Program& program,
 FlightLoads PaperCaseSolver::implicit_loads(const ImplicitSeries& nodes,
                                             const FlightModel& flight) const {
   // The derived columns at each node, their peaks taken as they come (no series kept). The
-  // paper's air is the same at every altitude (CaseSpec::is_paper_model): looked up once.
+  // paper's air and Cd are the same along the flight (CaseSpec::is_paper_model): looked up once.
   const AirState air = flight.atmosphere->at(0.0);
+  const double drag_constant = flight.drag_constant(air, 0.0);
   PeakTracker thrust, acceleration, dynamic_pressure, mach;
   for (std::size_t n = 0; n < nodes.t.size(); ++n) {
     const double t = nodes.t[n], thrust_N = nodes.mass_flow[n] * model_.v_j;
-    const DerivedColumns d =
-        derived_columns(flight, air, false, nodes.m[n], thrust_N, nodes.v[n], nodes.h[n]);
+    const DerivedColumns d = derived_columns(air, drag_constant, nodes.m[n], thrust_N, nodes.v[n]);
     thrust.add(t, thrust_N);
     acceleration.add(t, d.a_m_s2);
     dynamic_pressure.add(t, d.dynamic_pressure_Pa);

@@ -246,9 +246,10 @@ struct DerivedColumns {
 };
 DerivedColumns derived_columns(const FlightModel& model, bool on_pad, double mass_kg,
                                double thrust_N, double v_m_s, double h_m);
-//! The same in the air `air` at h_m, already looked up (the paper's air is the same everywhere).
-DerivedColumns derived_columns(const FlightModel& model, const AirState& air, bool on_pad,
-                               double mass_kg, double thrust_N, double v_m_s, double h_m);
+//! The same in flight, in the air `air` with its drag constant (kg/m) already looked up (the
+//! paper's air and Cd are the same along the whole flight).
+DerivedColumns derived_columns(const AirState& air, double drag_constant_kg_m, double mass_kg,
+                               double thrust_N, double v_m_s);
 
 //! The series of flight samples (derived columns filled in).
 TimeSeries series_of(const FlightModel& model, const std::vector<FlightSample>& samples);
