@@ -1077,6 +1077,9 @@ TEST(SpecSet, BadPathsNameTheSetAndSuggest) {
   expect_rejected(text, "/vehicle/nope", "unknown key", {"vehicle.nope=3"}, "--set vehicle.nope=3");
   expect_rejected(text, "/solver/interval", "did you mean \"solver.intervals\"?",
                   {"solver.interval=50"}, "--set solver.interval=50");
+  // A retired key says what replaced it, not a near miss.
+  expect_rejected(text, "/solver/simpson_panels", "no longer a setting",
+                  {"solver.simpson_panels=64"}, "--set solver.simpson_panels=64");
 }
 
 // A key given without its section: the section should be suggested.

@@ -50,7 +50,8 @@ class NloptFailure : public PhysicsError {
   using PhysicsError::PhysicsError;
 };
 
-// The seed of NLopt's generator, fixed so that a stochastic algorithm would be reproducible too.
+// The seed of NLopt's generator (LD_LBFGS and BOBYQA draw no random numbers; the seed only
+// replaces NLopt's seeding from the clock).
 constexpr unsigned long kNloptSeed = 1;
 
 // One bounded NLopt search in u = ln x, so that the relative tolerance in x is uniform.
@@ -60,7 +61,8 @@ ScalarOptimum search_in_log(nlopt::algorithm algorithm, Objective objective, dou
                             double x0, const SearchSettings& settings) {
   ScalarOptimum out;
   // NLopt seeds its random generator from the clock at every optimize() unless the thread has
-  // seeded it once (2.4 % of a paper case); the algorithms used here draw no random numbers.
+  // seeded it (2.4 % of a paper case); its generator state is thread-local. Once per thread
+  // and instantiation of this template.
   thread_local const bool seeded = (nlopt::srand(kNloptSeed), true);
   (void)seeded;
   const double u_lo = std::log(lo);
@@ -72,7 +74,8 @@ ScalarOptimum search_in_log(nlopt::algorithm algorithm, Objective objective, dou
   opt.set_xtol_abs(settings.xtol_rel);
   opt.set_maxeval(settings.max_evaluations);
   // One correction pair: in one dimension L-BFGS's inverse Hessian is the latest secant s/y
-  // whatever the memory, and the default memory of 10 only costs its bookkeeping.
+  // whatever the memory, and NLopt's default memory (max(MEMAVAIL/n, 10) pairs, capped at
+  // maxeval) only costs its bookkeeping.
   opt.set_vector_storage(1);
   struct Context {
     Objective* objective;

@@ -89,7 +89,8 @@ double GoddardArc::velocity_at_time(double t, double guess) const {
   // dt/dv = -(1 + c/v + c/(2c + v)) / g.
   const auto slope = [&](double v) { return -(1.0 + c / v + c / (2.0 * c + v)) / model_.g; };
   // Newton safeguarded by the bracket (Boost.Math newton_raphson_iterate: a step leaving the
-  // bracket is replaced by bisection), from the caller's guess (e.g. the previous sample).
+  // bracket is replaced by bisection), from the caller's guess (e.g. an Euler step from the
+  // previous sample).
   std::uintmax_t iterations = kRootMaxIterations;
   const double start = guess > lo && guess < v_1_ ? guess : 0.5 * (lo + v_1_);
   double v = boost::math::tools::newton_raphson_iterate(

@@ -82,10 +82,14 @@ class BestPoint {
 };
 
 // The tightest bracket of a descending root among the points a search evaluated: the largest x
-// with f > 0 below the smallest x with f <= 0 (none if the search saw no such pair).
+// with f > 0, if it lies below the smallest x with f <= 0. None when a sign is missing or the
+// signs interleave (- + -); the caller then grows a bracket itself. Slopes that are not finite
+// are no ends.
 class DescendingBracket {
  public:
   void offer(double x, double f) {
+    if (!std::isfinite(f))
+      return;
     if (f > 0.0 && (!lo_ || x > lo_->first))
       lo_ = {x, f};
     if (f <= 0.0 && (!hi_ || x < hi_->first))
