@@ -314,10 +314,13 @@ void sample_arc(const PaperModel& model, const GoddardResult& result, int n,
   const double dt = (t_r - b.t) / n;
   for (int i = 0; i <= n; ++i) {
     const double t_i = b.t + (t_r - b.t) * i / n;
-    // Newton's guess: one Euler step from the previous sample (error O(dt^2), a step less).
-    const double guess = v_previous + dt * goddard_arc_acceleration(model, v_previous);
-    const double v =
-        i == 0 ? b.v : (i == n ? result.burnout.v_r : arc.velocity_at_time(t_i, guess));
+    // Inside the arc, Newton starts from one Euler step past the previous sample (error
+    // O(dt^2), a step less than from the previous sample itself).
+    const auto inside = [&] {
+      return arc.velocity_at_time(t_i,
+                                  v_previous + dt * goddard_arc_acceleration(model, v_previous));
+    };
+    const double v = i == 0 ? b.v : (i == n ? result.burnout.v_r : inside());
     v_previous = v;
     GoddardSample s;
     s.t = t_i;
