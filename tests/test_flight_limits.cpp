@@ -200,6 +200,32 @@ TEST(FlightLimits, TheImpulseOfTheUnboundedOptimumIsFlagged) {
   EXPECT_TRUE(bounded.optimal->broken_limits.empty());
 }
 
+TEST(FlightLoads, TheUnboundedOptimumPeaksWhereTheImpulseEnds) {
+  // After the impulse the speed falls along the arc and the coast (docs/goddard.md "Thrust
+  // along the arc"), so the dynamic pressure and the Mach number peak at the impulse's end
+  // speed v_0 at t = 0: 1/2 rho v_0^2 and v_0 / a. The loads (the arc's ends only) match that
+  // closed form and the loads of simulate's 101 samples a phase, which sees the whole arc.
+  for (double r : {1.5, 2.0, 4.0, 6.0, 8.0, 12.0}) {
+    const CaseSpec c = paper(r);
+    const CaseResult res = solve_case(c, {}, {false, false, true, false});
+    const FlightLoads& l = res.optimal->loads;
+    const GoddardResult& g = *res.optimal->semi_analytic;
+    const double v_0 = g.has_arc ? g.boost_end.v : g.burnout.v_r;
+    const double q_0 = 0.5 * c.air_density_kg_m3 * v_0 * v_0;
+    EXPECT_NEAR(l.dynamic_pressure_Pa.value, q_0, 1e-12 * q_0) << "r = " << r;
+    EXPECT_EQ(l.dynamic_pressure_Pa.time_s, 0.0) << "r = " << r;
+    const Simulation dense = make_case_solver(c)->simulate(Strategy::kOptimal, {}, 50);
+    const FlightLoads d = loads_of(dense.series);
+    EXPECT_EQ(l.dynamic_pressure_Pa.value, d.dynamic_pressure_Pa.value) << "r = " << r;
+    EXPECT_EQ(l.mach.value, d.mach.value) << "r = " << r;
+    EXPECT_EQ(l.mach.time_s, d.mach.time_s) << "r = " << r;
+    EXPECT_TRUE(l.shortest_phase_s == d.shortest_phase_s ||
+                (std::isnan(l.shortest_phase_s) && std::isnan(d.shortest_phase_s)))
+        << "r = " << r;
+    EXPECT_TRUE(l.impulse && d.impulse);
+  }
+}
+
 TEST(FlightLimits, ImpulseLikeBurnsByPeakAccelerationAndByPhaseLength) {
   // The two thresholds besides an impulse (flight_limits.hpp): a peak above 100 g, a burn phase
   // under 1 ms; a load just inside both is flyable. The direct method's program on the paper's

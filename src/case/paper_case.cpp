@@ -92,6 +92,16 @@ std::vector<std::string> model_assumptions() {
   };
 }
 
+// Samples per burn phase of the semi-analytic program for its loads. After an impulse the
+// loads are the dynamic pressure and the Mach number (thrust and acceleration are the
+// impulse's), and both fall along the arc as v does (dv/dt < 0 on the singular arc,
+// docs/goddard.md "Thrust along the arc"): the arc's first sample holds both peaks and its
+// length is its ends', so the ends are all the loads need.
+int loads_points_per_phase(const OptimalProgram& o) {
+  const bool after_impulse = o.semi_analytic && !o.semi_analytic->max_thrust;
+  return after_impulse ? 2 : kLoadsPointsPerPhase;
+}
+
 }  // namespace
 
 // The loads of a burn without limits, at the nodes of the implicit scheme (Eq. 17, N =
@@ -160,7 +170,8 @@ CaseResult PaperCaseSolver::optimize(const SearchBounds& bounds,
   if (selection.optimal) {
     r.optimal = optimal_program();
     TimeSeries series =
-        optimal_simulation(*r.optimal, kLoadsCoastPoints, kLoadsPointsPerPhase).series;
+        optimal_simulation(*r.optimal, kLoadsCoastPoints, loads_points_per_phase(*r.optimal))
+            .series;
     fill_derived_columns(flight, series);
     attach_optimal_loads(*r.optimal, series, spec_);
   }
