@@ -57,19 +57,6 @@ CaseResult solve_case(const CaseSpec& spec, const SearchBounds& bounds,
   return make_case_solver(spec)->optimize(bounds, selection);
 }
 
-DerivedColumns derived_columns(const AirState& air, double drag_constant_kg_m, double mass_kg,
-                               double thrust_N, double v_m_s) {
-  const double v = v_m_s;
-  DerivedColumns d{};
-  d.drag_N = drag_constant_kg_m * v * std::abs(v);  // Eq. 1b
-  d.dynamic_pressure_Pa = 0.5 * air.density_kg_m3 * v * v;
-  d.mach = std::isfinite(air.speed_of_sound_m_s) && air.speed_of_sound_m_s > 0.0
-               ? std::abs(v) / air.speed_of_sound_m_s
-               : std::numeric_limits<double>::quiet_NaN();
-  d.a_m_s2 = (thrust_N - d.drag_N) / mass_kg;  // what an accelerometer reads in flight
-  return d;
-}
-
 DerivedColumns derived_columns(const FlightModel& model, bool on_pad, double mass_kg,
                                double thrust_N, double v_m_s, double h_m) {
   const AirState air = model.atmosphere->at(

@@ -76,9 +76,9 @@ double shortest_burn_phase(const TimeSeries& s) {
 Peak PeakTracker::peak() const {
   if (!found_)
     return {};
-  if (!before_ || !after_)
+  if (!has_before_ || !has_after_)
     return {best_.y, best_.t};
-  return refined_peak(before_->t, before_->y, best_.t, best_.y, after_->t, after_->y);
+  return refined_peak(before_.t, before_.y, best_.t, best_.y, after_.t, after_.y);
 }
 
 FlightLoads loads_of(const TimeSeries& s) {

@@ -5,6 +5,8 @@
 // integrator and the direct method); everything above it (the writers of report.hpp, the CLI)
 // sees one result type per question and never asks which model a case uses.
 
+#include <cmath>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -247,9 +249,20 @@ struct DerivedColumns {
 DerivedColumns derived_columns(const FlightModel& model, bool on_pad, double mass_kg,
                                double thrust_N, double v_m_s, double h_m);
 //! The same in flight, in the air `air` with its drag constant (kg/m) already looked up (the
-//! paper's air and Cd are the same along the whole flight).
-DerivedColumns derived_columns(const AirState& air, double drag_constant_kg_m, double mass_kg,
-                               double thrust_N, double v_m_s);
+//! paper's air and Cd are the same along the whole flight). Inline: the paper's loads call it
+//! at every node of the implicit scheme.
+inline DerivedColumns derived_columns(const AirState& air, double drag_constant_kg_m,
+                                      double mass_kg, double thrust_N, double v_m_s) {
+  const double v = v_m_s;
+  DerivedColumns d{};
+  d.drag_N = drag_constant_kg_m * v * std::abs(v);  // Eq. 1b
+  d.dynamic_pressure_Pa = 0.5 * air.density_kg_m3 * v * v;
+  d.mach = std::isfinite(air.speed_of_sound_m_s) && air.speed_of_sound_m_s > 0.0
+               ? std::abs(v) / air.speed_of_sound_m_s
+               : std::numeric_limits<double>::quiet_NaN();
+  d.a_m_s2 = (thrust_N - d.drag_N) / mass_kg;  // what an accelerometer reads in flight
+  return d;
+}
 
 //! The series of flight samples (derived columns filled in).
 TimeSeries series_of(const FlightModel& model, const std::vector<FlightSample>& samples);

@@ -44,18 +44,21 @@ FlightLoads loads_of(const TimeSeries& series);
 //! the same largest sample and the same parabola through its neighbours.
 class PeakTracker {
  public:
-  void add(double t, double y) {  // inline: the loads add four peaks a node
+  void add(double t, double y) {  // inline, plain members: the loads add four peaks a node
     if (std::isfinite(y) && (!found_ || y > best_.y)) {
       before_ = last_;
+      has_before_ = has_last_;
       best_ = {t, y};
-      after_ = {};
       found_ = true;
+      has_after_ = false;
       awaiting_after_ = true;
     } else if (awaiting_after_) {
       after_ = {t, y};
+      has_after_ = true;
       awaiting_after_ = false;
     }
     last_ = {t, y};
+    has_last_ = true;
   }
   Peak peak() const;
 
@@ -63,8 +66,8 @@ class PeakTracker {
   struct Sample {
     double t, y;
   };
-  std::optional<Sample> last_, before_, after_;
-  Sample best_{0, 0};
+  Sample last_{0, 0}, before_{0, 0}, best_{0, 0}, after_{0, 0};
+  bool has_last_ = false, has_before_ = false, has_after_ = false;
   bool found_ = false, awaiting_after_ = false;
 };
 
