@@ -15,6 +15,7 @@
 #include "apogee/models/atmosphere.hpp"
 #include "apogee/models/nozzle.hpp"
 #include "apogee/models/paper_model.hpp"
+#include "apogee/paper/coast.hpp"
 #include "apogee/paper/implicit_scheme.hpp"
 #include "apogee/paper/optimum.hpp"
 #include "apogee/paper/stationarity.hpp"
@@ -367,6 +368,52 @@ TEST(ScalarSearch, SmoothSearchFallsBackWhenTheSlopeFails) {
   const ScalarOptimum og = maximize_bounded_smooth(g, 0.1, 100.0, 1.0);
   EXPECT_NEAR(og.x, std::exp(1.0), 1e-12);
   EXPECT_LT(og.evaluations, o.evaluations);
+}
+
+// The search from a near bracket finds the optimum where the wide one does: inside the bracket,
+// far outside it (the bracket grows: ln 40 / ln 1.2 = 20 spreads away), and on a bound of the
+// whole interval (flagged on the bound). Its point is fewer evaluations from a good start: the
+// constant-flow objective of the paper's vehicle at r = 1.5 ... 12, started where
+// optimize_constant_flow starts, takes 157 against 180 (measured).
+TEST(ScalarSearch, TheNearSearchFindsOptimaInsideOutsideAndOnTheBounds) {
+  const auto peak_at = [](double x_star) {
+    return [x_star](double x) {
+      const double u = std::log(x / x_star);  // not quadratic in u: secants are not exact
+      return ValueAndSlope{-u * u * (1.0 + u * u), -(2.0 * u + 4.0 * u * u * u) / x};
+    };
+  };
+  EXPECT_NEAR(maximize_bounded_smooth_near(peak_at(2.0), 0.01, 1000.0, 2.1, 1.2).x, 2.0, 4e-9);
+  const ScalarOptimum far = maximize_bounded_smooth_near(peak_at(80.0), 0.01, 1000.0, 2.0, 1.2);
+  EXPECT_NEAR(far.x, 80.0, 80.0 * 2e-9);  // xtol_rel 1e-9
+  EXPECT_FALSE(far.on_bound());
+  const ScalarOptimum low = maximize_bounded_smooth_near(peak_at(1e-4), 0.01, 1000.0, 2.0, 1.2);
+  EXPECT_TRUE(low.at_lower_bound);
+  EXPECT_NEAR(low.x, 0.01, 1e-8);
+  const ScalarOptimum high = maximize_bounded_smooth_near(
+      [](double x) {
+        return ValueAndSlope{std::log(x), 1.0 / x};
+      },
+      0.01, 1000.0, 2.0, 1.2);
+  EXPECT_TRUE(high.at_upper_bound);
+  EXPECT_NEAR(high.x, 1000.0, 1e-5);
+  int wide_evaluations = 0, near_evaluations = 0;
+  for (double r = 1.5; r <= 12.0; r += 0.5) {
+    const PaperModel m = paper_model(r);
+    const ConstantFlowOptimum o = optimize_constant_flow(m, SolverSettings{});
+    const auto f = [&](double mdot) {
+      const ImplicitFlowSlope b = constant_flow_implicit_slope(m, mdot, 100);
+      const Trajectory t = with_coast(m, b.burnout);
+      return ValueAndSlope{
+          t.apogee_m,
+          b.dh_r_dmdot + coast_height_derivative(m, t.burnout_velocity_m_s) * b.dv_r_dmdot};
+    };
+    const ScalarOptimum wide = maximize_bounded_smooth(
+        f, o.mass_flow_lo, o.mass_flow_hi, constant_flow_search_start(m, SolverSettings{}));
+    EXPECT_NEAR(o.search.x, wide.x, 1e-10 * wide.x) << "r = " << r;
+    wide_evaluations += wide.evaluations;
+    near_evaluations += o.search.evaluations;
+  }
+  EXPECT_LT(near_evaluations, wide_evaluations - 10);
 }
 
 // With the ends of the bracket known, the root search does not evaluate them again.

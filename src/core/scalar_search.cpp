@@ -160,6 +160,26 @@ ScalarOptimum maximize_bounded_smooth(const std::function<ValueAndSlope(double)>
   return out;
 }
 
+ScalarOptimum maximize_bounded_smooth_near(const std::function<ValueAndSlope(double)>& f, double lo,
+                                           double hi, double x0, double spread,
+                                           const SearchSettings& settings) {
+  double start = std::clamp(x0, lo, hi);
+  int evaluations = 0;
+  for (;;) {
+    const double near_lo = std::max(lo, start / spread);
+    const double near_hi = std::min(hi, start * spread);
+    ScalarOptimum out = maximize_bounded_smooth(f, near_lo, near_hi, start, settings);
+    out.evaluations += evaluations;
+    const bool on_near_bound =
+        (out.at_lower_bound && near_lo > lo) || (out.at_upper_bound && near_hi < hi);
+    if (!on_near_bound)
+      return out;
+    evaluations = out.evaluations;
+    start = out.x;
+    spread *= spread;
+  }
+}
+
 namespace {
 
 ScalarRoot solve_in_bracket(const std::function<double(double)>& f, double lo, double hi,

@@ -59,6 +59,15 @@ namespace {
 // search lands within ~1e-12 of it, and the bracket grows (squaring the factor) if not.
 constexpr double kRootBracketGrowth = 1.0 + 1e-6;
 
+// The near bracket of both searches about their starts (maximize_bounded_smooth_near): a few
+// times the starts' error on the paper's cases (1 % for q, 5 % for the mass flow), so that
+// LD_LBFGS's first step, which runs to a bound, lands near the optimum; a bracket that holds no
+// optimum grows. Measured (wide search -> near bracket), evaluations summed over the paper's
+// vehicle at r = 1.5 ... 12 and over the 90 specs of tests/test_optimum.cpp's spread: constant
+// q, search and Eq. 19 root, 200 -> 187 and 935 -> 870; constant flow, 180 -> 157 and
+// 779 -> 724. The optima agree to 3e-12.
+constexpr double kSearchStartSpread = 1.2;
+
 // The result computed at a search's best evaluation, so that the optimum is not flown again.
 template <class T>
 class BestPoint {
@@ -154,6 +163,12 @@ std::pair<double, double> default_mass_flow_bounds(const PaperModel& model,
   return {liftoff * (1.0 + kMassFlowLowerMargin), std::max(kMassFlowUpperFactor * liftoff, fast)};
 }
 
+double constant_flow_search_start(const PaperModel& model, const SolverSettings& s) {
+  return ApproximateConstantFlowBurn::mass_flow_for_burnout_velocity(
+      model, std::sqrt(model.g / model.k_r()) * (0.75 + 1.05 * std::log(model.mass_ratio())),
+      s.correction.phi_r);
+}
+
 ConstantQOptimum optimize_constant_q(const PaperModel& model, const SolverSettings& s,
                                      const SearchBounds& bounds) {
   if (!(model.K > 0.0)) {
@@ -176,14 +191,14 @@ ConstantQOptimum optimize_constant_q(const PaperModel& model, const SolverSettin
   // point is kept, not flown again, and the slopes it saw bracket the Eq. 19 root.
   BestPoint<Trajectory> best;
   DescendingBracket seen;
-  out.search = maximize_bounded_smooth(
+  out.search = maximize_bounded_smooth_near(
       [&](double q) {
         const ConstantQApogeeSlope a = constant_q_apogee_and_slope(model, q);
         best.offer(q, a.trajectory.apogee_m, a.trajectory);
         seen.offer(q, a.slope.total());
         return ValueAndSlope{a.trajectory.apogee_m, a.slope.total()};
       },
-      out.q_lo, out.q_hi, x0, s.search);
+      out.q_lo, out.q_hi, x0, kSearchStartSpread, s.search);
   const double q = out.search.x;
   out.trajectory = best.at(q, [&] { return constant_q_trajectory(model, q); });
   const double check = constant_q_trajectory(model, q, Quadrature::kCheck).apogee_m;
@@ -276,18 +291,10 @@ ConstantFlowOptimum optimize_constant_flow(const PaperModel& model, const Solver
         out.mass_flow_lo, liftoff));
   }
   const int N = s.intervals;
-  // Start from the flow whose Eq. 13 burnout velocity is (0.75 + 1.05 ln r) x the dry terminal
-  // speed, a fit to the paper's numerical optima (within 5 %).
-  const double x0 =
-      model.K > 0.0
-          ? ApproximateConstantFlowBurn::mass_flow_for_burnout_velocity(
-                model,
-                std::sqrt(model.g / model.k_r()) * (0.75 + 1.05 * std::log(model.mass_ratio())),
-                s.correction.phi_r)
-          : out.mass_flow_hi;
+  const double x0 = model.K > 0.0 ? constant_flow_search_start(model, s) : out.mass_flow_hi;
   // The search uses the scheme's exact slope dh/dmdot (§5.1).
   BestPoint<Trajectory> best;
-  out.search = maximize_bounded_smooth(
+  out.search = maximize_bounded_smooth_near(
       [&](double mdot) {
         check_flow_liftoff(model, mdot);
         const ImplicitFlowSlope b = constant_flow_implicit_slope(model, mdot, N);
@@ -297,7 +304,7 @@ ConstantFlowOptimum optimize_constant_flow(const PaperModel& model, const Solver
             t.apogee_m,
             b.dh_r_dmdot + coast_height_derivative(model, t.burnout_velocity_m_s) * b.dv_r_dmdot};
       },
-      out.mass_flow_lo, out.mass_flow_hi, x0, s.search);
+      out.mass_flow_lo, out.mass_flow_hi, x0, kSearchStartSpread, s.search);
   out.trajectory = best.at(
       out.search.x, [&] { return constant_flow_implicit_trajectory(model, out.search.x, N); });
   out.implicit_error = implicit_estimate(

@@ -131,13 +131,15 @@ run_compare base.json base.json --rtol -1
 # CI use: two runs whose solver settings differ agree in their results; compare ignores the
 # bookkeeping the output declares (meta.bookkeeping: evaluation counts, status words, the solver
 # settings, the spec's path) and still catches a real change of a result. (The gradient searches
-# stop on their slope well inside xtol_rel 1e-9; at 1e-3 they stop earlier, results within 1e-6.)
+# stop on their slope well inside xtol_rel 1e-9; at 1e-3 they stop earlier, results within 1e-6.
+# The constant-q error estimate is the 20-node quadrature against the 30-node one: round-off,
+# 0 to 1.5e-11 m at any q, so it is compared absolutely, --atol 1e-9 m.)
 for format in json jsonl csv; do
   "$APOGEE" optimize --quiet --format $format -o "xtol9.$format" || fail "optimize $format"
   "$APOGEE" optimize --quiet --format $format --set solver.xtol_rel=1e-3 -o "xtol3.$format" \
     || fail "optimize $format xtol 1e-3"
-  run_compare "xtol9.$format" "xtol3.$format" --rtol 1e-6
-  [ "$rc" -eq 0 ] || fail "$format: xtol_rel 1e-9 vs 1e-3 at --rtol 1e-6: exit $rc ($(head -c 300 out.txt))"
+  run_compare "xtol9.$format" "xtol3.$format" --rtol 1e-6 --atol 1e-9
+  [ "$rc" -eq 0 ] || fail "$format: xtol_rel 1e-9 vs 1e-3 at --rtol 1e-6 --atol 1e-9: exit $rc ($(head -c 300 out.txt))"
   run_compare "xtol9.$format" "xtol3.$format" --rtol 1e-6 --all-fields
   [ "$rc" -eq 1 ] || fail "$format: --all-fields must see the evaluation counts: exit $rc"
   "$APOGEE" optimize --quiet --format $format --set vehicle.diameter_m=0.3001 -o "wider.$format"

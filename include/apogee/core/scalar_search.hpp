@@ -49,6 +49,14 @@ struct ValueAndSlope {
 ScalarOptimum maximize_bounded_smooth(const std::function<ValueAndSlope(double)>& f, double lo,
                                       double hi, double x0, const SearchSettings& settings = {});
 
+//! maximize_bounded_smooth from a start x0 near the optimum: within [x0 / spread, x0 spread]
+//! (inside [lo, hi]), since LD_LBFGS's first step runs to a bound and a near bound saves it
+//! evaluations. An optimum on such a bound (not lo or hi) is searched again from there with the
+//! spread squared, until it is inside or on lo or hi (the evaluations add up). spread > 1.
+ScalarOptimum maximize_bounded_smooth_near(const std::function<ValueAndSlope(double)>& f, double lo,
+                                           double hi, double x0, double spread,
+                                           const SearchSettings& settings = {});
+
 //! Result of a bracketing root search.
 struct ScalarRoot {
   bool found = false;

@@ -100,6 +100,11 @@ std::pair<double, double> default_q_bounds(const PaperModel& model);
 //! the larger of 100 lift-off flows and the flow whose Eq. 13 burnout velocity is 2 v_j ln r.
 std::pair<double, double> default_mass_flow_bounds(const PaperModel& model,
                                                    const SolverSettings& s);
+//! Where the constant-flow search starts (with drag): the flow whose Eq. 13 burnout velocity is
+//! (0.75 + 1.05 ln r) x the dry vehicle's terminal speed sqrt(g / k_r), a fit to the paper's
+//! numerical optima (within 5 % for r = 4, 6, 8). The search is local but converges from far
+//! away too, only with more evaluations.
+double constant_flow_search_start(const PaperModel& model, const SolverSettings& s);
 
 ConstantQOptimum optimize_constant_q(const PaperModel& model, const SolverSettings& s,
                                      const SearchBounds& bounds = {});
