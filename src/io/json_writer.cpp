@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iterator>
 
+#include <fmt/compile.h>
 #include <fmt/format.h>
 
 #include "apogee/core/error.hpp"
@@ -14,7 +15,9 @@ void append_number(std::string& out, double x) {
   if (!std::isfinite(x)) {
     throw PhysicsError(fmt::format("a result is not a finite number ({})", x));
   }
-  fmt::format_to(std::back_inserter(out), "{}", x);
+  // Shortest round-trip digits (Dragonbox); the compiled format skips parsing "{}" per number.
+  char digits[32];  // the longest shortest form, -2.2250738585072014e-308, has 24 characters
+  out.append(digits, fmt::format_to(digits, FMT_COMPILE("{}"), x));
 }
 
 std::string format_number(double x) {
