@@ -21,17 +21,19 @@ ImplicitFlowSlope constant_flow_implicit_slope(const PaperModel& model, double m
     const double t_next = (n + 1 == intervals) ? t_r : (n + 1) * dt;
     const double m_next = model.m_o - mdot * t_next;  // Eq. 12c, as ConstantFlowProgram
     const double m_k = 0.5 * (m_prev + m_next);
-    // The same expressions as integrate_implicit, so that the burnout state is the same to the bit.
-    const double B = 2.0 * m_k / dt + K * v;  // Eq. 17c
-    const double C = 4.0 * (m_k * v / dt + mdot * model.v_j - m_k * model.g) - K * v * v;  // 17d
-    const double S = std::sqrt(B * B + K * C);
-    const double v_next = C / (B + S);  // Eq. 17b
-    check_implicit_step(C, v_next, t_next, m_next, mdot, mdot * model.v_j);
+    // The step of integrate_implicit, so that the burnout state is the same to the bit.
+    const ImplicitStep step = implicit_step(model, v, m_k, mdot, dt);
+    const double B = step.B, S = step.S;
+    const double v_next = step.v_next();
+    check_implicit_step(step.C, v_next, t_next, m_next, mdot, mdot * model.v_j);
     // d/dmdot of Eqs. 17b-d: v^{n+1} (B + S) = C differentiated.
     const double dB = 2.0 * m_k * d_inv_dt + K * dv;
     const double dC = 4.0 * (m_k * (dv * inv_dt + v * d_inv_dt) + model.v_j) - 2.0 * K * v * dv;
-    const double dS = (B * dB + 0.5 * K * dC) / S;
-    const double dv_next = (dC - v_next * (dB + dS)) / (B + S);
+    // The reciprocals hang on v alone, so the chain of dv, which bounds the step's time once
+    // v's is short (implicit_step), has no division.
+    const double inv_S = 1.0 / S, inv_B_plus_S = 1.0 / (B + S);
+    const double dS = (B * dB + 0.5 * K * dC) * inv_S;
+    const double dv_next = (dC - v_next * (dB + dS)) * inv_B_plus_S;
     h += 0.5 * dt * (v + v_next);
     dh += 0.5 * (d_dt * (v + v_next) + dt * (dv + dv_next));
     v = v_next;

@@ -54,6 +54,25 @@ inline void check_implicit_step(double C, double v_next, double t_next, double m
   }
 }
 
+//! The coefficients of one step of Eq. 17b-d from v^n, m^k and mdot^k (dt the step): B, C and
+//! S = sqrt(B^2 + K C), so that v^{n+1} = C / (B + S). B^2 + K C is computed as
+//! (2 m^k/dt)^2 + 4 K (mdot^k v_j - m^k g) + 8 K (m^k/dt) v^n, its K^2 (v^n)^2 terms cancelled
+//! by hand (docs/derivation.md §5): v^n enters the square root linearly, which shortens the
+//! chain of dependent operations that bounds a step's time.
+struct ImplicitStep {
+  double B, C, S;
+  double v_next() const { return C / (B + S); }  // Eq. 17b, cancellation-free root
+};
+inline ImplicitStep implicit_step(const PaperModel& model, double v, double m_k, double mdot_k,
+                                  double dt) {
+  const double K = model.K;
+  const double b = m_k / dt;                                         // kg/s
+  const double C_rest = 4.0 * (mdot_k * model.v_j - m_k * model.g);  // C at v^n = 0 (N)
+  return {2.0 * b + K * v,                                           // Eq. 17c
+          C_rest + v * (4.0 * b - K * v),                            // Eq. 17d
+          std::sqrt(4.0 * b * b + K * C_rest + 8.0 * K * b * v)};
+}
+
 //! Integrates Eq. 1a over the burn of `program` with N equal steps of the paper's scheme.
 //!
 //! Eq. 17a as printed writes the drag as (K/4)(v^k)^2; with v^k = (v^n + v^{n+1})/2 the
@@ -70,7 +89,6 @@ BurnoutState integrate_implicit(const PaperModel& model, const Program& program,
                                 ImplicitSeries* series = nullptr) {
   const double t_r = program.burn_time();
   const double dt = t_r / intervals;
-  const double K = model.K;
   double v = 0.0;
   double h = 0.0;
   double m_prev = program.mass(0.0);
@@ -92,10 +110,9 @@ BurnoutState integrate_implicit(const PaperModel& model, const Program& program,
     const double mdot_next = mass_flow_of(program, t_next, m_next);
     const double m_k = 0.5 * (m_prev + m_next);
     const double mdot_k = 0.5 * (mdot_prev + mdot_next);
-    const double B = 2.0 * m_k / dt + K * v;  // Eq. 17c
-    const double C = 4.0 * (m_k * v / dt + mdot_k * model.v_j - m_k * model.g) - K * v * v;  // 17d
-    const double v_next = C / (B + std::sqrt(B * B + K * C));  // Eq. 17b
-    check_implicit_step(C, v_next, t_next, m_next, mdot_next, mdot_k * model.v_j);
+    const ImplicitStep step = implicit_step(model, v, m_k, mdot_k, dt);
+    const double v_next = step.v_next();
+    check_implicit_step(step.C, v_next, t_next, m_next, mdot_next, mdot_k * model.v_j);
     h += 0.5 * dt * (v + v_next);
     v = v_next;
     m_prev = m_next;
