@@ -144,11 +144,19 @@ TEST(Implicit, FlowSlopeMatchesFiniteDifferences) {
     for (double factor : {0.9, 1.0, 1.6}) {
       const double mdot = factor * mdot_opt[i];
       const int N = 100;
-      const ImplicitFlowSlope d = constant_flow_implicit_slope(m, mdot, N);
-      const BurnoutState b = integrate_implicit(m, ConstantFlowProgram(m, mdot), N);
+      ImplicitSeries slope_nodes, nodes;
+      const ImplicitFlowSlope d = constant_flow_implicit_slope(m, mdot, N, &slope_nodes);
+      const BurnoutState b = integrate_implicit(m, ConstantFlowProgram(m, mdot), N, &nodes);
       EXPECT_EQ(d.burnout.v_r, b.v_r);
       EXPECT_EQ(d.burnout.h_r, b.h_r);
       EXPECT_EQ(d.burnout.t_r, b.t_r);
+      // The nodes (the constant-flow loads read them) are integrate_implicit's to the bit.
+      EXPECT_EQ(slope_nodes.t, nodes.t);
+      EXPECT_EQ(slope_nodes.m, nodes.m);
+      EXPECT_EQ(slope_nodes.mass_flow, nodes.mass_flow);
+      EXPECT_EQ(slope_nodes.v, nodes.v);
+      EXPECT_EQ(slope_nodes.h, nodes.h);
+      EXPECT_EQ(slope_nodes.t.size(), static_cast<std::size_t>(N) + 1);
       const double delta = 1e-5 * mdot;
       const BurnoutState up = integrate_implicit(m, ConstantFlowProgram(m, mdot + delta), N);
       const BurnoutState down = integrate_implicit(m, ConstantFlowProgram(m, mdot - delta), N);

@@ -159,12 +159,12 @@ CaseResult PaperCaseSolver::optimize(const SearchBounds& bounds,
       r.constant_q->loads = implicit_loads(q.implicit_nodes, flight);  // the check's nodes
   }
   if (selection.constant_mdot) {
-    r.constant_mdot = from_paper(optimize_constant_flow(model_, s, bounds));
+    const ConstantFlowOptimum f = optimize_constant_flow(model_, s, bounds);
+    r.constant_mdot = from_paper(f);
     if (limits)
       apply_limits(*r.constant_mdot, flight, BurnProgram::kConstantFlow, spec_);
     else
-      r.constant_mdot->loads =
-          implicit_loads(ConstantFlowProgram(model_, r.constant_mdot->decision), flight);
+      r.constant_mdot->loads = implicit_loads(f.implicit_nodes, flight);  // the search's nodes
     r.thrust_to_weight_at_launch = r.constant_mdot->decision * model_.v_j / (model_.m_o * model_.g);
   }
   if (selection.optimal) {

@@ -4,8 +4,21 @@
 
 namespace apogee {
 
+namespace {
+
+// The node (t, m, mdot, v, h) appended to every column of the series.
+void push_node(ImplicitSeries& s, double t, double m, double mdot, double v, double h) {
+  s.t.push_back(t);
+  s.m.push_back(m);
+  s.mass_flow.push_back(mdot);
+  s.v.push_back(v);
+  s.h.push_back(h);
+}
+
+}  // namespace
+
 ImplicitFlowSlope constant_flow_implicit_slope(const PaperModel& model, double mass_flow,
-                                               int intervals) {
+                                               int intervals, ImplicitSeries* series) {
   // The node masses m^n = m_o - n (m_o - m_r) / N do not depend on the flow; the step does:
   // dt = (m_o - m_r) / (N mdot), so d(1/dt)/dmdot = (1/dt) / mdot and d(dt)/dmdot = -dt / mdot.
   const double K = model.K;
@@ -17,6 +30,14 @@ ImplicitFlowSlope constant_flow_implicit_slope(const PaperModel& model, double m
   const double d_dt = -dt / mdot;
   double v = 0.0, dv = 0.0, h = 0.0, dh = 0.0;
   double m_prev = model.m_o;
+  if (series != nullptr) {
+    for (std::vector<double>* column :
+         {&series->t, &series->m, &series->mass_flow, &series->v, &series->h}) {
+      column->clear();
+      column->reserve(static_cast<std::size_t>(intervals) + 1);
+    }
+    push_node(*series, 0.0, m_prev, mdot, 0.0, 0.0);
+  }
   for (int n = 0; n < intervals; ++n) {
     const double t_next = (n + 1 == intervals) ? t_r : (n + 1) * dt;
     const double m_next = model.m_o - mdot * t_next;  // Eq. 12c, as ConstantFlowProgram
@@ -39,6 +60,8 @@ ImplicitFlowSlope constant_flow_implicit_slope(const PaperModel& model, double m
     v = v_next;
     dv = dv_next;
     m_prev = m_next;
+    if (series != nullptr)
+      push_node(*series, t_next, m_next, mdot, v, h);
   }
   return {{t_r, v, h}, dv, dh};
 }

@@ -72,17 +72,21 @@ constexpr double kSearchStartSpread = 1.2;
 template <class T>
 class BestPoint {
  public:
-  void offer(double x, double f, const T& value) {
-    if (!value_ || f > f_) {
-      x_ = x;
-      f_ = f;
-      value_ = value;
-    }
+  //! Keeps `value` if f is the best so far; true when it does.
+  bool offer(double x, double f, const T& value) {
+    if (value_ && !(f > f_))
+      return false;
+    x_ = x;
+    f_ = f;
+    value_ = value;
+    return true;
   }
+  bool holds(double x) const { return value_ && x_ == x; }  //!< the kept value is at x
+  const T& value() const { return *value_; }                //!< when one is kept
   //! The kept value if it was computed at x, else compute().
   template <class Compute>
   T at(double x, Compute compute) const {
-    return value_ && x_ == x ? *value_ : compute();
+    return holds(x) ? *value_ : compute();
   }
 
  private:
@@ -292,21 +296,31 @@ ConstantFlowOptimum optimize_constant_flow(const PaperModel& model, const Solver
   }
   const int N = s.intervals;
   const double x0 = model.K > 0.0 ? constant_flow_search_start(model, s) : out.mass_flow_hi;
-  // The search uses the scheme's exact slope dh/dmdot (§5.1).
+  // The search uses the scheme's exact slope dh/dmdot (§5.1). The trajectory and the nodes of
+  // its best point are kept (the nodes by swapping two buffers), not flown again.
   BestPoint<Trajectory> best;
+  ImplicitSeries nodes, best_nodes;
   out.search = maximize_bounded_smooth_near(
       [&](double mdot) {
         check_flow_liftoff(model, mdot);
-        const ImplicitFlowSlope b = constant_flow_implicit_slope(model, mdot, N);
+        const ImplicitFlowSlope b = constant_flow_implicit_slope(model, mdot, N, &nodes);
         const Trajectory t = with_coast(model, b.burnout);
-        best.offer(mdot, t.apogee_m, t);
+        if (best.offer(mdot, t.apogee_m, t))
+          std::swap(nodes, best_nodes);
         return ValueAndSlope{
             t.apogee_m,
             b.dh_r_dmdot + coast_height_derivative(model, t.burnout_velocity_m_s) * b.dv_r_dmdot};
       },
       out.mass_flow_lo, out.mass_flow_hi, x0, kSearchStartSpread, s.search);
-  out.trajectory = best.at(
-      out.search.x, [&] { return constant_flow_implicit_trajectory(model, out.search.x, N); });
+  if (best.holds(out.search.x)) {
+    out.trajectory = best.value();
+    out.implicit_nodes = std::move(best_nodes);
+  } else {
+    check_flow_liftoff(model, out.search.x);
+    out.trajectory =
+        with_coast(model, integrate_implicit(model, ConstantFlowProgram(model, out.search.x), N,
+                                             &out.implicit_nodes));
+  }
   out.implicit_error = implicit_estimate(
       [&](int n) { return constant_flow_implicit_trajectory(model, out.search.x, n).apogee_m; }, N,
       out.trajectory.apogee_m);

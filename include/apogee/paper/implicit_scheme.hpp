@@ -138,9 +138,10 @@ struct ImplicitFlowSlope {
 
 //! integrate_implicit for ConstantFlowProgram(model, mass_flow), each step differentiated with
 //! respect to the flow (forward sensitivities, docs/derivation.md §5.1): the exact derivative
-//! of the scheme's burnout state at this N, not an approximation of the ODE's.
+//! of the scheme's burnout state at this N, not an approximation of the ODE's. With `series`,
+//! its nodes too (those of integrate_implicit, to the bit; the storage is reused).
 //! @throw PhysicsError as integrate_implicit.
 ImplicitFlowSlope constant_flow_implicit_slope(const PaperModel& model, double mass_flow,
-                                               int intervals);
+                                               int intervals, ImplicitSeries* series = nullptr);
 
 }  // namespace apogee

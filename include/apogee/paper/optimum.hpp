@@ -72,9 +72,10 @@ struct ConstantQOptimum {
 //! The constant-flow strategy at its optimum.
 struct ConstantFlowOptimum {
   double mass_flow_lo = 0, mass_flow_hi = 0;  //!< search bounds (kg/s)
-  ScalarOptimum search;          //!< NLopt over mdot, objective: implicit-scheme apogee
-  Trajectory trajectory;         //!< implicit scheme at search.x
-  ErrorEstimate implicit_error;  //!< Richardson on the apogee (N vs N/2)
+  ScalarOptimum search;           //!< NLopt over mdot, objective: implicit-scheme apogee
+  Trajectory trajectory;          //!< implicit scheme at search.x
+  ImplicitSeries implicit_nodes;  //!< the nodes of `trajectory` (the loads read them)
+  ErrorEstimate implicit_error;   //!< Richardson on the apogee (N vs N/2)
   //! Approximate model (Eqs. 11-13): the root of its corrected dh/dv_r (Eq. 19).
   std::optional<std::string> approximate_unavailable;  //!< why, when the model does not apply
   ScalarRoot approximate_root;                         //!< over v_r
