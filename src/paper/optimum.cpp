@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <optional>
 #include <string_view>
 #include <utility>
@@ -68,30 +69,31 @@ constexpr double kRootBracketGrowth = 1.0 + 1e-6;
 // 779 -> 724. The optima agree to 3e-12.
 constexpr double kSearchStartSpread = 1.2;
 
-// The result computed at a search's best evaluation, so that the optimum is not flown again.
+// What a search computed at each point it evaluated, so that its optimum is not flown again.
+// NLopt returns one of the evaluated points, not always the one of the largest value: on a flat
+// maximum round-off decides between the last few. The slots' storage is reused.
 template <class T>
-class BestPoint {
+class Evaluations {
  public:
-  //! Keeps `value` if f is the best so far; true when it does.
-  bool offer(double x, double f, const T& value) {
-    if (value_ && !(f > f_))
-      return false;
-    x_ = x;
-    f_ = f;
-    value_ = value;
-    return true;
+  //! A slot for the evaluation at x (its contents are the previous use's, to be overwritten).
+  T& add(double x) {
+    if (used_ == slots_.size())
+      slots_.emplace_back();
+    slots_[used_].first = x;
+    return slots_[used_++].second;
   }
-  bool holds(double x) const { return value_ && x_ == x; }  //!< the kept value is at x
-  const T& value() const { return *value_; }                //!< when one is kept
-  //! The kept value if it was computed at x, else compute().
-  template <class Compute>
-  T at(double x, Compute compute) const {
-    return holds(x) ? *value_ : compute();
+  //! What was computed at x, or nullptr if x was not evaluated.
+  T* at(double x) {
+    for (std::size_t i = 0; i < used_; ++i) {
+      if (slots_[i].first == x)
+        return &slots_[i].second;
+    }
+    return nullptr;
   }
 
  private:
-  double x_ = 0.0, f_ = 0.0;
-  std::optional<T> value_;
+  std::deque<std::pair<double, T>> slots_;  // a deque: a slot stays where it is as others come
+  std::size_t used_ = 0;
 };
 
 // The tightest bracket of a descending root among the points a search evaluated: the largest x
@@ -191,20 +193,22 @@ ConstantQOptimum optimize_constant_q(const PaperModel& model, const SolverSettin
   const double terminal = std::sqrt(model.g / model.k_r());
   const double x0 =
       model.K > 0.0 ? terminal * (1.0 + 0.44 * std::log(model.mass_ratio())) : out.q_hi;
-  // The search uses the slope dh/dq of Eq. 19 (§9.6, corrected); the trajectory of its best
-  // point is kept, not flown again, and the slopes it saw bracket the Eq. 19 root.
-  BestPoint<Trajectory> best;
+  // The search uses the slope dh/dq of Eq. 19 (§9.6, corrected); the trajectory of each point
+  // it evaluates is kept, so that its optimum is not flown again, and the slopes it saw bracket
+  // the Eq. 19 root.
+  Evaluations<Trajectory> evaluated;
   DescendingBracket seen;
   out.search = maximize_bounded_smooth_near(
       [&](double q) {
         const ConstantQApogeeSlope a = constant_q_apogee_and_slope(model, q);
-        best.offer(q, a.trajectory.apogee_m, a.trajectory);
+        evaluated.add(q) = a.trajectory;
         seen.offer(q, a.slope.total());
         return ValueAndSlope{a.trajectory.apogee_m, a.slope.total()};
       },
       out.q_lo, out.q_hi, x0, kSearchStartSpread, s.search);
   const double q = out.search.x;
-  out.trajectory = best.at(q, [&] { return constant_q_trajectory(model, q); });
+  const Trajectory* at_optimum = evaluated.at(q);
+  out.trajectory = at_optimum ? *at_optimum : constant_q_trajectory(model, q);
   const double check = constant_q_trajectory(model, q, Quadrature::kCheck).apogee_m;
   out.quadrature_error = {check, out.trajectory.apogee_m - check};
   // The Eq. 19 root by dh/dq alone, in the tightest sign change of the slopes the search saw
@@ -296,25 +300,27 @@ ConstantFlowOptimum optimize_constant_flow(const PaperModel& model, const Solver
   }
   const int N = s.intervals;
   const double x0 = model.K > 0.0 ? constant_flow_search_start(model, s) : out.mass_flow_hi;
-  // The search uses the scheme's exact slope dh/dmdot (§5.1). The trajectory and the nodes of
-  // its best point are kept (the nodes by swapping two buffers), not flown again.
-  BestPoint<Trajectory> best;
-  ImplicitSeries nodes, best_nodes;
+  // The search uses the scheme's exact slope dh/dmdot (§5.1); the trajectory and the nodes of
+  // each point it evaluates are kept, so that its optimum is not flown again.
+  struct FlownFlow {
+    Trajectory trajectory;
+    ImplicitSeries nodes;
+  };
+  Evaluations<FlownFlow> evaluated;
   out.search = maximize_bounded_smooth_near(
       [&](double mdot) {
         check_flow_liftoff(model, mdot);
-        const ImplicitFlowSlope b = constant_flow_implicit_slope(model, mdot, N, &nodes);
-        const Trajectory t = with_coast(model, b.burnout);
-        if (best.offer(mdot, t.apogee_m, t))
-          std::swap(nodes, best_nodes);
+        FlownFlow& flown = evaluated.add(mdot);
+        const ImplicitFlowSlope b = constant_flow_implicit_slope(model, mdot, N, &flown.nodes);
+        const Trajectory& t = flown.trajectory = with_coast(model, b.burnout);
         return ValueAndSlope{
             t.apogee_m,
             b.dh_r_dmdot + coast_height_derivative(model, t.burnout_velocity_m_s) * b.dv_r_dmdot};
       },
       out.mass_flow_lo, out.mass_flow_hi, x0, kSearchStartSpread, s.search);
-  if (best.holds(out.search.x)) {
-    out.trajectory = best.value();
-    out.implicit_nodes = std::move(best_nodes);
+  if (FlownFlow* at_optimum = evaluated.at(out.search.x)) {
+    out.trajectory = at_optimum->trajectory;
+    out.implicit_nodes = std::move(at_optimum->nodes);
   } else {
     check_flow_liftoff(model, out.search.x);
     out.trajectory =
