@@ -1,8 +1,8 @@
 #include "apogee/paper/optimum.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <deque>
 #include <optional>
 #include <string_view>
 #include <utility>
@@ -69,31 +69,37 @@ constexpr double kRootBracketGrowth = 1.0 + 1e-6;
 // 779 -> 724. The optima agree to 3e-12.
 constexpr double kSearchStartSpread = 1.2;
 
-// What a search computed at each point it evaluated, so that its optimum is not flown again.
-// NLopt returns one of the evaluated points, not always the one of the largest value: on a flat
-// maximum round-off decides between the last few. The slots' storage is reused.
+// What a search computed at its last two evaluations, so that its optimum is not flown again:
+// NLopt returns its final iterate, the last point evaluated or, when the line search's last
+// trial was rejected, the one before (on a flat maximum round-off decides which holds the
+// largest value). Two slots, overwritten in turn: their storage is reused.
 template <class T>
-class Evaluations {
+class RecentEvaluations {
  public:
-  //! A slot for the evaluation at x (its contents are the previous use's, to be overwritten).
+  //! The slot for the evaluation at x (holding an older one's contents, to be overwritten).
   T& add(double x) {
-    if (used_ == slots_.size())
-      slots_.emplace_back();
-    slots_[used_].first = x;
-    return slots_[used_++].second;
+    next_ = 1 - next_;
+    slots_[next_].x = x;
+    slots_[next_].used = true;
+    return slots_[next_].value;
   }
-  //! What was computed at x, or nullptr if x was not evaluated.
+  //! What was computed at x, or nullptr if x is not one of the last two points.
   T* at(double x) {
-    for (std::size_t i = 0; i < used_; ++i) {
-      if (slots_[i].first == x)
-        return &slots_[i].second;
+    for (Slot& s : slots_) {
+      if (s.used && s.x == x)
+        return &s.value;
     }
     return nullptr;
   }
 
  private:
-  std::deque<std::pair<double, T>> slots_;  // a deque: a slot stays where it is as others come
-  std::size_t used_ = 0;
+  struct Slot {
+    double x = 0.0;
+    bool used = false;
+    T value{};
+  };
+  std::array<Slot, 2> slots_;
+  int next_ = 1;
 };
 
 // The tightest bracket of a descending root among the points a search evaluated: the largest x
@@ -193,10 +199,10 @@ ConstantQOptimum optimize_constant_q(const PaperModel& model, const SolverSettin
   const double terminal = std::sqrt(model.g / model.k_r());
   const double x0 =
       model.K > 0.0 ? terminal * (1.0 + 0.44 * std::log(model.mass_ratio())) : out.q_hi;
-  // The search uses the slope dh/dq of Eq. 19 (§9.6, corrected); the trajectory of each point
-  // it evaluates is kept, so that its optimum is not flown again, and the slopes it saw bracket
-  // the Eq. 19 root.
-  Evaluations<Trajectory> evaluated;
+  // The search uses the slope dh/dq of Eq. 19 (§9.6, corrected); the trajectory of its last
+  // points is kept, so that its optimum is not flown again, and the slopes it saw bracket the
+  // Eq. 19 root.
+  RecentEvaluations<Trajectory> evaluated;
   DescendingBracket seen;
   out.search = maximize_bounded_smooth_near(
       [&](double q) {
@@ -301,12 +307,12 @@ ConstantFlowOptimum optimize_constant_flow(const PaperModel& model, const Solver
   const int N = s.intervals;
   const double x0 = model.K > 0.0 ? constant_flow_search_start(model, s) : out.mass_flow_hi;
   // The search uses the scheme's exact slope dh/dmdot (§5.1); the trajectory and the nodes of
-  // each point it evaluates are kept, so that its optimum is not flown again.
+  // its last points are kept, so that its optimum is not flown again.
   struct FlownFlow {
     Trajectory trajectory;
     ImplicitSeries nodes;
   };
-  Evaluations<FlownFlow> evaluated;
+  RecentEvaluations<FlownFlow> evaluated;
   out.search = maximize_bounded_smooth_near(
       [&](double mdot) {
         check_flow_liftoff(model, mdot);
