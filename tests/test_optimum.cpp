@@ -4,12 +4,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <iostream>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
 #include <boost/math/tools/minima.hpp>
 
+#include "apogee/core/error.hpp"
 #include "apogee/core/scalar_search.hpp"
 #include "apogee/core/units.hpp"
 #include "apogee/models/atmosphere.hpp"
@@ -344,8 +347,7 @@ TEST(OptimumConstantFlow, GradientSearchAgreesWithValuesOnlyBrent) {
         minus_h, std::max(o.mass_flow_lo, 0.8 * mdot), std::min(o.mass_flow_hi, 1.25 * mdot),
         std::numeric_limits<double>::digits / 2);
     EXPECT_NEAR(brent.first / mdot, 1.0, 1e-6);
-    const ImplicitFlowSlope d = constant_flow_implicit_slope(m, mdot, s.intervals);
-    const double slope = d.dh_r_dmdot + coast_height_derivative(m, d.burnout.v_r) * d.dv_r_dmdot;
+    const double slope = constant_flow_apogee_and_slope(m, mdot, s.intervals).slope;
     EXPECT_LT(std::abs(slope) * mdot / o.trajectory.apogee_m, 1e-9);
   }
 }
@@ -401,11 +403,8 @@ TEST(ScalarSearch, TheNearSearchFindsOptimaInsideOutsideAndOnTheBounds) {
     const PaperModel m = paper_model(r);
     const ConstantFlowOptimum o = optimize_constant_flow(m, SolverSettings{});
     const auto f = [&](double mdot) {
-      const ImplicitFlowSlope b = constant_flow_implicit_slope(m, mdot, 100);
-      const Trajectory t = with_coast(m, b.burnout);
-      return ValueAndSlope{
-          t.apogee_m,
-          b.dh_r_dmdot + coast_height_derivative(m, t.burnout_velocity_m_s) * b.dv_r_dmdot};
+      const FlowApogeeSlope a = constant_flow_apogee_and_slope(m, mdot, 100);
+      return ValueAndSlope{a.trajectory.apogee_m, a.slope};
     };
     const ScalarOptimum wide = maximize_bounded_smooth(
         f, o.mass_flow_lo, o.mass_flow_hi, constant_flow_search_start(m, SolverSettings{}));
@@ -414,6 +413,32 @@ TEST(ScalarSearch, TheNearSearchFindsOptimaInsideOutsideAndOnTheBounds) {
     near_evaluations += o.search.evaluations;
   }
   EXPECT_LT(near_evaluations, wide_evaluations - 10);
+}
+
+// An objective's own error leaves the search as it was thrown, not as NLopt's "nlopt failure"
+// (its C++ wrapper would turn it into one), from both searches; a near bracket needs a spread
+// above 1.
+TEST(ScalarSearch, AnObjectivesErrorLeavesTheSearchUnchanged) {
+  const auto failing = [](double x) -> ValueAndSlope {
+    if (x > 2.0)
+      throw PhysicsError("the test's own failure at x = 2+");
+    return {x, 1.0};
+  };
+  for (const auto& search : {std::function<ScalarOptimum()>(
+                                 [&] { return maximize_bounded_smooth(failing, 0.5, 10.0, 1.0); }),
+                             std::function<ScalarOptimum()>([&] {
+                               return maximize_bounded([&](double x) { return failing(x).value; },
+                                                       0.5, 10.0, 1.0);
+                             })}) {
+    try {
+      search();
+      ADD_FAILURE() << "no error";
+    } catch (const PhysicsError& e) {
+      EXPECT_STREQ(e.what(), "the test's own failure at x = 2+");
+    }
+  }
+  const auto peak = [](double x) { return ValueAndSlope{-x * x, -2.0 * x}; };
+  EXPECT_THROW(maximize_bounded_smooth_near(peak, 0.5, 10.0, 1.0, 1.0), std::invalid_argument);
 }
 
 // With the ends of the bracket known, the root search does not evaluate them again.

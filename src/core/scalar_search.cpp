@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
 #include <fmt/format.h>
@@ -77,15 +79,24 @@ ScalarOptimum search_in_log(nlopt::algorithm algorithm, Objective objective, dou
   // whatever the memory, and NLopt's default memory (max(MEMAVAIL/n, 10) pairs, capped at
   // maxeval) only costs its bookkeeping.
   opt.set_vector_storage(1);
+  // NLopt's C++ wrapper turns an exception of the objective into NLOPT_FAILURE ("nlopt
+  // failure") and loses it: the objective's own error (e.g. a PhysicsError saying why a flight
+  // failed) is kept here, the search stopped, and the error rethrown after it.
   struct Context {
     Objective* objective;
     int evaluations;
-  } ctx{&objective, 0};
+    std::exception_ptr error;
+  } ctx{&objective, 0, nullptr};
   opt.set_max_objective(
       [](unsigned, const double* u, double* slope, void* data) {
         auto* c = static_cast<Context*>(data);
         ++c->evaluations;
-        return (*c->objective)(u[0], slope);
+        try {
+          return (*c->objective)(u[0], slope);
+        } catch (...) {
+          c->error = std::current_exception();
+          throw nlopt::forced_stop();
+        }
       },
       &ctx);
   const double u0 = std::clamp(std::log(x0), u_lo, u_hi);
@@ -100,12 +111,11 @@ ScalarOptimum search_in_log(nlopt::algorithm algorithm, Objective objective, dou
     best = objective(u[0], nullptr);
     ++ctx.evaluations;
   } catch (const nlopt::forced_stop&) {
+    if (ctx.error)
+      std::rethrow_exception(ctx.error);
     throw PhysicsError("the NLopt search was stopped by its objective");
   } catch (const std::runtime_error& e) {
-    // nlopt::opt::optimize reports NLOPT_FAILURE as std::runtime_error("nlopt failure"); an
-    // objective's own PhysicsError passes through unchanged above this handler's type.
-    if (dynamic_cast<const PhysicsError*>(&e) != nullptr)
-      throw;
+    // nlopt::opt::optimize reports NLOPT_FAILURE as std::runtime_error("nlopt failure").
     throw NloptFailure(fmt::format("the NLopt search failed: {}", e.what()));
   }
   out.x = std::exp(u[0]);
@@ -163,6 +173,9 @@ ScalarOptimum maximize_bounded_smooth(const std::function<ValueAndSlope(double)>
 ScalarOptimum maximize_bounded_smooth_near(const std::function<ValueAndSlope(double)>& f, double lo,
                                            double hi, double x0, double spread,
                                            const SearchSettings& settings) {
+  if (!(spread > 1.0))
+    throw std::invalid_argument(
+        fmt::format("the near search's spread must exceed 1, got {}", spread));
   double start = std::clamp(x0, lo, hi);
   int evaluations = 0;
   for (;;) {

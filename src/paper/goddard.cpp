@@ -313,7 +313,7 @@ void sample_arc(const PaperModel& model, const GoddardResult& result, int n,
   double v_previous = b.v;
   const double dt = (t_r - b.t) / n;
   for (int i = 0; i <= n; ++i) {
-    const double t_i = b.t + (t_r - b.t) * i / n;
+    const double t_i = i == n ? t_r : b.t + (t_r - b.t) * i / n;  // the last one at burnout
     // Inside the arc, Newton starts from one Euler step past the previous sample (error
     // O(dt^2), a step less than from the previous sample itself).
     const auto inside = [&] {

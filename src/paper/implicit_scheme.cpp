@@ -4,19 +4,6 @@
 
 namespace apogee {
 
-namespace {
-
-// The node (t, m, mdot, v, h) appended to every column of the series.
-void push_node(ImplicitSeries& s, double t, double m, double mdot, double v, double h) {
-  s.t.push_back(t);
-  s.m.push_back(m);
-  s.mass_flow.push_back(mdot);
-  s.v.push_back(v);
-  s.h.push_back(h);
-}
-
-}  // namespace
-
 ImplicitFlowSlope constant_flow_implicit_slope(const PaperModel& model, double mass_flow,
                                                int intervals, ImplicitSeries* series) {
   // The node masses m^n = m_o - n (m_o - m_r) / N do not depend on the flow; the step does:
@@ -30,14 +17,8 @@ ImplicitFlowSlope constant_flow_implicit_slope(const PaperModel& model, double m
   const double d_dt = -dt / mdot;
   double v = 0.0, dv = 0.0, h = 0.0, dh = 0.0;
   double m_prev = model.m_o;
-  if (series != nullptr) {
-    for (std::vector<double>* column :
-         {&series->t, &series->m, &series->mass_flow, &series->v, &series->h}) {
-      column->clear();
-      column->reserve(static_cast<std::size_t>(intervals) + 1);
-    }
-    push_node(*series, 0.0, m_prev, mdot, 0.0, 0.0);
-  }
+  if (series != nullptr)
+    series->start(intervals, m_prev, mdot);
   for (int n = 0; n < intervals; ++n) {
     const double t_next = (n + 1 == intervals) ? t_r : (n + 1) * dt;
     const double m_next = model.m_o - mdot * t_next;  // Eq. 12c, as ConstantFlowProgram
@@ -61,7 +42,7 @@ ImplicitFlowSlope constant_flow_implicit_slope(const PaperModel& model, double m
     dv = dv_next;
     m_prev = m_next;
     if (series != nullptr)
-      push_node(*series, t_next, m_next, mdot, v, h);
+      series->push(t_next, m_next, mdot, v, h);
   }
   return {{t_r, v, h}, dv, dh};
 }

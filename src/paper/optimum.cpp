@@ -43,10 +43,21 @@ Trajectory constant_q_implicit_trajectory(const PaperModel& model, double q, int
 }
 
 Trajectory constant_flow_implicit_trajectory(const PaperModel& model, double mass_flow,
-                                             int intervals) {
+                                             int intervals, ImplicitSeries* nodes) {
   check_flow_liftoff(model, mass_flow);
-  return with_coast(model,
-                    integrate_implicit(model, ConstantFlowProgram(model, mass_flow), intervals));
+  return with_coast(
+      model, integrate_implicit(model, ConstantFlowProgram(model, mass_flow), intervals, nodes));
+}
+
+FlowApogeeSlope constant_flow_apogee_and_slope(const PaperModel& model, double mass_flow,
+                                               int intervals, ImplicitSeries* nodes) {
+  check_flow_liftoff(model, mass_flow);
+  const ImplicitFlowSlope b = constant_flow_implicit_slope(model, mass_flow, intervals, nodes);
+  FlowApogeeSlope out;
+  out.trajectory = with_coast(model, b.burnout);
+  out.slope = b.dh_r_dmdot +
+              coast_height_derivative(model, out.trajectory.burnout_velocity_m_s) * b.dv_r_dmdot;
+  return out;
 }
 
 Trajectory approximate_flow_trajectory(const PaperModel& model, double mass_flow,
@@ -72,18 +83,23 @@ constexpr double kSearchStartSpread = 1.2;
 // What a search computed at its last two evaluations, so that its optimum is not flown again:
 // NLopt returns its final iterate, the last point evaluated or, when the line search's last
 // trial was rejected, the one before (on a flat maximum round-off decides which holds the
-// largest value). Two slots, overwritten in turn: their storage is reused.
+// largest value). Two slots, filled in turn: their storage is reused.
 template <class T>
 class RecentEvaluations {
  public:
-  //! The slot for the evaluation at x (holding an older one's contents, to be overwritten).
-  T& add(double x) {
-    next_ = 1 - next_;
-    slots_[next_].x = x;
-    slots_[next_].used = true;
-    return slots_[next_].value;
+  //! The slot the next evaluation fills (an older one's contents, to be overwritten); it counts
+  //! as evaluated at x only after keep(x), so a computation that throws leaves nothing behind.
+  T& next() {
+    Slot& s = slots_[1 - last_];
+    s.used = false;
+    return s.value;
   }
-  //! What was computed at x, or nullptr if x is not one of the last two points.
+  void keep(double x) {
+    last_ = 1 - last_;
+    slots_[last_].x = x;
+    slots_[last_].used = true;
+  }
+  //! What was computed at x, or nullptr if x is not one of the last two points kept.
   T* at(double x) {
     for (Slot& s : slots_) {
       if (s.used && s.x == x)
@@ -99,7 +115,7 @@ class RecentEvaluations {
     T value{};
   };
   std::array<Slot, 2> slots_;
-  int next_ = 1;
+  int last_ = 1;
 };
 
 // The tightest bracket of a descending root among the points a search evaluated: the largest x
@@ -181,6 +197,10 @@ double constant_flow_search_start(const PaperModel& model, const SolverSettings&
       s.correction.phi_r);
 }
 
+double constant_q_search_start(const PaperModel& model) {
+  return std::sqrt(model.g / model.k_r()) * (1.0 + 0.44 * std::log(model.mass_ratio()));
+}
+
 ConstantQOptimum optimize_constant_q(const PaperModel& model, const SolverSettings& s,
                                      const SearchBounds& bounds) {
   if (!(model.K > 0.0)) {
@@ -193,12 +213,7 @@ ConstantQOptimum optimize_constant_q(const PaperModel& model, const SolverSettin
   out.q_lo = bounds.q_lo.value_or(lo);
   out.q_hi = bounds.q_hi.value_or(hi);
   check_bounds(out.q_lo, out.q_hi, "q", bounds.q_lo || bounds.q_hi);
-  // Start near the optimum: (1 + 0.44 ln r) x the dry vehicle's terminal speed sqrt(g / k_r),
-  // a fit to the paper's cases (within 1 % for r = 4, 6, 8); the search is local but converges
-  // from far away too, only with more evaluations.
-  const double terminal = std::sqrt(model.g / model.k_r());
-  const double x0 =
-      model.K > 0.0 ? terminal * (1.0 + 0.44 * std::log(model.mass_ratio())) : out.q_hi;
+  const double x0 = model.K > 0.0 ? constant_q_search_start(model) : out.q_hi;
   // The search uses the slope dh/dq of Eq. 19 (§9.6, corrected); the trajectory of its last
   // points is kept, so that its optimum is not flown again, and the slopes it saw bracket the
   // Eq. 19 root.
@@ -207,7 +222,8 @@ ConstantQOptimum optimize_constant_q(const PaperModel& model, const SolverSettin
   out.search = maximize_bounded_smooth_near(
       [&](double q) {
         const ConstantQApogeeSlope a = constant_q_apogee_and_slope(model, q);
-        evaluated.add(q) = a.trajectory;
+        evaluated.next() = a.trajectory;
+        evaluated.keep(q);
         seen.offer(q, a.slope.total());
         return ValueAndSlope{a.trajectory.apogee_m, a.slope.total()};
       },
@@ -315,23 +331,18 @@ ConstantFlowOptimum optimize_constant_flow(const PaperModel& model, const Solver
   RecentEvaluations<FlownFlow> evaluated;
   out.search = maximize_bounded_smooth_near(
       [&](double mdot) {
-        check_flow_liftoff(model, mdot);
-        FlownFlow& flown = evaluated.add(mdot);
-        const ImplicitFlowSlope b = constant_flow_implicit_slope(model, mdot, N, &flown.nodes);
-        const Trajectory& t = flown.trajectory = with_coast(model, b.burnout);
-        return ValueAndSlope{
-            t.apogee_m,
-            b.dh_r_dmdot + coast_height_derivative(model, t.burnout_velocity_m_s) * b.dv_r_dmdot};
+        FlownFlow& flown = evaluated.next();
+        const FlowApogeeSlope a = constant_flow_apogee_and_slope(model, mdot, N, &flown.nodes);
+        flown.trajectory = a.trajectory;
+        evaluated.keep(mdot);
+        return ValueAndSlope{a.trajectory.apogee_m, a.slope};
       },
       out.mass_flow_lo, out.mass_flow_hi, x0, kSearchStartSpread, s.search);
   if (FlownFlow* at_optimum = evaluated.at(out.search.x)) {
     out.trajectory = at_optimum->trajectory;
     out.implicit_nodes = std::move(at_optimum->nodes);
   } else {
-    check_flow_liftoff(model, out.search.x);
-    out.trajectory =
-        with_coast(model, integrate_implicit(model, ConstantFlowProgram(model, out.search.x), N,
-                                             &out.implicit_nodes));
+    out.trajectory = constant_flow_implicit_trajectory(model, out.search.x, N, &out.implicit_nodes);
   }
   out.implicit_error = implicit_estimate(
       [&](int n) { return constant_flow_implicit_trajectory(model, out.search.x, n).apogee_m; }, N,

@@ -52,7 +52,9 @@ ScalarOptimum maximize_bounded_smooth(const std::function<ValueAndSlope(double)>
 //! maximize_bounded_smooth from a start x0 near the optimum: within [x0 / spread, x0 spread]
 //! (inside [lo, hi]), since LD_LBFGS's first step runs to a bound and a near bound saves it
 //! evaluations. An optimum on such a bound (not lo or hi) is searched again from there with the
-//! spread squared, until it is inside or on lo or hi (the evaluations add up). spread > 1.
+//! spread squared, until it is inside or on lo or hi (the evaluations add up; the budget
+//! settings.max_evaluations holds for each search). @throw std::invalid_argument unless
+//! spread > 1.
 ScalarOptimum maximize_bounded_smooth_near(const std::function<ValueAndSlope(double)>& f, double lo,
                                            double hi, double x0, double spread,
                                            const SearchSettings& settings = {});

@@ -13,9 +13,26 @@
 
 namespace apogee {
 
-//! Nodes of an implicit-scheme trajectory, for printing. Index n = 0..N.
+//! Nodes of an implicit-scheme trajectory, for printing and for the loads. Index n = 0..N.
 struct ImplicitSeries {
   std::vector<double> t, m, mass_flow, v, h;
+  //! The node (t, m, mdot, v, h) appended.
+  void push(double t_s, double m_kg, double mdot_kg_s, double v_m_s, double h_m) {
+    t.push_back(t_s);
+    m.push_back(m_kg);
+    mass_flow.push_back(mdot_kg_s);
+    v.push_back(v_m_s);
+    h.push_back(h_m);
+  }
+  //! Emptied (the storage kept) for `intervals` steps, then the launch node: at rest, mass m
+  //! and mass flow mdot.
+  void start(int intervals, double m_kg, double mdot_kg_s) {
+    for (std::vector<double>* column : {&t, &m, &mass_flow, &v, &h}) {
+      column->clear();
+      column->reserve(static_cast<std::size_t>(intervals) + 1);
+    }
+    push(0.0, m_kg, mdot_kg_s, 0.0, 0.0);
+  }
 };
 
 //! True when a program gives its mass flow from its mass (ConstantQBurn::mass_flow_at_mass).
@@ -93,17 +110,8 @@ BurnoutState integrate_implicit(const PaperModel& model, const Program& program,
   double h = 0.0;
   double m_prev = program.mass(0.0);
   double mdot_prev = program.mass_flow(0.0);
-  if (series != nullptr) {
-    *series = ImplicitSeries{};
-    for (std::vector<double>* column :
-         {&series->t, &series->m, &series->mass_flow, &series->v, &series->h})
-      column->reserve(static_cast<std::size_t>(intervals) + 1);
-    series->t.push_back(0.0);
-    series->m.push_back(m_prev);
-    series->mass_flow.push_back(mdot_prev);
-    series->v.push_back(0.0);
-    series->h.push_back(0.0);
-  }
+  if (series != nullptr)
+    series->start(intervals, m_prev, mdot_prev);
   for (int n = 0; n < intervals; ++n) {
     const double t_next = (n + 1 == intervals) ? t_r : (n + 1) * dt;
     const double m_next = program.mass(t_next);
@@ -117,13 +125,8 @@ BurnoutState integrate_implicit(const PaperModel& model, const Program& program,
     v = v_next;
     m_prev = m_next;
     mdot_prev = mdot_next;
-    if (series != nullptr) {
-      series->t.push_back(t_next);
-      series->m.push_back(m_next);
-      series->mass_flow.push_back(mdot_next);
-      series->v.push_back(v);
-      series->h.push_back(h);
-    }
+    if (series != nullptr)
+      series->push(t_next, m_next, mdot_next, v, h);
   }
   return {t_r, v, h};
 }

@@ -42,9 +42,20 @@ Trajectory constant_q_trajectory(const PaperModel& model, double q,
                                  Quadrature rule = Quadrature::kValue);
 //! Implicit-scheme trajectory for the constant-q mass program (Eqs. 5-6, 17).
 Trajectory constant_q_implicit_trajectory(const PaperModel& model, double q, int intervals);
-//! Implicit-scheme trajectory at constant mass flow (Eqs. 12c-d, 17).
+//! Implicit-scheme trajectory at constant mass flow (Eqs. 12c-d, 17), with its nodes when
+//! `nodes` is given. @throw LiftoffError below the lift-off flow, PhysicsError as
+//! integrate_implicit.
 Trajectory constant_flow_implicit_trajectory(const PaperModel& model, double mass_flow,
-                                             int intervals);
+                                             int intervals, ImplicitSeries* nodes = nullptr);
+//! The same trajectory and the exact slope of its apogee, dh/dmdot = dh_r/dmdot + (dh_s/dv_r)
+//! dv_r/dmdot (the scheme's sensitivities, docs/derivation.md §5.1, and Eq. 21 corrected): the
+//! objective of the constant-flow search. @throw as constant_flow_implicit_trajectory.
+struct FlowApogeeSlope {
+  Trajectory trajectory;
+  double slope = 0;  //!< m per (kg/s)
+};
+FlowApogeeSlope constant_flow_apogee_and_slope(const PaperModel& model, double mass_flow,
+                                               int intervals, ImplicitSeries* nodes = nullptr);
 //! The paper's approximate constant-flow trajectory (Eqs. 11-13, Gauss-Legendre, Eqs. 14-16).
 Trajectory approximate_flow_trajectory(const PaperModel& model, double mass_flow,
                                        const SolverSettings& s);
@@ -106,6 +117,9 @@ std::pair<double, double> default_mass_flow_bounds(const PaperModel& model,
 //! numerical optima (within 5 % for r = 4, 6, 8). The search is local but converges from far
 //! away too, only with more evaluations.
 double constant_flow_search_start(const PaperModel& model, const SolverSettings& s);
+//! Where the constant-q search starts (with drag): (1 + 0.44 ln r) x the dry vehicle's terminal
+//! speed sqrt(g / k_r), a fit to the paper's cases (within 1 % for r = 4, 6, 8).
+double constant_q_search_start(const PaperModel& model);
 
 ConstantQOptimum optimize_constant_q(const PaperModel& model, const SolverSettings& s,
                                      const SearchBounds& bounds = {});
