@@ -83,10 +83,11 @@ ScalarOptimum search_in_log(nlopt::algorithm algorithm, Objective objective, dou
   // failure") and loses it: the objective's own error (e.g. a PhysicsError saying why a flight
   // failed) is kept here, the search stopped, and the error rethrown after it.
   struct Context {
-    Objective* objective;
-    int evaluations;
+    Objective* objective = nullptr;
+    int evaluations = 0;
     std::exception_ptr error;
-  } ctx{&objective, 0, nullptr};
+  } ctx;
+  ctx.objective = &objective;
   opt.set_max_objective(
       [](unsigned, const double* u, double* slope, void* data) {
         auto* c = static_cast<Context*>(data);

@@ -134,7 +134,7 @@ BurnoutState integrate_implicit(const PaperModel& model, const Program& program,
 //! A constant-flow burn of the scheme and the derivatives of its burnout state with respect to
 //! the mass flow.
 struct ImplicitFlowSlope {
-  BurnoutState burnout;
+  BurnoutState burnout{};
   double dv_r_dmdot = 0;  //!< (m/s) per (kg/s)
   double dh_r_dmdot = 0;  //!< m per (kg/s)
 };
