@@ -19,7 +19,9 @@ set(APOGEE_SLOW_TESTS
     FlightLimits.IndirectMaxQInStandardAirAgainstTheDirectMethod
     FlightLimits.IndirectMaxQUnderAThrustBoundInStandardAir
     FlightLimits.IndirectAccelerationLimitInStandardAir
-    FlightLimits.IndirectAccelerationAndMaxQLimitsInStandardAir)
+    FlightLimits.IndirectAccelerationAndMaxQLimitsInStandardAir
+    Shooting.ASecondBoundaryArcKeepsTheLimitsAndBeatsTheDirectMethod
+    Shooting.AMachHoldUnderAnAccelerationLimit)
 list(JOIN APOGEE_SLOW_TESTS ":" APOGEE_SLOW_FILTER)
 
 # Every tests/test_*.cpp is a unit-test source of one executable.

@@ -555,13 +555,14 @@ TEST(FlightLimits, TheFallbackStartsFromTheFailedIndirectProgram) {
   const OptimalProgram tight = optimal("45000"), band = optimal("50000"), loose = optimal("55000");
   ASSERT_EQ(tight.method, "indirect");
   ASSERT_EQ(loose.method, "indirect");
-  ASSERT_EQ(band.method, "direct");
+  ASSERT_TRUE(band.direct.has_value());  // the shooting gives the result (test_switching_shooting)
   EXPECT_NE(band.fallback_reason.value_or("").find("dynamic pressure"), std::string::npos);
+  const double direct = band.direct->result.flight.apogee_m;
   std::printf("45 kPa %.3f m, 50 kPa (direct) %.3f m from %.3f m, 55 kPa %.3f m\n",
-              tight.trajectory.apogee_m, band.trajectory.apogee_m,
-              band.direct->result.warm_start_apogee_m, loose.trajectory.apogee_m);
-  EXPECT_GT(band.trajectory.apogee_m, tight.trajectory.apogee_m);
-  EXPECT_LT(band.trajectory.apogee_m, loose.trajectory.apogee_m);
+              tight.trajectory.apogee_m, direct, band.direct->result.warm_start_apogee_m,
+              loose.trajectory.apogee_m);
+  EXPECT_GT(direct, tight.trajectory.apogee_m);
+  EXPECT_LT(direct, loose.trajectory.apogee_m);
 }
 
 }  // namespace

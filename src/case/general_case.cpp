@@ -71,6 +71,12 @@ std::string tolerance_text(double x) {
   return t;
 }
 
+// How far (relative) the direct method may fly above a converged shooting solution that still
+// gives the result: the direct method holds the max-q and acceleration limits at its RK4 nodes
+// only, and passing them between nodes lifted it 3e-6 of the apogee above the shooting's
+// feasible optimum (cd_mach_nozzle within 3 weights and 100 kPa: q 2.6e-4 above the limit).
+constexpr double kShootingMargin = 1e-5;
+
 // meta.solver.optimal of the indirect method.
 constexpr const char* kIndirectMethodText =
     "Goddard problem from the necessary conditions (docs/goddard.md, \"General models\"): an "
@@ -85,8 +91,10 @@ constexpr const char* kIndirectMethodText =
     "checked along the costates (optimal.conditions); across the kinks of a Cd(Mach) table "
     "the Mach number held where the slope of Cd rises and an impulse across where it falls "
     "(docs/goddard.md, \"Cd(Mach) tables\"), the direct method run beside it as a check that "
-    "gives the result where it flies higher; the direct method when they fail "
-    "(optimal.indirect_failure)";
+    "gives the result where it flies higher; where they fail (optimal.indirect_failure), "
+    "Newton's method on the switching times of the structure the direct method finds "
+    "(optimal.method shooting, optimal.newton; docs/goddard.md, \"Shooting on the switching "
+    "times\"), else the direct method";
 
 // meta.solver.optimal: the direct method and the settings it runs with.
 std::string direct_method_text(const DirectSettings& s) {
@@ -159,6 +167,7 @@ OptimalProgram numerical_optimal_program(const FlightModel& model, const CaseSpe
   // solver does not build), the direct method starts from it, not from the launch model's
   // program: SLSQP then finds the optimum next to it instead of a local one far below.
   std::vector<DirectSegment> warm_start;
+  std::optional<IndirectResult> failed;  // an indirect program that fails its conditions
   if (method != OptimalMethod::kDirect) {
     try {
       GeneralIndirectOptimum ind = optimize_general_indirect(model, spec);
@@ -169,6 +178,7 @@ OptimalProgram numerical_optimal_program(const FlightModel& model, const CaseSpe
         const DirectProblem problem = general_direct_problem(model, spec);
         warm_start = indirect_warm_start(problem, indirect_settings(spec), ind.result,
                                          general_direct_settings().segments);
+        failed = std::move(ind.result);
       }
     } catch (const LiftoffError&) {
       throw;  // the direct method would fail the same way
@@ -195,10 +205,29 @@ OptimalProgram numerical_optimal_program(const FlightModel& model, const CaseSpe
       o.indirect.reset();
     }
   }
+  // Where the direct method would give the result, shooting on the switching times of its
+  // structure makes that structure exact (docs/goddard.md, "Shooting on the switching times").
+  // It stands in where it converges and flies no lower than the direct method, to both error
+  // estimates and kShootingMargin (the direct method holds the limits at its RK4 nodes only).
+  if (!o.indirect && method != OptimalMethod::kDirect) {
+    std::optional<GeneralShootingOptimum> shot =
+        optimize_general_shooting(model, spec, o.direct->result, failed ? &*failed : nullptr);
+    const double direct_apogee = o.direct->result.flight.apogee_m;
+    if (shot && shot->result.program.flight.apogee_m >=
+                    direct_apogee -
+                        3.0 * (std::abs(shot->apogee_error_estimate_m) +
+                               std::abs(o.direct->apogee_error_estimate_m)) -
+                        kShootingMargin * direct_apogee)
+      o.shooting = std::move(shot);
+  }
   if (o.indirect) {
     o.method = "indirect";
     o.trajectory = o.indirect->trajectory();
     o.apogee_error_estimate_m = o.indirect->apogee_error_estimate_m;
+  } else if (o.shooting) {
+    o.method = "shooting";
+    o.trajectory = o.shooting->trajectory();
+    o.apogee_error_estimate_m = o.shooting->apogee_error_estimate_m;
   } else {
     o.method = "direct";
     o.trajectory = o.direct->trajectory();
@@ -219,6 +248,18 @@ void optimal_series(const OptimalProgram& o, const FlightModel& model, const Cas
     settings.arc_exit_time = o.indirect->result.arc_exit_time;
     settings.check = false;
     solve_indirect(general_direct_problem(model, spec), settings, &samples);
+    for (const IndirectSample& s : samples) {
+      out.push(to_string(s.phase), s.t, s.m, s.mass_flow, s.thrust, s.v, s.h);
+      impulse.values.push_back(s.impulse_mass);
+    }
+  } else if (o.shooting) {
+    // The accepted steps of the shot structure.
+    sim.summaries.emplace_back("shooting", o.trajectory);
+    std::vector<IndirectSample> samples;
+    IndirectSettings settings = indirect_settings(spec);
+    settings.check = false;
+    fly_structure(general_direct_problem(model, spec), settings, o.shooting->result.structure,
+                  &samples);
     for (const IndirectSample& s : samples) {
       out.push(to_string(s.phase), s.t, s.m, s.mass_flow, s.thrust, s.v, s.h);
       impulse.values.push_back(s.impulse_mass);

@@ -129,6 +129,19 @@ Trajectory GeneralIndirectOptimum::trajectory() const {
   return trajectory_of(result.flight);
 }
 
+namespace {
+
+// The same solve at tolerances / 100, without the checks (the error estimates).
+IndirectSettings refined(const IndirectSettings& s) {
+  IndirectSettings fine = s;
+  fine.rtol = std::max(s.rtol / 100.0, 1e-15);
+  fine.atol = s.atol / 100.0;
+  fine.check = false;
+  return fine;
+}
+
+}  // namespace
+
 IndirectSettings indirect_settings(const CaseSpec& spec) {
   IndirectSettings s;
   s.rtol = spec.models.rtol;
@@ -144,14 +157,47 @@ GeneralIndirectOptimum optimize_general_indirect(const FlightModel& model, const
   const IndirectSettings settings = indirect_settings(spec);
   o.result = solve_indirect(problem, settings);
   // The same program (arc exit held) flown at tolerances / 100, without the checks.
-  IndirectSettings fine = settings;
-  fine.rtol = std::max(settings.rtol / 100.0, 1e-15);
-  fine.atol = settings.atol / 100.0;
+  IndirectSettings fine = refined(settings);
   fine.arc_exit_time = o.result.arc_exit_time;
-  fine.check = false;
   o.apogee_error_estimate_m =
       o.result.flight.apogee_m - solve_indirect(problem, fine).flight.apogee_m;
   return o;
+}
+
+Trajectory GeneralShootingOptimum::trajectory() const {
+  return trajectory_of(result.program.flight);
+}
+
+std::optional<GeneralShootingOptimum> optimize_general_shooting(const FlightModel& model,
+                                                                const CaseSpec& spec,
+                                                                const DirectResult& direct,
+                                                                const IndirectResult* failed) {
+  const DirectProblem problem = general_direct_problem(model, spec);
+  const IndirectSettings settings = indirect_settings(spec);
+  std::vector<std::pair<std::string, ProgramStructure>> starts = {
+      {"direct", structure_from_direct(problem, direct)}};
+  if (failed != nullptr) {
+    if (std::optional<ProgramStructure> s = structure_of(*failed))
+      starts.emplace_back("indirect", std::move(*s));
+  }
+  std::optional<GeneralShootingOptimum> best;
+  for (const auto& [from, structure] : starts) {
+    try {
+      ShootingResult r = solve_shooting(problem, settings, structure);
+      if (r.converged &&
+          (!best || r.program.flight.apogee_m > best->result.program.flight.apogee_m)) {
+        best = GeneralShootingOptimum{std::move(r), from, 0.0};
+      }
+    } catch (const PhysicsError&) {
+      // a start that cannot be flown: the other start, or the direct method, answers
+    }
+  }
+  if (best) {
+    best->apogee_error_estimate_m =
+        best->result.program.flight.apogee_m -
+        fly_structure(problem, refined(settings), best->result.structure).flight.apogee_m;
+  }
+  return best;
 }
 
 AscentDynamics flight_dynamics(const FlightModel& model) {

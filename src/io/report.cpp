@@ -262,6 +262,18 @@ ordered_json conditions_json(const OptimalityChecks& c) {
           {"max_q_arc_residual_max", c.max_boundary_residual}};
 }
 
+// The phases of a program of the indirect method or of the shooting.
+ordered_json phases_json(const std::vector<IndirectPhase>& phases) {
+  ordered_json out = ordered_json::array();
+  for (const IndirectPhase& p : phases) {
+    out.push_back({{"phase", p.kind == GoddardPhase::kBoost ? "full_thrust" : to_string(p.kind)},
+                   {"start_time_s", p.t_start},
+                   {"end_time_s", p.t_end},
+                   {"propellant_kg", p.x_start[kMass] - p.x_end[kMass]}});
+  }
+  return out;
+}
+
 ordered_json indirect_json(const GeneralIndirectOptimum& o) {
   const IndirectResult& r = o.result;
   ordered_json j;
@@ -282,15 +294,36 @@ ordered_json indirect_json(const GeneralIndirectOptimum& o) {
     j["arc_thrust_end_N"] = r.arc_thrust_end;
     j["arc_exit_time_s"] = optional_number(r.arc_exit_time);
   }
-  ordered_json phases = ordered_json::array();
-  for (const IndirectPhase& p : r.phases) {
-    phases.push_back({{"phase", p.kind == GoddardPhase::kBoost ? "full_thrust" : to_string(p.kind)},
-                      {"start_time_s", p.t_start},
-                      {"end_time_s", p.t_end},
-                      {"propellant_kg", p.x_start[kMass] - p.x_end[kMass]}});
-  }
-  j["phases"] = phases;
+  j["phases"] = phases_json(r.phases);
   j["conditions"] = conditions_json(r.checks);
+  return j;
+}
+
+ordered_json shooting_json(const GeneralShootingOptimum& o) {
+  const ShootingResult& r = o.result;
+  ordered_json j;
+  j["method"] = "shooting";
+  j["structure"] = r.program.structure;
+  j["start"] = o.start;
+  j["impulse_propellant_kg"] = r.program.impulse_mass;
+  put_trajectory(j, o.trajectory());
+  j["apogee_error_estimate_m"] = o.apogee_error_estimate_m;
+  j["singular_arc"] = r.program.has_arc;
+  j["phases"] = phases_json(r.program.phases);
+  std::vector<std::string> kinds;
+  for (std::size_t i = 0; i < r.structure.parameters.size(); ++i) {
+    const GoddardPhase k = r.structure.phases[i];
+    kinds.emplace_back(k == GoddardPhase::kBoost ? "full_thrust" : to_string(k));
+  }
+  j["newton"] = {{"converged", r.converged},
+                 {"status", r.status},
+                 {"iterations", r.iterations},
+                 {"flights", r.flights},
+                 {"stationarity", r.stationarity},
+                 {"dynamic_pressure_excess_max", r.max_dynamic_pressure_excess},
+                 {"parameter_phase", kinds},
+                 {"parameter", r.structure.parameters},
+                 {"apogee_gradient", r.gradient}};
   return j;
 }
 
@@ -459,6 +492,7 @@ ordered_json optimal_json(const OptimalProgram& o) {
       o.method == "semi_analytic_max_q" ? max_q_json(*o.semi_analytic_max_q, o.dry_mass_kg)
       : o.method == "semi_analytic"     ? semi_analytic_json(*o.semi_analytic, o.dry_mass_kg)
       : o.method == "indirect"          ? indirect_json(*o.indirect)
+      : o.method == "shooting"          ? shooting_json(*o.shooting)
                                         : direct_json(*o.direct);
   if (o.method != "direct" && o.direct) {
     const double direct_apogee = o.direct->result.flight.apogee_m;
@@ -601,6 +635,9 @@ CsvTail optimal_tail(const OptimalProgram& o) {
   if (o.method == "indirect") {
     t.evaluations = fmt::format("{}", o.indirect->result.rhs_evaluations);
     t.status = "necessary conditions hold";
+  } else if (o.method == "shooting") {
+    t.evaluations = fmt::format("{}", o.shooting->result.flights);
+    t.status = csv_field(o.shooting->result.status);
   } else if (o.method == "direct") {
     t.evaluations = fmt::format("{}", o.direct->result.evaluations);
     t.status = csv_field(o.direct->result.status);

@@ -70,6 +70,10 @@ constexpr double kKinkReach = 1.5;
 constexpr double kKinkNudge = 1e-9;
 // A state this close to a kink (relative speed) is on it for the checks (Context::arc_surface).
 constexpr double kKinkBand = 1e-6;
+// fly_structure: a phase starts below the singular surface where S > this m g.
+constexpr double kSurfaceBand = 1e-6;
+// fly_structure: a phase reaches the max-q limit where q passes it by this much (relative).
+constexpr double kLimitBand = 1e-7;
 
 // The problem with its scales: finite-difference steps and the relaxation time.
 struct Context {
@@ -922,22 +926,13 @@ bool boost(const Context& ctx, const ImpulseEnd& end, IndirectResult& r, AscentS
 
 namespace {
 
-// The program from one end of the impulse (unbounded) or from full flow at launch (bounded),
-// without the checks.
-IndirectResult fly_from(const Context& ctx, const ImpulseEnd& start,
-                        std::vector<IndirectSample>* samples) {
+// The burn's summary from its phases (boost end, arc flows) and the coast from burnout (x at
+// t) to the apogee: the program's flight.
+void finish_flight(const Context& ctx, IndirectResult& r, AscentState x, double t,
+                   std::vector<IndirectSample>* samples) {
   const DirectProblem& problem = ctx.problem;
-  const double m_r = problem.m_r;
   const double dt0 = 1e-6 * ctx.tau / ctx.settings.relaxation;
-  const Event apogee = [](const AscentState& x, double) { return x[kVelocity]; };
-
-  IndirectResult r;
-  AscentState x(problem.h_o, 0.0, problem.m_o);
-  double t = 0.0;
-  if (boost(ctx, start, r, x, t, dt0, samples)) {
-    burn_along_surface(ctx, r, x, t, start.kink, samples);
-    merge_phases(r.phases);
-  }
+  const Event apogee = [](const AscentState& y, double) { return y[kVelocity]; };
   r.boost_end = r.phases.front().x_end;
   r.boost_end_time = r.phases.front().t_end;
   const auto first_arc = std::find_if(r.phases.begin(), r.phases.end(), is_arc);
@@ -948,11 +943,11 @@ IndirectResult fly_from(const Context& ctx, const ImpulseEnd& start,
     const auto last_arc = std::find_if(r.phases.rbegin(), r.phases.rend(), is_arc);
     std::tie(r.arc_mass_flow_end, r.arc_thrust_end) = arc_flow_and_thrust(ctx, last_arc->x_end);
   }
-  x[kMass] = m_r;
+  x[kMass] = problem.m_r;
   r.flight.burn_time_s = t;
   r.flight.burnout_velocity_m_s = x[kVelocity];
   r.flight.burnout_altitude_m = x[kAltitude];
-  r.flight.propellant_kg = problem.m_o - m_r;
+  r.flight.propellant_kg = problem.m_o - problem.m_r;
   const PhaseEnd top = run_phase(ctx, GoddardPhase::kCoast, x, t, dt0, {apogee}, samples);
   r.phases.push_back({GoddardPhase::kCoast, t, top.t, x, top.x});
   r.flight.coast_time_s = top.t - t;
@@ -960,10 +955,200 @@ IndirectResult fly_from(const Context& ctx, const ImpulseEnd& start,
   if (samples)
     samples->back().v = 0.0;  // the event: v(t_a) = 0
   r.structure = structure_of(r.phases);
+}
+
+// The program from one end of the impulse (unbounded) or from full flow at launch (bounded),
+// without the checks.
+IndirectResult fly_from(const Context& ctx, const ImpulseEnd& start,
+                        std::vector<IndirectSample>* samples) {
+  const DirectProblem& problem = ctx.problem;
+  const double dt0 = 1e-6 * ctx.tau / ctx.settings.relaxation;
+  IndirectResult r;
+  AscentState x(problem.h_o, 0.0, problem.m_o);
+  double t = 0.0;
+  if (boost(ctx, start, r, x, t, dt0, samples)) {
+    burn_along_surface(ctx, r, x, t, start.kink, samples);
+    merge_phases(r.phases);
+  }
+  finish_flight(ctx, r, x, t, samples);
   return r;
 }
 
+// True where x lies below the singular surface by more than kSurfaceBand m g (full flow wanted).
+bool below_surface(const Context& ctx, const AscentState& x) {
+  return ctx.surface(x).S > kSurfaceBand * x[kMass] * ctx.problem.dynamics.gravity(x[kAltitude]);
+}
+
+// Where a structure's phase `from` ends early because the state reached the start of the next
+// phase `to` (x: the state at the phase's start): the singular surface (full flow or a
+// boundary arc before the arc), the surface of either side of the kink (a hold before the
+// arc). Entering the next phase sooner would start it off its manifold; later, its time is the
+// same flight (the apogee is flat in it). A Mach hold has none: its law relaxes the speed onto
+// the kink nearest it (an event on every kink would start it on the first one crossed).
+std::optional<Event> entry_event(const Context& ctx, GoddardPhase from, GoddardPhase to,
+                                 const AscentState& x) {
+  if (to == GoddardPhase::kArc && from == GoddardPhase::kMachHold) {
+    return [&ctx](const AscentState& y, double) {
+      return std::min(-ctx.kink_surface(y, 1).S, ctx.kink_surface(y, -1).S);
+    };
+  }
+  if (to == GoddardPhase::kArc && from != GoddardPhase::kImpulse) {
+    // Not from full flow that leaves an arc (on S = 0), nor across Cd(Mach) kinks, where S
+    // jumps: it would fire on a kink, where a hold, not the arc, follows.
+    if (ctx.has_kinks() || !below_surface(ctx, x))
+      return std::nullopt;
+    return [&ctx](const AscentState& y, double) { return ctx.surface(y).S; };
+  }
+  return std::nullopt;
+}
+
+// The phases a structure may name, and the problems they need.
+void check_structure(const Context& ctx, const ProgramStructure& s) {
+  if (s.phases.empty() || s.parameters.size() + 1 != s.phases.size())
+    throw std::invalid_argument("fly_structure: one parameter for each phase but the last");
+  for (std::size_t i = 0; i < s.phases.size(); ++i) {
+    const GoddardPhase kind = s.phases[i];
+    const bool known = kind == GoddardPhase::kImpulse || kind == GoddardPhase::kBoost ||
+                       kind == GoddardPhase::kArc || kind == GoddardPhase::kMaxQ ||
+                       kind == GoddardPhase::kMachHold;
+    if (!known || (kind == GoddardPhase::kImpulse && (i != 0 || ctx.bounded())) ||
+        (kind == GoddardPhase::kBoost && !ctx.bounded()) ||
+        (kind == GoddardPhase::kMaxQ && !ctx.limits_q()) ||
+        (kind == GoddardPhase::kMachHold && !ctx.has_kinks())) {
+      throw std::invalid_argument(
+          fmt::format("fly_structure: phase {} ({}) does not fit the problem", i, to_string(kind)));
+    }
+    if (i < s.parameters.size() && !(s.parameters[i] >= 0.0 && std::isfinite(s.parameters[i])))
+      throw std::invalid_argument(fmt::format("fly_structure: parameter {} must be >= 0", i));
+  }
+}
+
+// The impulse of a structure at t = 0 to the speed v0 (at most the whole propellant's).
+void structure_impulse(const Context& ctx, double v0, IndirectResult& r, AscentState& x,
+                       std::vector<IndirectSample>* samples) {
+  const DirectProblem& problem = ctx.problem;
+  const double c = problem.dynamics.exhaust_velocity(problem.h_o);
+  v0 = std::min(v0, c * std::log(problem.m_o / problem.m_r));
+  if (ctx.limits_q())  // at most onto the limit speed
+    v0 = std::min(v0, std::sqrt(2.0 * ctx.q_max / problem.dynamics.density(problem.h_o)));
+  x = AscentState(problem.h_o, v0, std::max(problem.m_r, problem.m_o * std::exp(-v0 / c)));
+  r.impulse_mass = problem.m_o - x[kMass];
+  r.phases.push_back(
+      {GoddardPhase::kImpulse, 0.0, 0.0, AscentState(problem.h_o, 0.0, problem.m_o), x});
+  if (samples) {
+    samples->push_back(
+        {GoddardPhase::kImpulse, 0.0, problem.h_o, 0.0, problem.m_o, 0.0, 0.0, r.impulse_mass});
+  }
+}
+
 }  // namespace
+
+namespace {
+
+// The events that end phase i of a structure started at (t, x): burnout (0), its time (1) and
+// the next phase's start (entry_event) unless it is the last phase, and under a max-q limit, for
+// full flow and the arc, the limit (last; `limit`), armed at the limit too (after a boundary
+// arc q is on it).
+struct StructureEvents {
+  std::vector<Event> events;
+  bool limit = false;
+};
+StructureEvents structure_events(const Context& ctx, const ProgramStructure& s, std::size_t i,
+                                 double t, const AscentState& x) {
+  const GoddardPhase kind = s.phases[i];
+  StructureEvents out;
+  out.events.emplace_back(
+      [m_r = ctx.problem.m_r](const AscentState& y, double) { return y[kMass] - m_r; });
+  if (i + 1 < s.phases.size()) {
+    out.events.emplace_back(
+        [t_end = t + s.parameters[i]](const AscentState&, double tt) { return t_end - tt; });
+    if (std::optional<Event> e = entry_event(ctx, kind, s.phases[i + 1], x))
+      out.events.push_back(std::move(*e));
+  }
+  out.limit = ctx.limits_q() && (kind == GoddardPhase::kBoost || kind == GoddardPhase::kArc);
+  if (out.limit) {
+    out.events.emplace_back([&ctx](const AscentState& y, double) {
+      return ctx.q_max * (1.0 + kLimitBand) - ctx.dynamic_pressure(y);
+    });
+  }
+  return out;
+}
+
+// Flies one phase of a structure from (t, x) until one of `ev` fires: an arc that starts below
+// the surface reaches it at full flow first (its law would approach it over the relaxation time
+// instead; not across kinks, as in entry_event), and full flow or the arc that reaches the
+// max-q limit holds it for the rest of the phase's time (the boundary arc's law, clipped to
+// full flow, hands back to full flow where holding q needs more): every structure flies within
+// the limit. The end: the state, the time, and the event (burnout 0) of `ev` without the limit.
+PhaseEnd fly_structure_phase(const Context& ctx, GoddardPhase kind, StructureEvents ev,
+                             AscentState x, double t, std::vector<IndirectSample>* samples,
+                             std::vector<IndirectPhase>& phases) {
+  const double dt0 = 1e-6 * ctx.tau / ctx.settings.relaxation;
+  auto on_limit = [&ev](const PhaseEnd& end) {
+    return ev.limit && end.event + 1 == ev.events.size();
+  };
+  PhaseEnd e{x, t, 0};
+  if (kind == GoddardPhase::kArc && ctx.bounded() && !ctx.has_kinks() && below_surface(ctx, x)) {
+    std::vector<Event> to_surface = ev.events;
+    to_surface.emplace_back([&ctx](const AscentState& y, double) { return ctx.surface(y).S; });
+    e = full_flow_burn(ctx, x, t, dt0, to_surface, samples, phases);
+    if (!on_limit(e) && e.event + 1 != to_surface.size())
+      return e;  // burnout, or the phase's time ended before the surface
+  }
+  if (!on_limit(e)) {
+    if (kind == GoddardPhase::kBoost) {
+      e = full_flow_burn(ctx, e.x, e.t, dt0, ev.events, samples, phases);
+    } else {
+      const PhaseEnd start = e;
+      e = run_phase(ctx, kind, start.x, start.t, dt0, ev.events, samples);
+      phases.push_back({kind, start.t, e.t, start.x, e.x});
+    }
+  }
+  if (on_limit(e)) {
+    const PhaseEnd start = e;
+    ev.events.pop_back();
+    e = run_phase(ctx, GoddardPhase::kMaxQ, start.x, start.t, dt0, ev.events, samples);
+    phases.push_back({GoddardPhase::kMaxQ, start.t, e.t, start.x, e.x});
+  }
+  return e;
+}
+
+}  // namespace
+
+IndirectResult fly_structure(const DirectProblem& problem, const IndirectSettings& settings,
+                             const ProgramStructure& structure,
+                             std::vector<IndirectSample>* samples) {
+  check_problem(problem);
+  const Context ctx(problem, settings);
+  check_structure(ctx, structure);
+  IndirectResult r;
+  AscentState x(problem.h_o, 0.0, problem.m_o);
+  double t = 0.0;
+  for (std::size_t i = 0; i < structure.phases.size(); ++i) {
+    const GoddardPhase kind = structure.phases[i];
+    const bool last = i + 1 == structure.phases.size();
+    if (kind == GoddardPhase::kImpulse) {
+      structure_impulse(ctx, last ? kInf : structure.parameters[i], r, x, samples);
+      if (x[kMass] <= problem.m_r)
+        break;
+      continue;
+    }
+    if (!last && structure.parameters[i] == 0.0)
+      continue;  // a phase of no time
+    const PhaseEnd e = fly_structure_phase(ctx, kind, structure_events(ctx, structure, i, t, x), x,
+                                           t, samples, r.phases);
+    x = e.x;
+    t = e.t;
+    if (e.event == 0)
+      break;  // burnout: the later phases are not flown
+  }
+  if (x[kMass] > problem.m_r * (1.0 + 1e-12))
+    throw PhysicsError("fly_structure: the structure's last phase ends before burnout");
+  merge_phases(r.phases);
+  finish_flight(ctx, r, x, t, samples);
+  r.rhs_evaluations = ctx.evaluations;
+  return r;
+}
 
 IndirectResult solve_indirect(const DirectProblem& problem, const IndirectSettings& settings,
                               std::vector<IndirectSample>* samples) {

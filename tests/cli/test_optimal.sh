@@ -157,6 +157,39 @@ assert check["apogee_m"] == d["apogee_m"], (check, d["apogee_m"])
 assert -abs(check["apogee_error_estimate_m"]) < check["gap_m"] < 5e-6 * o["apogee_m"], check
 PY
 
+# A structure the indirect solver does not build (a second boundary arc within 5 g and 50 kPa):
+# the shooting on the switching times gives the result, simulate flies the same program.
+LIMITS=(--set vehicle.mass_ratio=4 --set vehicle.max_acceleration_g=5
+        --set vehicle.max_dynamic_pressure_Pa=50000 --strategy optimal)
+"$APOGEE" optimize "$ROOT/configs/us1976.json" "${LIMITS[@]}" --quiet -o "$WORK/shot.json" \
+  || fail "optimize: shooting"
+"$APOGEE" optimize "$ROOT/configs/us1976.json" "${LIMITS[@]}" --quiet --format csv \
+  -o "$WORK/shot.csv" || fail "optimize: shooting, CSV"
+"$APOGEE" simulate "$ROOT/configs/us1976.json" "${LIMITS[@]}" --format json -o "$WORK/shot_sim.json" \
+  || fail "simulate: shooting"
+python3 - "$WORK/shot.json" "$WORK/shot.csv" "$WORK/shot_sim.json" <<'PY' || fail "shooting fields"
+import csv, json, sys
+o = json.load(open(sys.argv[1]))["cases"][0]["optimal"]
+assert o["method"] == "shooting", o["method"]
+assert "the necessary conditions do not hold" in o["indirect_failure"], o["indirect_failure"]
+n = o["newton"]
+assert n["converged"] and n["stationarity"] < 1e-6, n
+assert len(n["parameter"]) == len(n["parameter_phase"]) == len(n["apogee_gradient"]), n
+assert o["start"] in ("direct", "indirect"), o["start"]
+assert o["phases"][-1]["phase"] == "coast", o["phases"]
+assert "_".join(p["phase"] for p in o["phases"]) == o["structure"], o["structure"]
+assert o["direct_check"]["gap_m"] > 0, o["direct_check"]
+assert "broken_limits" not in o and o["loads"]["max_dynamic_pressure_Pa"] <= 50000 * (1 + 1e-6)
+row = [r for r in csv.DictReader(open(sys.argv[2])) if r["strategy"] == "optimal"][0]
+assert float(row["apogee_m"]) == o["apogee_m"], row
+assert row["search_evaluations"] == str(n["flights"]), row
+assert row["search_status"] == n["status"], row
+sim = json.load(open(sys.argv[3]))["cases"][0]
+assert sim["optimal"]["method"] == "shooting", sim["optimal"]["method"]
+assert sim["summary"]["shooting"]["apogee_m"] == o["apogee_m"], sim["summary"]
+assert abs(sim["series"]["h_m"][-1] - o["apogee_m"]) < 1e-6 * o["apogee_m"]
+PY
+
 if [ "$failures" -ne 0 ]; then
   echo "$failures check(s) failed"
   exit 1

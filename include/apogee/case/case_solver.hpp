@@ -115,8 +115,11 @@ struct OptimalProgram {
   std::optional<GoddardMaxQ> semi_analytic_max_q;
   std::optional<GeneralIndirectOptimum> indirect;  //!< from the necessary conditions
   std::optional<GeneralDirectOptimum> direct;      //!< the direct method (result or check)
-  //! Which of them gives the result: "semi_analytic", "semi_analytic_max_q", "indirect" or
-  //! "direct".
+  //! Shooting on the switching times of the direct method's structure, where the direct
+  //! method would give the result (the indirect solve failed or its conditions did not hold).
+  std::optional<GeneralShootingOptimum> shooting;
+  //! Which of them gives the result: "semi_analytic", "semi_analytic_max_q", "indirect",
+  //! "shooting" or "direct".
   std::string method;
   //! Why the direct method gives the result instead of the indirect one, when it does because
   //! the indirect solve failed or its conditions did not hold.

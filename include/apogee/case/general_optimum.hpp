@@ -16,6 +16,7 @@
 #include "apogee/solvers/adaptive_flight.hpp"
 #include "apogee/solvers/direct_optimal.hpp"
 #include "apogee/solvers/indirect_optimal.hpp"
+#include "apogee/solvers/switching_shooting.hpp"
 
 namespace apogee {
 
@@ -49,6 +50,27 @@ struct GeneralIndirectOptimum {
   //! The flight as a Trajectory (coast_altitude_m = apogee - burnout altitude).
   Trajectory trajectory() const;
 };
+
+//! The optimal program of the structure the direct method found, by shooting on its switching
+//! times (solve_shooting; docs/goddard.md, "Shooting on the switching times").
+struct GeneralShootingOptimum {
+  ShootingResult result;  //!< result.program.flight.apogee_m is the optimum of the structure
+  //! Where the start came from: "direct" (the direct method's segments) or "indirect" (the
+  //! indirect program that failed its conditions).
+  std::string start;
+  //! Apogee minus that of the same structure and switching times at tolerances / 100.
+  double apogee_error_estimate_m = 0;
+  Trajectory trajectory() const;
+};
+
+//! Shooting from the direct solution `direct` and, when given, from the indirect program
+//! `failed` that did not meet its conditions: the higher of the converged solutions within the
+//! limits, or empty when none converged (a structure fly_structure cannot fly: an arc across a
+//! Cd(Mach) kink under a bound or a limit).
+std::optional<GeneralShootingOptimum> optimize_general_shooting(const FlightModel& model,
+                                                                const CaseSpec& spec,
+                                                                const DirectResult& direct,
+                                                                const IndirectResult* failed);
 
 //! The indirect solver's settings of a case: the integrator's tolerances solver.rtol and
 //! solver.atol_m, the rest IndirectSettings' defaults.

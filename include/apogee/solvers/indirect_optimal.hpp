@@ -128,6 +128,26 @@ struct IndirectResult {
 IndirectResult solve_indirect(const DirectProblem& problem, const IndirectSettings& settings = {},
                               std::vector<IndirectSample>* samples = nullptr);
 
+//! A program of a given structure (the unknowns of solve_shooting, switching_shooting.hpp):
+//! `phases` in time order, the coast after them implied. kImpulse (first, an unbounded problem
+//! only): the speed it reaches at t = 0; kBoost: the largest flow the bound and the acceleration
+//! limit allow; kArc, kMaxQ, kMachHold: their feedback laws (as solve_indirect's, clipped to
+//! [0, full flow]), from wherever the state is.
+struct ProgramStructure {
+  std::vector<GoddardPhase> phases;
+  //! One for each phase but the last (which ends at burnout): the duration (s), or for kImpulse
+  //! the speed (m/s). A phase that reaches burnout first ends the burn there.
+  std::vector<double> parameters;
+};
+
+//! Flies `structure`, then the coast: its phases, flight and structure name (no checks).
+//! @throw std::invalid_argument if a phase does not fit the problem (kBoost unbounded, kMaxQ
+//! without the limit, kMachHold without kinks, kImpulse bounded or not first) or a parameter is
+//! negative; PhysicsError as solve_indirect, or if the last phase ends before burnout.
+IndirectResult fly_structure(const DirectProblem& problem, const IndirectSettings& settings,
+                             const ProgramStructure& structure,
+                             std::vector<IndirectSample>* samples = nullptr);
+
 //! A program of the indirect method on `segments` segments of constant flow, the direct method's
 //! warm start (solve_direct): an impulse as a segment of 1e-4 of the burn time (as
 //! goddard_warm_start), the rest of the burn in equal times, each burning the propellant the

@@ -1,0 +1,185 @@
+// Shooting on the switching times (src/solvers/switching_shooting.cpp) against independent
+// references: the closed-form bounded optimum of the paper's model (solve_goddard), the optimum
+// from the necessary conditions in U.S. 1976 air (solve_indirect: costates, not the apogee's
+// derivatives), the direct method, and the apogee itself around the solution (a maximum: every
+// switching time moved either way flies lower).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "apogee/case/case_solver.hpp"
+#include "apogee/core/units.hpp"
+#include "apogee/io/spec.hpp"
+#include "apogee/paper/goddard.hpp"
+#include "apogee/solvers/switching_shooting.hpp"
+#include "paper_case.hpp"
+
+namespace apogee {
+namespace {
+
+using testing_support::paper_model;
+
+CaseSpec us1976(const std::vector<std::string>& sets) {
+  return Spec::from_file(std::string(APOGEE_SOURCE_DIR) + "/configs/us1976.json", sets).at(0).spec;
+}
+
+CaseSpec cd_mach_nozzle(const std::vector<std::string>& sets) {
+  return Spec::from_file(
+             std::string(APOGEE_SOURCE_DIR) + "/tests/regression/cd_mach_nozzle/spec.json", sets)
+      .at(0)
+      .spec;
+}
+
+// Every parameter of the solution moved by +-step (s) flies lower: a local maximum, checked on
+// the apogee alone. Phases pinned at 0 are moved up only.
+void expect_local_maximum(const DirectProblem& problem, const IndirectSettings& settings,
+                          const ShootingResult& r, double step) {
+  const double top = r.program.flight.apogee_m;
+  for (std::size_t i = 0; i < r.structure.parameters.size(); ++i) {
+    for (double sign : {-1.0, 1.0}) {
+      ProgramStructure moved = r.structure;
+      if (moved.parameters[i] + sign * step < 0.0)
+        continue;
+      moved.parameters[i] += sign * step;
+      EXPECT_LT(fly_structure(problem, settings, moved).flight.apogee_m, top + 1e-9 * top)
+          << "parameter " << i << " moved by " << sign * step;
+    }
+  }
+}
+
+TEST(Shooting, BoundedPaperModelMatchesTheClosedForm) {
+  // From a start 20 % off: full thrust for 0.8 of the closed form's boost, then the arc.
+  for (double bound : {2.0, 5.0}) {
+    const PaperModel m = paper_model(6.0);
+    const double t_max = bound * m.m_o * m.g;
+    const GoddardResult exact = solve_goddard(m, t_max);
+    const DirectProblem problem = paper_direct_problem(m, t_max);
+    const ProgramStructure start{{GoddardPhase::kBoost, GoddardPhase::kArc},
+                                 {0.8 * exact.boost_end.t}};
+    const ShootingResult r = solve_shooting(problem, {}, start);
+    EXPECT_TRUE(r.converged) << r.status;
+    std::printf("bound %g: boost %.9f s (closed form %.9f s), %s, %d iterations\n", bound,
+                r.program.phases[0].t_end, exact.boost_end.t, r.status.c_str(), r.iterations);
+    EXPECT_EQ(r.program.structure, "full_thrust_arc_coast");
+    EXPECT_NEAR(r.program.flight.apogee_m, exact.trajectory.apogee_m,
+                1e-9 * exact.trajectory.apogee_m)
+        << "bound " << bound;
+  }
+}
+
+TEST(Shooting, BoundedArcExitInUs1976AgreesWithTheNecessaryConditions) {
+  // The exit from the arc to full thrust before burnout, which solve_indirect finds from the
+  // switching function at burnout (costates), is here the apogee's stationary point. Start:
+  // the 12-segment direct method's structure and segment times.
+  const CaseSpec c = us1976({"vehicle.mass_ratio=4", "engine.max_thrust_to_weight=3"});
+  const DirectProblem problem = general_direct_problem(flight_model(c), c);
+  const IndirectSettings settings = indirect_settings(c);
+  const IndirectResult ind = solve_indirect(problem, settings);
+  ASSERT_TRUE(ind.checks.satisfied) << ind.checks.failure;
+  const DirectResult direct = solve_direct(problem, general_direct_settings());
+  const ProgramStructure start = structure_from_direct(problem, direct);
+  const ShootingResult r = solve_shooting(problem, settings, start);
+  EXPECT_TRUE(r.converged) << r.status;
+  EXPECT_EQ(r.program.structure, ind.structure);
+  EXPECT_EQ(r.program.structure, "full_thrust_arc_full_thrust_coast");
+  const double h = ind.flight.apogee_m;
+  std::printf("indirect %.6f m, shooting %.6f m (direct %.6f m); arc exit %.6f s vs %.6f s\n", h,
+              r.program.flight.apogee_m, direct.flight.apogee_m, *ind.arc_exit_time,
+              r.program.phases[1].t_end);
+  // Measured 1.6-4.9 mm (0.8-2.5e-8): both integrate at rtol 1e-10, and the apogee the
+  // shooting maximises scatters by that much with the steps and event locations of a flight.
+  EXPECT_NEAR(r.program.flight.apogee_m, h, 5e-8 * h);
+  EXPECT_GT(r.program.flight.apogee_m, direct.flight.apogee_m);
+  // The apogee is flat in the exit to second order: its time agrees to ~sqrt(1e-8) of the burn.
+  EXPECT_NEAR(r.program.phases[1].t_end, *ind.arc_exit_time, 0.1);
+  expect_local_maximum(problem, settings, r, 0.5);
+}
+
+TEST(Shooting, FlyStructureRepeatsTheIndirectProgram) {
+  // The phases and durations of solve_indirect's program flown again by fly_structure.
+  const CaseSpec c = us1976({"vehicle.mass_ratio=6", "engine.max_thrust_to_weight=3"});
+  const DirectProblem problem = general_direct_problem(flight_model(c), c);
+  IndirectSettings settings = indirect_settings(c);
+  settings.check = false;
+  const IndirectResult ind = solve_indirect(problem, settings);
+  const std::optional<ProgramStructure> s = structure_of(ind);
+  ASSERT_TRUE(s.has_value());
+  const IndirectResult again = fly_structure(problem, settings, *s);
+  EXPECT_EQ(again.structure, ind.structure);
+  EXPECT_NEAR(again.flight.apogee_m, ind.flight.apogee_m, 1e-9 * ind.flight.apogee_m);
+  EXPECT_NEAR(again.flight.burn_time_s, ind.flight.burn_time_s, 1e-9 * ind.flight.burn_time_s);
+}
+
+TEST(Shooting, ASecondBoundaryArcKeepsTheLimitsAndBeatsTheDirectMethod) {
+  // U.S. 1976, r = 4, 5 g and 50 kPa: the acceleration limit after a short boundary arc drives
+  // q back onto the limit, a structure solve_indirect does not build. Its optimum lies between
+  // those of 45 kPa and 55 kPa (both from the necessary conditions), within both limits, and
+  // no lower than the direct method's (which holds the limits at its RK4 nodes only).
+  auto optimal = [](const std::string& q_max) {
+    return *solve_case(us1976({"vehicle.mass_ratio=4", "vehicle.max_acceleration_g=5",
+                               "vehicle.max_dynamic_pressure_Pa=" + q_max}),
+                       {}, {false, false, true, false})
+                .optimal;
+  };
+  const OptimalProgram tight = optimal("45000"), band = optimal("50000"), loose = optimal("55000");
+  ASSERT_EQ(tight.method, "indirect");
+  ASSERT_EQ(loose.method, "indirect");
+  ASSERT_EQ(band.method, "shooting") << band.fallback_reason.value_or("");
+  const ShootingResult& r = band.shooting->result;
+  std::printf("45 kPa %.3f m, 50 kPa %.3f m (%s, direct %.3f m), 55 kPa %.3f m\n",
+              tight.trajectory.apogee_m, band.trajectory.apogee_m, r.program.structure.c_str(),
+              band.direct->result.flight.apogee_m, loose.trajectory.apogee_m);
+  EXPECT_TRUE(r.converged);
+  EXPECT_GT(band.trajectory.apogee_m, tight.trajectory.apogee_m);
+  EXPECT_LT(band.trajectory.apogee_m, loose.trajectory.apogee_m);
+  EXPECT_GT(band.trajectory.apogee_m, band.direct->result.flight.apogee_m);
+  EXPECT_TRUE(band.broken_limits.empty());
+  EXPECT_LE(band.loads.dynamic_pressure_Pa.value, 50000.0 * (1.0 + 1e-6));
+  EXPECT_LE(band.loads.acceleration_m_s2.value, 5.0 * units::kStandardGravity * (1.0 + 1e-9));
+}
+
+TEST(Shooting, AMachHoldUnderAnAccelerationLimit) {
+  // cd_mach_nozzle within 10 g: the arc meets the table's Mach 3 kink, where solve_indirect
+  // builds no hold under a limit. The direct method's segments name the hold; the shooting
+  // flies it, above the direct method and at a local maximum of the apogee.
+  const CaseSpec c = cd_mach_nozzle({"vehicle.max_acceleration_g=10"});
+  const OptimalProgram o = *solve_case(c, {}, {false, false, true, false}).optimal;
+  ASSERT_EQ(o.method, "shooting") << o.fallback_reason.value_or("");
+  const ShootingResult& r = o.shooting->result;
+  std::printf("%s %.3f m (direct %.3f m), %d iterations, %d flights, stationarity %.2g\n",
+              r.program.structure.c_str(), o.trajectory.apogee_m, o.direct->result.flight.apogee_m,
+              r.iterations, r.flights, r.stationarity);
+  EXPECT_NE(r.program.structure.find("mach_hold"), std::string::npos);
+  EXPECT_GT(o.trajectory.apogee_m, o.direct->result.flight.apogee_m);
+  EXPECT_TRUE(o.broken_limits.empty());
+  EXPECT_LT(std::abs(o.apogee_error_estimate_m.value()), 1e-6 * o.trajectory.apogee_m);
+  const DirectProblem problem = general_direct_problem(flight_model(c), c);
+  expect_local_maximum(problem, indirect_settings(c), r, 0.5);
+}
+
+TEST(Shooting, StructuresThatDoNotFitTheProblemAreRefused) {
+  const PaperModel m = paper_model(4.0);
+  const DirectProblem unbounded = paper_direct_problem(m);
+  const DirectProblem bounded = paper_direct_problem(m, 3.0 * m.m_o * m.g);
+  using P = GoddardPhase;
+  EXPECT_THROW(fly_structure(unbounded, {}, {{P::kBoost, P::kArc}, {1.0}}), std::invalid_argument);
+  EXPECT_THROW(fly_structure(bounded, {}, {{P::kImpulse, P::kArc}, {100.0}}),
+               std::invalid_argument);
+  EXPECT_THROW(fly_structure(bounded, {}, {{P::kBoost, P::kMaxQ}, {1.0}}), std::invalid_argument);
+  EXPECT_THROW(fly_structure(bounded, {}, {{P::kBoost, P::kMachHold}, {1.0}}),
+               std::invalid_argument);
+  EXPECT_THROW(fly_structure(bounded, {}, {{P::kBoost, P::kArc}, {-1.0}}), std::invalid_argument);
+  EXPECT_THROW(fly_structure(bounded, {}, {{P::kBoost, P::kArc}, {}}), std::invalid_argument);
+  EXPECT_THROW(fly_structure(bounded, {}, {{P::kBoost, P::kCoast}, {1.0}}), std::invalid_argument);
+  // An impulse of the whole propellant is its own structure: no switching time.
+  const ShootingResult pure = solve_shooting(unbounded, {}, {{P::kImpulse}, {}});
+  EXPECT_EQ(pure.program.structure, "impulse_coast");
+  EXPECT_EQ(pure.iterations, 0);
+}
+
+}  // namespace
+}  // namespace apogee
