@@ -21,7 +21,7 @@ set(APOGEE_SLOW_TESTS
     FlightLimits.IndirectAccelerationLimitInStandardAir
     FlightLimits.IndirectAccelerationAndMaxQLimitsInStandardAir
     Shooting.ASecondBoundaryArcKeepsTheLimitsAndBeatsTheDirectMethod
-    Shooting.AMachHoldUnderAnAccelerationLimit)
+    Shooting.AMachHoldUnderABoundOrALimit)
 list(JOIN APOGEE_SLOW_TESTS ":" APOGEE_SLOW_FILTER)
 
 # Every tests/test_*.cpp is a unit-test source of one executable.

@@ -125,9 +125,6 @@ const LimitOf kLimits[] = {
     {"vehicle.max_dynamic_pressure_Pa", &FlightLimits::dynamic_pressure_Pa,
      &FlightLoads::dynamic_pressure_Pa, false},
 };
-// Relative: the direct method's path constraints hold at its RK4 nodes, and its peaks between
-// them (the parabola) pass the limit by ~1e-6.
-constexpr double kLimitSlack = 1e-5;
 
 // load / limit - 1 (> 0: broken); an impulse breaks a thrust or acceleration limit.
 double excess(const LimitOf& k, const FlightLoads& loads, double limit) {

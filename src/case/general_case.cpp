@@ -159,6 +159,32 @@ OptimalProgram GeneralCaseSolver::optimal_program() const {
   return numerical_optimal_program(model_, spec_);
 }
 
+namespace {
+
+// True unless the direct method flies above `apogee_m` by more than three times both error
+// estimates and `margin` of the apogee.
+bool flies_no_lower(double apogee_m, double error_estimate_m, const GeneralDirectOptimum& direct,
+                    double margin) {
+  const double above = direct.result.flight.apogee_m - apogee_m;
+  return above <= 3.0 * (std::abs(error_estimate_m) + std::abs(direct.apogee_error_estimate_m)) +
+                      margin * apogee_m;
+}
+
+// Where the direct method would give the result, shooting on the switching times of its
+// structure (and of the failed indirect program's) makes that structure exact (docs/goddard.md,
+// "Shooting on the switching times"). It stands in where it converges and flies no lower than
+// the direct method, to both error estimates and kShootingMargin.
+void attach_shooting(OptimalProgram& o, const FlightModel& model, const CaseSpec& spec,
+                     const IndirectResult* failed) {
+  std::optional<GeneralShootingOptimum> shot =
+      optimize_general_shooting(model, spec, *o.direct, failed);
+  if (shot && flies_no_lower(shot->result.program.flight.apogee_m, shot->apogee_error_estimate_m,
+                             *o.direct, kShootingMargin))
+    o.shooting = std::move(shot);
+}
+
+}  // namespace
+
 OptimalProgram numerical_optimal_program(const FlightModel& model, const CaseSpec& spec) {
   OptimalProgram o;
   o.dry_mass_kg = model.m_r;
@@ -195,9 +221,7 @@ OptimalProgram numerical_optimal_program(const FlightModel& model, const CaseSpe
   if (o.indirect && kinked) {
     const double h = o.indirect->result.flight.apogee_m;
     const double above = o.direct->result.flight.apogee_m - h;
-    if (above > 3.0 * (std::abs(o.indirect->apogee_error_estimate_m) +
-                       std::abs(o.direct->apogee_error_estimate_m)) +
-                    1e-9 * h) {
+    if (!flies_no_lower(h, o.indirect->apogee_error_estimate_m, *o.direct, 1e-9)) {
       o.fallback_reason = fmt::format(
           "the necessary conditions hold on {} ({} m), but the direct method flies {:.6g} m "
           "higher: another extremal across the Cd(Mach) kinks",
@@ -205,21 +229,8 @@ OptimalProgram numerical_optimal_program(const FlightModel& model, const CaseSpe
       o.indirect.reset();
     }
   }
-  // Where the direct method would give the result, shooting on the switching times of its
-  // structure makes that structure exact (docs/goddard.md, "Shooting on the switching times").
-  // It stands in where it converges and flies no lower than the direct method, to both error
-  // estimates and kShootingMargin (the direct method holds the limits at its RK4 nodes only).
-  if (!o.indirect && method != OptimalMethod::kDirect) {
-    std::optional<GeneralShootingOptimum> shot =
-        optimize_general_shooting(model, spec, o.direct->result, failed ? &*failed : nullptr);
-    const double direct_apogee = o.direct->result.flight.apogee_m;
-    if (shot && shot->result.program.flight.apogee_m >=
-                    direct_apogee -
-                        3.0 * (std::abs(shot->apogee_error_estimate_m) +
-                               std::abs(o.direct->apogee_error_estimate_m)) -
-                        kShootingMargin * direct_apogee)
-      o.shooting = std::move(shot);
-  }
+  if (!o.indirect && method != OptimalMethod::kDirect)
+    attach_shooting(o, model, spec, failed ? &*failed : nullptr);
   if (o.indirect) {
     o.method = "indirect";
     o.trajectory = o.indirect->trajectory();
@@ -240,26 +251,19 @@ void optimal_series(const OptimalProgram& o, const FlightModel& model, const Cas
                     Simulation& sim) {
   TimeSeries& out = sim.series;
   TimeSeries::Extra impulse{"impulse_propellant_kg", {}};
-  if (o.indirect) {
-    // The accepted steps of the indirect solve, its events included.
-    sim.summaries.emplace_back("indirect", o.trajectory);
+  if (o.indirect || o.shooting) {
+    // The accepted steps of the indirect solve or of the shot structure, events included.
+    sim.summaries.emplace_back(o.method, o.trajectory);
     std::vector<IndirectSample> samples;
     IndirectSettings settings = indirect_settings(spec);
-    settings.arc_exit_time = o.indirect->result.arc_exit_time;
     settings.check = false;
-    solve_indirect(general_direct_problem(model, spec), settings, &samples);
-    for (const IndirectSample& s : samples) {
-      out.push(to_string(s.phase), s.t, s.m, s.mass_flow, s.thrust, s.v, s.h);
-      impulse.values.push_back(s.impulse_mass);
+    const DirectProblem problem = general_direct_problem(model, spec);
+    if (o.indirect) {
+      settings.arc_exit_time = o.indirect->result.arc_exit_time;
+      solve_indirect(problem, settings, &samples);
+    } else {
+      fly_structure(problem, settings, o.shooting->result.structure, &samples);
     }
-  } else if (o.shooting) {
-    // The accepted steps of the shot structure.
-    sim.summaries.emplace_back("shooting", o.trajectory);
-    std::vector<IndirectSample> samples;
-    IndirectSettings settings = indirect_settings(spec);
-    settings.check = false;
-    fly_structure(general_direct_problem(model, spec), settings, o.shooting->result.structure,
-                  &samples);
     for (const IndirectSample& s : samples) {
       out.push(to_string(s.phase), s.t, s.m, s.mass_flow, s.thrust, s.v, s.h);
       impulse.values.push_back(s.impulse_mass);

@@ -168,34 +168,51 @@ Trajectory GeneralShootingOptimum::trajectory() const {
   return trajectory_of(result.program.flight);
 }
 
-std::optional<GeneralShootingOptimum> optimize_general_shooting(const FlightModel& model,
-                                                                const CaseSpec& spec,
-                                                                const DirectResult& direct,
-                                                                const IndirectResult* failed) {
-  const DirectProblem problem = general_direct_problem(model, spec);
-  const IndirectSettings settings = indirect_settings(spec);
-  std::vector<std::pair<std::string, ProgramStructure>> starts = {
-      {"direct", structure_from_direct(problem, direct)}};
+namespace {
+
+// The starts of the shooting: the direct solution's structure, and the failed indirect
+// program's where it has no jump; a start that cannot be built is left out.
+std::vector<std::pair<std::string, ProgramStructure>> shooting_starts(
+    const DirectProblem& problem, const GeneralDirectOptimum& direct,
+    const IndirectResult* failed) {
+  std::vector<std::pair<std::string, ProgramStructure>> starts;
+  try {
+    starts.emplace_back("direct", structure_from_direct(problem, direct.result, direct.settings));
+  } catch (const PhysicsError&) {
+    // a direct program that burns nothing
+  }
   if (failed != nullptr) {
     if (std::optional<ProgramStructure> s = structure_of(*failed))
       starts.emplace_back("indirect", std::move(*s));
   }
+  return starts;
+}
+
+}  // namespace
+
+std::optional<GeneralShootingOptimum> optimize_general_shooting(const FlightModel& model,
+                                                                const CaseSpec& spec,
+                                                                const GeneralDirectOptimum& direct,
+                                                                const IndirectResult* failed) {
+  const DirectProblem problem = general_direct_problem(model, spec);
+  const IndirectSettings settings = indirect_settings(spec);
   std::optional<GeneralShootingOptimum> best;
-  for (const auto& [from, structure] : starts) {
+  // A start that cannot be flown or does not fit the problem (std::invalid_argument: e.g. a
+  // segment direct_arcs names an impulse under an acceleration limit) is passed over, and so is
+  // a solution whose error estimate cannot be flown: the direct method answers.
+  for (const auto& [from, structure] : shooting_starts(problem, direct, failed)) {
     try {
       ShootingResult r = solve_shooting(problem, settings, structure);
-      if (r.converged &&
-          (!best || r.program.flight.apogee_m > best->result.program.flight.apogee_m)) {
-        best = GeneralShootingOptimum{std::move(r), from, 0.0};
-      }
+      if (!r.converged || r.max_dynamic_pressure_excess > kLimitSlack ||
+          (best && r.program.flight.apogee_m <= best->result.program.flight.apogee_m))
+        continue;
+      const double fine = fly_structure(problem, refined(settings), r.structure).flight.apogee_m;
+      best = GeneralShootingOptimum{std::move(r), from, 0.0, spec.max_thrust_N(),
+                                    problem.max_mass_flow};
+      best->apogee_error_estimate_m = best->result.program.flight.apogee_m - fine;
     } catch (const PhysicsError&) {
-      // a start that cannot be flown: the other start, or the direct method, answers
+    } catch (const std::invalid_argument&) {
     }
-  }
-  if (best) {
-    best->apogee_error_estimate_m =
-        best->result.program.flight.apogee_m -
-        fly_structure(problem, refined(settings), best->result.structure).flight.apogee_m;
   }
   return best;
 }

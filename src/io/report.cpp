@@ -262,11 +262,16 @@ ordered_json conditions_json(const OptimalityChecks& c) {
           {"max_q_arc_residual_max", c.max_boundary_residual}};
 }
 
+// A phase's name in the structures: kBoost (the largest flow allowed) is "full_thrust".
+const char* phase_name(GoddardPhase p) {
+  return p == GoddardPhase::kBoost ? "full_thrust" : to_string(p);
+}
+
 // The phases of a program of the indirect method or of the shooting.
 ordered_json phases_json(const std::vector<IndirectPhase>& phases) {
   ordered_json out = ordered_json::array();
   for (const IndirectPhase& p : phases) {
-    out.push_back({{"phase", p.kind == GoddardPhase::kBoost ? "full_thrust" : to_string(p.kind)},
+    out.push_back({{"phase", phase_name(p.kind)},
                    {"start_time_s", p.t_start},
                    {"end_time_s", p.t_end},
                    {"propellant_kg", p.x_start[kMass] - p.x_end[kMass]}});
@@ -299,21 +304,31 @@ ordered_json indirect_json(const GeneralIndirectOptimum& o) {
   return j;
 }
 
+// The shooting's solution: its structure and flight as the indirect method's, and the Newton
+// iteration with each switch (the end of each phase but the last: its duration, or the
+// impulse's speed, and the apogee's derivative in it).
 ordered_json shooting_json(const GeneralShootingOptimum& o) {
   const ShootingResult& r = o.result;
   ordered_json j;
   j["method"] = "shooting";
   j["structure"] = r.program.structure;
   j["start"] = o.start;
+  j["max_thrust_N"] = optional_number(o.max_thrust);
+  j["max_mass_flow_kg_s"] = optional_number(o.max_mass_flow);
   j["impulse_propellant_kg"] = r.program.impulse_mass;
   put_trajectory(j, o.trajectory());
   j["apogee_error_estimate_m"] = o.apogee_error_estimate_m;
+  j["propellant_kg"] = r.program.flight.propellant_kg;
   j["singular_arc"] = r.program.has_arc;
   j["phases"] = phases_json(r.program.phases);
-  std::vector<std::string> kinds;
+  ordered_json switches = ordered_json::array();
   for (std::size_t i = 0; i < r.structure.parameters.size(); ++i) {
     const GoddardPhase k = r.structure.phases[i];
-    kinds.emplace_back(k == GoddardPhase::kBoost ? "full_thrust" : to_string(k));
+    const bool impulse = k == GoddardPhase::kImpulse;
+    switches.push_back(
+        {{"phase", phase_name(k)},
+         {impulse ? "velocity_m_s" : "duration_s", r.structure.parameters[i]},
+         {impulse ? "apogee_gradient_m_per_m_s" : "apogee_gradient_m_s", r.gradient[i]}});
   }
   j["newton"] = {{"converged", r.converged},
                  {"status", r.status},
@@ -321,9 +336,7 @@ ordered_json shooting_json(const GeneralShootingOptimum& o) {
                  {"flights", r.flights},
                  {"stationarity", r.stationarity},
                  {"dynamic_pressure_excess_max", r.max_dynamic_pressure_excess},
-                 {"parameter_phase", kinds},
-                 {"parameter", r.structure.parameters},
-                 {"apogee_gradient", r.gradient}};
+                 {"switches", std::move(switches)}};
   return j;
 }
 
@@ -512,9 +525,17 @@ ordered_json optimal_json(const OptimalProgram& o) {
     j["warning"] = *warning;
   if (!o.broken_limits.empty()) {
     j["broken_limits"] = o.broken_limits;
-    j["limits_message"] =
-        "the optimal program breaks these limits by more than 1e-5 relative (the direct method "
-        "constrains its RK4 nodes; see optimal.optimizer for how it converged)";
+    std::string message = "the optimal program breaks these limits by more than 1e-5 relative";
+    if (o.method == "direct")
+      message +=
+          " (the direct method constrains its RK4 nodes; see optimal.optimizer for how it "
+          "converged)";
+    const auto& broken = o.broken_limits;
+    if (std::find(broken.begin(), broken.end(), "engine.max_thrust_to_weight") != broken.end())
+      message +=
+          "; the thrust bound holds the mass flow at T_max / c(0), and with a nozzle c, "
+          "and the thrust, rise with altitude";
+    j["limits_message"] = std::move(message);
   }
   return j;
 }
@@ -637,7 +658,7 @@ CsvTail optimal_tail(const OptimalProgram& o) {
     t.status = "necessary conditions hold";
   } else if (o.method == "shooting") {
     t.evaluations = fmt::format("{}", o.shooting->result.flights);
-    t.status = csv_field(o.shooting->result.status);
+    t.status = "switching times stationary";
   } else if (o.method == "direct") {
     t.evaluations = fmt::format("{}", o.direct->result.evaluations);
     t.status = csv_field(o.direct->result.status);

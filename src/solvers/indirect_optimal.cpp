@@ -96,6 +96,8 @@ struct Context {
     dv = s.fd_speed * c;
     tau = s.relaxation * c / g;
   }
+  // The first trial step of a phase: 1e-6 of the relaxation time's scale c/g at launch.
+  double first_step() const { return 1e-6 * tau / settings.relaxation; }
   // The partials at x; within kKinkReach dv of a kink of Cd(Mach) from x's side of it (the
   // central differences would blend both slopes there).
   DynamicsPartials partials(const AscentState& x) const {
@@ -576,7 +578,7 @@ PhaseEnd full_flow_burn(const Context& ctx, AscentState x, double t, double dt0,
 class ArcExit {
  public:
   ArcExit(const Context& ctx, const AscentState& x_1, double t_1)
-      : ctx_(ctx), x_1_(x_1), t_1_(t_1), dt0_(1e-6 * ctx.tau / ctx.settings.relaxation) {}
+      : ctx_(ctx), x_1_(x_1), t_1_(t_1), dt0_(ctx.first_step()) {}
 
   //! Flies the arc until burnout or the bound (keeping its steps): event 0 burnout, 1 bound.
   PhaseEnd fly_to_bound() {
@@ -712,7 +714,7 @@ std::optional<std::size_t> backward_kink_above(const Context& ctx, const AscentS
 void burn_across_kinks(const Context& ctx, IndirectResult& r, AscentState& x, double& t, int kink,
                        std::vector<IndirectSample>* samples) {
   const double m_r = ctx.problem.m_r;
-  const double dt0 = 1e-6 * ctx.tau / ctx.settings.relaxation;
+  const double dt0 = ctx.first_step();
   const Event burnt_out = [m_r](const AscentState& y, double) { return y[kMass] - m_r; };
   GoddardPhase phase = kink >= 0 ? GoddardPhase::kMachHold : GoddardPhase::kArc;
   for (int switches = 0;; ++switches) {
@@ -794,8 +796,8 @@ void burn_along_surface(const Context& ctx, IndirectResult& r, AscentState& x, d
   }
   if (!ctx.bounded()) {  // unbounded: the arc runs to burnout
     const Event burnt_out = [m_r](const AscentState& y, double) { return y[kMass] - m_r; };
-    const PhaseEnd arc = run_phase(ctx, GoddardPhase::kArc, x, t,
-                                   1e-6 * ctx.tau / ctx.settings.relaxation, {burnt_out}, samples);
+    const PhaseEnd arc =
+        run_phase(ctx, GoddardPhase::kArc, x, t, ctx.first_step(), {burnt_out}, samples);
     r.phases.push_back({GoddardPhase::kArc, t, arc.t, x, arc.x});
     x = arc.x;
     t = arc.t;
@@ -931,7 +933,7 @@ namespace {
 void finish_flight(const Context& ctx, IndirectResult& r, AscentState x, double t,
                    std::vector<IndirectSample>* samples) {
   const DirectProblem& problem = ctx.problem;
-  const double dt0 = 1e-6 * ctx.tau / ctx.settings.relaxation;
+  const double dt0 = ctx.first_step();
   const Event apogee = [](const AscentState& y, double) { return y[kVelocity]; };
   r.boost_end = r.phases.front().x_end;
   r.boost_end_time = r.phases.front().t_end;
@@ -962,7 +964,7 @@ void finish_flight(const Context& ctx, IndirectResult& r, AscentState x, double 
 IndirectResult fly_from(const Context& ctx, const ImpulseEnd& start,
                         std::vector<IndirectSample>* samples) {
   const DirectProblem& problem = ctx.problem;
-  const double dt0 = 1e-6 * ctx.tau / ctx.settings.relaxation;
+  const double dt0 = ctx.first_step();
   IndirectResult r;
   AscentState x(problem.h_o, 0.0, problem.m_o);
   double t = 0.0;
@@ -980,16 +982,27 @@ bool below_surface(const Context& ctx, const AscentState& x) {
 }
 
 // Where a structure's phase `from` ends early because the state reached the start of the next
-// phase `to` (x: the state at the phase's start): the singular surface (full flow or a
-// boundary arc before the arc), the surface of either side of the kink (a hold before the
-// arc). Entering the next phase sooner would start it off its manifold; later, its time is the
-// same flight (the apogee is flat in it). A Mach hold has none: its law relaxes the speed onto
-// the kink nearest it (an event on every kink would start it on the first one crossed).
+// phase `to` (x: the state at the phase's start): the first Cd(Mach) kink its speed crosses
+// (before a Mach hold), the surface of either side of the kink (a hold before the arc), the
+// singular surface (full flow or a boundary arc before the arc, without kinks). Entering the
+// next phase sooner would start it off its manifold, and the apogee would peak in a corner at
+// the crossing; later, its time is the same flight (the apogee is flat in it).
 std::optional<Event> entry_event(const Context& ctx, GoddardPhase from, GoddardPhase to,
                                  const AscentState& x) {
   if (to == GoddardPhase::kArc && from == GoddardPhase::kMachHold) {
     return [&ctx](const AscentState& y, double) {
       return std::min(-ctx.kink_surface(y, 1).S, ctx.kink_surface(y, -1).S);
+    };
+  }
+  if (to == GoddardPhase::kMachHold && from != GoddardPhase::kImpulse) {
+    std::vector<std::pair<std::size_t, double>> kinks;  // each kink and the side x is on
+    for (std::size_t k = 0; k < ctx.problem.dynamics.kink_mach.size(); ++k)
+      kinks.emplace_back(k, x[kVelocity] >= ctx.kink_speed(k, x[kAltitude]) ? 1.0 : -1.0);
+    return [&ctx, kinks](const AscentState& y, double) {
+      double f = kInf;
+      for (const auto& [k, side] : kinks)
+        f = std::min(f, side * (y[kVelocity] - ctx.kink_speed(k, y[kAltitude])));
+      return f;
     };
   }
   if (to == GoddardPhase::kArc && from != GoddardPhase::kImpulse) {
@@ -1045,72 +1058,87 @@ void structure_impulse(const Context& ctx, double v0, IndirectResult& r, AscentS
 
 namespace {
 
-// The events that end phase i of a structure started at (t, x): burnout (0), its time (1) and
-// the next phase's start (entry_event) unless it is the last phase, and under a max-q limit, for
-// full flow and the arc, the limit (last; `limit`), armed at the limit too (after a boundary
-// arc q is on it).
-struct StructureEvents {
+// The events that end phase i of a structure started at (t, x): burnout (0), then, unless it
+// is the last phase, its time (1) and the next flown phase's start (entry_event).
+std::vector<Event> structure_events(const Context& ctx, const ProgramStructure& s, std::size_t i,
+                                    double t, const AscentState& x) {
   std::vector<Event> events;
-  bool limit = false;
-};
-StructureEvents structure_events(const Context& ctx, const ProgramStructure& s, std::size_t i,
-                                 double t, const AscentState& x) {
-  const GoddardPhase kind = s.phases[i];
-  StructureEvents out;
-  out.events.emplace_back(
+  events.emplace_back(
       [m_r = ctx.problem.m_r](const AscentState& y, double) { return y[kMass] - m_r; });
   if (i + 1 < s.phases.size()) {
-    out.events.emplace_back(
+    events.emplace_back(
         [t_end = t + s.parameters[i]](const AscentState&, double tt) { return t_end - tt; });
-    if (std::optional<Event> e = entry_event(ctx, kind, s.phases[i + 1], x))
-      out.events.push_back(std::move(*e));
+    std::size_t next = i + 1;  // the next phase that is flown (of some time, or the last)
+    while (next + 1 < s.phases.size() && s.parameters[next] == 0.0)
+      ++next;
+    if (std::optional<Event> e = entry_event(ctx, s.phases[i], s.phases[next], x))
+      events.push_back(std::move(*e));
   }
-  out.limit = ctx.limits_q() && (kind == GoddardPhase::kBoost || kind == GoddardPhase::kArc);
-  if (out.limit) {
-    out.events.emplace_back([&ctx](const AscentState& y, double) {
-      return ctx.q_max * (1.0 + kLimitBand) - ctx.dynamic_pressure(y);
-    });
-  }
-  return out;
+  return events;
 }
 
-// Flies one phase of a structure from (t, x) until one of `ev` fires: an arc that starts below
-// the surface reaches it at full flow first (its law would approach it over the relaxation time
-// instead; not across kinks, as in entry_event), and full flow or the arc that reaches the
-// max-q limit holds it for the rest of the phase's time (the boundary arc's law, clipped to
-// full flow, hands back to full flow where holding q needs more): every structure flies within
-// the limit. The end: the state, the time, and the event (burnout 0) of `ev` without the limit.
-PhaseEnd fly_structure_phase(const Context& ctx, GoddardPhase kind, StructureEvents ev,
-                             AscentState x, double t, std::vector<IndirectSample>* samples,
+// What a structure's phase flies at x under a max-q limit: full flow or the arc that starts on
+// the limit, the boundary arc where the bound lets it hold q (else full flow, and q falls).
+GoddardPhase law_at(const Context& ctx, GoddardPhase kind, const AscentState& x) {
+  const bool may_reach = kind == GoddardPhase::kBoost || kind == GoddardPhase::kArc;
+  if (!ctx.limits_q() || !may_reach || ctx.dynamic_pressure(x) < ctx.q_max * (1.0 - kLimitBand))
+    return kind;
+  const LocalConditions c = local_conditions(ctx.problem.dynamics, x);
+  return ctx.boundary_flow(c, x) <= ctx.full_flow(c.drag_N, c.exhaust_velocity_m_s, x[kMass])
+             ? GoddardPhase::kMaxQ
+             : GoddardPhase::kBoost;
+}
+
+// Flies one phase of a structure from (t, x) until one of `events` fires (structure_events):
+// an arc that starts below the surface reaches it at full flow first (its law would approach
+// it over the relaxation time instead; not across kinks, as in entry_event). Under a max-q
+// limit, full flow or the arc that reaches it holds it (the boundary arc) for the rest of the
+// phase's time, and where holding q needs more than the bound, full flow follows until q is on
+// the limit again (as the boost of solve_indirect): every structure flies within the limit.
+PhaseEnd fly_structure_phase(const Context& ctx, GoddardPhase kind, std::vector<Event> events,
+                             const AscentState& x, double t, std::vector<IndirectSample>* samples,
                              std::vector<IndirectPhase>& phases) {
-  const double dt0 = 1e-6 * ctx.tau / ctx.settings.relaxation;
-  auto on_limit = [&ev](const PhaseEnd& end) {
-    return ev.limit && end.event + 1 == ev.events.size();
-  };
-  PhaseEnd e{x, t, 0};
+  const double dt0 = ctx.first_step();
+  const std::size_t own = events.size();  // the structure's events; the switches follow
+  PhaseEnd e{x, t, own};
   if (kind == GoddardPhase::kArc && ctx.bounded() && !ctx.has_kinks() && below_surface(ctx, x)) {
-    std::vector<Event> to_surface = ev.events;
-    to_surface.emplace_back([&ctx](const AscentState& y, double) { return ctx.surface(y).S; });
-    e = full_flow_burn(ctx, x, t, dt0, to_surface, samples, phases);
-    if (!on_limit(e) && e.event + 1 != to_surface.size())
-      return e;  // burnout, or the phase's time ended before the surface
+    events.emplace_back([&ctx](const AscentState& y, double) { return ctx.surface(y).S; });
+    e = full_flow_burn(ctx, x, t, dt0, events, samples, phases);
+    events.pop_back();
+    if (e.event < own)
+      return e;  // burnout, the phase's time, or the next phase's start before the surface
   }
-  if (!on_limit(e)) {
-    if (kind == GoddardPhase::kBoost) {
-      e = full_flow_burn(ctx, e.x, e.t, dt0, ev.events, samples, phases);
-    } else {
-      const PhaseEnd start = e;
-      e = run_phase(ctx, kind, start.x, start.t, dt0, ev.events, samples);
-      phases.push_back({kind, start.t, e.t, start.x, e.x});
-    }
-  }
-  if (on_limit(e)) {
+  const Event below_limit = [&ctx](const AscentState& y, double) {
+    return ctx.q_max * (1.0 + kLimitBand) - ctx.dynamic_pressure(y);
+  };
+  const Event within_bound = [&ctx](const AscentState& y, double) {
+    const LocalConditions c = local_conditions(ctx.problem.dynamics, y);
+    return ctx.full_flow(c.drag_N, c.exhaust_velocity_m_s, y[kMass]) - ctx.boundary_flow(c, y);
+  };
+  GoddardPhase law = law_at(ctx, kind, e.x);
+  for (int switches = 0;; ++switches) {
+    std::vector<Event> all = events;
+    if (ctx.limits_q() && (law == GoddardPhase::kBoost || law == GoddardPhase::kArc))
+      all.push_back(below_limit);
+    else if (law == GoddardPhase::kMaxQ && ctx.bounded())
+      all.push_back(within_bound);
     const PhaseEnd start = e;
-    ev.events.pop_back();
-    e = run_phase(ctx, GoddardPhase::kMaxQ, start.x, start.t, dt0, ev.events, samples);
-    phases.push_back({GoddardPhase::kMaxQ, start.t, e.t, start.x, e.x});
+    if (law == GoddardPhase::kBoost) {
+      e = full_flow_burn(ctx, start.x, start.t, dt0, all, samples, phases);
+    } else {
+      e = run_phase(ctx, law, start.x, start.t, dt0, all, samples);
+      phases.push_back({law, start.t, e.t, start.x, e.x});
+    }
+    if (e.event < own)
+      return e;
+    if (switches > 16) {
+      throw PhysicsError(fmt::format(
+          "a phase of the structure switches between full thrust and the max-q limit more than "
+          "16 times before t = {} s",
+          e.t));
+    }
+    law = law == GoddardPhase::kMaxQ ? GoddardPhase::kBoost : GoddardPhase::kMaxQ;
   }
-  return e;
 }
 
 }  // namespace
@@ -1127,14 +1155,14 @@ IndirectResult fly_structure(const DirectProblem& problem, const IndirectSetting
   for (std::size_t i = 0; i < structure.phases.size(); ++i) {
     const GoddardPhase kind = structure.phases[i];
     const bool last = i + 1 == structure.phases.size();
+    if (!last && structure.parameters[i] == 0.0)
+      continue;  // a phase of no time, or an impulse of no speed
     if (kind == GoddardPhase::kImpulse) {
       structure_impulse(ctx, last ? kInf : structure.parameters[i], r, x, samples);
       if (x[kMass] <= problem.m_r)
         break;
       continue;
     }
-    if (!last && structure.parameters[i] == 0.0)
-      continue;  // a phase of no time
     const PhaseEnd e = fly_structure_phase(ctx, kind, structure_events(ctx, structure, i, t, x), x,
                                            t, samples, r.phases);
     x = e.x;

@@ -84,19 +84,101 @@ std::optional<Derivatives> derivatives(ScaledApogee& f, const Eigen::VectorXd& z
   return out;
 }
 
-// The Newton step for a maximum: -H's eigenvalues floored (a flat or convex direction gets a
-// gradient step of the floor's length), the step limited to max_step.
+// The Newton step for a maximum from -H's eigendecomposition, its eigenvalues' magnitudes
+// floored at 1e-6 of the largest, the step limited to max_step.
 Eigen::VectorXd newton_step(const Derivatives& k, double max_step) {
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(-k.H);
   const Eigen::VectorXd& lambda = eig.eigenvalues();
   const double top = std::max(lambda.cwiseAbs().maxCoeff(), 1e-300);
-  const Eigen::VectorXd floored = lambda.cwiseMax(1e-6 * top);
+  // |lambda| (saddle-free): a convex direction is climbed, not descended, and with its
+  // curvature's length, not the floor's; a flat one gets a step of its (small) slope over the
+  // floor.
+  const Eigen::VectorXd floored = lambda.cwiseAbs().cwiseMax(1e-6 * top);
   const Eigen::MatrixXd& V = eig.eigenvectors();
   Eigen::VectorXd step = V * (V.transpose() * k.g).cwiseQuotient(floored);
   const double longest = step.cwiseAbs().maxCoeff();
   if (longest > max_step)
     step *= max_step / longest;
   return step;
+}
+
+}  // namespace
+
+namespace {
+
+// Holds at 0 each scaled duration below d whose growth by d does not raise the apogee (its
+// phase is dropped); one whose growth raises it moves there. The pinned parameters.
+std::vector<bool> pin_at_zero(ScaledApogee& f, Eigen::VectorXd& z, double& f0, double d) {
+  std::vector<bool> pinned(static_cast<std::size_t>(z.size()), false);
+  for (Eigen::Index i = 0; i < z.size(); ++i) {
+    if (z[i] >= d)
+      continue;
+    Eigen::VectorXd y = z;
+    y[i] = z[i] + d;
+    if (const std::optional<double> up = f(y); up && *up > f0) {
+      z = y;
+      f0 = *up;
+      continue;
+    }
+    y[i] = 0.0;  // pinned at 0, where it can be flown
+    if (const std::optional<double> at_zero = f(y)) {
+      z = y;
+      f0 = *at_zero;
+      pinned[static_cast<std::size_t>(i)] = true;
+    }
+  }
+  return pinned;
+}
+
+// Backtracking from z along `step`: the first of step, step/2, ... (12 halvings) that raises
+// the apogee, taken into z and f0; the move made (durations kept >= 0), or empty.
+std::optional<Eigen::VectorXd> raise_apogee(ScaledApogee& f, Eigen::VectorXd& z, double& f0,
+                                            Eigen::VectorXd step) {
+  for (int halvings = 0; halvings < 12; ++halvings, step *= 0.5) {
+    const Eigen::VectorXd y = (z + step).cwiseMax(0.0);
+    if (const std::optional<double> h = f(y); h && *h > f0) {
+      const Eigen::VectorXd move = y - z;
+      z = y;
+      f0 = *h;
+      return move;
+    }
+  }
+  return std::nullopt;
+}
+
+// The solution at z: its flight and, under a max-q limit, the largest excess over its steps;
+// the gradient at z (central differences, pinned parameters 0) and the stationarity.
+void finish(const DirectProblem& problem, const IndirectSettings& settings, ScaledApogee& f,
+            const Eigen::VectorXd& z, double f0, double d, const std::vector<bool>& pinned,
+            ShootingResult& r) {
+  r.structure = f.at(z);
+  std::vector<IndirectSample> samples;
+  r.program = fly_structure(problem, settings, r.structure, &samples);
+  if (const auto q_max = problem.max_dynamic_pressure_Pa) {
+    for (const IndirectSample& x : samples) {
+      const double q = 0.5 * problem.dynamics.density(x.h) * x.v * x.v;
+      r.max_dynamic_pressure_excess = std::max(r.max_dynamic_pressure_excess, q / *q_max - 1.0);
+    }
+  }
+  r.gradient.assign(static_cast<std::size_t>(z.size()), 0.0);
+  double largest = 0.0;
+  for (Eigen::Index i = 0; i < z.size(); ++i) {
+    if (pinned[static_cast<std::size_t>(i)])
+      continue;
+    Eigen::VectorXd up = z, down = z;
+    up[i] += d;
+    down[i] -= d;
+    const std::optional<double> h_up = f(up), h_down = f(down);
+    // A neighbour that cannot be flown: the one-sided difference, or not stationary.
+    const double g = h_up && h_down ? (*h_up - *h_down) / (2.0 * d)
+                     : h_up         ? (*h_up - f0) / d
+                     : h_down       ? (f0 - *h_down) / d
+                                    : std::numeric_limits<double>::infinity();
+    r.gradient[static_cast<std::size_t>(i)] = g / f.scale()[i];
+    largest = std::max(largest, std::abs(g));
+  }
+  // |dh/dz_i| 1e-2: the apogee's first-order change for a move of 1 % of the scale.
+  r.stationarity = 1e-2 * largest / std::abs(r.program.flight.apogee_m);
 }
 
 }  // namespace
@@ -120,70 +202,55 @@ ShootingResult solve_shooting(const DirectProblem& problem, const IndirectSettin
   const double d = shooting.step;
   std::vector<bool> pinned(static_cast<std::size_t>(n), false);
   ShootingResult r;
-  Derivatives k{Eigen::VectorXd::Zero(n), Eigen::MatrixXd::Zero(n, n)};
-  r.status = "the iteration limit was reached";
-  if (n == 0)
-    r.status = "no switching time: the structure is its flight";
-  for (r.iterations = 0; n > 0 && r.iterations < shooting.max_iterations; ++r.iterations) {
-    // A phase of no time whose apogee falls as it grows stays at 0 (its phase is dropped).
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const auto u = static_cast<std::size_t>(i);
-      pinned[u] = false;
-      if (z[i] < d) {
-        Eigen::VectorXd y = z;
-        y[i] = z[i] + d;
-        const std::optional<double> up = f(y);
-        pinned[u] = !up || *up <= f0;
-        if (!pinned[u])
-          z[i] = y[i], f0 = *up;
-      }
-    }
-    const std::optional<Derivatives> next = derivatives(f, z, f0, d, pinned);
-    if (!next) {
+  r.status =
+      n == 0 ? "no switching time: the structure is its flight" : "the iteration limit was reached";
+  for (r.iterations = 0; n > 0 && r.iterations < shooting.max_iterations;) {
+    pinned = pin_at_zero(f, z, f0, d);
+    const std::optional<Derivatives> k = derivatives(f, z, f0, d, pinned);
+    ++r.iterations;
+    if (!k) {
       r.status = "a neighbour of the iterate cannot be flown";
       break;
     }
-    k = *next;
-    Eigen::VectorXd step = newton_step(k, shooting.max_step);
-    // Backtracking: the first of step, step/2, ... that raises the apogee.
-    bool moved = false;
-    for (int halvings = 0; halvings < 12 && !moved; ++halvings, step *= 0.5) {
-      Eigen::VectorXd y = (z + step).cwiseMax(0.0);
-      const std::optional<double> h = f(y);
-      if (h && *h > f0) {
-        z = y;
-        f0 = *h;
-        moved = true;
-      }
+    const std::optional<Eigen::VectorXd> step =
+        raise_apogee(f, z, f0, newton_step(*k, shooting.max_step));
+    if (!step) {
+      r.status = "no step raises the apogee";
+      break;
     }
-    if (!moved || step.cwiseAbs().maxCoeff() < shooting.xtol) {
-      r.status = moved ? "the Newton step fell below xtol" : "no step raises the apogee";
-      ++r.iterations;
+    if (step->cwiseAbs().maxCoeff() < shooting.xtol) {
+      r.status = "the Newton step fell below xtol";
       break;
     }
   }
-  r.structure = f.at(z);
-  std::vector<IndirectSample> samples;
-  r.program = fly_structure(problem, quiet, r.structure, &samples);
-  if (const auto q_max = problem.max_dynamic_pressure_Pa) {
-    for (const IndirectSample& x : samples) {
-      const double q = 0.5 * problem.dynamics.density(x.h) * x.v * x.v;
-      r.max_dynamic_pressure_excess = std::max(r.max_dynamic_pressure_excess, q / *q_max - 1.0);
-    }
-  }
-  r.gradient.resize(static_cast<std::size_t>(n));
-  double largest = 0.0;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    r.gradient[static_cast<std::size_t>(i)] = k.g[i] / scale[i];
-    largest = std::max(largest, std::abs(k.g[i]));
-  }
-  // |dh/dz_i| 1e-2: the apogee's first-order change for a move of 1 % of the scale.
-  r.stationarity = 1e-2 * largest / std::abs(r.program.flight.apogee_m);
-  r.converged = r.stationarity <= shooting.stationarity_tolerance &&
-                r.max_dynamic_pressure_excess <= settings.condition_tolerance;
+  finish(problem, quiet, f, z, f0, d, pinned, r);
+  r.converged = r.stationarity <= shooting.stationarity_tolerance;
   r.flights = f.flights + 2;
   return r;
 }
+
+namespace {
+
+// Appends a phase of parameter p, joined with the last one where it is of the same kind (their
+// durations add up).
+void append_phase(ProgramStructure& s, GoddardPhase kind, double p) {
+  if (!s.phases.empty() && s.phases.back() == kind && kind != GoddardPhase::kImpulse) {
+    s.parameters.back() += p;
+  } else {
+    s.phases.push_back(kind);
+    s.parameters.push_back(p);
+  }
+}
+
+// The last phase ends at burnout: its parameter goes.
+std::optional<ProgramStructure> ending_at_burnout(ProgramStructure s) {
+  if (s.phases.empty())
+    return std::nullopt;
+  s.parameters.pop_back();
+  return s;
+}
+
+}  // namespace
 
 std::optional<ProgramStructure> structure_of(const IndirectResult& program) {
   ProgramStructure s;
@@ -194,73 +261,70 @@ std::optional<ProgramStructure> structure_of(const IndirectResult& program) {
       return std::nullopt;  // a jump across a kink: not a parameter of a structure
     const GoddardPhase kind =
         ph.kind == GoddardPhase::kMaxAcceleration ? GoddardPhase::kBoost : ph.kind;
-    const double p = kind == GoddardPhase::kImpulse ? ph.x_end[kVelocity] : ph.t_end - ph.t_start;
-    if (!s.phases.empty() && s.phases.back() == kind) {
-      s.parameters.back() += p;
-    } else {
-      s.phases.push_back(kind);
-      s.parameters.push_back(p);
-    }
+    append_phase(s, kind,
+                 kind == GoddardPhase::kImpulse ? ph.x_end[kVelocity] : ph.t_end - ph.t_start);
   }
-  if (s.phases.empty())
-    return std::nullopt;
-  s.parameters.pop_back();
-  return s;
+  return ending_at_burnout(std::move(s));
 }
 
-ProgramStructure structure_from_direct(const DirectProblem& problem, const DirectResult& direct) {
-  const AscentDynamics& dyn = problem.dynamics;
+namespace {
+
+// The phase of a direct segment named `arc` (direct_arcs) that starts in `from` and ends in
+// `to`; empty for one of no flow or no time (dropped).
+std::optional<GoddardPhase> direct_phase(const AscentDynamics& dyn, const std::string& arc,
+                                         const GoddardSample& from, const GoddardSample& to) {
+  auto near_kink = [&dyn](const GoddardSample& x) {
+    const double mach = x.v / dyn.speed_of_sound(x.h);
+    return std::any_of(dyn.kink_mach.begin(), dyn.kink_mach.end(),
+                       [mach](double k) { return std::abs(mach - k) <= 0.01 * k; });
+  };
+  if (arc.empty() || arc == "coast")
+    return std::nullopt;
+  if (arc == "impulse")
+    return GoddardPhase::kImpulse;
+  if (arc == "full_thrust" || arc == "max_acceleration")
+    return GoddardPhase::kBoost;
+  if (arc == "max_q")
+    return GoddardPhase::kMaxQ;
+  if (!dyn.kink_mach.empty() && near_kink(from) && near_kink(to))
+    return GoddardPhase::kMachHold;
+  return GoddardPhase::kArc;
+}
+
+}  // namespace
+
+ProgramStructure structure_from_direct(const DirectProblem& problem, const DirectResult& direct,
+                                       const DirectSettings& settings) {
   std::vector<GoddardSample> samples;
-  fly_program(problem, direct.program, DirectSettings{}, &samples);
+  fly_program(problem, direct.program, settings, &samples);
   // The state at time t of the burn (the last sample at or before it).
   auto state_at = [&](double t) {
     const auto after = std::upper_bound(samples.begin(), samples.end(), t,
                                         [](double tt, const GoddardSample& s) { return tt < s.t; });
     return after == samples.begin() ? samples.front() : *std::prev(after);
   };
-  auto near_kink = [&](const GoddardSample& s) {
-    if (dyn.kink_mach.empty())
-      return false;
-    const double mach = s.v / dyn.speed_of_sound(s.h);
-    return std::any_of(dyn.kink_mach.begin(), dyn.kink_mach.end(),
-                       [mach](double k) { return std::abs(mach - k) <= 0.01 * k; });
-  };
   ProgramStructure s;
   double t = 0.0;
   for (std::size_t i = 0; i < direct.program.size(); ++i) {
     const DirectSegment& seg = direct.program[i];
-    const std::string& arc = i < direct.arcs.size() ? direct.arcs[i] : std::string("arc");
-    GoddardPhase kind = GoddardPhase::kArc;
-    if (arc == "impulse")
-      kind = GoddardPhase::kImpulse;
-    else if (arc == "full_thrust" || arc == "max_acceleration")
-      kind = GoddardPhase::kBoost;
-    else if (arc == "max_q")
-      kind = GoddardPhase::kMaxQ;
-    else if (arc == "arc" && near_kink(state_at(t)) && near_kink(state_at(t + seg.duration_s)))
-      kind = GoddardPhase::kMachHold;
-    const bool skip = arc.empty() || arc == "coast" || (kind == GoddardPhase::kImpulse && i > 0);
+    const std::string arc = i < direct.arcs.size() ? direct.arcs[i] : "arc";
+    const std::optional<GoddardPhase> kind =
+        direct_phase(problem.dynamics, arc, state_at(t), state_at(t + seg.duration_s));
     t += seg.duration_s;
-    if (skip)
-      continue;
-    if (kind == GoddardPhase::kImpulse) {  // the speed the impulse reaches
-      const double c = dyn.exhaust_velocity(problem.h_o);
-      s.phases.push_back(kind);
-      s.parameters.push_back(
-          c * std::log(problem.m_o / (problem.m_o - seg.mass_flow_kg_s * seg.duration_s)));
-      continue;
-    }
-    if (!s.phases.empty() && s.phases.back() == kind && kind != GoddardPhase::kImpulse) {
-      s.parameters.back() += seg.duration_s;
+    if (!kind || (*kind == GoddardPhase::kImpulse && i > 0))
+      continue;  // no flow, or a jump after launch (not a parameter of a structure)
+    if (*kind == GoddardPhase::kImpulse) {  // the speed the impulse reaches
+      const double c = problem.dynamics.exhaust_velocity(problem.h_o);
+      const double burnt = seg.mass_flow_kg_s * seg.duration_s;
+      append_phase(s, *kind, c * std::log(problem.m_o / (problem.m_o - burnt)));
     } else {
-      s.phases.push_back(kind);
-      s.parameters.push_back(seg.duration_s);
+      append_phase(s, *kind, seg.duration_s);
     }
   }
-  if (s.phases.empty())
+  std::optional<ProgramStructure> out = ending_at_burnout(std::move(s));
+  if (!out)
     throw PhysicsError("structure_from_direct: the direct program burns nothing");
-  s.parameters.pop_back();  // the last phase ends at burnout
-  return s;
+  return *out;
 }
 
 }  // namespace apogee

@@ -174,7 +174,8 @@ assert o["method"] == "shooting", o["method"]
 assert "the necessary conditions do not hold" in o["indirect_failure"], o["indirect_failure"]
 n = o["newton"]
 assert n["converged"] and n["stationarity"] < 1e-6, n
-assert len(n["parameter"]) == len(n["parameter_phase"]) == len(n["apogee_gradient"]), n
+assert n["switches"] and all({"phase", "duration_s", "apogee_gradient_m_s"} <= set(w)
+                            for w in n["switches"]), n["switches"]
 assert o["start"] in ("direct", "indirect"), o["start"]
 assert o["phases"][-1]["phase"] == "coast", o["phases"]
 assert "_".join(p["phase"] for p in o["phases"]) == o["structure"], o["structure"]
@@ -183,7 +184,7 @@ assert "broken_limits" not in o and o["loads"]["max_dynamic_pressure_Pa"] <= 500
 row = [r for r in csv.DictReader(open(sys.argv[2])) if r["strategy"] == "optimal"][0]
 assert float(row["apogee_m"]) == o["apogee_m"], row
 assert row["search_evaluations"] == str(n["flights"]), row
-assert row["search_status"] == n["status"], row
+assert row["search_status"] == "switching times stationary", row
 sim = json.load(open(sys.argv[3]))["cases"][0]
 assert sim["optimal"]["method"] == "shooting", sim["optimal"]["method"]
 assert sim["summary"]["shooting"]["apogee_m"] == o["apogee_m"], sim["summary"]

@@ -82,10 +82,12 @@ FlightLimits flight_limits(const CaseSpec& spec);
 //! optimal program, docs/limits.md §3).
 bool has_path_limits(const CaseSpec& spec);
 //! The limits a flight breaks, by their spec key ("engine.max_thrust_to_weight", ...), allowing
-//! a relative 1e-5 (the direct method constrains its RK4 nodes; between them its peaks pass the
-//! limit by ~1e-6). An impulse breaks a
-//! thrust or acceleration limit.
+//! kLimitSlack (relative). An impulse breaks a thrust or acceleration limit.
 std::vector<std::string> broken_limits(const FlightLoads& loads, const FlightLimits& limits);
+//! How far (relative) a program may pass a limit before broken_limits lists it: the direct
+//! method's path constraints hold at its RK4 nodes, and its peaks between them (the parabola)
+//! pass the limit by ~1e-6.
+inline constexpr double kLimitSlack = 1e-5;
 
 //! Peak acceleration (in g0) above which, or a burn phase shorter than which, a program is
 //! flagged as impulse-like: a mathematical optimum, not a flyable burn.

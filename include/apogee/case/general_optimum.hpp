@@ -60,16 +60,18 @@ struct GeneralShootingOptimum {
   std::string start;
   //! Apogee minus that of the same structure and switching times at tolerances / 100.
   double apogee_error_estimate_m = 0;
+  std::optional<double> max_thrust;     //!< thrust bound (N), CaseSpec::max_thrust_N; empty: none
+  std::optional<double> max_mass_flow;  //!< the bound as a mass flow, max_thrust / c(0) (kg/s)
   Trajectory trajectory() const;
 };
 
 //! Shooting from the direct solution `direct` and, when given, from the indirect program
 //! `failed` that did not meet its conditions: the higher of the converged solutions within the
-//! limits, or empty when none converged (a structure fly_structure cannot fly: an arc across a
-//! Cd(Mach) kink under a bound or a limit).
+//! max-q limit to kLimitSlack, or empty when none converged (e.g. a structure fly_structure
+//! cannot fly: an unbounded arc across a Cd(Mach) kink).
 std::optional<GeneralShootingOptimum> optimize_general_shooting(const FlightModel& model,
                                                                 const CaseSpec& spec,
-                                                                const DirectResult& direct,
+                                                                const GeneralDirectOptimum& direct,
                                                                 const IndirectResult* failed);
 
 //! The indirect solver's settings of a case: the integrator's tolerances solver.rtol and

@@ -41,10 +41,10 @@ struct ShootingResult {
   //! dh/dp_i at the solution (m/s, or m per m/s for an impulse), 0 for a phase pinned at 0.
   std::vector<double> gradient;
   double stationarity = 0;  //!< as in ShootingSettings::stationarity_tolerance
-  //! Under a max-q limit, the largest (q - q_max) / q_max over the accepted steps (0 without).
+  //! Under a max-q limit, the largest (q - q_max) / q_max over the accepted steps (0 without;
+  //! the bound and the acceleration limit hold by construction).
   double max_dynamic_pressure_excess = 0;
-  //! Stationary to the tolerance and within the max-q limit to IndirectSettings'
-  //! condition_tolerance (the bound and the acceleration limit hold by construction).
+  //! Stationary to ShootingSettings::stationarity_tolerance.
   int iterations = 0, flights = 0;
   bool converged = false;
   std::string status;  //!< how the iteration ended, in words
@@ -60,8 +60,11 @@ ShootingResult solve_shooting(const DirectProblem& problem, const IndirectSettin
 //! segments of one kind joined into a phase ("impulse", "full_thrust" and "max_acceleration"
 //! into kImpulse and kBoost, "max_q" kMaxQ, "arc" kArc, a segment within 1 % of a Cd(Mach)
 //! kink's Mach number at both ends kMachHold), each lasting as long as its segments; segments
-//! of no flow inside the burn dropped.
-ProgramStructure structure_from_direct(const DirectProblem& problem, const DirectResult& direct);
+//! of no flow inside the burn dropped, and jumps after launch. `settings`: the direct method's
+//! (the RK4 steps its segments are flown with).
+//! @throw PhysicsError if the direct program burns nothing.
+ProgramStructure structure_from_direct(const DirectProblem& problem, const DirectResult& direct,
+                                       const DirectSettings& settings = {});
 
 //! The structure of a program of solve_indirect or fly_structure (its phases but the coast, each
 //! lasting as long as it did), or empty where it holds a jump across a Cd(Mach) kink.
