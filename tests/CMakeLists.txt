@@ -21,7 +21,8 @@ set(APOGEE_SLOW_TESTS
     FlightLimits.IndirectAccelerationLimitInStandardAir
     FlightLimits.IndirectAccelerationAndMaxQLimitsInStandardAir
     Shooting.ASecondBoundaryArcKeepsTheLimitsAndBeatsTheDirectMethod
-    Shooting.AMachHoldUnderABoundOrALimit)
+    Shooting.AMachHoldUnderABoundOrALimit
+    Shooting.JumpsAcrossKinksFromTheFailedIndirectProgram)
 list(JOIN APOGEE_SLOW_TESTS ":" APOGEE_SLOW_FILTER)
 
 # Every tests/test_*.cpp is a unit-test source of one executable.

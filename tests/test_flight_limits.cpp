@@ -540,6 +540,24 @@ TEST(FlightLimits, IndirectAccelerationAndMaxQLimitsInStandardAir) {
                   "max_acceleration_max_q_arc_max_acceleration_coast", {12, 24}, 200.0);
 }
 
+TEST(FlightLimits, AMaxQLimitThatDoesNotBindKeepsTheHoldsAndJumps) {
+  // cd_mach_nozzle peaks at 162 kPa on its optimal program: within 200 kPa the limit does not
+  // bind, and the program from the necessary conditions, its holds and jumps across the
+  // Cd(Mach) kinks included, is the one without the limit (the same flight to the bit).
+  auto solve = [](const std::vector<std::string>& sets) {
+    const Spec s = Spec::from_file(
+        std::string(APOGEE_SOURCE_DIR) + "/tests/regression/cd_mach_nozzle/spec.json", sets);
+    const CaseSpec& c = s.at(0).spec;
+    return solve_indirect(general_direct_problem(flight_model(c), c), indirect_settings(c));
+  };
+  const IndirectResult free = solve({}), limited = solve({"vehicle.max_dynamic_pressure_Pa=2e5"});
+  ASSERT_TRUE(limited.checks.satisfied) << limited.checks.failure;
+  EXPECT_EQ(limited.structure, free.structure);
+  EXPECT_NE(limited.structure.find("mach_hold"), std::string::npos);
+  EXPECT_EQ(limited.flight.apogee_m, free.flight.apogee_m);
+  EXPECT_LE(limited.checks.max_dynamic_pressure_excess, 0.0);
+}
+
 TEST(FlightLimits, TheFallbackStartsFromTheFailedIndirectProgram) {
   // U.S. 1976 air, r = 4, 5 g: at 50 kPa the structure (a second boundary arc after a short
   // singular one) is not built, the indirect program passes the limit and the direct method

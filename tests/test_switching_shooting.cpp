@@ -35,12 +35,13 @@ CaseSpec cd_mach_nozzle(const std::vector<std::string>& sets) {
       .spec;
 }
 
-// No parameter of the solution moved by +-step (s) flies higher: a local maximum, checked on
-// the apogee alone (a flat direction, a switch that an event decides, flies the same).
-// Durations at 0 are moved up only. A moved structure that cannot be flown
-// (an arc started on a Cd(Mach) kink chatters past the shooting's step limit) is outside the
-// structures the shooting compares, as in solve_shooting; at least one move of each
-// parameter must fly.
+// No parameter of the solution moved by +-step (s; an impulse's speed by 10 step m/s) flies
+// higher: a local maximum, checked on the apogee alone (a flat direction, a switch that an event
+// decides, flies the same), to the apogee's scatter with the steps and event locations of a
+// flight (measured up to 2.5e-8 of it; allowed 5e-8). Durations at 0 are moved up only. A moved
+// structure that cannot be flown (an arc started on a Cd(Mach) kink chatters past the
+// shooting's step limit) is outside the structures the shooting compares, as in solve_shooting;
+// at least one move of each parameter must fly.
 void expect_local_maximum(const DirectProblem& problem, IndirectSettings settings,
                           const ShootingResult& r, double step) {
   settings.check = false;
@@ -48,14 +49,16 @@ void expect_local_maximum(const DirectProblem& problem, IndirectSettings setting
   const double top = r.program.flight.apogee_m;
   for (std::size_t i = 0; i < r.structure.parameters.size(); ++i) {
     int flown = 0;
+    const double by = r.structure.phases[i] == GoddardPhase::kImpulse ? 10.0 * step : step;
     for (double sign : {-1.0, 1.0}) {
       ProgramStructure moved = r.structure;
-      if (moved.parameters[i] + sign * step < 0.0)
+      if (moved.parameters[i] + sign * by < 0.0)
         continue;
-      moved.parameters[i] += sign * step;
+      moved.parameters[i] += sign * by;
       try {
-        EXPECT_LT(fly_structure(problem, settings, moved).flight.apogee_m, top + 1e-9 * top)
-            << "parameter " << i << " moved by " << sign * step;
+        const double h = fly_structure(problem, settings, moved).flight.apogee_m;
+        EXPECT_LT(h, top + 5e-8 * top)
+            << "parameter " << i << " moved by " << sign * by << ": " << h - top << " m";
         ++flown;
       } catch (const PhysicsError&) {
       }
@@ -175,6 +178,35 @@ TEST(Shooting, AMachHoldUnderABoundOrALimit) {
     EXPECT_NE(r.program.structure.find("mach_hold"), std::string::npos) << limit;
     EXPECT_GT(o.trajectory.apogee_m, o.direct->result.flight.apogee_m) << limit;
     EXPECT_LT(std::abs(o.apogee_error_estimate_m.value()), 1e-6 * o.trajectory.apogee_m);
+    const DirectProblem problem = general_direct_problem(flight_model(c), c);
+    expect_local_maximum(problem, indirect_settings(c), r, 0.5);
+  }
+}
+
+TEST(Shooting, JumpsAcrossKinksFromTheFailedIndirectProgram) {
+  // cd_mach_nozzle unbounded, within 150 kPa (a jump and a hold of the indirect program pass the
+  // limit) and at 0.5 m (H drifts on a 45 g stretch of an arc): the shooting from the indirect
+  // program, its jump a parameter, is stationary, within the limit, above the direct method,
+  // and no switch moved either way flies higher. Within 150 kPa it cannot fly above the
+  // optimum without the limit (a looser problem).
+  const double free_apogee =
+      solve_case(cd_mach_nozzle({}), {}, {false, false, true, false}).optimal->trajectory.apogee_m;
+  for (const char* set : {"vehicle.max_dynamic_pressure_Pa=150000", "vehicle.diameter_m=0.5"}) {
+    const CaseSpec c = cd_mach_nozzle({set});
+    const OptimalProgram o = *solve_case(c, {}, {false, false, true, false}).optimal;
+    ASSERT_EQ(o.method, "shooting") << set << ": " << o.fallback_reason.value_or("");
+    const ShootingResult& r = o.shooting->result;
+    std::printf("%s: %s %.3f m from the %s program (direct %.3f m)\n", set,
+                r.program.structure.c_str(), o.trajectory.apogee_m, o.shooting->start.c_str(),
+                o.direct->result.flight.apogee_m);
+    EXPECT_EQ(o.shooting->start, "indirect") << set;
+    EXPECT_NE(r.program.structure.find("arc_impulse_arc"), std::string::npos) << set;
+    EXPECT_GT(o.trajectory.apogee_m, o.direct->result.flight.apogee_m) << set;
+    EXPECT_TRUE(o.broken_limits.empty()) << set;
+    if (c.max_dynamic_pressure_Pa) {
+      EXPECT_LE(o.loads.dynamic_pressure_Pa.value, *c.max_dynamic_pressure_Pa * (1.0 + 1e-6));
+      EXPECT_LT(o.trajectory.apogee_m, free_apogee);
+    }
     const DirectProblem problem = general_direct_problem(flight_model(c), c);
     expect_local_maximum(problem, indirect_settings(c), r, 0.5);
   }

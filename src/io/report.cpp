@@ -327,7 +327,7 @@ ordered_json shooting_json(const GeneralShootingOptimum& o) {
     const bool impulse = k == GoddardPhase::kImpulse;
     switches.push_back(
         {{"phase", phase_name(k)},
-         {impulse ? "velocity_m_s" : "duration_s", r.structure.parameters[i]},
+         {impulse ? "velocity_gain_m_s" : "duration_s", r.structure.parameters[i]},
          {impulse ? "apogee_gradient_m_per_m_s" : "apogee_gradient_m_s", r.gradient[i]}});
   }
   j["newton"] = {{"converged", r.converged},

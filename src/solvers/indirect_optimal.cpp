@@ -117,9 +117,10 @@ struct Context {
   }
   // Cd(Mach) kinks (docs/goddard.md, "Cd(Mach) tables"): kink k lies at v_k(h) = M_k a(h).
   bool has_kinks() const { return !problem.dynamics.kink_mach.empty(); }
-  // Kinks held on (Mach holds): the unbounded burn without a max-q limit (the bounded arcs and
-  // the boundary arcs are not joined to holds).
-  bool holds_kinks() const { return has_kinks() && !bounded() && !limits_q(); }
+  // Kinks held on (Mach holds) and jumped across: the unbounded burn after the launch impulse or
+  // the boundary arc (the bounded arcs are not joined to holds; under a max-q limit a hold or a
+  // jump that passes it fails the checks, check_max_q).
+  bool holds_kinks() const { return has_kinks() && !bounded(); }
   double kink_speed(std::size_t k, double h) const {
     return problem.dynamics.kink_mach[k] * problem.dynamics.speed_of_sound(h);
   }
@@ -1024,7 +1025,7 @@ void check_structure(const Context& ctx, const ProgramStructure& s) {
     const bool known = kind == GoddardPhase::kImpulse || kind == GoddardPhase::kBoost ||
                        kind == GoddardPhase::kArc || kind == GoddardPhase::kMaxQ ||
                        kind == GoddardPhase::kMachHold;
-    if (!known || (kind == GoddardPhase::kImpulse && (i != 0 || ctx.bounded())) ||
+    if (!known || (kind == GoddardPhase::kImpulse && ctx.bounded()) ||
         (kind == GoddardPhase::kBoost && !ctx.bounded()) ||
         (kind == GoddardPhase::kMaxQ && !ctx.limits_q()) ||
         (kind == GoddardPhase::kMachHold && !ctx.has_kinks())) {
@@ -1036,21 +1037,26 @@ void check_structure(const Context& ctx, const ProgramStructure& s) {
   }
 }
 
-// The impulse of a structure at t = 0 to the speed v0 (at most the whole propellant's).
-void structure_impulse(const Context& ctx, double v0, IndirectResult& r, AscentState& x,
+// An impulse of a structure at (t, x): the speed grows by dv at constant h (the launch impulse
+// at t = 0 from rest, a jump across a Cd(Mach) kink later), burning m (1 - exp(-dv / c(h))); at
+// most the propellant left, and under a max-q limit at most onto the limit speed.
+void structure_impulse(const Context& ctx, double dv, double t, IndirectResult& r, AscentState& x,
                        std::vector<IndirectSample>* samples) {
   const DirectProblem& problem = ctx.problem;
-  const double c = problem.dynamics.exhaust_velocity(problem.h_o);
-  v0 = std::min(v0, c * std::log(problem.m_o / problem.m_r));
-  if (ctx.limits_q())  // at most onto the limit speed
-    v0 = std::min(v0, std::sqrt(2.0 * ctx.q_max / problem.dynamics.density(problem.h_o)));
-  x = AscentState(problem.h_o, v0, std::max(problem.m_r, problem.m_o * std::exp(-v0 / c)));
-  r.impulse_mass = problem.m_o - x[kMass];
-  r.phases.push_back(
-      {GoddardPhase::kImpulse, 0.0, 0.0, AscentState(problem.h_o, 0.0, problem.m_o), x});
+  const double h = x[kAltitude];
+  const double c = problem.dynamics.exhaust_velocity(h);
+  dv = std::min(dv, c * std::log(x[kMass] / problem.m_r));
+  if (ctx.limits_q())
+    dv = std::min(
+        dv, std::max(0.0, std::sqrt(2.0 * ctx.q_max / problem.dynamics.density(h)) - x[kVelocity]));
+  const AscentState from = x;
+  x = AscentState(h, from[kVelocity] + dv, std::max(problem.m_r, from[kMass] * std::exp(-dv / c)));
+  if (t == 0.0)
+    r.impulse_mass = problem.m_o - x[kMass];
+  r.phases.push_back({GoddardPhase::kImpulse, t, t, from, x});
   if (samples) {
-    samples->push_back(
-        {GoddardPhase::kImpulse, 0.0, problem.h_o, 0.0, problem.m_o, 0.0, 0.0, r.impulse_mass});
+    samples->push_back({GoddardPhase::kImpulse, t, h, from[kVelocity], from[kMass], 0.0, 0.0,
+                        from[kMass] - x[kMass]});
   }
 }
 
@@ -1077,51 +1083,78 @@ std::vector<Event> structure_events(const Context& ctx, const ProgramStructure& 
   return events;
 }
 
-// What a structure's phase flies at x under a max-q limit: full flow or the arc that starts on
-// the limit, the boundary arc where the bound lets it hold q (else full flow, and q falls).
-GoddardPhase law_at(const Context& ctx, GoddardPhase kind, const AscentState& x) {
-  const bool may_reach = kind == GoddardPhase::kBoost || kind == GoddardPhase::kArc;
-  if (!ctx.limits_q() || !may_reach || ctx.dynamic_pressure(x) < ctx.q_max * (1.0 - kLimitBand))
-    return kind;
+// Under a max-q limit, the flows at x of a structure's phase `kind` (its own law), of the
+// boundary arc and of full flow.
+struct LimitFlows {
+  double own = 0, boundary = 0, full = 0;
+};
+LimitFlows limit_flows(const Context& ctx, GoddardPhase kind, const AscentState& x) {
   const LocalConditions c = local_conditions(ctx.problem.dynamics, x);
-  return ctx.boundary_flow(c, x) <= ctx.full_flow(c.drag_N, c.exhaust_velocity_m_s, x[kMass])
-             ? GoddardPhase::kMaxQ
-             : GoddardPhase::kBoost;
+  const double full = ctx.full_flow(c.drag_N, c.exhaust_velocity_m_s, x[kMass]);
+  const double own =
+      kind == GoddardPhase::kBoost ? full : phase_flow(ctx, kind, ctx.partials(x), x);
+  return {own, ctx.boundary_flow(c, x), full};
+}
+
+// What a structure's phase flies at x under a max-q limit: its own law below the limit, or on
+// it where that flow would not lift q; else the boundary arc where the bound lets it hold q,
+// or full flow (and q falls).
+GoddardPhase law_at(const Context& ctx, GoddardPhase kind, const AscentState& x) {
+  if (!ctx.limits_q() || kind == GoddardPhase::kMaxQ ||
+      ctx.dynamic_pressure(x) < ctx.q_max * (1.0 - kLimitBand))
+    return kind;
+  const LimitFlows f = limit_flows(ctx, kind, x);
+  if (f.own <= f.boundary)
+    return kind;
+  return f.boundary <= f.full ? GoddardPhase::kMaxQ : GoddardPhase::kBoost;
 }
 
 // Flies one phase of a structure from (t, x) until one of `events` fires (structure_events):
 // an arc that starts below the surface reaches it at full flow first (its law would approach
 // it over the relaxation time instead; not across kinks, as in entry_event). Under a max-q
-// limit, full flow or the arc that reaches it holds it (the boundary arc) for the rest of the
-// phase's time, and where holding q needs more than the bound, full flow follows until q is on
-// the limit again (as the boost of solve_indirect): every structure flies within the limit.
-PhaseEnd fly_structure_phase(const Context& ctx, GoddardPhase kind, std::vector<Event> events,
-                             const AscentState& x, double t, std::vector<IndirectSample>* samples,
+// limit, full flow, the arc or a hold that reaches it holds it (the boundary arc) for the rest
+// of the phase's time, and where holding q needs more than the bound, full flow follows until q is
+// on the limit again (as the boost of solve_indirect): every structure flies within the limit.
+PhaseEnd fly_structure_phase(const Context& ctx, GoddardPhase kind,
+                             const std::vector<Event>& events, const AscentState& x, double t,
+                             std::vector<IndirectSample>* samples,
                              std::vector<IndirectPhase>& phases) {
   const double dt0 = ctx.first_step();
   const std::size_t own = events.size();  // the structure's events; the switches follow
-  PhaseEnd e{x, t, own};
-  if (kind == GoddardPhase::kArc && ctx.bounded() && !ctx.has_kinks() && below_surface(ctx, x)) {
-    events.emplace_back([&ctx](const AscentState& y, double) { return ctx.surface(y).S; });
-    e = full_flow_burn(ctx, x, t, dt0, events, samples, phases);
-    events.pop_back();
-    if (e.event < own)
-      return e;  // burnout, the phase's time, or the next phase's start before the surface
-  }
+  // The switches: onto the limit; off it, where the bound cannot hold q or the phase's own law
+  // flies below it.
   const Event below_limit = [&ctx](const AscentState& y, double) {
     return ctx.q_max * (1.0 + kLimitBand) - ctx.dynamic_pressure(y);
   };
-  const Event within_bound = [&ctx](const AscentState& y, double) {
-    const LocalConditions c = local_conditions(ctx.problem.dynamics, y);
-    return ctx.full_flow(c.drag_N, c.exhaust_velocity_m_s, y[kMass]) - ctx.boundary_flow(c, y);
+  PhaseEnd e{x, t, own};
+  if (kind == GoddardPhase::kArc && ctx.bounded() && !ctx.has_kinks() && below_surface(ctx, x)) {
+    std::vector<Event> to_surface = events;
+    to_surface.emplace_back([&ctx](const AscentState& y, double) { return ctx.surface(y).S; });
+    if (ctx.limits_q())
+      to_surface.push_back(below_limit);
+    e = full_flow_burn(ctx, x, t, dt0, to_surface, samples, phases);
+    if (e.event < own)
+      return e;  // burnout, the phase's time, or the next phase's start before the surface
+  }
+  const Event within_bound = [&ctx, kind](const AscentState& y, double) {
+    const LimitFlows f = limit_flows(ctx, kind, y);
+    return f.full - f.boundary;
+  };
+  const Event own_law_above = [&ctx, kind](const AscentState& y, double) {
+    const LimitFlows f = limit_flows(ctx, kind, y);
+    return f.own - f.boundary;
   };
   GoddardPhase law = law_at(ctx, kind, e.x);
   for (int switches = 0;; ++switches) {
     std::vector<Event> all = events;
-    if (ctx.limits_q() && (law == GoddardPhase::kBoost || law == GoddardPhase::kArc))
+    if (law == GoddardPhase::kMaxQ) {  // own: the bound cannot hold q; own + 1: the own law
+      if (ctx.bounded())               // flies below the limit
+        all.push_back(within_bound);
+      if (kind != GoddardPhase::kMaxQ)
+        all.push_back(own_law_above);
+    } else if (ctx.limits_q()) {  // own: q reaches the limit
       all.push_back(below_limit);
-    else if (law == GoddardPhase::kMaxQ && ctx.bounded())
-      all.push_back(within_bound);
+    }
     const PhaseEnd start = e;
     if (law == GoddardPhase::kBoost) {
       e = full_flow_burn(ctx, start.x, start.t, dt0, all, samples, phases);
@@ -1133,11 +1166,16 @@ PhaseEnd fly_structure_phase(const Context& ctx, GoddardPhase kind, std::vector<
       return e;
     if (switches > 16) {
       throw PhysicsError(fmt::format(
-          "a phase of the structure switches between full thrust and the max-q limit more than "
-          "16 times before t = {} s",
+          "a phase of the structure switches onto and off the max-q limit more than 16 times "
+          "before t = {} s",
           e.t));
     }
-    law = law == GoddardPhase::kMaxQ ? GoddardPhase::kBoost : GoddardPhase::kMaxQ;
+    if (law != GoddardPhase::kMaxQ)
+      law = law_at(ctx, kind, e.x);  // on the limit: hold it, fly on, or full flow
+    else if (all.size() == own + 2)
+      law = e.event == own ? GoddardPhase::kBoost : kind;
+    else
+      law = ctx.bounded() ? GoddardPhase::kBoost : kind;
   }
 }
 
@@ -1158,7 +1196,7 @@ IndirectResult fly_structure(const DirectProblem& problem, const IndirectSetting
     if (!last && structure.parameters[i] == 0.0)
       continue;  // a phase of no time, or an impulse of no speed
     if (kind == GoddardPhase::kImpulse) {
-      structure_impulse(ctx, last ? kInf : structure.parameters[i], r, x, samples);
+      structure_impulse(ctx, last ? kInf : structure.parameters[i], t, r, x, samples);
       if (x[kMass] <= problem.m_r)
         break;
       continue;

@@ -146,6 +146,28 @@ std::optional<Eigen::VectorXd> raise_apogee(ScaledApogee& f, Eigen::VectorXd& z,
   return std::nullopt;
 }
 
+// Moves of each switch alone by 10 d, 100 d, ... up to max_step either way: the first that
+// raises the apogee is taken into z and f0. True if one did.
+bool probe_farther(ScaledApogee& f, Eigen::VectorXd& z, double& f0, double d, double max_step) {
+  for (int decade = 1; std::pow(10.0, decade) * d <= max_step * (1.0 + 1e-12); ++decade) {
+    const double by = std::pow(10.0, decade) * d;
+    for (Eigen::Index i = 0; i < z.size(); ++i) {
+      for (double sign : {1.0, -1.0}) {
+        Eigen::VectorXd y = z;
+        y[i] = std::max(0.0, z[i] + sign * by);
+        if (y[i] == z[i])
+          continue;
+        if (const std::optional<double> h = f(y); h && *h > f0) {
+          z = y;
+          f0 = *h;
+          return true;
+        }
+      }
+    }
+  }
+  return false;
+}
+
 // The solution at z: its flight and, under a max-q limit, the largest excess over its steps;
 // the gradient at z (central differences, pinned parameters 0) and the stationarity.
 void finish(const DirectProblem& problem, const IndirectSettings& settings, ScaledApogee& f,
@@ -169,15 +191,16 @@ void finish(const DirectProblem& problem, const IndirectSettings& settings, Scal
     up[i] += d;
     down[i] -= d;
     const std::optional<double> h_up = f(up), h_down = f(down);
-    // A neighbour that cannot be flown: the one-sided difference, or not stationary.
-    const double g = h_up && h_down ? (*h_up - *h_down) / (2.0 * d)
-                     : h_up         ? (*h_up - f0) / d
-                     : h_down       ? (f0 - *h_down) / d
-                                    : std::numeric_limits<double>::infinity();
+    // The one-sided slopes: a move either way that raises the apogee at first order, by one
+    // that can be flown, makes the point not stationary (at a corner, where a switch meets the
+    // event that ends its phase, both sides may fall).
+    const double forward = h_up ? (*h_up - f0) / d : 0.0;
+    const double backward = h_down ? (f0 - *h_down) / d : 0.0;
+    const double g = h_up && h_down ? (*h_up - *h_down) / (2.0 * d) : h_up ? forward : backward;
     r.gradient[static_cast<std::size_t>(i)] = g / f.scale()[i];
-    largest = std::max(largest, std::abs(g));
+    largest = std::max({largest, forward, -backward});
   }
-  // |dh/dz_i| 1e-2: the apogee's first-order change for a move of 1 % of the scale.
+  // 1e-2 dh/dz_i: the apogee's first-order gain for a move of 1 % of the scale.
   r.stationarity = 1e-2 * largest / std::abs(r.program.flight.apogee_m);
 }
 
@@ -208,20 +231,19 @@ ShootingResult solve_shooting(const DirectProblem& problem, const IndirectSettin
     pinned = pin_at_zero(f, z, f0, d);
     const std::optional<Derivatives> k = derivatives(f, z, f0, d, pinned);
     ++r.iterations;
-    if (!k) {
-      r.status = "a neighbour of the iterate cannot be flown";
-      break;
-    }
-    const std::optional<Eigen::VectorXd> step =
-        raise_apogee(f, z, f0, newton_step(*k, shooting.max_step));
-    if (!step) {
-      r.status = "no step raises the apogee";
-      break;
-    }
-    if (step->cwiseAbs().maxCoeff() < shooting.xtol) {
-      r.status = "the Newton step fell below xtol";
-      break;
-    }
+    std::optional<Eigen::VectorXd> step;
+    if (k)
+      step = raise_apogee(f, z, f0, newton_step(*k, shooting.max_step));
+    if (step && step->cwiseAbs().maxCoeff() >= shooting.xtol)
+      continue;
+    // Newton's method has stopped: the structure's apogee has corners where events end phases,
+    // so before stopping, each switch is probed farther either way.
+    if (probe_farther(f, z, f0, d, shooting.max_step))
+      continue;
+    r.status = !k     ? "a neighbour of the iterate cannot be flown"
+               : step ? "the Newton step fell below xtol"
+                      : "no step raises the apogee";
+    break;
   }
   finish(problem, quiet, f, z, f0, d, pinned, r);
   r.converged = r.stationarity <= shooting.stationarity_tolerance;
@@ -257,12 +279,11 @@ std::optional<ProgramStructure> structure_of(const IndirectResult& program) {
   for (const IndirectPhase& ph : program.phases) {
     if (ph.kind == GoddardPhase::kCoast)
       break;
-    if (ph.kind == GoddardPhase::kImpulse && ph.t_start > 0.0)
-      return std::nullopt;  // a jump across a kink: not a parameter of a structure
     const GoddardPhase kind =
         ph.kind == GoddardPhase::kMaxAcceleration ? GoddardPhase::kBoost : ph.kind;
     append_phase(s, kind,
-                 kind == GoddardPhase::kImpulse ? ph.x_end[kVelocity] : ph.t_end - ph.t_start);
+                 kind == GoddardPhase::kImpulse ? ph.x_end[kVelocity] - ph.x_start[kVelocity]
+                                                : ph.t_end - ph.t_start);
   }
   return ending_at_burnout(std::move(s));
 }

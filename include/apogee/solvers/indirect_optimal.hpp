@@ -129,20 +129,21 @@ IndirectResult solve_indirect(const DirectProblem& problem, const IndirectSettin
                               std::vector<IndirectSample>* samples = nullptr);
 
 //! A program of a given structure (the unknowns of solve_shooting, switching_shooting.hpp):
-//! `phases` in time order, the coast after them implied. kImpulse (first, an unbounded problem
-//! only): the speed it reaches at t = 0; kBoost: the largest flow the bound and the acceleration
-//! limit allow; kArc, kMaxQ, kMachHold: their feedback laws (as solve_indirect's, clipped to
-//! [0, full flow]), from wherever the state is.
+//! `phases` in time order, the coast after them implied. kImpulse (an unbounded problem only):
+//! the speed gained at once, at constant altitude (from rest at t = 0, or a jump across a
+//! Cd(Mach) kink); kBoost: the largest flow the bound and the acceleration limit allow; kArc,
+//! kMaxQ, kMachHold: their feedback laws (as solve_indirect's, clipped to [0, full flow]), from
+//! wherever the state is.
 struct ProgramStructure {
   std::vector<GoddardPhase> phases;
   //! One for each phase but the last (which ends at burnout): the duration (s), or for kImpulse
-  //! the speed (m/s). A phase that reaches burnout first ends the burn there.
+  //! the speed gained (m/s). A phase that reaches burnout first ends the burn there.
   std::vector<double> parameters;
 };
 
 //! Flies `structure`, then the coast: its phases, flight and structure name (no checks).
 //! @throw std::invalid_argument if a phase does not fit the problem (kBoost unbounded, kMaxQ
-//! without the limit, kMachHold without kinks, kImpulse bounded or not first) or a parameter is
+//! without the limit, kMachHold without kinks, kImpulse bounded) or a parameter is
 //! negative; PhysicsError as solve_indirect, or if the last phase ends before burnout.
 IndirectResult fly_structure(const DirectProblem& problem, const IndirectSettings& settings,
                              const ProgramStructure& structure,

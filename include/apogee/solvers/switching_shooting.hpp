@@ -29,8 +29,10 @@ struct ShootingSettings {
   //! lower): an arc that chatters across a Cd(Mach) kink fails fast instead of taking 60 ms a
   //! flight (a regular phase takes a few hundred).
   int max_steps = 5000;
-  //! Stationarity required of a converged solution: the largest |dh/dp_i| times p_i's scale,
-  //! relative to the apogee (the first-order apogee change of a 1 % move of one switch).
+  //! Stationarity required of a converged solution: the largest one-sided slope dh/dp_i that
+  //! raises the apogee (forward, or minus backward) times 1 % of p_i's scale, relative to the
+  //! apogee (the first-order gain of a 1 % move of one switch either way; a corner where both
+  //! sides fall is stationary).
   double stationarity_tolerance = 1e-6;
 };
 
@@ -60,14 +62,15 @@ ShootingResult solve_shooting(const DirectProblem& problem, const IndirectSettin
 //! segments of one kind joined into a phase ("impulse", "full_thrust" and "max_acceleration"
 //! into kImpulse and kBoost, "max_q" kMaxQ, "arc" kArc, a segment within 1 % of a Cd(Mach)
 //! kink's Mach number at both ends kMachHold), each lasting as long as its segments; segments
-//! of no flow inside the burn dropped, and jumps after launch. `settings`: the direct method's
+//! of no flow inside the burn dropped, and impulses after launch (a segment cannot tell a jump
+//! from a short burst). `settings`: the direct method's
 //! (the RK4 steps its segments are flown with).
 //! @throw PhysicsError if the direct program burns nothing.
 ProgramStructure structure_from_direct(const DirectProblem& problem, const DirectResult& direct,
                                        const DirectSettings& settings = {});
 
 //! The structure of a program of solve_indirect or fly_structure (its phases but the coast, each
-//! lasting as long as it did), or empty where it holds a jump across a Cd(Mach) kink.
+//! lasting as long as it did, each impulse of the speed it gave), or empty if it has none.
 std::optional<ProgramStructure> structure_of(const IndirectResult& program);
 
 }  // namespace apogee
