@@ -982,6 +982,19 @@ bool below_surface(const Context& ctx, const AscentState& x) {
   return ctx.surface(x).S > kSurfaceBand * x[kMass] * ctx.problem.dynamics.gravity(x[kAltitude]);
 }
 
+// The event of the first Cd(Mach) kink the speed crosses from x, on whichever side of each x is.
+Event kink_crossing(const Context& ctx, const AscentState& x) {
+  std::vector<std::pair<std::size_t, double>> kinks;  // each kink and the side x is on
+  for (std::size_t k = 0; k < ctx.problem.dynamics.kink_mach.size(); ++k)
+    kinks.emplace_back(k, x[kVelocity] >= ctx.kink_speed(k, x[kAltitude]) ? 1.0 : -1.0);
+  return [&ctx, kinks](const AscentState& y, double) {
+    double f = kInf;
+    for (const auto& [k, side] : kinks)
+      f = std::min(f, side * (y[kVelocity] - ctx.kink_speed(k, y[kAltitude])));
+    return f;
+  };
+}
+
 // Where a structure's phase `from` ends early because the state reached the start of the next
 // phase `to` (x: the state at the phase's start): the first Cd(Mach) kink its speed crosses
 // (before a Mach hold), the surface of either side of the kink (a hold before the arc), the
@@ -995,17 +1008,8 @@ std::optional<Event> entry_event(const Context& ctx, GoddardPhase from, GoddardP
       return std::min(-ctx.kink_surface(y, 1).S, ctx.kink_surface(y, -1).S);
     };
   }
-  if (to == GoddardPhase::kMachHold && from != GoddardPhase::kImpulse) {
-    std::vector<std::pair<std::size_t, double>> kinks;  // each kink and the side x is on
-    for (std::size_t k = 0; k < ctx.problem.dynamics.kink_mach.size(); ++k)
-      kinks.emplace_back(k, x[kVelocity] >= ctx.kink_speed(k, x[kAltitude]) ? 1.0 : -1.0);
-    return [&ctx, kinks](const AscentState& y, double) {
-      double f = kInf;
-      for (const auto& [k, side] : kinks)
-        f = std::min(f, side * (y[kVelocity] - ctx.kink_speed(k, y[kAltitude])));
-      return f;
-    };
-  }
+  if (to == GoddardPhase::kMachHold && from != GoddardPhase::kImpulse)
+    return kink_crossing(ctx, x);
   if (to == GoddardPhase::kArc && from != GoddardPhase::kImpulse) {
     // Not from full flow that leaves an arc (on S = 0), nor across Cd(Mach) kinks, where S
     // jumps: it would fire on a kink, where a hold, not the arc, follows.
@@ -1109,6 +1113,84 @@ GoddardPhase law_at(const Context& ctx, GoddardPhase kind, const AscentState& x)
   return f.boundary <= f.full ? GoddardPhase::kMaxQ : GoddardPhase::kBoost;
 }
 
+// How a structure's phase changes its law inside its time (fly_structure_phase): onto the
+// max-q limit (kOntoLimit), off it where the bound cannot hold q (kBoundOff) or the phase's own
+// law flies below it (kOwnBelow); an arc onto a Cd(Mach) kink (kKink: held where the slope of
+// D rises, crossed where it falls), a hold off it onto the arc above (kAbove) or below
+// (kBelow), as solve_indirect's burn_across_kinks.
+enum class Switch { kOntoLimit, kBoundOff, kOwnBelow, kKink, kAbove, kBelow };
+struct Trigger {
+  Event event;
+  Switch to;
+};
+
+Event onto_limit(const Context& ctx) {
+  return [&ctx](const AscentState& y, double) {
+    return ctx.q_max * (1.0 + kLimitBand) - ctx.dynamic_pressure(y);
+  };
+}
+
+// The switches out of `law` for a phase of kind `kind` at x.
+std::vector<Trigger> phase_triggers(const Context& ctx, GoddardPhase kind, GoddardPhase law,
+                                    const AscentState& x) {
+  std::vector<Trigger> out;
+  if (law == GoddardPhase::kMaxQ) {
+    if (ctx.bounded()) {
+      out.push_back({[&ctx, kind](const AscentState& y, double) {
+                       const LimitFlows f = limit_flows(ctx, kind, y);
+                       return f.full - f.boundary;
+                     },
+                     Switch::kBoundOff});
+    }
+    if (kind != GoddardPhase::kMaxQ) {
+      out.push_back({[&ctx, kind](const AscentState& y, double) {
+                       const LimitFlows f = limit_flows(ctx, kind, y);
+                       return f.own - f.boundary;
+                     },
+                     Switch::kOwnBelow});
+    }
+    return out;
+  }
+  if (ctx.limits_q())
+    out.push_back({onto_limit(ctx), Switch::kOntoLimit});
+  if (kind == GoddardPhase::kArc && law == GoddardPhase::kArc && ctx.has_kinks())
+    out.push_back({kink_crossing(ctx, x), Switch::kKink});
+  if (kind == GoddardPhase::kArc && law == GoddardPhase::kMachHold) {
+    out.push_back({[&ctx](const AscentState& y, double) { return -ctx.kink_surface(y, 1).S; },
+                   Switch::kAbove});
+    out.push_back({[&ctx](const AscentState& y, double) { return ctx.kink_surface(y, -1).S; },
+                   Switch::kBelow});
+  }
+  return out;
+}
+
+// The law after switch `to` at x (the law's stretch started at `from`); a kink's speed is set
+// on the kink (a hold) or just across it (kKinkNudge).
+GoddardPhase switch_law(const Context& ctx, GoddardPhase kind, Switch to, const AscentState& from,
+                        AscentState& x) {
+  const double v_k = ctx.has_kinks() ? ctx.nearest_kink(x[kAltitude], x[kVelocity]).v_k : 0.0;
+  switch (to) {
+    case Switch::kOntoLimit:
+      return law_at(ctx, kind, x);  // hold it, fly on, or full flow
+    case Switch::kBoundOff:
+      return GoddardPhase::kBoost;
+    case Switch::kOwnBelow:
+      return kind;
+    case Switch::kKink:
+      if (ctx.kink_surface(x, 1).S < ctx.kink_surface(x, -1).S) {  // forward: held
+        x[kVelocity] = v_k;
+        return GoddardPhase::kMachHold;
+      }
+      x[kVelocity] = v_k * (1.0 + (x[kVelocity] > from[kVelocity] ? kKinkNudge : -kKinkNudge));
+      return GoddardPhase::kArc;
+    case Switch::kAbove:
+    case Switch::kBelow:
+      x[kVelocity] = v_k * (1.0 + (to == Switch::kAbove ? kKinkNudge : -kKinkNudge));
+      return GoddardPhase::kArc;
+  }
+  return kind;
+}
+
 // Flies one phase of a structure from (t, x) until one of `events` fires (structure_events):
 // an arc that starts below the surface reaches it at full flow first (its law would approach
 // it over the relaxation time instead; not across kinks, as in entry_event). Under a max-q
@@ -1121,40 +1203,22 @@ PhaseEnd fly_structure_phase(const Context& ctx, GoddardPhase kind,
                              std::vector<IndirectPhase>& phases) {
   const double dt0 = ctx.first_step();
   const std::size_t own = events.size();  // the structure's events; the switches follow
-  // The switches: onto the limit; off it, where the bound cannot hold q or the phase's own law
-  // flies below it.
-  const Event below_limit = [&ctx](const AscentState& y, double) {
-    return ctx.q_max * (1.0 + kLimitBand) - ctx.dynamic_pressure(y);
-  };
   PhaseEnd e{x, t, own};
   if (kind == GoddardPhase::kArc && ctx.bounded() && !ctx.has_kinks() && below_surface(ctx, x)) {
     std::vector<Event> to_surface = events;
     to_surface.emplace_back([&ctx](const AscentState& y, double) { return ctx.surface(y).S; });
     if (ctx.limits_q())
-      to_surface.push_back(below_limit);
+      to_surface.push_back(onto_limit(ctx));
     e = full_flow_burn(ctx, x, t, dt0, to_surface, samples, phases);
     if (e.event < own)
       return e;  // burnout, the phase's time, or the next phase's start before the surface
   }
-  const Event within_bound = [&ctx, kind](const AscentState& y, double) {
-    const LimitFlows f = limit_flows(ctx, kind, y);
-    return f.full - f.boundary;
-  };
-  const Event own_law_above = [&ctx, kind](const AscentState& y, double) {
-    const LimitFlows f = limit_flows(ctx, kind, y);
-    return f.own - f.boundary;
-  };
   GoddardPhase law = law_at(ctx, kind, e.x);
   for (int switches = 0;; ++switches) {
+    std::vector<Trigger> triggers = phase_triggers(ctx, kind, law, e.x);
     std::vector<Event> all = events;
-    if (law == GoddardPhase::kMaxQ) {  // own: the bound cannot hold q; own + 1: the own law
-      if (ctx.bounded())               // flies below the limit
-        all.push_back(within_bound);
-      if (kind != GoddardPhase::kMaxQ)
-        all.push_back(own_law_above);
-    } else if (ctx.limits_q()) {  // own: q reaches the limit
-      all.push_back(below_limit);
-    }
+    for (const Trigger& w : triggers)
+      all.push_back(w.event);
     const PhaseEnd start = e;
     if (law == GoddardPhase::kBoost) {
       e = full_flow_burn(ctx, start.x, start.t, dt0, all, samples, phases);
@@ -1164,18 +1228,13 @@ PhaseEnd fly_structure_phase(const Context& ctx, GoddardPhase kind,
     }
     if (e.event < own)
       return e;
-    if (switches > 16) {
+    if (switches > 32) {
       throw PhysicsError(fmt::format(
-          "a phase of the structure switches onto and off the max-q limit more than 16 times "
-          "before t = {} s",
+          "a phase of the structure switches between its law, the max-q limit and Mach holds "
+          "more than 32 times before t = {} s",
           e.t));
     }
-    if (law != GoddardPhase::kMaxQ)
-      law = law_at(ctx, kind, e.x);  // on the limit: hold it, fly on, or full flow
-    else if (all.size() == own + 2)
-      law = e.event == own ? GoddardPhase::kBoost : kind;
-    else
-      law = ctx.bounded() ? GoddardPhase::kBoost : kind;
+    law = switch_law(ctx, kind, triggers[e.event - own].to, start.x, e.x);
   }
 }
 
