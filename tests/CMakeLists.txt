@@ -22,7 +22,8 @@ set(APOGEE_SLOW_TESTS
     FlightLimits.IndirectAccelerationAndMaxQLimitsInStandardAir
     Shooting.ASecondBoundaryArcKeepsTheLimitsAndBeatsTheDirectMethod
     Shooting.AMachHoldUnderABoundOrALimit
-    Shooting.JumpsAcrossKinksFromTheFailedIndirectProgram)
+    Shooting.JumpsAcrossKinksFromTheFailedIndirectProgram
+    Shooting.TheDirectMethodAtManySegmentsConfirmsABoundedKinkStructure)
 list(JOIN APOGEE_SLOW_TESTS ":" APOGEE_SLOW_FILTER)
 
 # Every tests/test_*.cpp is a unit-test source of one executable.

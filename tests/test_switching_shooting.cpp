@@ -183,6 +183,29 @@ TEST(Shooting, AMachHoldUnderABoundOrALimit) {
   }
 }
 
+TEST(Shooting, TheDirectMethodAtManySegmentsConfirmsABoundedKinkStructure) {
+  // cd_mach_nozzle within 5 launch weights (full thrust, arc, full thrust, the Mach 3 hold, arc):
+  // the direct method, from the failed indirect program on N segments, comes to the shooting's
+  // apogee within the 1e-6. Measured gaps 2.2e-7 (N = 48), -1.9e-7 (64); from the shot
+  // program's burn time instead, 4.7e-6 (24), -9.5e-7 (48), 9.8e-7 (64): SLSQP stops within a
+  // few 1e-7 of the optimum, on either side of it (within its RK4 integration error).
+  const CaseSpec c = cd_mach_nozzle({"engine.max_thrust_to_weight=5"});
+  const OptimalProgram o = *solve_case(c, {}, {false, false, true, false}).optimal;
+  ASSERT_EQ(o.method, "shooting") << o.fallback_reason.value_or("");
+  const DirectProblem problem = general_direct_problem(flight_model(c), c);
+  const IndirectResult failed = solve_indirect(problem, indirect_settings(c));
+  const double h = o.trajectory.apogee_m;
+  for (int n : {48, 64}) {
+    DirectSettings settings = general_direct_settings();
+    settings.segments = n;
+    const DirectResult d = solve_direct(
+        problem, settings, indirect_warm_start(problem, indirect_settings(c), failed, n));
+    std::printf("N = %d: direct %.4f m, shooting %.4f m, gap %.3g\n", n, d.flight.apogee_m, h,
+                (h - d.flight.apogee_m) / h);
+    EXPECT_LT(std::abs(h - d.flight.apogee_m), 1e-6 * h) << n;
+  }
+}
+
 TEST(Shooting, JumpsAcrossKinksFromTheFailedIndirectProgram) {
   // cd_mach_nozzle unbounded, within 150 kPa (a jump and a hold of the indirect program pass the
   // limit) and at 0.5 m (H drifts on a 45 g stretch of an arc): the shooting from the indirect
