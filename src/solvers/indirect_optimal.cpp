@@ -160,6 +160,15 @@ struct Context {
     p.D_hv += e * D_hvv;
     return p;
   }
+  // True where the kink nearest x is a forward one (the slope of D in v jumps up: the surface
+  // above it lies below the surface below it), where an arc holds the Mach number.
+  bool forward_kink(const AscentState& x) const {
+    return kink_surface(x, 1).S < kink_surface(x, -1).S;
+  }
+  // A speed just above (or below) the kink at v_k, where an arc leaves it (kKinkNudge).
+  static double beside_kink(double v_k, bool above) {
+    return v_k * (1.0 + (above ? kKinkNudge : -kKinkNudge));
+  }
   // The singular surface at (h, v_k(h), m) on the kink nearest x, from the side `side`.
   SurfacePoint kink_surface(const AscentState& x, int side) const {
     const double h = x[kAltitude];
@@ -213,6 +222,12 @@ struct Context {
   }
   SurfacePoint surface(const AscentState& x) const {
     return singular_surface(partials(x), x[kVelocity], x[kMass]);
+  }
+  // How much more flow the bound (and the acceleration limit) allow than the boundary arc needs
+  // at x (< 0: holding q would need more than the bound).
+  double boundary_headroom(const AscentState& x) const {
+    const LocalConditions c = local_conditions(problem.dynamics, x);
+    return full_flow(c.drag_N, c.exhaust_velocity_m_s, x[kMass]) - boundary_flow(c, x);
   }
   // The flow at the acceleration limit, (m a_max + D) / c (sensed acceleration (T - D) / m =
   // a_max), and the largest flow the bound and the limit allow (docs/limits.md §3).
@@ -771,15 +786,13 @@ void burn_across_kinks(const Context& ctx, IndirectResult& r, AscentState& x, do
     }
     const double v_k = ctx.nearest_kink(x[kAltitude], x[kVelocity]).v_k;
     if (phase == GoddardPhase::kMachHold) {  // onto the arc above (event 1) or below (event 2)
-      x[kVelocity] = v_k * (1.0 + (e.event == 1 ? kKinkNudge : -kKinkNudge));
+      x[kVelocity] = Context::beside_kink(v_k, e.event == 1);
       phase = GoddardPhase::kArc;
-    } else if (ctx.kink_surface(x, 1).S < ctx.kink_surface(x, -1).S) {  // a forward kink: held
+    } else if (ctx.forward_kink(x)) {  // held
       x[kVelocity] = v_k;
       phase = GoddardPhase::kMachHold;
     } else {  // a backward kink: the arc goes on across it
-      x[kVelocity] =
-          v_k *
-          (1.0 + (x[kVelocity] > r.phases.back().x_start[kVelocity] ? kKinkNudge : -kKinkNudge));
+      x[kVelocity] = Context::beside_kink(v_k, x[kVelocity] > r.phases.back().x_start[kVelocity]);
     }
   }
 }
@@ -895,8 +908,7 @@ bool boost(const Context& ctx, const ImpulseEnd& end, IndirectResult& r, AscentS
     return ctx.q_max - ctx.dynamic_pressure(y);
   };
   const Event within_bound = [&ctx](const AscentState& y, double) {
-    const LocalConditions c = local_conditions(ctx.problem.dynamics, y);
-    return ctx.full_flow(c.drag_N, c.exhaust_velocity_m_s, y[kMass]) - ctx.boundary_flow(c, y);
+    return ctx.boundary_headroom(y);
   };
   for (int switches = 0;; ++switches) {
     std::vector<Event> events = {on_surface, burnt_out};
@@ -1136,10 +1148,7 @@ std::vector<Trigger> phase_triggers(const Context& ctx, GoddardPhase kind, Godda
   std::vector<Trigger> out;
   if (law == GoddardPhase::kMaxQ) {
     if (ctx.bounded()) {
-      out.push_back({[&ctx, kind](const AscentState& y, double) {
-                       const LimitFlows f = limit_flows(ctx, kind, y);
-                       return f.full - f.boundary;
-                     },
+      out.push_back({[&ctx](const AscentState& y, double) { return ctx.boundary_headroom(y); },
                      Switch::kBoundOff});
     }
     if (kind != GoddardPhase::kMaxQ) {
@@ -1177,15 +1186,15 @@ GoddardPhase switch_law(const Context& ctx, GoddardPhase kind, Switch to, const 
     case Switch::kOwnBelow:
       return kind;
     case Switch::kKink:
-      if (ctx.kink_surface(x, 1).S < ctx.kink_surface(x, -1).S) {  // forward: held
+      if (ctx.forward_kink(x)) {  // held
         x[kVelocity] = v_k;
         return GoddardPhase::kMachHold;
       }
-      x[kVelocity] = v_k * (1.0 + (x[kVelocity] > from[kVelocity] ? kKinkNudge : -kKinkNudge));
+      x[kVelocity] = Context::beside_kink(v_k, x[kVelocity] > from[kVelocity]);
       return GoddardPhase::kArc;
     case Switch::kAbove:
     case Switch::kBelow:
-      x[kVelocity] = v_k * (1.0 + (to == Switch::kAbove ? kKinkNudge : -kKinkNudge));
+      x[kVelocity] = Context::beside_kink(v_k, to == Switch::kAbove);
       return GoddardPhase::kArc;
   }
   return kind;

@@ -46,10 +46,9 @@ struct ShootingResult {
   //! Under a max-q limit, the largest (q - q_max) / q_max over the accepted steps (0 without;
   //! the bound and the acceleration limit hold by construction).
   double max_dynamic_pressure_excess = 0;
-  //! Stationary to ShootingSettings::stationarity_tolerance.
   int iterations = 0, flights = 0;
-  bool converged = false;
-  std::string status;  //!< how the iteration ended, in words
+  bool converged = false;  //!< stationary to ShootingSettings::stationarity_tolerance
+  std::string status;      //!< how the iteration ended, in words
 };
 
 //! Newton's method on the parameters of `start` (the apogee's stationary point; a duration that
