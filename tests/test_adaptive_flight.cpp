@@ -120,10 +120,10 @@ TEST(AdaptiveFlight, SamplesCoverBurnAndCoast) {
 // optimize on exponential and on us1976 + inverse-square specs: finite apogee, interior optimum,
 // higher than with the paper's constant sea-level air.
 void expect_good_optimum(const CaseSpec& c, const CaseSpec& paper) {
-  const CaseResult g = solve_case(c, {}, {true, true, false});
+  const CaseResult g = solve_case(c, {}, StrategySet::of({Strategy::kConstantQ, Strategy::kConstantMdot}));
   const ConstantQOptimum pq = optimize_constant_q(paper.paper_model(), paper.solver);
   const ConstantFlowOptimum pf = optimize_constant_flow(paper.paper_model(), paper.solver);
-  for (const StrategyOptimum* o : {&*g.constant_q, &*g.constant_mdot}) {
+  for (const StrategyOptimum* o : {g.constant_q(), g.constant_mdot()}) {
     const ScalarOptimum& search = o->search.result;
     EXPECT_TRUE(std::isfinite(o->trajectory.apogee_m));
     EXPECT_FALSE(search.on_bound())
@@ -132,15 +132,15 @@ void expect_good_optimum(const CaseSpec& c, const CaseSpec& paper) {
     EXPECT_LT(std::abs(o->apogee_error_estimate_m), 1.0);
     EXPECT_FALSE(o->constant_q_checks || o->approximate);  // the paper's checks do not apply
     // Interior: 5 % either side of the optimum flies lower.
-    auto program = o == &*g.constant_q ? BurnProgram::kConstantQ : BurnProgram::kConstantFlow;
+    auto program = o == g.constant_q() ? BurnProgram::kConstantQ : BurnProgram::kConstantFlow;
     const FlightModel f = flight_model(c);
     for (double k : {0.95, 1.05}) {
       EXPECT_LT(fly_adaptive(f, program, k * o->decision, adaptive_settings(c)).apogee_m,
                 o->trajectory.apogee_m);
     }
   }
-  EXPECT_GT(g.constant_q->trajectory.apogee_m, pq.trajectory.apogee_m);
-  EXPECT_GT(g.constant_mdot->trajectory.apogee_m, pf.trajectory.apogee_m);
+  EXPECT_GT(g.constant_q()->trajectory.apogee_m, pq.trajectory.apogee_m);
+  EXPECT_GT(g.constant_mdot()->trajectory.apogee_m, pf.trajectory.apogee_m);
 }
 
 TEST(GeneralOptimum, ExponentialAtmosphere) {

@@ -317,8 +317,8 @@ TEST(Compare, MissingAndExtraFieldsAreDifferences) {
 }
 
 TEST(Compare, BookkeepingIsIgnoredByDefault) {
-  // The output declares its bookkeeping in meta.bookkeeping; by default compare ignores those
-  // fields (and, for an output without the list, kBookkeepingFields), not the results.
+  // By default compare ignores the bookkeeping fields of the output's schema (what the code's
+  // description flags, bookkeeping_fields; for CSV every schema's), not the results.
   const std::string diary =
       replace(replace(kJson, "\"evaluations\": 19", "\"evaluations\": 25"),
               "\"status\": \"success\"", "\"status\": \"converged (x tolerance reached)\"");
@@ -326,16 +326,17 @@ TEST(Compare, BookkeepingIsIgnoredByDefault) {
   EXPECT_TRUE(compare_texts(kJson, diary, CompareOptions{}).match());
   const std::string result = replace(kJson, "35447.388821233704", "35447.5");
   EXPECT_FALSE(compare_texts(kJson, result, CompareOptions{}).match());
-  // A declared list replaces the built-in one.
+  // The file's own list does not widen what is ignored: the code's description of the schema
+  // decides (a regenerated file that declared apogee_m bookkeeping would hide every apogee).
   const std::string declared =
       replace(kJson, "\"swept\":", "\"bookkeeping\": [\"apogee_m\"], \"swept\":");
-  EXPECT_TRUE(
+  EXPECT_FALSE(
       compare_texts(declared, replace(declared, "35447.388821233704", "35447.5"), CompareOptions{})
           .match());
-  EXPECT_FALSE(compare_texts(declared,
-                             replace(declared, "\"evaluations\": 19", "\"evaluations\": 25"),
-                             CompareOptions{})
-                   .match());
+  EXPECT_TRUE(compare_texts(declared,
+                            replace(declared, "\"evaluations\": 19", "\"evaluations\": 25"),
+                            CompareOptions{})
+                  .match());
 }
 
 TEST(Compare, ToolVersionIsIgnored) {

@@ -24,8 +24,8 @@ TEST(DirectGeneral, Us1976OptimumBeatsTheSimpleStrategies) {
                                     {"vehicle.mass_ratio=4", "solver.optimal_method=direct"});
   const CaseSpec c = spec.at(0).spec;
   const CaseResult g = solve_case(c);
-  ASSERT_TRUE(g.optimal && g.optimal->direct);
-  const GeneralDirectOptimum& o = *g.optimal->direct;
+  ASSERT_TRUE(g.optimal() && g.optimal()->direct());
+  const GeneralDirectOptimum& o = *g.optimal()->direct();
   const double h_opt = o.result.flight.apogee_m;
   ASSERT_TRUE(std::isfinite(h_opt));
   EXPECT_GT(h_opt, 0.0);
@@ -33,7 +33,7 @@ TEST(DirectGeneral, Us1976OptimumBeatsTheSimpleStrategies) {
               1e-9 * c.launch_mass_kg);
   // Tolerance: the direct method's integration error (RK4 at the settings against twice the
   // steps), plus the simple strategies' own error estimates, plus 1 mm.
-  for (const StrategyOptimum* s : {&*g.constant_q, &*g.constant_mdot}) {
+  for (const StrategyOptimum* s : {g.constant_q(), g.constant_mdot()}) {
     const double tol =
         std::abs(o.apogee_error_estimate_m) + std::abs(s->apogee_error_estimate_m) + 1e-3;
     EXPECT_GE(h_opt, s->trajectory.apogee_m - tol)
@@ -81,13 +81,13 @@ TEST(DirectGeneral, IndirectOptimumAgreesWithTheDirectMethodInUs1976) {
             .at(0)
             .spec;
     const CaseResult r = solve_case(c);
-    ASSERT_TRUE(r.optimal && r.optimal->indirect && r.optimal->direct) << bound;
-    EXPECT_EQ(r.optimal->method, "indirect");
-    EXPECT_TRUE(r.optimal->indirect->result.checks.satisfied);
-    const double h = r.optimal->trajectory.apogee_m;
-    const double gap = h - r.optimal->direct->result.flight.apogee_m;
-    const double errors = 3 * (std::abs(r.optimal->indirect->apogee_error_estimate_m) +
-                               std::abs(r.optimal->direct->apogee_error_estimate_m));
+    ASSERT_TRUE(r.optimal() && r.optimal()->as<GeneralIndirectOptimum>() && r.optimal()->direct()) << bound;
+    EXPECT_STREQ(method_id(r.optimal()->solution), "indirect");
+    EXPECT_TRUE(r.optimal()->as<GeneralIndirectOptimum>()->result.checks.satisfied);
+    const double h = r.optimal()->trajectory.apogee_m;
+    const double gap = h - r.optimal()->direct()->result.flight.apogee_m;
+    const double errors = 3 * (std::abs(r.optimal()->as<GeneralIndirectOptimum>()->apogee_error_estimate_m) +
+                               std::abs(r.optimal()->direct()->apogee_error_estimate_m));
     EXPECT_GT(gap, -errors) << bound;
     EXPECT_LT(gap, 5e-6 * h) << bound;
   }
@@ -155,12 +155,12 @@ TEST(DirectGeneral, TheDirectMethodStandsInForALowerExtremalAcrossKinks) {
   const GeneralIndirectOptimum ind = optimize_general_indirect(model, c);
   ASSERT_TRUE(ind.result.checks.satisfied) << ind.result.checks.failure;
   const CaseResult r = solve_case(c);
-  ASSERT_TRUE(r.optimal && r.optimal->direct);
-  EXPECT_EQ(r.optimal->method, "direct");
-  EXPECT_GT(r.optimal->trajectory.apogee_m, 1.2 * ind.result.flight.apogee_m);
-  ASSERT_TRUE(r.optimal->fallback_reason.has_value());
-  EXPECT_NE(r.optimal->fallback_reason->find("another extremal"), std::string::npos)
-      << *r.optimal->fallback_reason;
+  ASSERT_TRUE(r.optimal() && r.optimal()->direct());
+  EXPECT_STREQ(method_id(r.optimal()->solution), "direct");
+  EXPECT_GT(r.optimal()->trajectory.apogee_m, 1.2 * ind.result.flight.apogee_m);
+  ASSERT_TRUE(r.optimal()->fallback_reason.has_value());
+  EXPECT_NE(r.optimal()->fallback_reason->find("another extremal"), std::string::npos)
+      << *r.optimal()->fallback_reason;
 }
 
 }  // namespace

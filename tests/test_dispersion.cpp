@@ -34,7 +34,7 @@ DispersionSettings cd_settings(std::size_t n, double sd = 0.05) {
   s.samples = n;
   s.seed = 7;
   s.threads = 2;
-  s.selection = {true, false, false, false};
+  s.selection = StrategySet::of({Strategy::kConstantQ});
   return s;
 }
 
@@ -115,7 +115,7 @@ TEST(Dispersion, TheSamplesDoNotDependOnThreadsOrShards) {
   // values to the same apogees, bit for bit.
   const Spec spec = paper_spec(4);
   DispersionSettings s = cd_settings(200);
-  s.selection = {true, true, false, false};
+  s.selection = StrategySet::of({Strategy::kConstantQ, Strategy::kConstantMdot});
   s.vary.push_back(parse_variation("vehicle.dry_mass_kg=uniform:190:210"));
   s.threads = 1;
   const DispersionResult one = run(spec, s);
@@ -266,6 +266,7 @@ TEST(Sizing, ConstantQMassRatioForFortyKilometresAgainstABisection) {
   auto case_at = [&](double r) { return spec.sample({{"vehicle.mass_ratio", r}}, "test").spec; };
   const SizingResult s = size_for_apogee(case_at, Strategy::kConstantQ, "vehicle.mass_ratio", 6.0,
                                          40000.0, 1.001, 1000);
+  ASSERT_TRUE(s.ok()) << s.error;
   auto h = [&](double r) {
     const CaseSpec c = case_at(r);
     return optimize_constant_q(c.paper_model(), c.solver).trajectory.apogee_m - 40000.0;
@@ -282,46 +283,75 @@ TEST(Sizing, ConstantQMassRatioForFortyKilometresAgainstABisection) {
 TEST(Sizing, ADiameterTheApogeeFallsWithAndAnUnreachableTarget) {
   // The apogee falls as the diameter grows: the root is the largest diameter that reaches the
   // target, and a larger one falls short. A target beyond the impulsive limit of the bounds is
-  // out of reach: PhysicsError naming the apogees at the ends.
+  // out of reach: the strategy fails, naming the apogee at the bound.
   const Spec spec = paper_spec(6);
   auto case_at = [&](double d) { return spec.sample({{"vehicle.diameter_m", d}}, "test").spec; };
   const SizingResult s = size_for_apogee(case_at, Strategy::kConstantMdot, "vehicle.diameter_m",
                                          0.3, 40000.0, 0.01, 3);
+  ASSERT_TRUE(s.ok()) << s.error;
   EXPECT_FALSE(s.apogee_grows);
-  EXPECT_NEAR(s.apogee_m, 40000.0, 1e-6 * 40000.0);
-  EXPECT_LT(optimal_apogee(case_at(1.01 * s.value), Strategy::kConstantMdot), 40000.0);
-  EXPECT_THROW(
-      size_for_apogee(case_at, Strategy::kConstantQ, "vehicle.diameter_m", 0.3, 1e9, 0.01, 3),
-      PhysicsError);
+  EXPECT_NEAR(s.apogee_m, 40000.0, kSizingTolerance * 40000.0);
+  EXPECT_LT(strategy_apogee(case_at(1.01 * s.value), Strategy::kConstantMdot), 40000.0);
+  const SizingResult far =
+      size_for_apogee(case_at, Strategy::kConstantQ, "vehicle.diameter_m", 0.3, 1e9, 0.01, 3);
+  EXPECT_FALSE(far.ok());
+  EXPECT_NE(far.error.find("out of reach"), std::string::npos) << far.error;
 }
 
-TEST(Sizing, ANominalValueOnABoundAndATargetReachedUpToTheBound) {
-  // The spec's value on the upper bound: the bracket probes inwards (x / 2) and finds the same
-  // root as from inside the bounds. A target the whole range beyond the root reaches: the bound
-  // itself is the answer (on_bound), the smallest mass ratio or the largest diameter.
+TEST(Sizing, ATargetExceededOverTheWholeRangeHasNoValue) {
+  // Every mass ratio in [5, 10] flies above 40 km (the root is 3.6): no value in the bounds
+  // flies to the target, so none is reported (the bound is no answer: it flies higher).
   const Spec spec = paper_spec(6);
   auto ratio_at = [&](double r) { return spec.sample({{"vehicle.mass_ratio", r}}, "test").spec; };
   const SizingResult inside = size_for_apogee(ratio_at, Strategy::kConstantQ, "vehicle.mass_ratio",
                                               6.0, 40000.0, 1.001, 1000);
   const SizingResult on_hi = size_for_apogee(ratio_at, Strategy::kConstantQ, "vehicle.mass_ratio",
                                              6.0, 40000.0, 1.001, 6.0);
-  EXPECT_NEAR(on_hi.value, inside.value, 1e-9 * inside.value);
-  EXPECT_FALSE(on_hi.on_bound);
-  EXPECT_TRUE(on_hi.apogee_grows);
-  const SizingResult reached = size_for_apogee(ratio_at, Strategy::kConstantQ, "vehicle.mass_ratio",
-                                               6.0, 40000.0, 5.0, 10.0);
-  EXPECT_TRUE(reached.on_bound);
-  EXPECT_EQ(reached.value, 5.0);
-  EXPECT_GT(reached.apogee_m, 40000.0);
-  auto diameter_at = [&](double d) {
-    return spec.sample({{"vehicle.diameter_m", d}}, "test").spec;
+  ASSERT_TRUE(inside.ok() && on_hi.ok()) << inside.error << on_hi.error;
+  EXPECT_NEAR(on_hi.value, inside.value, 1e-9 * inside.value);  // probed inwards from the bound
+  const SizingResult above = size_for_apogee(ratio_at, Strategy::kConstantQ,
+                                             "vehicle.mass_ratio", 6.0, 40000.0, 5.0, 10.0);
+  EXPECT_FALSE(above.ok());
+  EXPECT_NE(above.error.find("exceeded over the whole range"), std::string::npos) << above.error;
+}
+
+TEST(Sizing, ValuesWhereTheStrategyFailsNeverBracketTheRoot) {
+  // The strategy fails above r = 7 (as a flight past a model's range would): from the nominal
+  // 6 the probe at 12 fails, the one at 3 flies, and the root is the bisection's, not the edge
+  // of the failing values (where a failure read as an apogee of 0 once put the "root").
+  const Spec spec = paper_spec(6);
+  auto ratio_at = [&](double r) {
+    if (r > 7.0)
+      throw PhysicsError("a stand-in failure above r = 7");
+    return spec.sample({{"vehicle.mass_ratio", r}}, "test").spec;
   };
-  const SizingResult widest = size_for_apogee(diameter_at, Strategy::kConstantQ,
-                                              "vehicle.diameter_m", 0.3, 40000.0, 0.1, 0.3);
-  EXPECT_TRUE(widest.on_bound);
-  EXPECT_FALSE(widest.apogee_grows);
-  EXPECT_EQ(widest.value, 0.3);
-  EXPECT_NEAR(widest.apogee_m, optimal_apogee(diameter_at(0.3), Strategy::kConstantQ), 1e-9);
+  const SizingResult s = size_for_apogee(ratio_at, Strategy::kConstantQ, "vehicle.mass_ratio",
+                                         6.0, 40000.0, 1.001, 1000);
+  ASSERT_TRUE(s.ok()) << s.error;
+  auto h = [&](double r) { return strategy_apogee(ratio_at(r), Strategy::kConstantQ) - 40000.0; };
+  double lo = 2, hi = 7;
+  for (int i = 0; i < 60; ++i)
+    (h(0.5 * (lo + hi)) < 0 ? lo : hi) = 0.5 * (lo + hi);
+  EXPECT_NEAR(s.value, lo, 1e-6 * lo);
+  // A target only the failing values could reach: the strategy fails, naming where.
+  const SizingResult beyond = size_for_apogee(ratio_at, Strategy::kConstantQ,
+                                              "vehicle.mass_ratio", 6.0, 70000.0, 1.001, 1000);
+  EXPECT_FALSE(beyond.ok());
+  EXPECT_NE(beyond.error.find("stand-in failure"), std::string::npos) << beyond.error;
+}
+
+TEST(Sizing, AnApogeeThatJumpsAcrossTheTargetHasNoRoot) {
+  // The case jumps from r to r + 2 at r = 4: the apogee leaps over 40 km there (about 35.4 km
+  // below, 49.8 km above), so the bracket closes on the jump and the check of the flight at the
+  // answer refuses it instead of reporting a value that does not fly to the target.
+  const Spec spec = paper_spec(6);
+  auto jumping = [&](double r) {
+    return spec.sample({{"vehicle.mass_ratio", r < 4.0 ? r : r + 2.0}}, "test").spec;
+  };
+  const SizingResult s = size_for_apogee(jumping, Strategy::kConstantQ, "vehicle.mass_ratio",
+                                         3.0, 40000.0, 1.001, 1000);
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.error.find("jumps"), std::string::npos) << s.error;
 }
 
 }  // namespace

@@ -46,7 +46,7 @@ TEST(FlightLoads, PaperConstantFlowPeaksAtBurnoutAtHalfRhoVSquared) {
   for (double r : {4.0, 6.0, 8.0}) {
     const CaseSpec c = paper(r);
     const CaseResult res = solve_case(c);
-    const StrategyOptimum& f = *res.constant_mdot;
+    const StrategyOptimum& f = *res.constant_mdot();
     const double v_r = f.trajectory.burnout_velocity_m_s;
     const double q_r = 0.5 * c.air_density_kg_m3 * v_r * v_r;
     EXPECT_NEAR(f.loads.dynamic_pressure_Pa.value, q_r, 1e-12 * q_r) << "r = " << r;
@@ -55,7 +55,7 @@ TEST(FlightLoads, PaperConstantFlowPeaksAtBurnoutAtHalfRhoVSquared) {
     EXPECT_NEAR(v_r, v_converged, 1e-4 * v_converged) << "r = " << r;
     // The thrust mdot v_j is constant; constant q's peak thrust is at launch: m_o g + K q^2.
     EXPECT_NEAR(f.loads.thrust_N.value, f.decision * c.jet_velocity_m_s, 1e-9);
-    const StrategyOptimum& q = *res.constant_q;
+    const StrategyOptimum& q = *res.constant_q();
     const double t0 =
         c.launch_mass_kg * c.gravity_m_s2 + c.drag_constant_kg_m() * q.decision * q.decision;
     EXPECT_NEAR(q.loads.thrust_N.value, t0, 1e-9 * t0);
@@ -101,10 +101,10 @@ TEST(FlightLimits, MaxQBelowThePeakPutsBurnoutAtTheLimitSpeed) {
   // burnout velocity is v_lim, by TOMS 748 on implicit_v_r; the apogee at that flow by the
   // implicit scheme (Richardson).
   const CaseSpec free_case = paper(6);
-  const double peak = solve_case(free_case).constant_mdot->loads.dynamic_pressure_Pa.value;
+  const double peak = solve_case(free_case).constant_mdot()->loads.dynamic_pressure_Pa.value;
   const double q_max = 0.9 * peak;
   const CaseSpec c = paper(6, {fmt::format("vehicle.max_dynamic_pressure_Pa={:.17g}", q_max)});
-  const StrategyOptimum f = *solve_case(c).constant_mdot;
+  const StrategyOptimum f = *solve_case(c).constant_mdot();
   ASSERT_TRUE(f.limited);
   EXPECT_EQ(f.limited->active, "vehicle.max_dynamic_pressure_Pa");
   const double v_lim = std::sqrt(2 * q_max / c.air_density_kg_m3);
@@ -125,7 +125,7 @@ TEST(FlightLimits, AnAccelerationLimitBindsBothStrategies) {
   // exactly (their peaks are interior: the parabola's refinement error is below 1e-9 here).
   const CaseSpec c = paper(4, {"vehicle.max_acceleration_g=1.5"});
   const CaseResult r = solve_case(c);
-  for (const StrategyOptimum* s : {&*r.constant_q, &*r.constant_mdot}) {
+  for (const StrategyOptimum* s : {r.constant_q(), r.constant_mdot()}) {
     ASSERT_TRUE(s->limited);
     EXPECT_EQ(s->limited->active, "vehicle.max_acceleration_g");
     EXPECT_NEAR(s->loads.acceleration_m_s2.value, 1.5 * units::kStandardGravity, 1e-8);
@@ -134,8 +134,8 @@ TEST(FlightLimits, AnAccelerationLimitBindsBothStrategies) {
     EXPECT_LT(s->decision, s->limited->unconstrained_decision);
   }
   // Each limit's cost: a burn just inside the limit flies lower than the unconstrained optimum.
-  EXPECT_LT(r.constant_q->trajectory.apogee_m,
-            r.constant_q->limited->unconstrained.trajectory.apogee_m);
+  EXPECT_LT(r.constant_q()->trajectory.apogee_m,
+            r.constant_q()->limited->unconstrained.trajectory.apogee_m);
 }
 
 TEST(FlightLimits, EveryLimitInStandardAir) {
@@ -156,15 +156,15 @@ TEST(FlightLimits, EveryLimitInStandardAir) {
               1 / units::kStandardGravity},
         Limit{"vehicle.max_dynamic_pressure_Pa", &FlightLoads::dynamic_pressure_Pa, 1.0}}) {
     for (bool cq : {true, false}) {
-      const StrategyOptimum& f = cq ? *free.constant_q : *free.constant_mdot;
+      const StrategyOptimum& f = cq ? *free.constant_q() : *free.constant_mdot();
       const double limit = 0.7 * (f.loads.*l.peak).value;
       if (limit * l.scale <= 1.0)
         continue;  // a thrust or acceleration limit must exceed the weight
       const Spec s = Spec::from_file(
           std::string(APOGEE_SOURCE_DIR) + "/configs/us1976.json",
           {"vehicle.mass_ratio=4", fmt::format("{}={:.17g}", l.key, limit * l.scale)});
-      const CaseResult r = solve_case(s.at(0).spec, {}, {cq, !cq, false, false});
-      const StrategyOptimum& g = cq ? *r.constant_q : *r.constant_mdot;
+      const CaseResult r = solve_case(s.at(0).spec, {}, StrategySet::of({cq ? Strategy::kConstantQ : Strategy::kConstantMdot}));
+      const StrategyOptimum& g = cq ? *r.constant_q() : *r.constant_mdot();
       ASSERT_TRUE(g.limited) << l.key;
       EXPECT_EQ(g.limited->active, l.key) << l.key << " cq " << cq;
       EXPECT_NEAR((g.loads.*l.peak).value, limit, 1e-6 * limit) << l.key << " cq " << cq;
@@ -179,25 +179,25 @@ TEST(FlightLimits, NoBurnWithinTheLimitIsInfeasibleWithTheReason) {
   // (whose thrust falls with the mass) still flies within it.
   const Spec s = Spec::from_file(std::string(APOGEE_SOURCE_DIR) + "/configs/us1976.json",
                                  {"vehicle.mass_ratio=4", "vehicle.max_acceleration_g=3"});
-  const CaseResult r = solve_case(s.at(0).spec, {}, {true, true, false, false});
-  ASSERT_TRUE(r.constant_mdot->limited);
-  EXPECT_NE(r.constant_mdot->limited->infeasible.find(
+  const CaseResult r = solve_case(s.at(0).spec, {}, StrategySet::of({Strategy::kConstantQ, Strategy::kConstantMdot}));
+  ASSERT_TRUE(r.constant_mdot()->limited);
+  EXPECT_NE(r.constant_mdot()->limited->infeasible.find(
                 "no constant-flow burn keeps within vehicle.max_acceleration_g"),
             std::string::npos);
-  EXPECT_TRUE(r.constant_q->limited->infeasible.empty());
-  EXPECT_EQ(r.constant_q->limited->active, "vehicle.max_acceleration_g");
+  EXPECT_TRUE(r.constant_q()->limited->infeasible.empty());
+  EXPECT_EQ(r.constant_q()->limited->active, "vehicle.max_acceleration_g");
 }
 
 TEST(FlightLimits, TheImpulseOfTheUnboundedOptimumIsFlagged) {
   const CaseResult free = solve_case(paper(6));
-  EXPECT_TRUE(free.optimal->loads.impulse);
-  EXPECT_TRUE(impulse_like(free.optimal->loads));
+  EXPECT_TRUE(free.optimal()->loads.impulse);
+  EXPECT_TRUE(impulse_like(free.optimal()->loads));
   const CaseResult bounded = solve_case(paper(6, {"engine.max_thrust_to_weight=5"}));
-  EXPECT_FALSE(bounded.optimal->loads.impulse);
-  EXPECT_FALSE(impulse_like(bounded.optimal->loads));
+  EXPECT_FALSE(bounded.optimal()->loads.impulse);
+  EXPECT_FALSE(impulse_like(bounded.optimal()->loads));
   const double t_max = *paper(6, {"engine.max_thrust_to_weight=5"}).max_thrust_N();
-  EXPECT_NEAR(bounded.optimal->loads.thrust_N.value, t_max, 1e-9 * t_max);
-  EXPECT_TRUE(bounded.optimal->broken_limits.empty());
+  EXPECT_NEAR(bounded.optimal()->loads.thrust_N.value, t_max, 1e-9 * t_max);
+  EXPECT_TRUE(bounded.optimal()->broken_limits.empty());
 }
 
 TEST(FlightLoads, TheUnboundedOptimumPeaksWhereTheImpulseEnds) {
@@ -207,9 +207,9 @@ TEST(FlightLoads, TheUnboundedOptimumPeaksWhereTheImpulseEnds) {
   // closed form and the loads of simulate's 101 samples a phase, which sees the whole arc.
   for (double r : {1.5, 2.0, 4.0, 6.0, 8.0, 12.0}) {
     const CaseSpec c = paper(r);
-    const CaseResult res = solve_case(c, {}, {false, false, true, false});
-    const FlightLoads& l = res.optimal->loads;
-    const GoddardResult& g = *res.optimal->semi_analytic;
+    const CaseResult res = solve_case(c, {}, StrategySet::of({Strategy::kOptimal}));
+    const FlightLoads& l = res.optimal()->loads;
+    const GoddardResult& g = *res.optimal()->as<GoddardResult>();
     const double v_0 = g.has_arc ? g.boost_end.v : g.burnout.v_r;
     const double q_0 = 0.5 * c.air_density_kg_m3 * v_0 * v_0;
     EXPECT_NEAR(l.dynamic_pressure_Pa.value, q_0, 1e-12 * q_0) << "r = " << r;
@@ -243,11 +243,11 @@ TEST(FlightLimits, ImpulseLikeBurnsByPeakAccelerationAndByPhaseLength) {
   EXPECT_NE(impulse_like(l)->find("0.0009 s (under 0.001 s)"), std::string::npos)
       << *impulse_like(l);
   const CaseResult direct =
-      solve_case(paper(4, {"solver.optimal_method=direct"}), {}, {false, false, true, false});
-  ASSERT_EQ(direct.optimal->method, "direct");
-  EXPECT_FALSE(direct.optimal->loads.impulse);
-  ASSERT_TRUE(impulse_like(direct.optimal->loads));
-  EXPECT_GT(direct.optimal->loads.acceleration_m_s2.value, 100 * units::kStandardGravity);
+      solve_case(paper(4, {"solver.optimal_method=direct"}), {}, StrategySet::of({Strategy::kOptimal}));
+  ASSERT_STREQ(method_id(direct.optimal()->solution), "direct");
+  EXPECT_FALSE(direct.optimal()->loads.impulse);
+  ASSERT_TRUE(impulse_like(direct.optimal()->loads));
+  EXPECT_GT(direct.optimal()->loads.acceleration_m_s2.value, 100 * units::kStandardGravity);
 }
 
 TEST(FlightLimits, AThrustBoundEqualToTheAccelerationLimitAtLaunch) {
@@ -258,13 +258,13 @@ TEST(FlightLimits, AThrustBoundEqualToTheAccelerationLimitAtLaunch) {
   auto optimal = [](const std::string& tw) {
     return *solve_case(
                 paper(6, {"vehicle.max_acceleration_g=4", "engine.max_thrust_to_weight=" + tw}), {},
-                {false, false, true, false})
-                .optimal;
+                StrategySet::of({Strategy::kOptimal}))
+                .optimal();
   };
   const auto tie = optimal("4"), looser = optimal("4.001");
-  ASSERT_TRUE(tie.indirect && looser.indirect);
-  EXPECT_EQ(tie.indirect->result.structure, "max_acceleration_arc_coast");
-  EXPECT_EQ(tie.indirect->result.structure, looser.indirect->result.structure);
+  ASSERT_TRUE(tie.as<GeneralIndirectOptimum>() && looser.as<GeneralIndirectOptimum>());
+  EXPECT_EQ(tie.as<GeneralIndirectOptimum>()->result.structure, "max_acceleration_arc_coast");
+  EXPECT_EQ(tie.as<GeneralIndirectOptimum>()->result.structure, looser.as<GeneralIndirectOptimum>()->result.structure);
   EXPECT_NEAR(tie.trajectory.apogee_m, looser.trajectory.apogee_m,
               1e-9 * looser.trajectory.apogee_m);
   EXPECT_LE(tie.loads.acceleration_m_s2.value, 4 * units::kStandardGravity * (1 + 1e-6));
@@ -285,11 +285,11 @@ TEST(FlightLimits, TheMotorsBestTimeScaleUnderAnAccelerationLimit) {
         .at(0)
         .spec;
   };
-  const MotorResult free = *solve_case(spec("")).thrust_curve;
+  const MotorResult free = *solve_case(spec("")).thrust_curve();
   const double a_best = free.best_loads.acceleration_m_s2.value / units::kStandardGravity;
   const double limit_g = 0.8 * a_best;
   const MotorResult lim =
-      *solve_case(spec(fmt::format(R"(, "max_acceleration_g": {:.17g})", limit_g))).thrust_curve;
+      *solve_case(spec(fmt::format(R"(, "max_acceleration_g": {:.17g})", limit_g))).thrust_curve();
   EXPECT_EQ(lim.best_active_limit, "vehicle.max_acceleration_g");
   EXPECT_GT(lim.best_time_scale, free.best_time_scale);
   EXPECT_NEAR(lim.best_loads.acceleration_m_s2.value, limit_g * units::kStandardGravity,
@@ -330,12 +330,12 @@ TEST(FlightLimits, OptimalProgramUnderMaxQAgainstTheConstrainedStructure) {
   const double apogee = h_r + Coast(m.K / m.m_r, m.g, v_r).height();
 
   // The pipeline solves the same structure (solve_goddard_max_q): the same numbers.
-  const CaseResult r = solve_case(c, {}, {false, false, true, false});
-  const OptimalProgram& o = *r.optimal;
-  ASSERT_EQ(o.method, "semi_analytic_max_q");
-  EXPECT_TRUE(o.semi_analytic_max_q->has_arc);
+  const CaseResult r = solve_case(c, {}, StrategySet::of({Strategy::kOptimal}));
+  const OptimalProgram& o = *r.optimal();
+  ASSERT_STREQ(method_id(o.solution), "semi_analytic_max_q");
+  EXPECT_TRUE(o.as<GoddardMaxQ>()->has_arc);
   EXPECT_NEAR(o.trajectory.apogee_m, apogee, 1e-9 * apogee);
-  EXPECT_NEAR(o.semi_analytic_max_q->boundary_end_t, t_j, 1e-9 * t_j);
+  EXPECT_NEAR(o.as<GoddardMaxQ>()->boundary_end_t, t_j, 1e-9 * t_j);
   EXPECT_NEAR(o.loads.dynamic_pressure_Pa.value, q_max, 1e-9 * q_max);
   EXPECT_TRUE(o.broken_limits.empty());
   // The direct method with the path constraint flies feasible programs: below the structure,
@@ -354,7 +354,7 @@ TEST(FlightLimits, OptimalProgramUnderMaxQAgainstTheConstrainedStructure) {
   EXPECT_LT(previous_gap, 2.5);  // measured: 15.9 m (N = 12), 2.55 m (24), 1.91 m (48)
   // The limit costs apogee against the unconstrained (semi-analytic) optimum.
   EXPECT_LT(apogee,
-            solve_case(paper(6), {}, {false, false, true, false}).optimal->trajectory.apogee_m);
+            solve_case(paper(6), {}, StrategySet::of({Strategy::kOptimal})).optimal()->trajectory.apogee_m);
 }
 
 }  // namespace
@@ -373,20 +373,20 @@ TEST(FlightLimits, OptimalProgramWithinAnAccelerationLimitInStandardAir) {
       std::string(APOGEE_SOURCE_DIR) + "/configs/us1976.json",
       {"vehicle.mass_ratio=4", "vehicle.max_acceleration_g=10", "solver.optimal_method=both"});
   const CaseResult r = solve_case(s.at(0).spec);
-  const OptimalProgram& o = *r.optimal;
-  ASSERT_EQ(o.method, "indirect") << o.fallback_reason.value_or("");
-  ASSERT_TRUE(o.direct);
+  const OptimalProgram& o = *r.optimal();
+  ASSERT_STREQ(method_id(o.solution), "indirect") << o.fallback_reason.value_or("");
+  ASSERT_TRUE(o.direct());
   EXPECT_TRUE(o.broken_limits.empty());
   const FlightLimits limits = flight_limits(s.at(0).spec);
-  EXPECT_LE(*std::max_element(o.direct->result.flight.segment_max_a_m_s2.begin(),
-                              o.direct->result.flight.segment_max_a_m_s2.end()),
+  EXPECT_LE(*std::max_element(o.direct()->result.flight.segment_max_a_m_s2.begin(),
+                              o.direct()->result.flight.segment_max_a_m_s2.end()),
             *limits.acceleration_m_s2 * (1 + 1e-5));
-  const double direct = o.direct->trajectory().apogee_m;
+  const double direct = o.direct()->trajectory().apogee_m;
   EXPECT_LT(direct, o.trajectory.apogee_m);
   EXPECT_LT(o.trajectory.apogee_m, 208374.5);
   for (double apogee : {o.trajectory.apogee_m, direct}) {
-    EXPECT_GT(apogee, r.constant_mdot->trajectory.apogee_m);
-    EXPECT_GT(apogee, r.constant_q->trajectory.apogee_m);
+    EXPECT_GT(apogee, r.constant_mdot()->trajectory.apogee_m);
+    EXPECT_GT(apogee, r.constant_q()->trajectory.apogee_m);
   }
 }
 
@@ -428,10 +428,10 @@ void check_structure(const std::vector<std::string>& sets, const std::string& st
                      const std::vector<int>& segments, double last_gap) {
   const Spec s = Spec::from_file(std::string(APOGEE_SOURCE_DIR) + "/configs/us1976.json", sets);
   const CaseSpec& c = s.at(0).spec;
-  const CaseResult r = solve_case(c, {}, {false, false, true, false});
-  const OptimalProgram& o = *r.optimal;
-  ASSERT_EQ(o.method, "indirect") << o.fallback_reason.value_or("");
-  const IndirectResult& ind = o.indirect->result;
+  const CaseResult r = solve_case(c, {}, StrategySet::of({Strategy::kOptimal}));
+  const OptimalProgram& o = *r.optimal();
+  ASSERT_STREQ(method_id(o.solution), "indirect") << o.fallback_reason.value_or("");
+  const IndirectResult& ind = o.as<GeneralIndirectOptimum>()->result;
   EXPECT_EQ(ind.structure, structure);
   EXPECT_TRUE(ind.checks.satisfied) << ind.checks.failure;
   EXPECT_TRUE(o.broken_limits.empty());
@@ -568,16 +568,16 @@ TEST(FlightLimits, TheFallbackStartsFromTheFailedIndirectProgram) {
     const Spec s = Spec::from_file(std::string(APOGEE_SOURCE_DIR) + "/configs/us1976.json",
                                    {"vehicle.mass_ratio=4", "vehicle.max_acceleration_g=5",
                                     "vehicle.max_dynamic_pressure_Pa=" + q_max});
-    return *solve_case(s.at(0).spec, {}, {false, false, true, false}).optimal;
+    return *solve_case(s.at(0).spec, {}, StrategySet::of({Strategy::kOptimal})).optimal();
   };
   const OptimalProgram tight = optimal("45000"), band = optimal("50000"), loose = optimal("55000");
-  ASSERT_EQ(tight.method, "indirect");
-  ASSERT_EQ(loose.method, "indirect");
-  ASSERT_TRUE(band.direct.has_value());  // the shooting gives the result (test_switching_shooting)
+  ASSERT_STREQ(method_id(tight.solution), "indirect");
+  ASSERT_STREQ(method_id(loose.solution), "indirect");
+  ASSERT_TRUE(band.direct() != nullptr);  // the shooting gives the result (test_switching_shooting)
   EXPECT_NE(band.fallback_reason.value_or("").find("dynamic pressure"), std::string::npos);
-  const double direct = band.direct->result.flight.apogee_m;
+  const double direct = band.direct()->result.flight.apogee_m;
   std::printf("45 kPa %.3f m, 50 kPa (direct) %.3f m from %.3f m, 55 kPa %.3f m\n",
-              tight.trajectory.apogee_m, direct, band.direct->result.warm_start_apogee_m,
+              tight.trajectory.apogee_m, direct, band.direct()->result.warm_start_apogee_m,
               loose.trajectory.apogee_m);
   EXPECT_GT(direct, tight.trajectory.apogee_m);
   EXPECT_LT(direct, loose.trajectory.apogee_m);

@@ -322,8 +322,8 @@ TEST(MotorStrategy, BestTimeScaleIsTheMaximumOfAScan) {
   // least the scan's best, and its scale within one scan step of the scan's.
   const CaseSpec c = rocket("Cesaroni_J360.eng", 2, 0.1, 0.6);
   const CaseResult r = solve_case(c);
-  ASSERT_TRUE(r.thrust_curve);
-  const MotorResult& m = *r.thrust_curve;
+  ASSERT_TRUE(r.thrust_curve());
+  const MotorResult& m = *r.thrust_curve();
   const FlightModel model = flight_model(c);
   double best_s = 0, best_h = 0;
   const int n = 400;
@@ -345,8 +345,8 @@ TEST(MotorStrategy, BestTimeScaleIsTheMaximumOfAScan) {
   EXPECT_EQ(m.as_is.trajectory.apogee_m,
             fly_motor(model, *c.motor, 1.0, adaptive_settings(c)).trajectory.apogee_m);
   // The optimal program on the same propellant and c does at least as well as any burn of it.
-  ASSERT_TRUE(r.optimal);
-  EXPECT_GT(r.optimal->trajectory.apogee_m, m.best.trajectory.apogee_m);
+  ASSERT_TRUE(r.optimal());
+  EXPECT_GT(r.optimal()->trajectory.apogee_m, m.best.trajectory.apogee_m);
 }
 
 TEST(MotorSpec, TheMotorSetsTheMassesAndTheExhaustVelocity) {

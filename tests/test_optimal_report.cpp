@@ -28,7 +28,8 @@ TEST(OptimalReport, PaperCasesCarryTheOptimumAndFractions) {
       EXPECT_DOUBLE_EQ(f, j[s]["apogee_m"].get<double>() / h_opt);
     }
     const std::string rows = optimum_csv_rows(c, r);
-    EXPECT_NE(rows.find(",optimal,,,"), std::string::npos);
+    EXPECT_NE(rows.find(",optimal,ok,,,,semi_analytic,impulse_arc_coast,"), std::string::npos)
+        << rows;
     std::size_t lines = 0;
     for (char ch : rows)
       lines += ch == '\n';
@@ -42,9 +43,9 @@ TEST(OptimalReport, ThrustBoundFromTheSpec) {
   ASSERT_TRUE(c.spec.max_thrust_N().has_value());
   EXPECT_DOUBLE_EQ(*c.spec.max_thrust_N(), 5.0 * 1200.0 * 9.80665);
   const CaseResult r = solve_case(c.spec);
-  EXPECT_EQ(r.optimal->semi_analytic->structure, GoddardStructure::kFullThrustArc);
-  EXPECT_NEAR(r.optimal->trajectory.apogee_m, 57654.5, 0.1);  // docs/goddard.md, bounded table
-  EXPECT_LT(r.constant_q->trajectory.apogee_m, r.optimal->trajectory.apogee_m);
+  EXPECT_EQ(r.optimal()->as<GoddardResult>()->structure, GoddardStructure::kFullThrustArc);
+  EXPECT_NEAR(r.optimal()->trajectory.apogee_m, 57654.5, 0.1);  // docs/goddard.md, bounded table
+  EXPECT_LT(r.constant_q()->trajectory.apogee_m, r.optimal()->trajectory.apogee_m);
   EXPECT_THROW(Spec::paper_default({"engine.max_thrust_to_weight=1"}), SpecError);
 }
 

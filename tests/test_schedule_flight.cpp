@@ -45,16 +45,16 @@ TEST(ScheduleFlight, TheOptimalProgramsScheduleReproducesTheOptimum) {
   // The semi-analytic optimum at r = 6 sampled 101 times a phase (an impulse, the singular
   // arc): the linear flow between samples reproduces its apogee to 1e-8 (measured 6e-10).
   const CaseSpec c = paper(6);
-  const CaseResult r = solve_case(c, {}, {false, false, true, false});
+  const CaseResult r = solve_case(c, {}, StrategySet::of({Strategy::kOptimal}));
   const SampleCase same = [&c](const CaseParameters&) { return c; };
   DispersionSettings s;
   s.samples = 2;
-  s.selection = {false, false, true, false};
+  s.selection = StrategySet::of({Strategy::kOptimal});
   const DispersionResult d = run_dispersion(c, same, s);
   const StrategyDispersion& o = d.strategies.at(0);
   ASSERT_TRUE(o.schedule);
-  EXPECT_NEAR(o.schedule->impulse_kg, r.optimal->semi_analytic->impulse_mass, 1e-12 * 1000);
-  const double h = r.optimal->trajectory.apogee_m;
+  EXPECT_NEAR(o.schedule->impulse_kg, r.optimal()->as<GoddardResult>()->impulse_mass, 1e-12 * 1000);
+  const double h = r.optimal()->trajectory.apogee_m;
   EXPECT_NEAR(o.schedule_nominal_apogee_m, h, 1e-8 * h);
   EXPECT_EQ(o.flights[0].apogee_m, o.schedule_nominal_apogee_m);  // the sample is the nominal case
 }

@@ -17,8 +17,8 @@ TEST(Smoke, PaperDefaultReproducesDerivationTable) {
   const double h_max[] = {35447.4, 49829.7, 61111.5};
   for (std::size_t i = 0; i < 3; ++i) {
     const CaseResult r = solve_case(spec.at(i).spec);
-    EXPECT_NEAR(r.constant_q->decision, q_opt[i], 0.5e-3);
-    EXPECT_NEAR(r.constant_q->trajectory.apogee_m, h_max[i], 0.05);
+    EXPECT_NEAR(r.constant_q()->decision, q_opt[i], 0.5e-3);
+    EXPECT_NEAR(r.constant_q()->trajectory.apogee_m, h_max[i], 0.05);
   }
 }
 

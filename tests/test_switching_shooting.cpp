@@ -142,21 +142,21 @@ TEST(Shooting, ASecondBoundaryArcKeepsTheLimitsAndBeatsTheDirectMethod) {
   auto optimal = [](const std::string& q_max) {
     return *solve_case(us1976({"vehicle.mass_ratio=4", "vehicle.max_acceleration_g=5",
                                "vehicle.max_dynamic_pressure_Pa=" + q_max}),
-                       {}, {false, false, true, false})
-                .optimal;
+                       {}, StrategySet::of({Strategy::kOptimal}))
+                .optimal();
   };
   const OptimalProgram tight = optimal("45000"), band = optimal("50000"), loose = optimal("55000");
-  ASSERT_EQ(tight.method, "indirect");
-  ASSERT_EQ(loose.method, "indirect");
-  ASSERT_EQ(band.method, "shooting") << band.fallback_reason.value_or("");
-  const ShootingResult& r = band.shooting->result;
+  ASSERT_STREQ(method_id(tight.solution), "indirect");
+  ASSERT_STREQ(method_id(loose.solution), "indirect");
+  ASSERT_STREQ(method_id(band.solution), "shooting") << band.fallback_reason.value_or("");
+  const ShootingResult& r = band.as<GeneralShootingOptimum>()->result;
   std::printf("45 kPa %.3f m, 50 kPa %.3f m (%s, direct %.3f m), 55 kPa %.3f m\n",
               tight.trajectory.apogee_m, band.trajectory.apogee_m, r.program.structure.c_str(),
-              band.direct->result.flight.apogee_m, loose.trajectory.apogee_m);
+              band.direct()->result.flight.apogee_m, loose.trajectory.apogee_m);
   EXPECT_TRUE(r.converged);
   EXPECT_GT(band.trajectory.apogee_m, tight.trajectory.apogee_m);
   EXPECT_LT(band.trajectory.apogee_m, loose.trajectory.apogee_m);
-  EXPECT_GT(band.trajectory.apogee_m, band.direct->result.flight.apogee_m);
+  EXPECT_GT(band.trajectory.apogee_m, band.direct()->result.flight.apogee_m);
   EXPECT_TRUE(band.broken_limits.empty());
   EXPECT_LE(band.loads.dynamic_pressure_Pa.value, 50000.0 * (1.0 + 1e-6));
   EXPECT_LE(band.loads.acceleration_m_s2.value, 5.0 * units::kStandardGravity * (1.0 + 1e-9));
@@ -169,14 +169,14 @@ TEST(Shooting, AMachHoldUnderABoundOrALimit) {
   // maximum of the apogee.
   for (const char* limit : {"vehicle.max_acceleration_g=10", "engine.max_thrust_to_weight=5"}) {
     const CaseSpec c = cd_mach_nozzle({limit});
-    const OptimalProgram o = *solve_case(c, {}, {false, false, true, false}).optimal;
-    ASSERT_EQ(o.method, "shooting") << limit << ": " << o.fallback_reason.value_or("");
-    const ShootingResult& r = o.shooting->result;
+    const OptimalProgram o = *solve_case(c, {}, StrategySet::of({Strategy::kOptimal})).optimal();
+    ASSERT_STREQ(method_id(o.solution), "shooting") << limit << ": " << o.fallback_reason.value_or("");
+    const ShootingResult& r = o.as<GeneralShootingOptimum>()->result;
     std::printf("%s: %s %.3f m (direct %.3f m), %d iterations, %d flights, stationarity %.2g\n",
                 limit, r.program.structure.c_str(), o.trajectory.apogee_m,
-                o.direct->result.flight.apogee_m, r.iterations, r.flights, r.stationarity);
+                o.direct()->result.flight.apogee_m, r.iterations, r.flights, r.stationarity);
     EXPECT_NE(r.program.structure.find("mach_hold"), std::string::npos) << limit;
-    EXPECT_GT(o.trajectory.apogee_m, o.direct->result.flight.apogee_m) << limit;
+    EXPECT_GT(o.trajectory.apogee_m, o.direct()->result.flight.apogee_m) << limit;
     EXPECT_LT(std::abs(o.apogee_error_estimate_m.value()), 1e-6 * o.trajectory.apogee_m);
     const DirectProblem problem = general_direct_problem(flight_model(c), c);
     expect_local_maximum(problem, indirect_settings(c), r, 0.5);
@@ -190,8 +190,8 @@ TEST(Shooting, TheDirectMethodAtManySegmentsConfirmsABoundedKinkStructure) {
   // program's burn time instead, 4.7e-6 (24), -9.5e-7 (48), 9.8e-7 (64): SLSQP stops within a
   // few 1e-7 of the optimum, on either side of it (within its RK4 integration error).
   const CaseSpec c = cd_mach_nozzle({"engine.max_thrust_to_weight=5"});
-  const OptimalProgram o = *solve_case(c, {}, {false, false, true, false}).optimal;
-  ASSERT_EQ(o.method, "shooting") << o.fallback_reason.value_or("");
+  const OptimalProgram o = *solve_case(c, {}, StrategySet::of({Strategy::kOptimal})).optimal();
+  ASSERT_STREQ(method_id(o.solution), "shooting") << o.fallback_reason.value_or("");
   const DirectProblem problem = general_direct_problem(flight_model(c), c);
   const IndirectResult failed = solve_indirect(problem, indirect_settings(c));
   const double h = o.trajectory.apogee_m;
@@ -213,18 +213,18 @@ TEST(Shooting, JumpsAcrossKinksFromTheFailedIndirectProgram) {
   // and no switch moved either way flies higher. Within 150 kPa it cannot fly above the
   // optimum without the limit (a looser problem).
   const double free_apogee =
-      solve_case(cd_mach_nozzle({}), {}, {false, false, true, false}).optimal->trajectory.apogee_m;
+      solve_case(cd_mach_nozzle({}), {}, StrategySet::of({Strategy::kOptimal})).optimal()->trajectory.apogee_m;
   for (const char* set : {"vehicle.max_dynamic_pressure_Pa=150000", "vehicle.diameter_m=0.5"}) {
     const CaseSpec c = cd_mach_nozzle({set});
-    const OptimalProgram o = *solve_case(c, {}, {false, false, true, false}).optimal;
-    ASSERT_EQ(o.method, "shooting") << set << ": " << o.fallback_reason.value_or("");
-    const ShootingResult& r = o.shooting->result;
+    const OptimalProgram o = *solve_case(c, {}, StrategySet::of({Strategy::kOptimal})).optimal();
+    ASSERT_STREQ(method_id(o.solution), "shooting") << set << ": " << o.fallback_reason.value_or("");
+    const ShootingResult& r = o.as<GeneralShootingOptimum>()->result;
     std::printf("%s: %s %.3f m from the %s program (direct %.3f m)\n", set,
-                r.program.structure.c_str(), o.trajectory.apogee_m, o.shooting->start.c_str(),
-                o.direct->result.flight.apogee_m);
-    EXPECT_EQ(o.shooting->start, "indirect") << set;
+                r.program.structure.c_str(), o.trajectory.apogee_m, o.as<GeneralShootingOptimum>()->start.c_str(),
+                o.direct()->result.flight.apogee_m);
+    EXPECT_EQ(o.as<GeneralShootingOptimum>()->start, "indirect") << set;
     EXPECT_NE(r.program.structure.find("arc_impulse_arc"), std::string::npos) << set;
-    EXPECT_GT(o.trajectory.apogee_m, o.direct->result.flight.apogee_m) << set;
+    EXPECT_GT(o.trajectory.apogee_m, o.direct()->result.flight.apogee_m) << set;
     EXPECT_TRUE(o.broken_limits.empty()) << set;
     if (c.max_dynamic_pressure_Pa) {
       EXPECT_LE(o.loads.dynamic_pressure_Pa.value, *c.max_dynamic_pressure_Pa * (1.0 + 1e-6));

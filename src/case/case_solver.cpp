@@ -14,37 +14,6 @@
 
 namespace apogee {
 
-const char* strategy_id(Strategy s) {
-  switch (s) {
-    case Strategy::kConstantQ:
-      return "constant_q";
-    case Strategy::kConstantMdot:
-      return "constant_mdot";
-    case Strategy::kOptimal:
-      return "optimal";
-    case Strategy::kThrustCurve:
-      return "thrust_curve";
-  }
-  return "?";
-}
-
-void TimeSeries::reserve(std::size_t n) {
-  phase.reserve(n);
-  for (std::vector<double>* column : {&t_s, &mass_kg, &mass_flow_kg_s, &thrust_N, &v_m_s, &h_m})
-    column->reserve(n);
-}
-
-void TimeSeries::push(const char* phase_name, double t, double m, double mdot, double thrust,
-                      double v, double h) {
-  phase.emplace_back(phase_name);
-  t_s.push_back(t);
-  mass_kg.push_back(m);
-  mass_flow_kg_s.push_back(mdot);
-  thrust_N.push_back(thrust);
-  v_m_s.push_back(v);
-  h_m.push_back(h);
-}
-
 std::unique_ptr<CaseSolver> make_case_solver(const CaseSpec& spec) {
   if (spec.is_paper_model()) {
     return std::make_unique<PaperCaseSolver>(spec);
@@ -53,8 +22,33 @@ std::unique_ptr<CaseSolver> make_case_solver(const CaseSpec& spec) {
 }
 
 CaseResult solve_case(const CaseSpec& spec, const SearchBounds& bounds,
-                      const StrategySelection& selection) {
-  return make_case_solver(spec)->optimize(bounds, selection);
+                      const StrategySet& selection, bool fail_fast) {
+  return make_case_solver(spec)->optimize(bounds, selection, fail_fast);
+}
+
+CaseResult CaseSolver::optimize(const SearchBounds& bounds, const StrategySet& selection,
+                                bool fail_fast) const {
+  CaseResult r;
+  for (const Strategy s : selection.list()) {
+    const StrategyInfo& row = info(s);
+    if (row.needs_motor && !spec_.motor)
+      continue;
+    auto& slot = r.outcomes[static_cast<std::size_t>(s)];
+    try {
+      slot = (this->*row.solve)(bounds);
+    } catch (...) {
+      if (fail_fast)
+        throw;
+      slot = StrategyOutcome{s, case_failure_message()};  // SpecError, UsageError: rethrown
+    }
+    slot->strategy = s;
+  }
+  r.models = models();
+  return r;
+}
+
+StrategyOutcome CaseSolver::thrust_curve(const SearchBounds& /*bounds: the motor's own*/) const {
+  return {Strategy::kThrustCurve, optimize_motor(spec_)};
 }
 
 DerivedColumns derived_columns(const FlightModel& model, bool on_pad, double mass_kg,
@@ -120,6 +114,7 @@ void apply_limits(StrategyOptimum& s, const FlightModel& model, BurnProgram prog
   s.limited = limited_optimum(fly, s.decision, s.search.lo, true, limits,
                               cq ? "constant-q" : "constant-flow");
   s.loads = s.limited->flight.loads;
+  s.broken_limits = broken_limits(s.loads, limits);
   if (s.limited->active.empty() || !s.limited->infeasible.empty())
     return;
   s.decision = s.limited->decision;
@@ -131,14 +126,19 @@ void apply_limits(StrategyOptimum& s, const FlightModel& model, BurnProgram prog
 
 void attach_optimal_loads(OptimalProgram& o, const TimeSeries& series, const CaseSpec& spec) {
   o.loads = loads_of(series);
-  o.broken_limits = broken_limits(o.loads, flight_limits(spec));
+  const FlightLimits limits = flight_limits(spec);
+  o.broken_limits = broken_limits(o.loads, limits);
+  o.active_limits = reached_limits(o.loads, limits);
 }
 
 void throw_not_one_parameter(Strategy strategy) {
-  throw UsageError(fmt::format(
-      "the {} strategy is no one-parameter burn: only constant_q, constant_mdot and thrust_curve "
-      "fly at a given decision",
-      strategy_id(strategy)));
+  std::vector<Strategy> one_parameter;
+  for (const StrategyInfo& row : kStrategies) {
+    if (row.decision != DecisionKind::kNone)
+      one_parameter.push_back(row.strategy);
+  }
+  throw UsageError(fmt::format("{} is no one-parameter burn: only {} fly at a given decision",
+                               info(strategy).cli_name, cli_names(one_parameter)));
 }
 
 void check_model(const PaperModel& m) {

@@ -323,38 +323,42 @@ std::optional<Statistics> statistics_over(const std::vector<SampleFlight>& fligh
   return statistics_of(std::move(values));
 }
 
-// The nominal optimum of each selected one-parameter strategy.
-std::vector<StrategyDispersion> nominal_optima(const CaseSpec& nominal,
-                                               const StrategySelection& selection) {
-  StrategySelection run = selection;
-  run.thrust_curve = selection.thrust_curve && nominal.motor.has_value();
-  const CaseResult r = solve_case(nominal, {}, run);
-  std::vector<StrategyDispersion> out;
-  auto add = [&](Strategy s, double decision, double apogee) {
-    StrategyDispersion d;
-    d.strategy = s;
-    d.decision = decision;
-    d.nominal_apogee_m = apogee;
-    out.push_back(std::move(d));
-  };
-  for (const auto& [strategy, optimum] : {std::pair{Strategy::kConstantQ, &r.constant_q},
-                                          std::pair{Strategy::kConstantMdot, &r.constant_mdot}}) {
-    if (!*optimum)
-      continue;
-    if ((*optimum)->limited && !(*optimum)->limited->infeasible.empty()) {
-      throw PhysicsError(fmt::format("{} is infeasible on the nominal case: {}",
-                                     strategy_id(strategy), (*optimum)->limited->infeasible));
+// The nominal burn of one strategy: its decision, or its schedule for the optimal program.
+StrategyDispersion nominal_burn(const CaseSpec& nominal, const StrategyOutcome& o) {
+  StrategyDispersion d;
+  d.strategy = o.strategy;
+  if (o.status() != StrategyStatus::kOk) {
+    d.nominal_error = fmt::format("{} on the nominal case: {}",
+                                  o.status() == StrategyStatus::kFailed ? "fails" : "is infeasible",
+                                  o.error());  // "fails on the nominal case: why"
+    return d;
+  }
+  d.nominal_apogee_m = o.apogee_m();
+  if (const auto* s = o.as<StrategyOptimum>())
+    d.decision = s->decision;
+  if (o.as<MotorResult>())
+    d.decision = 1.0;  // the motor as it is
+  if (o.as<OptimalProgram>()) {
+    try {
+      d.schedule = optimal_schedule(nominal);
+      d.schedule_nominal_apogee_m = fly_on(nominal, *d.schedule).trajectory.apogee_m;
+    } catch (const PhysicsError& e) {
+      d.schedule.reset();
+      d.nominal_error = fmt::format("has no schedule to fly: its program's schedule fails on the "
+                                    "nominal case: {}",
+                                    e.what());
     }
-    add(strategy, (*optimum)->decision, (*optimum)->trajectory.apogee_m);
   }
-  if (r.optimal) {
-    add(Strategy::kOptimal, 0.0, r.optimal->trajectory.apogee_m);
-    out.back().schedule = optimal_schedule(nominal);
-    out.back().schedule_nominal_apogee_m =
-        fly_on(nominal, *out.back().schedule).trajectory.apogee_m;
-  }
-  if (r.thrust_curve)
-    add(Strategy::kThrustCurve, 1.0, r.thrust_curve->as_is.trajectory.apogee_m);
+  return d;
+}
+
+// The nominal burn of each selected strategy.
+std::vector<StrategyDispersion> nominal_optima(const CaseSpec& nominal,
+                                               const StrategySet& selection) {
+  const CaseResult r = solve_case(nominal, {}, selection);
+  std::vector<StrategyDispersion> out;
+  for (const StrategyOutcome* o : r.computed())
+    out.push_back(nominal_burn(nominal, *o));
   if (out.empty())
     throw UsageError("a dispersion needs a strategy");
   return out;
@@ -378,10 +382,16 @@ DispersionResult run_dispersion(const CaseSpec& nominal, const SampleCase& sampl
     r.indices[k] = index;
     r.values[k] = sample_values(settings.vary, settings.seed, index);
     const CaseOrError c = case_of(sample_case, r.values[k]);  // once for every strategy
-    for (StrategyDispersion& s : r.strategies)
-      s.flights[k] = fly_sample(c, s, s.decision);
+    for (StrategyDispersion& s : r.strategies) {
+      if (s.nominal_error.empty())
+        s.flights[k] = fly_sample(c, s, s.decision);
+    }
   });
   for (StrategyDispersion& s : r.strategies) {
+    if (!s.nominal_error.empty()) {
+      s.flights.clear();
+      continue;
+    }
     for (std::size_t k = 0; k < n; ++k) {
       if (s.flights[k].ok)
         continue;
@@ -397,13 +407,25 @@ DispersionResult run_dispersion(const CaseSpec& nominal, const SampleCase& sampl
   return r;
 }
 
+bool robust_applies(Strategy s) {
+  const DecisionKind d = info(s).decision;
+  return d == DecisionKind::kQ || d == DecisionKind::kMassFlow;
+}
+
+std::vector<Strategy> robust_strategies() {
+  std::vector<Strategy> out = all_strategies();
+  std::erase_if(out, [](Strategy s) { return !robust_applies(s); });
+  return out;
+}
+
 RobustBurn robust_burn(const CaseSpec& nominal_case, const SampleCase& sample_case,
                        const DispersionResult& result, const StrategyDispersion& strategy, double p,
                        int threads) {
-  if (strategy.strategy == Strategy::kThrustCurve || strategy.strategy == Strategy::kOptimal) {
-    throw UsageError(
-        "--robust applies to constant-q and constant-mdot (a motor's burn is given; the optimal "
-        "program is no one-parameter burn)");
+  if (!robust_applies(strategy.strategy)) {
+    throw UsageError(fmt::format(
+        "--robust applies to {} (a motor's burn is given; the optimal program is no "
+        "one-parameter burn)",
+        cli_names(robust_strategies())));
   }
   // The samples' cases, built once for every decision the search tries.
   std::vector<CaseOrError> cases(result.values.size());

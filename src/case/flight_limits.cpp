@@ -144,6 +144,15 @@ std::vector<std::string> broken_limits(const FlightLoads& loads, const FlightLim
   return broken;
 }
 
+std::vector<std::string> reached_limits(const FlightLoads& loads, const FlightLimits& limits) {
+  std::vector<std::string> reached;
+  for (const LimitOf& k : kLimits) {
+    if (const auto& limit = limits.*k.limit; limit && excess(k, loads, *limit) >= -kLimitReached)
+      reached.emplace_back(k.key);
+  }
+  return reached;
+}
+
 std::optional<std::string> impulse_like(const FlightLoads& l) {
   if (l.impulse)
     return "the program starts with an impulse (infinite thrust): a mathematical optimum, not a "

@@ -3,11 +3,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
 #include "apogee/case/general_optimum.hpp"
 #include "apogee/core/error.hpp"
+#include "apogee/core/overloaded.hpp"
 #include "apogee/models/liftoff.hpp"
 #include "apogee/solvers/adaptive_flight.hpp"
 #include "paper_case.hpp"
@@ -126,33 +128,33 @@ std::string optimal_method_text(OptimalMethod method, const std::string& exact) 
 }
 
 GeneralCaseSolver::GeneralCaseSolver(const CaseSpec& spec)
-    : spec_(spec), model_(flight_model(spec)) {}
+    : CaseSolver(spec), model_(flight_model(spec)) {}
 
-CaseResult GeneralCaseSolver::optimize(const SearchBounds& bounds,
-                                       const StrategySelection& selection) const {
-  CaseResult r;
-  if (selection.constant_q) {
-    r.constant_q = from_general(optimize_general(model_, BurnProgram::kConstantQ, spec_, bounds));
-    apply_limits(*r.constant_q, model_, BurnProgram::kConstantQ, spec_);
-  }
-  if (selection.constant_mdot) {
-    r.constant_mdot =
-        from_general(optimize_general(model_, BurnProgram::kConstantFlow, spec_, bounds));
-    apply_limits(*r.constant_mdot, model_, BurnProgram::kConstantFlow, spec_);
-    const PaperModel launch = model_.at_launch();
-    r.thrust_to_weight_at_launch = r.constant_mdot->decision * launch.v_j / (launch.m_o * launch.g);
-  }
-  if (selection.optimal) {
-    r.optimal = optimal_program();
-    Simulation sim;
-    optimal_series(*r.optimal, model_, spec_, sim);
-    fill_derived_columns(model_, sim.series);
-    attach_optimal_loads(*r.optimal, sim.series, spec_);
-  }
-  r.models = model_.description();
-  if (selection.thrust_curve && spec_.motor)
-    r.thrust_curve = optimize_motor(spec_);
+StrategyOptimum GeneralCaseSolver::simple_optimum(BurnProgram program,
+                                                  const SearchBounds& bounds) const {
+  StrategyOptimum r = from_general(optimize_general(model_, program, spec_, bounds));
+  apply_limits(r, model_, program, spec_);
   return r;
+}
+
+StrategyOutcome GeneralCaseSolver::constant_q(const SearchBounds& bounds) const {
+  return {Strategy::kConstantQ, simple_optimum(BurnProgram::kConstantQ, bounds)};
+}
+
+StrategyOutcome GeneralCaseSolver::constant_mdot(const SearchBounds& bounds) const {
+  StrategyOptimum r = simple_optimum(BurnProgram::kConstantFlow, bounds);
+  const PaperModel launch = model_.at_launch();
+  r.thrust_to_weight_at_launch = r.decision * launch.v_j / (launch.m_o * launch.g);
+  return {Strategy::kConstantMdot, std::move(r)};
+}
+
+StrategyOutcome GeneralCaseSolver::optimal(const SearchBounds& /*bounds: none*/) const {
+  OptimalProgram o = optimal_program();
+  Simulation sim;
+  optimal_series(o, model_, spec_, sim);
+  fill_derived_columns(model_, sim.series);
+  attach_optimal_loads(o, sim.series, spec_);
+  return {Strategy::kOptimal, std::move(o)};
 }
 
 OptimalProgram GeneralCaseSolver::optimal_program() const {
@@ -174,117 +176,145 @@ bool flies_no_lower(double apogee_m, double error_estimate_m, const GeneralDirec
 // structure (and of the failed indirect program's) makes that structure exact (docs/goddard.md,
 // "Shooting on the switching times"). It stands in where it converges and flies no lower than
 // the direct method, to both error estimates and kShootingMargin.
-void attach_shooting(OptimalProgram& o, const FlightModel& model, const CaseSpec& spec,
-                     const IndirectResult* failed) {
+std::optional<GeneralShootingOptimum> shooting_result(const FlightModel& model,
+                                                      const CaseSpec& spec,
+                                                      const GeneralDirectOptimum& direct,
+                                                      const IndirectResult* failed) {
   std::optional<GeneralShootingOptimum> shot =
-      optimize_general_shooting(model, spec, *o.direct, failed);
+      optimize_general_shooting(model, spec, direct, failed);
   if (shot && flies_no_lower(shot->result.program.flight.apogee_m, shot->apogee_error_estimate_m,
-                             *o.direct, kShootingMargin))
-    o.shooting = std::move(shot);
+                             direct, kShootingMargin))
+    return shot;
+  return std::nullopt;
+}
+
+// The methods' runs before one of them gives the result.
+struct NumericalRuns {
+  std::optional<GeneralIndirectOptimum> indirect;
+  std::optional<GeneralDirectOptimum> direct;
+  std::optional<GeneralShootingOptimum> shooting;
+  std::optional<std::string> fallback_reason;
+  std::optional<IndirectResult> failed;  // an indirect program that fails its conditions
+  std::vector<DirectSegment> warm_start;
+};
+
+// The indirect solve: its optimum where the conditions hold, else the failed program (the
+// direct method's start) or the reason it failed.
+void run_indirect(NumericalRuns& runs, const FlightModel& model, const CaseSpec& spec) {
+  try {
+    GeneralIndirectOptimum ind = optimize_general_indirect(model, spec);
+    if (ind.result.checks.satisfied) {
+      runs.indirect = std::move(ind);
+      return;
+    }
+    runs.fallback_reason = "the necessary conditions do not hold: " + ind.result.checks.failure;
+    // The direct method starts from the failed program, not from the launch model's: SLSQP
+    // then finds the optimum next to it instead of a local one far below.
+    const DirectProblem problem = general_direct_problem(model, spec);
+    runs.warm_start = indirect_warm_start(problem, indirect_settings(spec), ind.result,
+                                          general_direct_settings().segments);
+    runs.failed = std::move(ind.result);
+  } catch (const LiftoffError&) {
+    throw;  // the direct method would fail the same way
+  } catch (const PhysicsError& e) {
+    runs.fallback_reason = std::string("the indirect solve failed: ") + e.what();
+  }
+}
+
+// Across Cd(Mach) kinks the extremals are many (docs/goddard.md, "Cd(Mach) tables") and the one
+// the conditions give need not be the optimum: the direct method (from the launch model's
+// program) stands in for it where it flies higher than both errors allow.
+void check_across_kinks(NumericalRuns& runs) {
+  const double h = runs.indirect->result.flight.apogee_m;
+  const double above = runs.direct->result.flight.apogee_m - h;
+  if (!flies_no_lower(h, runs.indirect->apogee_error_estimate_m, *runs.direct, 1e-9)) {
+    runs.fallback_reason = fmt::format(
+        "the necessary conditions hold on {} ({} m), but the direct method flies {:.6g} m "
+        "higher: another extremal across the Cd(Mach) kinks",
+        runs.indirect->result.structure, h, above);
+    runs.indirect.reset();
+  }
+}
+
+// The program of the method that gives the result, the direct method beside it as its check.
+OptimalProgram program_of(NumericalRuns runs, double dry_mass_kg) {
+  auto from = [&](auto solution) {
+    const Trajectory t = solution.trajectory();
+    const double error = solution.apogee_error_estimate_m;
+    OptimalProgram o{std::move(solution)};
+    o.trajectory = t;
+    o.apogee_error_estimate_m = error;
+    o.fallback_reason = std::move(runs.fallback_reason);
+    o.dry_mass_kg = dry_mass_kg;
+    return o;
+  };
+  if (runs.indirect || runs.shooting) {
+    OptimalProgram o = runs.indirect ? from(std::move(*runs.indirect))
+                                     : from(std::move(*runs.shooting));
+    o.direct_check = std::move(runs.direct);
+    return o;
+  }
+  return from(std::move(*runs.direct));
 }
 
 }  // namespace
 
 OptimalProgram numerical_optimal_program(const FlightModel& model, const CaseSpec& spec) {
-  OptimalProgram o;
-  o.dry_mass_kg = model.m_r;
   const OptimalMethod method = spec.models.optimal_method;
-  // Where the indirect program fails its conditions (e.g. a limit passed on a structure the
-  // solver does not build), the direct method starts from it, not from the launch model's
-  // program: SLSQP then finds the optimum next to it instead of a local one far below.
-  std::vector<DirectSegment> warm_start;
-  std::optional<IndirectResult> failed;  // an indirect program that fails its conditions
-  if (method != OptimalMethod::kDirect) {
-    try {
-      GeneralIndirectOptimum ind = optimize_general_indirect(model, spec);
-      if (ind.result.checks.satisfied) {
-        o.indirect = std::move(ind);
-      } else {
-        o.fallback_reason = "the necessary conditions do not hold: " + ind.result.checks.failure;
-        const DirectProblem problem = general_direct_problem(model, spec);
-        warm_start = indirect_warm_start(problem, indirect_settings(spec), ind.result,
-                                         general_direct_settings().segments);
-        failed = std::move(ind.result);
-      }
-    } catch (const LiftoffError&) {
-      throw;  // the direct method would fail the same way
-    } catch (const PhysicsError& e) {
-      o.fallback_reason = std::string("the indirect solve failed: ") + e.what();
-    }
-  }
-  // Across Cd(Mach) kinks the extremals are many (docs/goddard.md, "Cd(Mach) tables") and the
-  // one the conditions give need not be the optimum: the direct method (from the launch model's
-  // program) checks it, and stands in for it where it flies higher than both errors allow.
+  NumericalRuns runs;
+  if (method != OptimalMethod::kDirect)
+    run_indirect(runs, model, spec);
   const bool kinked = !model.drag->kinks().empty();
-  if (method != OptimalMethod::kIndirect || !o.indirect || kinked)
-    attach_direct(o, model, spec, warm_start);
-  if (o.indirect && kinked) {
-    const double h = o.indirect->result.flight.apogee_m;
-    const double above = o.direct->result.flight.apogee_m - h;
-    if (!flies_no_lower(h, o.indirect->apogee_error_estimate_m, *o.direct, 1e-9)) {
-      o.fallback_reason = fmt::format(
-          "the necessary conditions hold on {} ({} m), but the direct method flies {:.6g} m "
-          "higher: another extremal across the Cd(Mach) kinks",
-          o.indirect->result.structure, h, above);
-      o.indirect.reset();
-    }
-  }
-  if (!o.indirect && method != OptimalMethod::kDirect)
-    attach_shooting(o, model, spec, failed ? &*failed : nullptr);
-  if (o.indirect) {
-    o.method = "indirect";
-    o.trajectory = o.indirect->trajectory();
-    o.apogee_error_estimate_m = o.indirect->apogee_error_estimate_m;
-  } else if (o.shooting) {
-    o.method = "shooting";
-    o.trajectory = o.shooting->trajectory();
-    o.apogee_error_estimate_m = o.shooting->apogee_error_estimate_m;
-  } else {
-    o.method = "direct";
-    o.trajectory = o.direct->trajectory();
-    o.apogee_error_estimate_m = o.direct->apogee_error_estimate_m;
-  }
-  return o;
+  if (method != OptimalMethod::kIndirect || !runs.indirect || kinked)
+    runs.direct = optimize_general_direct(model, spec, runs.warm_start);
+  if (runs.indirect && kinked)
+    check_across_kinks(runs);
+  if (!runs.indirect && method != OptimalMethod::kDirect)
+    runs.shooting = shooting_result(model, spec, *runs.direct, runs.failed ? &*runs.failed : nullptr);
+  return program_of(std::move(runs), model.m_r);
 }
+
+namespace {
+
+// The rows of a sampled program: its phases' samples and the impulse's propellant.
+template <class Sample>
+void push_samples(const std::vector<Sample>& samples, TimeSeries& out,
+                  TimeSeries::Extra& impulse) {
+  for (const Sample& s : samples) {
+    out.push(to_string(s.phase), s.t, s.m, s.mass_flow, s.thrust, s.v, s.h);
+    impulse.values.push_back(s.impulse_mass);
+  }
+}
+
+}  // namespace
 
 void optimal_series(const OptimalProgram& o, const FlightModel& model, const CaseSpec& spec,
                     Simulation& sim) {
-  TimeSeries& out = sim.series;
   TimeSeries::Extra impulse{"impulse_propellant_kg", {}};
-  if (o.indirect || o.shooting) {
-    // The accepted steps of the indirect solve or of the shot structure, events included.
-    sim.summaries.emplace_back(o.method, o.trajectory);
-    std::vector<IndirectSample> samples;
-    IndirectSettings settings = indirect_settings(spec);
-    settings.check = false;
-    const DirectProblem problem = general_direct_problem(model, spec);
-    if (o.indirect) {
-      settings.arc_exit_time = o.indirect->result.arc_exit_time;
-      solve_indirect(problem, settings, &samples);
-    } else {
-      fly_structure(problem, settings, o.shooting->result.structure, &samples);
-    }
-    for (const IndirectSample& s : samples) {
-      out.push(to_string(s.phase), s.t, s.m, s.mass_flow, s.thrust, s.v, s.h);
-      impulse.values.push_back(s.impulse_mass);
-    }
-  } else {
-    // The direct method's RK4 steps (the coast is integrated in v).
-    sim.summaries.emplace_back("direct", o.trajectory);
-    std::vector<GoddardSample> samples;
-    fly_program(general_direct_problem(model, spec), o.direct->result.program, o.direct->settings,
-                &samples);
-    for (const GoddardSample& s : samples) {
-      out.push(to_string(s.phase), s.t, s.m, s.mass_flow, s.thrust, s.v, s.h);
-      impulse.values.push_back(s.impulse_mass);
-    }
-  }
-  out.extras = {std::move(impulse)};
-}
-
-void attach_direct(OptimalProgram& o, const FlightModel& model, const CaseSpec& spec,
-                   const std::vector<DirectSegment>& warm_start) {
-  o.direct = optimize_general_direct(model, spec, warm_start);
+  sim.summaries.emplace_back(method_id(o.solution), o.trajectory);
+  const DirectProblem problem = general_direct_problem(model, spec);
+  IndirectSettings settings = indirect_settings(spec);
+  settings.check = false;
+  std::vector<IndirectSample> indirect_samples;  // the accepted steps, events included
+  std::vector<GoddardSample> direct_samples;     // RK4 steps (the coast integrated in v)
+  std::visit(
+      Overloaded{
+          [&](const GeneralIndirectOptimum& ind) {
+            settings.arc_exit_time = ind.result.arc_exit_time;
+            solve_indirect(problem, settings, &indirect_samples);
+          },
+          [&](const GeneralShootingOptimum& shot) {
+            fly_structure(problem, settings, shot.result.structure, &indirect_samples);
+          },
+          [&](const GeneralDirectOptimum& d) {
+            fly_program(problem, d.result.program, d.settings, &direct_samples);
+          },
+          [](const GoddardResult&) { throw std::logic_error("closed forms: sample_goddard"); },
+          [](const GoddardMaxQ&) { throw std::logic_error("closed forms: sample_goddard_max_q"); }},
+      o.solution);
+  push_samples(indirect_samples, sim.series, impulse);
+  push_samples(direct_samples, sim.series, impulse);
+  sim.series.extras = {std::move(impulse)};
 }
 
 FamilyFlight GeneralCaseSolver::fly(Strategy strategy, double decision) const {
@@ -406,7 +436,7 @@ SolverDescription GeneralCaseSolver::describe() const {
   d.assumptions = general_model_assumptions(model_);
   d.models = model_.description();
   if (spec_.motor)
-    d.methods.emplace_back("thrust_curve", kMotorMethodText);
+    d.methods.emplace_back(strategy_id(Strategy::kThrustCurve), kMotorMethodText);
   return d;
 }
 

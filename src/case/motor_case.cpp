@@ -3,6 +3,8 @@
 
 #include <algorithm>
 
+#include <fmt/format.h>
+
 #include "apogee/case/general_optimum.hpp"
 #include "apogee/core/error.hpp"
 #include "apogee/models/liftoff.hpp"
@@ -24,7 +26,8 @@ FamilyFlight fly_scaled(const FlightModel& model, const Motor& motor, double s,
 
 const Motor& motor_of(const CaseSpec& spec) {
   if (!spec.motor)
-    throw PhysicsError("the thrust_curve strategy needs a motor (engine.thrust_curve)");
+    throw PhysicsError(fmt::format("the {} strategy needs a motor (engine.thrust_curve)",
+                                   info(Strategy::kThrustCurve).cli_name));
   return *spec.motor;
 }
 
@@ -70,6 +73,7 @@ MotorResult optimize_motor(const CaseSpec& spec) {
   r.best_active_limit = best.active;
   r.best_infeasible = best.infeasible;
   r.best_loads = best.flight.loads;
+  r.best_broken_limits = broken_limits(r.best_loads, limits);
   r.best_time_scale = best.decision;
   r.best = fly_motor(model, r.motor, best.decision, settings);
   return r;

@@ -98,7 +98,8 @@ std::vector<std::string> model_assumptions() {
 // docs/goddard.md "Thrust along the arc"): the arc's first sample holds both peaks and its
 // length is its ends', so the ends are all the loads need.
 int loads_points_per_phase(const OptimalProgram& o) {
-  const bool after_impulse = o.semi_analytic && !o.semi_analytic->max_thrust;
+  const auto* g = o.as<GoddardResult>();
+  const bool after_impulse = g && !g->max_thrust;
   return after_impulse ? 2 : kLoadsPointsPerPhase;
 }
 
@@ -140,68 +141,63 @@ FlightLoads PaperCaseSolver::implicit_loads(const ImplicitSeries& nodes,
   return l;
 }
 
-PaperCaseSolver::PaperCaseSolver(const CaseSpec& spec) : spec_(spec), model_(spec.paper_model()) {
+PaperCaseSolver::PaperCaseSolver(const CaseSpec& spec)
+    : CaseSolver(spec), model_(spec.paper_model()) {
   check_model(model_);
 }
 
-CaseResult PaperCaseSolver::optimize(const SearchBounds& bounds,
-                                     const StrategySelection& selection) const {
-  const SolverSettings& s = spec_.solver;
+StrategyOutcome PaperCaseSolver::constant_q(const SearchBounds& bounds) const {
   const FlightModel flight = flight_model(spec_);  // the loads and the limits
-  const bool limits = flight_limits(spec_).any();
-  CaseResult r;
-  if (selection.constant_q) {
-    const ConstantQOptimum q = optimize_constant_q(model_, s, bounds);
-    r.constant_q = from_paper(q);
-    if (limits)
-      apply_limits(*r.constant_q, flight, BurnProgram::kConstantQ, spec_);
-    else
-      r.constant_q->loads = implicit_loads(q.implicit_nodes, flight);  // the check's nodes
-  }
-  if (selection.constant_mdot) {
-    const ConstantFlowOptimum f = optimize_constant_flow(model_, s, bounds);
-    r.constant_mdot = from_paper(f);
-    if (limits)
-      apply_limits(*r.constant_mdot, flight, BurnProgram::kConstantFlow, spec_);
-    else
-      r.constant_mdot->loads = implicit_loads(f.implicit_nodes, flight);  // the search's nodes
-    r.thrust_to_weight_at_launch = r.constant_mdot->decision * model_.v_j / (model_.m_o * model_.g);
-  }
-  if (selection.optimal) {
-    r.optimal = optimal_program();
-    TimeSeries series =
-        optimal_simulation(*r.optimal, kLoadsCoastPoints, loads_points_per_phase(*r.optimal))
-            .series;
-    fill_derived_columns(flight, series);
-    attach_optimal_loads(*r.optimal, series, spec_);
-  }
-  if (selection.thrust_curve && spec_.motor)
-    r.thrust_curve = optimize_motor(spec_);
-  return r;
+  const ConstantQOptimum q = optimize_constant_q(model_, spec_.solver, bounds);
+  StrategyOptimum r = from_paper(q);
+  if (flight_limits(spec_).any())
+    apply_limits(r, flight, BurnProgram::kConstantQ, spec_);
+  else
+    r.loads = implicit_loads(q.implicit_nodes, flight);  // the check's nodes
+  return {Strategy::kConstantQ, std::move(r)};
+}
+
+StrategyOutcome PaperCaseSolver::constant_mdot(const SearchBounds& bounds) const {
+  const FlightModel flight = flight_model(spec_);
+  const ConstantFlowOptimum f = optimize_constant_flow(model_, spec_.solver, bounds);
+  StrategyOptimum r = from_paper(f);
+  if (flight_limits(spec_).any())
+    apply_limits(r, flight, BurnProgram::kConstantFlow, spec_);
+  else
+    r.loads = implicit_loads(f.implicit_nodes, flight);  // the search's nodes
+  r.thrust_to_weight_at_launch = r.decision * model_.v_j / (model_.m_o * model_.g);
+  return {Strategy::kConstantMdot, std::move(r)};
+}
+
+StrategyOutcome PaperCaseSolver::optimal(const SearchBounds& /*bounds: none*/) const {
+  OptimalProgram o = optimal_program();
+  TimeSeries series =
+      optimal_simulation(o, kLoadsCoastPoints, loads_points_per_phase(o)).series;
+  fill_derived_columns(flight_model(spec_), series);
+  attach_optimal_loads(o, series, spec_);
+  return {Strategy::kOptimal, std::move(o)};
 }
 
 // The semi-analytic optimum is the indirect solution in closed form; solver.optimal_method
 // "direct" replaces it by the direct method, "both" adds the direct method as a check.
 OptimalProgram PaperCaseSolver::optimal_program() const {
-  OptimalProgram o;
-  o.dry_mass_kg = model_.m_r;
   const OptimalMethod method = spec_.models.optimal_method;
+  auto closed_form = [&](OptimalSolution solution, const Trajectory& trajectory) {
+    OptimalProgram o{std::move(solution)};
+    o.dry_mass_kg = model_.m_r;
+    o.trajectory = trajectory;
+    if (method == OptimalMethod::kBoth)  // with the limits as path constraints
+      o.direct_check = optimize_general_direct(flight_model(spec_), spec_);
+    return o;
+  };
   if (spec_.max_dynamic_pressure_Pa && !spec_.max_acceleration_g && !spec_.max_thrust_to_weight &&
       method != OptimalMethod::kDirect) {
     // Max-q alone in constant air: the constrained structure in closed form.
     if (auto q =
-            solve_goddard_max_q(model_, spec_.air_density_kg_m3, *spec_.max_dynamic_pressure_Pa)) {
-      o.semi_analytic_max_q = *q;
-      o.method = "semi_analytic_max_q";
-      o.trajectory = q->trajectory;
-    } else {
-      o.semi_analytic = solve_goddard(model_);  // the limit does not bind
-      o.method = "semi_analytic";
-      o.trajectory = o.semi_analytic->trajectory;
-    }
-    if (method == OptimalMethod::kBoth)
-      attach_direct(o, flight_model(spec_), spec_);  // with the limit as a path constraint
-    return o;
+            solve_goddard_max_q(model_, spec_.air_density_kg_m3, *spec_.max_dynamic_pressure_Pa))
+      return closed_form(*q, q->trajectory);
+    const GoddardResult g = solve_goddard(model_);  // the limit does not bind
+    return closed_form(g, g.trajectory);
   }
   if (has_path_limits(spec_) || method == OptimalMethod::kDirect) {
     // An acceleration limit, or max-q beside a thrust bound: the numerical methods (the
@@ -210,12 +206,8 @@ OptimalProgram PaperCaseSolver::optimal_program() const {
     numerical.dry_mass_kg = model_.m_r;
     return numerical;
   }
-  if (method == OptimalMethod::kBoth)
-    attach_direct(o, flight_model(spec_), spec_);
-  o.semi_analytic = solve_goddard(model_, spec_.max_thrust_N());
-  o.method = "semi_analytic";
-  o.trajectory = o.semi_analytic->trajectory;
-  return o;
+  const GoddardResult g = solve_goddard(model_, spec_.max_thrust_N());
+  return closed_form(g, g.trajectory);
 }
 
 Simulation PaperCaseSolver::simulate(Strategy strategy, std::optional<double> decision,
@@ -320,7 +312,7 @@ Simulation PaperCaseSolver::optimal_simulation(OptimalProgram o, int coast_point
                                                int phase_points) const {
   Simulation sim;
   sim.optimal = std::move(o);
-  if (const auto& q = sim.optimal->semi_analytic_max_q) {
+  if (const auto* q = sim.optimal->as<GoddardMaxQ>()) {
     sim.summaries.emplace_back("semi_analytic_max_q", q->trajectory);
     TimeSeries::Extra impulse{"impulse_propellant_kg", {}};
     for (const GoddardSample& s : sample_goddard_max_q(model_, *q, phase_points, coast_points)) {
@@ -330,13 +322,14 @@ Simulation PaperCaseSolver::optimal_simulation(OptimalProgram o, int coast_point
     sim.series.extras = {std::move(impulse)};
     return sim;
   }
-  if (!sim.optimal->semi_analytic) {  // solver.optimal_method "direct"
+  const auto* closed_form = sim.optimal->as<GoddardResult>();
+  if (!closed_form) {  // the numerical methods (limits, solver.optimal_method "direct")
     const FlightModel flight = flight_model(spec_);
     optimal_series(*sim.optimal, flight, spec_, sim);
     fill_derived_columns(flight, sim.series);
     return sim;
   }
-  const GoddardResult& g = *sim.optimal->semi_analytic;
+  const GoddardResult& g = *closed_form;
   sim.summaries.emplace_back("semi_analytic", g.trajectory);
   TimeSeries& out = sim.series;
   TimeSeries::Extra impulse{"impulse_propellant_kg", {}};
@@ -417,7 +410,7 @@ SolverDescription PaperCaseSolver::describe() const {
   };
   d.assumptions = model_assumptions();
   if (spec_.motor)
-    d.methods.emplace_back("thrust_curve", kMotorMethodText);
+    d.methods.emplace_back(strategy_id(Strategy::kThrustCurve), kMotorMethodText);
   return d;
 }
 

@@ -12,8 +12,9 @@ class PaperCaseSolver final : public CaseSolver {
  public:
   //! @throw PhysicsError unless the derived model is finite (check_model).
   explicit PaperCaseSolver(const CaseSpec& spec);
-  CaseResult optimize(const SearchBounds& bounds,
-                      const StrategySelection& selection) const override;
+  StrategyOutcome constant_q(const SearchBounds& bounds) const override;
+  StrategyOutcome constant_mdot(const SearchBounds& bounds) const override;
+  StrategyOutcome optimal(const SearchBounds& bounds) const override;
   Simulation simulate(Strategy strategy, std::optional<double> decision,
                       int coast_points) const override;
   FamilyFlight fly(Strategy strategy, double decision) const override;
@@ -30,7 +31,6 @@ class PaperCaseSolver final : public CaseSolver {
   FlightLoads implicit_loads(const Program& program, const FlightModel& flight) const;
   FlightLoads implicit_loads(const ImplicitSeries& nodes, const FlightModel& flight) const;
 
-  CaseSpec spec_;
   PaperModel model_;
 };
 
@@ -38,27 +38,23 @@ class PaperCaseSolver final : public CaseSolver {
 class GeneralCaseSolver final : public CaseSolver {
  public:
   explicit GeneralCaseSolver(const CaseSpec& spec);
-  CaseResult optimize(const SearchBounds& bounds,
-                      const StrategySelection& selection) const override;
+  StrategyOutcome constant_q(const SearchBounds& bounds) const override;
+  StrategyOutcome constant_mdot(const SearchBounds& bounds) const override;
+  StrategyOutcome optimal(const SearchBounds& bounds) const override;
   Simulation simulate(Strategy strategy, std::optional<double> decision,
                       int coast_points) const override;
   FamilyFlight fly(Strategy strategy, double decision) const override;
   Curve curve(Strategy strategy, const std::vector<double>& phis) const override;
   SolverDescription describe() const override;
+  std::vector<std::string> models() const override { return model_.description(); }
 
  private:
   OptimalProgram optimal_program() const;
+  StrategyOptimum simple_optimum(BurnProgram program, const SearchBounds& bounds) const;
   Curve constant_flow_curve(const std::vector<double>& phis) const;
 
-  CaseSpec spec_;
   FlightModel model_;
 };
-
-//! Runs the direct method on the case's flight model into o.direct (a check of the optimum
-//! found, or the result), from `warm_start` (empty: solve_direct's own). @throw PhysicsError as
-//! solve_direct.
-void attach_direct(OptimalProgram& o, const FlightModel& model, const CaseSpec& spec,
-                   const std::vector<DirectSegment>& warm_start = {});
 
 //! The optimal program of a flight model by the numerical methods: the indirect one (the
 //! necessary conditions, the arcs of the max-q and acceleration limits included) unless

@@ -1,6 +1,10 @@
 #include "common.hpp"
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <cctype>
+#include <map>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -58,75 +62,129 @@ Spec load_spec(const SpecOptions& o) {
 
 void check_motor_strategy(const Spec& spec, bool requested) {
   if (requested && !spec.has_motor()) {
-    throw UsageError(
-        "--strategy thrust-curve needs a motor: give \"engine.thrust_curve\" (a .eng or .csv "
-        "file) in the spec");
+    throw UsageError(fmt::format(
+        "--strategy {} needs a motor: give \"engine.thrust_curve\" (a .eng or .csv file) in "
+        "the spec",
+        info(Strategy::kThrustCurve).cli_name));
   }
 }
 
-void add_format_option(CLI::App& app, Format& format, bool allow_jsonl) {
-  std::map<std::string, Format> names{{"json", Format::kJson}, {"csv", Format::kCsv}};
-  if (allow_jsonl) {
-    names["jsonl"] = Format::kJsonl;
+namespace {
+
+const char* format_name(Format f) {
+  switch (f) {
+    case Format::kJson:
+      return "json";
+    case Format::kCsv:
+      return "csv";
+    case Format::kJsonl:
+      return "jsonl";
+    case Format::kTable:
+      break;
   }
+  return "table";
+}
+
+}  // namespace
+
+Format FormatChoice::resolve(const std::string& output_path) const {
+  if (given)
+    return *given;
+  return output_path.empty() && ::isatty(STDOUT_FILENO) ? Format::kTable : machine;
+}
+
+void add_format_option(CLI::App& app, FormatChoice& format, const std::vector<Format>& allowed) {
+  std::map<std::string, Format> names;
   std::string listed;
-  for (const auto& [name, value] : names) {
+  for (const Format f : allowed) {
+    names[format_name(f)] = f;
     listed += listed.empty() ? "" : ", ";
-    listed += name + (value == format ? " (default)" : "");
+    listed += format_name(f);
   }
-  app.add_option("--format", format, fmt::format("Output format: {}", listed))
+  app.add_option("--format", format.given,
+                 fmt::format("Output format: {} (default: table on a terminal, {} otherwise: "
+                             "in pipes, files and scripts)",
+                             listed, format_name(format.machine)))
       ->transform(CLI::CheckedTransformer(names, CLI::ignore_case))
       ->type_name("FORMAT");
 }
 
 // A strategy name as the CLI spells it (constant-q) or as outputs do (constant_q), any case,
 // into the enum's number for CLI11; anything else is refused naming the valid names.
-CLI::Validator strategy_names(const std::map<std::string, Strategy>& names) {
-  std::string listed;
-  for (const auto& [name, value] : names)
-    listed += (listed.empty() ? "" : ", ") + name;
+CLI::Validator strategy_names(const std::vector<Strategy>& allowed) {
+  const std::string listed = cli_names(allowed, "or");
   return CLI::Validator(
-      [names, listed](std::string& input) {
-        std::string key = input;
-        for (char& ch : key)
-          ch = ch == '_' ? '-' : static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-        const auto found = names.find(key);
-        if (found == names.end())
-          return fmt::format("\"{:.40}\" is not a strategy (valid: {})", input, listed);
-        input = std::to_string(static_cast<int>(found->second));
+      [allowed, listed](std::string& input) {
+        if (input.empty())
+          return fmt::format("an empty strategy name (valid: {})", listed);
+        const std::optional<Strategy> s = strategy_named(input);
+        if (!s || std::find(allowed.begin(), allowed.end(), *s) == allowed.end())
+          return fmt::format("\"{:.40}\" is not a strategy here (valid: {})", input, listed);
+        input = std::to_string(static_cast<int>(*s));
         return std::string();
       },
       "");
 }
 
-void add_strategy_option(CLI::App& app, Strategy& strategy, bool allow_optimal) {
-  std::map<std::string, Strategy> names{{"constant-q", Strategy::kConstantQ},
-                                        {"constant-mdot", Strategy::kConstantMdot}};
-  std::string help = "constant-q (default; Eq. 30 for curve) or constant-mdot (Eq. 31)";
-  if (allow_optimal) {
-    names["optimal"] = Strategy::kOptimal;
-    names["thrust-curve"] = Strategy::kThrustCurve;
-    help =
-        "constant-q (default), constant-mdot, optimal (the Goddard program) or thrust-curve (the "
-        "motor of engine.thrust_curve)";
-  }
-  app.add_option("--strategy", strategy, help)
-      ->transform(strategy_names(names))
+void add_strategy_option(CLI::App& app, Strategy& strategy, const std::vector<Strategy>& allowed,
+                         const std::string& help) {
+  app.add_option("--strategy", strategy,
+                 fmt::format("{}; one of {} (default {})", help, cli_names(allowed, "or"),
+                             info(strategy).cli_name))
+      ->transform(strategy_names(allowed))
       ->type_name("STRATEGY");
 }
 
-void add_strategies_option(CLI::App& app, std::vector<Strategy>& strategies) {
-  const std::map<std::string, Strategy> names{{"constant-q", Strategy::kConstantQ},
-                                              {"constant-mdot", Strategy::kConstantMdot},
-                                              {"optimal", Strategy::kOptimal},
-                                              {"thrust-curve", Strategy::kThrustCurve}};
+void add_strategies_option(CLI::App& app, std::vector<Strategy>& strategies,
+                           const std::vector<Strategy>& allowed, const std::string& help) {
   app.add_option("--strategy", strategies,
-                 "Strategies to compute, a comma list of constant-q, constant-mdot, optimal and "
-                 "thrust-curve (default: all; thrust-curve when the spec gives a motor); the "
-                 "output holds only those")
+                 fmt::format("{}: a comma list of {} (default: all)", help, cli_names(allowed)))
       ->delimiter(',')
-      ->transform(strategy_names(names))
+      ->transform(strategy_names(allowed))
       ->type_name("LIST");
+}
+
+void FailureLog::add(std::size_t index, const std::string& what, const std::string& message) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  ++count_;
+  cases_.insert(index);
+  if (!first_ || index < first_->index)
+    first_ = First{index, what, message};
+}
+
+void FailureLog::add_failed_strategies(std::size_t index, const CaseResult& r) {
+  for (const StrategyOutcome* o : r.computed()) {
+    if (o->status() == StrategyStatus::kFailed)
+      add(index, info(o->strategy).cli_name, o->error());
+  }
+}
+
+std::string FailureLog::record_current(std::size_t index, bool fail_fast) {
+  if (fail_fast)
+    rethrow_for_case(index);
+  std::string message = case_failure_message();
+  add(index, "", message);
+  return message;
+}
+
+int FailureLog::exit_code(std::size_t cases) const {
+  if (!count_)
+    return kExitSuccess;
+  std::fprintf(stderr, "apogee: %s\n", summary(cases).c_str());
+  return kExitCasesFailed;
+}
+
+std::string FailureLog::summary(std::size_t cases) const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  const std::string where = first_->what.empty()
+                                ? fmt::format("case {}", first_->index)
+                                : fmt::format("case {}, {}", first_->index, first_->what);
+  return fmt::format(
+      "{} of {} cases failed{} (first: {}: {:.300}); each failure is in the output in its "
+      "place with \"status\": \"failed\"",
+      cases_.size(), cases,
+      count_ > cases_.size() ? fmt::format(", {} failures in all", count_) : std::string(),
+      where, first_->message);
 }
 
 namespace {
@@ -174,8 +232,9 @@ std::vector<double> parse_range(const std::string& text, const std::string& opti
 
 void add_fail_fast_option(CLI::App& app, bool& fail_fast) {
   app.add_flag("--fail-fast", fail_fast,
-               "Stop at the first case that fails (exit 3, nothing written) instead of writing "
-               "it marked \"status\": \"failed\" and exiting 4 at the end");
+               "Stop at the first case or strategy that fails (exit 3, nothing written) instead "
+               "of writing it in its place marked \"status\": \"failed\" and exiting 4 at the "
+               "end");
 }
 
 void add_max_cases_option(CLI::App& app, std::size_t& max_cases) {

@@ -2,9 +2,9 @@
 // Options and helpers shared by the subcommands of the apogee CLI.
 
 #include <cstdio>
-#include <map>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -32,58 +32,57 @@ Spec load_spec(const SpecOptions& options);
 //! @throw UsageError when the thrust_curve strategy is `requested` but the spec has no motor.
 void check_motor_strategy(const Spec& spec, bool requested);
 
-enum class Format { kJson, kCsv, kJsonl };
-//! --format: json, csv and, with allow_jsonl, jsonl; `format` holds the default.
-void add_format_option(CLI::App& app, Format& format, bool allow_jsonl);
-//! --strategy: constant-q (the default) or constant-mdot, and optimal with allow_optimal.
-void add_strategy_option(CLI::App& app, Strategy& strategy, bool allow_optimal);
-//! The validator of strategy names (constant-q or constant_q, any case) among `names`.
-CLI::Validator strategy_names(const std::map<std::string, Strategy>& names);
-//! --strategy for `optimize`: a comma list of strategies; empty: all.
-void add_strategies_option(CLI::App& app, std::vector<Strategy>& strategies);
+enum class Format { kJson, kCsv, kJsonl, kTable };
+//! The output format of a subcommand: --format as given, or the default: the plain-text table
+//! when standard output is a terminal (and no -o), `machine` (JSON or CSV) otherwise, so that
+//! scripts and pipes always see the machine format.
+struct FormatChoice {
+  std::optional<Format> given;
+  Format machine = Format::kJson;
+  Format resolve(const std::string& output_path) const;
+};
+//! --format among `allowed` (json, csv, jsonl, table), with the default stated in the help.
+void add_format_option(CLI::App& app, FormatChoice& format, const std::vector<Format>& allowed);
+
+//! --strategy: one strategy among `allowed` (registry names), `strategy` holding the default.
+void add_strategy_option(CLI::App& app, Strategy& strategy, const std::vector<Strategy>& allowed,
+                         const std::string& help);
+//! The validator of strategy names (constant-q or constant_q, any case) among `allowed`.
+CLI::Validator strategy_names(const std::vector<Strategy>& allowed);
+//! --strategy LIST: a comma list of strategies among `allowed`; empty: all of them.
+void add_strategies_option(CLI::App& app, std::vector<Strategy>& strategies,
+                           const std::vector<Strategy>& allowed, const std::string& help);
 
 //! Parses "LO:HI" (two numbers). @throw UsageError naming `option`.
 std::pair<double, double> parse_bounds(const std::string& text, const std::string& option);
 
-//! The failed cases of a sweep, filled from the worker threads.
+//! The failures of a run (whole cases, or single strategies of a case), filled from the worker
+//! threads.
 class FailureLog {
  public:
-  void add(std::size_t index, const std::string& message) {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    ++count_;
-    if (!first_ || index < first_->first)
-      first_ = {index, message};
-  }
+  //! Case `index` failed; `what` names the strategy ("" for the whole case).
+  void add(std::size_t index, const std::string& what, const std::string& message);
+  //! The strategies of a case's result that failed.
+  void add_failed_strategies(std::size_t index, const CaseResult& r);
   std::size_t count() const { return count_; }
   //! Inside a catch block for case `index`: with `fail_fast`, rethrows it as the case's failure
   //! (rethrow_for_case, exit 3); otherwise records its message (case_failure_message) and
   //! returns it, for the case's place in the output.
-  std::string record_current(std::size_t index, bool fail_fast) {
-    if (fail_fast)
-      rethrow_for_case(index);
-    std::string message = case_failure_message();
-    add(index, message);
-    return message;
-  }
-  //! The run's exit code: kExitCasesFailed, with the summary on stderr, when a case failed.
-  int exit_code(std::size_t cases) const {
-    if (!count_)
-      return kExitSuccess;
-    std::fprintf(stderr, "apogee: %s\n", summary(cases).c_str());
-    return kExitCasesFailed;
-  }
-  //! "N of M cases failed (first: case I: message)".
-  std::string summary(std::size_t cases) const {
-    return fmt::format(
-        "{} of {} cases failed (first: case {}: {}); each is in the output with "
-        "\"status\": \"failed\"",
-        count_, cases, first_->first, first_->second);
-  }
+  std::string record_current(std::size_t index, bool fail_fast);
+  //! The run's exit code: kExitCasesFailed, with the summary on stderr, when anything failed.
+  int exit_code(std::size_t cases) const;
+  //! "N of M cases failed (first: case I, constant-q: message)".
+  std::string summary(std::size_t cases) const;
 
  private:
-  std::mutex mutex_;
+  mutable std::mutex mutex_;
   std::size_t count_ = 0;
-  std::optional<std::pair<std::size_t, std::string>> first_;
+  std::set<std::size_t> cases_;  // the cases with a failure
+  struct First {
+    std::size_t index;
+    std::string what, message;
+  };
+  std::optional<First> first_;
 };
 
 //! --fail-fast into `fail_fast`.

@@ -8,7 +8,9 @@
 #include "apogee/core/error.hpp"
 #include "apogee/io/atomic_file.hpp"
 #include "apogee/io/json_writer.hpp"
-#include "apogee/io/report.hpp"
+#include "apogee/io/curve_output.hpp"
+#include "apogee/io/optimize_output.hpp"
+#include "apogee/io/output_meta.hpp"
 #include "common.hpp"
 #include "subcommands.hpp"
 
@@ -19,7 +21,7 @@ struct CurveOptions {
   SpecOptions spec;
   Strategy strategy = Strategy::kConstantQ;
   std::string phi = "-50:50:1";
-  Format format = Format::kCsv;
+  FormatChoice format{std::nullopt, Format::kCsv};
   std::string output;
   std::size_t max_cases = kDefaultMaxCases;
   bool fail_fast = false;
@@ -29,14 +31,16 @@ int run_curve(const CurveOptions& o) {
   const std::vector<double> phis = parse_range(o.phi, "--phi");
   const Spec spec = load_spec(o.spec);
   check_case_count(spec, o.max_cases);
+  const Format format = o.format.resolve(o.output);
   OutputSink out(o.output);
   std::optional<JsonCasesWriter> json;  // streamed: one case in memory at a time
-  const std::string header = curve_csv_header(spec, o.strategy);
-  if (o.format == Format::kJson) {
+  std::optional<CurveTable> table;
+  if (format == Format::kJson)
     json.emplace(out, meta_json(spec, kCurveSchema));
-  } else {
-    out.write(header);
-  }
+  else if (format == Format::kTable)
+    table.emplace(spec);
+  else
+    out.write(curve_csv_header(spec));
   FailureLog failures;
   for (std::size_t i = 0; i < spec.case_count(); ++i) {
     const Case c = spec.at(i);
@@ -47,18 +51,23 @@ int run_curve(const CurveOptions& o) {
       const std::string message = failures.record_current(i, o.fail_fast);
       if (json)
         json->add(failed_case_json(c, message));
+      else if (table)
+        table->add_failed(c, o.strategy, message);
       else
-        out.write(failed_rows_csv(c, o.strategy, header, message));
+        out.write(curve_failed_csv_rows(c, o.strategy, message));
       continue;
     }
-    if (json) {
+    if (json)
       json->add(curve_json(c, o.strategy, curve));
-    } else {
+    else if (table)
+      table->add(c, o.strategy, curve);
+    else
       out.write(curve_csv_rows(c, o.strategy, curve));
-    }
   }
   if (json)
     json->finish();
+  else if (table)
+    out.write(table->text());
   out.commit();
   return failures.exit_code(spec.case_count());
 }
@@ -68,11 +77,12 @@ int run_curve(const CurveOptions& o) {
 std::function<int()> setup_curve(CLI::App& app) {
   auto o = std::make_shared<CurveOptions>();
   add_spec_options(app, o->spec);
-  add_strategy_option(app, o->strategy, false);
+  add_strategy_option(app, o->strategy, {Strategy::kConstantQ, Strategy::kConstantMdot},
+                      "The burn family: Eq. 30 for constant q, Eq. 31 for constant flow");
   app.add_option("--phi", o->phi,
                  fmt::format("Offsets phi in percent, FROM:TO:STEP (default {})", o->phi))
       ->type_name("FROM:TO:STEP");
-  add_format_option(app, o->format, false);
+  add_format_option(app, o->format, {Format::kCsv, Format::kJson, Format::kTable});
   add_max_cases_option(app, o->max_cases);
   add_fail_fast_option(app, o->fail_fast);
   app.add_option("-o,--output", o->output, "Write to FILE atomically instead of standard output")

@@ -9,7 +9,7 @@
 #include "apogee/case/dispersion.hpp"
 #include "apogee/core/error.hpp"
 #include "apogee/io/atomic_file.hpp"
-#include "apogee/io/design_report.hpp"
+#include "apogee/io/dispersion_output.hpp"
 #include "apogee/io/json_writer.hpp"
 #include "common.hpp"
 #include "subcommands.hpp"
@@ -26,7 +26,7 @@ struct DispersionOptions {
   std::optional<double> robust;
   std::string shard;
   unsigned threads = 0;
-  Format format = Format::kJson;
+  FormatChoice format{std::nullopt, Format::kJson};
   std::string output, samples_output;
 };
 
@@ -55,13 +55,14 @@ int run_dispersion_command(const DispersionOptions& o) {
   settings.threads = o.threads
                          ? static_cast<int>(o.threads)
                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  settings.selection = StrategySelection::of(o.strategies);
+  settings.selection = StrategySet::of(o.strategies);
   if (!o.shard.empty()) {
     const auto [k, n] = parse_shard(o.shard);
     settings.first = (k - 1) * o.samples / n;
     settings.count = k * o.samples / n - settings.first;
   }
-  check_motor_strategy(spec, settings.selection.thrust_curve && !o.strategies.empty());
+  check_motor_strategy(spec, std::find(o.strategies.begin(), o.strategies.end(),
+                                       Strategy::kThrustCurve) != o.strategies.end());
   // The nominal case: each leaf at its distribution's mean (paths and rules checked here, once).
   CaseParameters nominal_values;
   for (const Variation& v : settings.vary)
@@ -79,13 +80,16 @@ int run_dispersion_command(const DispersionOptions& o) {
   DispersionRun run{settings, {}};
   if (o.robust) {
     for (const StrategyDispersion& d : r.strategies) {
-      if (d.strategy == Strategy::kConstantQ || d.strategy == Strategy::kConstantMdot)
+      if (robust_applies(d.strategy) && d.nominal_error.empty())
         run.robust.emplace_back(
             d.strategy, robust_burn(nominal, sample_case, r, d, *o.robust, settings.threads));
     }
   }
-  if (o.format == Format::kCsv)
+  const Format format = o.format.resolve(o.output);
+  if (format == Format::kCsv)
     out.write(dispersion_csv(r));
+  else if (format == Format::kTable)
+    out.write(dispersion_table(r));
   else
     out.write(to_json_text(dispersion_json(spec, run, r)) + "\n");
   if (samples_out) {
@@ -101,9 +105,14 @@ int run_dispersion_command(const DispersionOptions& o) {
   out.commit();
   int code = kExitSuccess;
   for (const StrategyDispersion& d : r.strategies) {
-    if (d.failed) {
+    if (!d.nominal_error.empty()) {
+      std::fprintf(stderr, "apogee: %s %.300s; the other strategies are computed\n",
+                   info(d.strategy).cli_name, d.nominal_error.c_str());
+      code = kExitCasesFailed;
+    } else if (d.failed) {
       std::fprintf(stderr, "apogee: %s: %zu of %zu samples failed (first: %.300s)\n",
-                   strategy_id(d.strategy), d.failed, d.flights.size(), d.first_failure.c_str());
+                   info(d.strategy).cli_name, d.failed, d.flights.size(),
+                   d.first_failure.c_str());
       code = kExitCasesFailed;
     }
   }
@@ -129,16 +138,9 @@ std::function<int()> setup_dispersion(CLI::App& app) {
                              "samples do not depend on --threads or --shard",
                              o->seed))
       ->type_name("S");
-  app.add_option("--strategy", o->strategies,
-                 "Strategies, a comma list of constant-q, constant-mdot, optimal (its nominal "
-                 "mass-flow schedule flown open loop) and thrust-curve (the motor as it is); "
-                 "default all that apply")
-      ->delimiter(',')
-      ->transform(strategy_names({{"constant-q", Strategy::kConstantQ},
-                                  {"constant-mdot", Strategy::kConstantMdot},
-                                  {"optimal", Strategy::kOptimal},
-                                  {"thrust-curve", Strategy::kThrustCurve}}))
-      ->type_name("LIST");
+  add_strategies_option(app, o->strategies, all_strategies(),
+                        "Strategies (optimal: its nominal mass-flow schedule flown open loop; "
+                        "thrust-curve: the motor as it is), those that apply");
   app.add_option("--robust", o->robust,
                  "Also find each simple strategy's decision that maximises this percentile of "
                  "the apogee over the same samples (e.g. 10), and its cost in nominal apogee")
@@ -151,7 +153,7 @@ std::function<int()> setup_dispersion(CLI::App& app) {
   app.add_option("--threads", o->threads, "Worker threads (default: all cores)")
       ->check(CLI::Range(1u, 1024u))
       ->type_name("N");
-  add_format_option(app, o->format, false);
+  add_format_option(app, o->format, {Format::kJson, Format::kCsv, Format::kTable});
   app.add_option("-o,--output", o->output, "Write the summary to FILE atomically")
       ->type_name("FILE");
   app.add_option("--samples-out", o->samples_output,

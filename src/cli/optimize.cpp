@@ -19,7 +19,8 @@
 #include "apogee/core/error.hpp"
 #include "apogee/io/atomic_file.hpp"
 #include "apogee/io/json_writer.hpp"
-#include "apogee/io/report.hpp"
+#include "apogee/io/optimize_output.hpp"
+#include "apogee/io/output_meta.hpp"
 #include "apogee/io/sweep.hpp"
 #include "common.hpp"
 #include "subcommands.hpp"
@@ -29,7 +30,7 @@ namespace {
 
 struct OptimizeOptions {
   SpecOptions spec;
-  Format format = Format::kJson;
+  FormatChoice format{std::nullopt, Format::kJson};
   std::string output;
   std::string q_bounds, mass_flow_bounds;
   unsigned threads = 0;  // 0: all cores
@@ -124,56 +125,94 @@ void write_head(OutputSink& out, const Spec& spec, Format format, bool first_sha
 struct CaseRequest {
   const Spec& spec;
   SearchBounds bounds;
-  StrategySelection selection;
+  StrategySet selection;
   Format format = Format::kJson;
   bool fail_fast = false;
 };
 
-// One case as text in the output's format (JSON: indented inside the cases array). A case whose
-// physics fails is written in its place, marked failed, unless the run fails fast.
-std::string case_text(const CaseRequest& q, std::size_t i, FailureLog& failures,
-                      std::atomic<std::size_t>& impulse_like_programs) {
-  const Case c = q.spec.at(i);
-  nlohmann::ordered_json j;
-  std::string csv;
+// A case's result, or why it failed as a whole.
+struct CaseOutcome {
+  std::optional<CaseResult> result;
+  std::string error;
+};
+
+// One case, solved: a strategy that fails is in its place (the failure recorded), unless the
+// run fails fast; a case that fails before its strategies is recorded as a whole.
+CaseOutcome solve(const CaseRequest& q, const Case& c, FailureLog& failures,
+                  std::atomic<std::size_t>& impulse_like_programs) {
   try {
-    const CaseResult r = solve_case(c.spec, q.bounds, q.selection);
-    if (r.optimal && impulse_like(r.optimal->loads))
+    CaseOutcome out{solve_case(c.spec, q.bounds, q.selection, q.fail_fast), {}};
+    if (fail_non_finite(*out.result) && q.fail_fast) {
+      for (const StrategyOutcome* s : out.result->computed()) {
+        if (s->status() == StrategyStatus::kFailed)
+          throw PhysicsError(s->error());
+      }
+    }
+    failures.add_failed_strategies(c.index, *out.result);
+    if (const OptimalProgram* o = out.result->optimal(); o && impulse_like(o->loads))
       ++impulse_like_programs;
-    if (q.format == Format::kCsv)
-      return optimum_csv_rows(c, r);
-    j = optimum_json(c, r);
+    return out;
   } catch (...) {
-    const std::string message = failures.record_current(i, q.fail_fast);
-    if (q.format == Format::kCsv)
-      return failed_case_csv_row(c, message);
-    j = failed_case_json(c, message);
+    return {std::nullopt, failures.record_current(c.index, q.fail_fast)};
   }
-  if (q.format == Format::kJsonl)
-    return to_json_text(j, -1) + "\n";
-  return (i == 0 ? "\n    " : ",\n    ") + indented(to_json_text(j), 4);
 }
 
-// The CSV has no room for the JSON's "flyable" and "warning": a note on stderr, for every format.
+// One case as text in the output's format (JSON: indented inside the cases array).
+std::string case_text(const CaseRequest& q, const Case& c, const CaseOutcome& r) {
+  if (q.format == Format::kCsv)
+    return r.result ? optimum_csv_rows(c, *r.result)
+                    : failed_case_csv_rows(c, q.selection, r.error);
+  const nlohmann::ordered_json j = r.result ? optimum_json(c, *r.result) : failed_case_json(c, r.error);
+  if (q.format == Format::kJsonl)
+    return to_json_text(j, -1) + "\n";
+  return (c.index == 0 ? "\n    " : ",\n    ") + indented(to_json_text(j), 4);
+}
+
+// The CSV has no room for the JSON's "warning": a note on stderr, for every format.
 void note_impulse_like(std::size_t programs, std::size_t cases) {
   if (programs == 0)
     return;
   fmt::print(stderr,
              "apogee: note: the optimal program of {} of {} case(s) is impulse-like (an impulse, a "
              "peak above {} g or a phase under {} s): a mathematical optimum, not a flyable burn "
-             "(\"flyable\": false in JSON); bound it with engine.max_thrust_to_weight\n",
+             "(\"flyable\": false); bound it with engine.max_thrust_to_weight\n",
              programs, cases, kImpulseLikeAcceleration_g, kImpulseLikePhase_s);
+}
+
+// The plain-text table of the whole run (it needs every row for its widths): the cases are
+// solved on the workers, kept, and laid out in case order.
+void write_table(OutputSink& out, const CaseRequest& q, const Shard& shard,
+                 const SweepSettings& settings, const std::function<CaseOutcome(const Case&)>& one) {
+  std::vector<std::pair<Case, CaseOutcome>> done(shard.last - shard.first);
+  run_sweep(
+      shard, settings,
+      [&](std::size_t i) {
+        Case c = q.spec.at(i);
+        CaseOutcome r = one(c);
+        done[i - shard.first] = {std::move(c), std::move(r)};
+        return std::string();
+      },
+      [](const std::string&) {});
+  OptimizeTable table(q.spec);
+  for (const auto& [c, r] : done) {
+    if (r.result)
+      table.add(c, *r.result);
+    else
+      table.add_failed(c, q.selection, r.error);
+  }
+  out.write(table.text());
 }
 
 int run_optimize(const OptimizeOptions& o) {
   const SearchBounds bounds = bounds_from(o);
+  const Format format = o.format.resolve(o.output);
   std::size_t shard_k = 1, shard_n = 1;
   if (!o.shard.empty()) {
     std::tie(shard_k, shard_n) = parse_shard(o.shard);
-    if (o.format == Format::kJson) {
+    if (format == Format::kJson || format == Format::kTable) {
       throw UsageError(
           "--shard needs --format jsonl or csv (shards of those concatenate to the "
-          "unsharded file; JSON documents do not)");
+          "unsharded file; JSON documents and tables do not)");
     }
   }
   const Spec spec = load_spec(o.spec);
@@ -183,25 +222,33 @@ int run_optimize(const OptimizeOptions& o) {
   check_case_count(spec, o.max_cases);
   const Shard shard = shard_of(n, shard_k, shard_n);
   OutputSink out(o.output);
-  write_head(out, spec, o.format, shard_k == 1);
-  const CaseRequest request{spec, bounds, StrategySelection::of(o.strategies), o.format,
-                            o.fail_fast};
+  const CaseRequest request{spec, bounds, StrategySet::of(o.strategies), format, o.fail_fast};
   FailureLog failures;
   ProgressBar bar(!o.quiet && (o.progress || ::isatty(STDERR_FILENO)), o.progress,
                   shard.last - shard.first);
   std::atomic<std::size_t> impulse_like_programs{0};
-  auto compute = [&](std::size_t i) {
-    std::string text = case_text(request, i, failures, impulse_like_programs);
+  auto one = [&](const Case& c) {
+    CaseOutcome r = solve(request, c, failures, impulse_like_programs);
     bar.tick();
-    return text;
+    return r;
   };
   SweepSettings settings;
   settings.threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
-  run_sweep(shard, settings, compute, [&out](const std::string& text) { out.write(text); });
-  bar.finish();
-  if (o.format == Format::kJson) {
-    out.write(n ? "\n  ]\n}\n" : "]\n}\n");
+  if (format == Format::kTable) {
+    write_table(out, request, shard, settings, one);
+  } else {
+    write_head(out, spec, format, shard_k == 1);
+    run_sweep(
+        shard, settings,
+        [&](std::size_t i) {
+          const Case c = spec.at(i);
+          return case_text(request, c, one(c));
+        },
+        [&out](const std::string& text) { out.write(text); });
+    if (format == Format::kJson)
+      out.write(n ? "\n  ]\n}\n" : "]\n}\n");
   }
+  bar.finish();
   out.commit();
   note_impulse_like(impulse_like_programs, shard.last - shard.first);
   return failures.exit_code(shard.last - shard.first);
@@ -212,7 +259,7 @@ int run_optimize(const OptimizeOptions& o) {
 std::function<int()> setup_optimize(CLI::App& app) {
   auto o = std::make_shared<OptimizeOptions>();
   add_spec_options(app, o->spec);
-  add_format_option(app, o->format, true);
+  add_format_option(app, o->format, {Format::kJson, Format::kJsonl, Format::kCsv, Format::kTable});
   app.add_option("-o,--output", o->output,
                  "Write to FILE (atomically: a temporary file renamed on success) instead of "
                  "standard output")
@@ -241,7 +288,9 @@ std::function<int()> setup_optimize(CLI::App& app) {
                  "shard carries the header, so the shards concatenate to the whole run)")
       ->type_name("K/N");
   add_max_cases_option(app, o->max_cases);
-  add_strategies_option(app, o->strategies);
+  add_strategies_option(app, o->strategies, all_strategies(),
+                        fmt::format("Strategies to compute (those that need a motor only where "
+                                    "the spec gives one; the output holds only these)"));
   add_fail_fast_option(app, o->fail_fast);
   app.add_flag("--quiet", o->quiet, "No progress bar");
   app.add_flag("--progress", o->progress,

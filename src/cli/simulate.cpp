@@ -12,7 +12,9 @@
 #include "apogee/core/error.hpp"
 #include "apogee/io/atomic_file.hpp"
 #include "apogee/io/json_writer.hpp"
-#include "apogee/io/report.hpp"
+#include "apogee/io/optimize_output.hpp"
+#include "apogee/io/output_meta.hpp"
+#include "apogee/io/simulate_output.hpp"
 #include "common.hpp"
 #include "subcommands.hpp"
 
@@ -25,7 +27,7 @@ struct SimulateOptions {
   SpecOptions spec;
   Strategy strategy = Strategy::kConstantQ;
   std::optional<double> q, mass_flow, time_scale;
-  Format format = Format::kCsv;
+  FormatChoice format{std::nullopt, Format::kCsv};
   std::string output;
   int coast_points = kDefaultCoastPoints;
   bool summary_only = false;
@@ -47,19 +49,26 @@ int run_simulate(const SimulateOptions& o) {
   check_motor_strategy(spec, o.strategy == Strategy::kThrustCurve);
   check_case_count(spec, o.max_cases);
   const std::optional<double> decision = o.q ? o.q : (o.mass_flow ? o.mass_flow : o.time_scale);
+  const Format format = o.format.resolve(o.output);
   OutputSink out(o.output);
   std::optional<JsonCasesWriter> json;  // streamed: one case in memory at a time
-  if (o.format == Format::kJson)
+  if (format == Format::kJson)
     json.emplace(out, meta_json(spec, kSimulateSchema));
+  std::optional<SimulateTable> table;
+  if (format == Format::kTable)
+    table.emplace(spec);
   // CSV: the header needs a simulated case (its series' extra columns); failed cases before the
   // first success wait for it.
-  std::string header;
+  SimulateCsv csv(spec, o.summary_only);
+  bool header_written = false;
   std::vector<std::pair<Case, std::string>> waiting;
-  auto write_header = [&](const Simulation& first) {
-    header = simulation_csv_header(spec, first, o.summary_only);
-    out.write(header);
+  auto write_header = [&](const Simulation* first) {
+    if (first)
+      csv.set_extras(*first);
+    out.write(csv.header());
+    header_written = true;
     for (const auto& [c, message] : waiting)
-      out.write(failed_rows_csv(c, o.strategy, header, message));
+      out.write(csv.failed(c, o.strategy, message));
     waiting.clear();
   };
   FailureLog failures;
@@ -72,24 +81,30 @@ int run_simulate(const SimulateOptions& o) {
       const std::string message = failures.record_current(i, o.fail_fast);
       if (json)
         json->add(failed_case_json(c, message));
-      else if (header.empty())
+      else if (table)
+        table->add_failed(c, o.strategy, message);
+      else if (!header_written)
         waiting.emplace_back(c, message);
       else
-        out.write(failed_rows_csv(c, o.strategy, header, message));
+        out.write(csv.failed(c, o.strategy, message));
       continue;
     }
     if (json) {
       json->add(simulation_json(c, o.strategy, sim, o.summary_only));
-      continue;
+    } else if (table) {
+      table->add(c, o.strategy, sim);
+    } else {
+      if (!header_written)
+        write_header(&sim);
+      out.write(csv.rows(c, o.strategy, sim));
     }
-    if (header.empty())
-      write_header(sim);
-    out.write(simulation_csv_rows(c, o.strategy, sim, o.summary_only));
   }
   if (json)
     json->finish();
-  else if (header.empty())
-    write_header(Simulation{});  // every case failed: the columns without model extras
+  else if (table)
+    out.write(table->text());
+  else if (!header_written)
+    write_header(nullptr);  // every case failed: the columns without model extras
   out.commit();
   return failures.exit_code(spec.case_count());
 }
@@ -99,7 +114,7 @@ int run_simulate(const SimulateOptions& o) {
 std::function<int()> setup_simulate(CLI::App& app) {
   auto o = std::make_shared<SimulateOptions>();
   add_spec_options(app, o->spec);
-  add_strategy_option(app, o->strategy, true);
+  add_strategy_option(app, o->strategy, all_strategies(), "The burn to fly");
   app.add_option("--q", o->q, "q of the constant-q burn, m/s (default: each case's optimum)")
       ->check(CLI::PositiveNumber)
       ->type_name("M_S");
@@ -112,7 +127,7 @@ std::function<int()> setup_simulate(CLI::App& app) {
                  "impulse burnt s times slower); default 1, the motor as it is")
       ->check(CLI::PositiveNumber)
       ->type_name("S");
-  add_format_option(app, o->format, false);
+  add_format_option(app, o->format, {Format::kCsv, Format::kJson, Format::kTable});
   app.add_option("-o,--output", o->output, "Write to FILE atomically instead of standard output")
       ->type_name("FILE");
   app.add_option("--coast-points", o->coast_points,
@@ -125,7 +140,7 @@ std::function<int()> setup_simulate(CLI::App& app) {
   add_fail_fast_option(app, o->fail_fast);
   app.add_flag("--summary", o->summary_only,
                "Print only the summary (burn time, burnout velocity and altitude, coast, apogee), "
-               "one row per solution");
+               "one row per solution (CSV, JSON; the table always shows the flight's events)");
   return [o] { return run_simulate(*o); };
 }
 

@@ -14,8 +14,11 @@
 #include <nlohmann/json.hpp>
 
 #include "apogee/core/error.hpp"
+#include "apogee/io/csv.hpp"
 #include "apogee/io/input_file.hpp"
 #include "apogee/io/json_writer.hpp"
+#include "apogee/io/optimize_output.hpp"
+#include "apogee/io/output_meta.hpp"
 
 namespace apogee {
 
@@ -317,90 +320,7 @@ OutputRecords parse_json_family(std::string_view text, const std::string& source
   }
 }
 
-// ---- CSV (RFC 4180) -------------------------------------------------------------------------
-
-struct CsvRow {
-  std::size_t line;  //!< where the record starts
-  std::vector<std::string> fields;
-};
-
-std::vector<CsvRow> parse_csv(std::string_view text, const std::string& source) {
-  std::vector<CsvRow> rows;
-  std::size_t i = 0, line = 1, line_start = 0;
-  const std::size_t n = text.size();
-  auto fail = [&](std::size_t at_line, std::size_t column, const std::string& why) {
-    throw SpecError(source, "", "",
-                    fmt::format("malformed CSV at line {}, column {}: {}", at_line, column, why));
-  };
-  auto at_record_end = [&](std::size_t k) {
-    return k >= n || text[k] == '\n' || (text[k] == '\r' && k + 1 < n && text[k + 1] == '\n');
-  };
-  while (i < n) {
-    CsvRow row{line, {}};
-    while (true) {  // one field per pass
-      std::string field;
-      if (i < n && text[i] == '"') {
-        const std::size_t open_line = line, open_column = i - line_start + 1;
-        ++i;
-        while (true) {
-          if (i >= n) {
-            fail(open_line, open_column, "quoted field not closed before the end of the file");
-          }
-          const char c = text[i];
-          if (c == '"') {
-            if (i + 1 < n && text[i + 1] == '"') {
-              field += '"';
-              i += 2;
-              continue;
-            }
-            ++i;
-            break;
-          }
-          if (c == '\n') {
-            ++line;
-            line_start = i + 1;
-          }
-          field += c;
-          ++i;
-        }
-        if (!(at_record_end(i) || text[i] == ',')) {
-          fail(line, i - line_start + 1,
-               "a closing quote must be followed by a comma or the end of the line");
-        }
-      } else {
-        while (!(at_record_end(i) || text[i] == ',')) {
-          if (text[i] == '"') {
-            fail(line, i - line_start + 1,
-                 "a quote in an unquoted field (RFC 4180: quote the field and double the quote)");
-          }
-          field += text[i];
-          ++i;
-        }
-      }
-      row.fields.push_back(std::move(field));
-      if (i < n && text[i] == ',') {
-        ++i;
-        continue;
-      }
-      break;
-    }
-    // End of record: CRLF, LF or the end of the file.
-    if (i < n && text[i] == '\r') {
-      ++i;
-    }
-    if (i < n && text[i] == '\n') {
-      ++i;
-      ++line;
-      line_start = i;
-    }
-    rows.push_back(std::move(row));
-  }
-  // Blank lines at the end of the file are no records.
-  while (!rows.empty() && rows.back().fields.size() == 1 && rows.back().fields[0].empty()) {
-    rows.pop_back();
-  }
-  return rows;
-}
+// ---- CSV (io/csv.hpp parses it) ------------------------------------------------------------
 
 FieldValue csv_leaf(const std::string& cell) {
   FieldValue f;
@@ -675,24 +595,27 @@ void compare_record(const OutputRecord& e, const OutputRecord& a, const CompareO
 
 namespace {
 
-// The bookkeeping fields of an output: its meta.bookkeeping list ("meta.bookkeeping[i]"
-// fields), or kBookkeepingFields when it has none (CSV, outputs older than the list).
+// The bookkeeping fields of an output, as the code describes its schema (bookkeeping_fields):
+// not the file's own meta.bookkeeping list, so that a regenerated file cannot widen what its
+// comparison ignores. An output without meta (CSV) gets those of every schema.
 std::vector<std::string> bookkeeping_of(const OutputRecords& output) {
-  std::vector<std::string> declared;
-  bool found = false;
   for (const auto& r : output.records) {
     if (r.label != "meta")
       continue;
     for (const auto& [key, value] : r.fields) {
-      if (key.rfind("meta.bookkeeping[", 0) == 0 && value.kind == FieldValue::Kind::kString) {
-        declared.push_back(value.text);
-        found = true;
-      }
+      if (key == "meta.schema" && value.kind == FieldValue::Kind::kString)
+        return bookkeeping_fields(value.text);
     }
   }
-  if (!found)
-    declared.assign(std::begin(kBookkeepingFields), std::end(kBookkeepingFields));
-  return declared;
+  std::vector<std::string> all;
+  for (const char* schema : {kOptimizeSchema, kSimulateSchema, kCurveSchema, kDispersionSchema,
+                             kSizeSchema}) {
+    for (std::string& f : bookkeeping_fields(schema)) {
+      if (std::find(all.begin(), all.end(), f) == all.end())
+        all.push_back(std::move(f));
+    }
+  }
+  return all;
 }
 
 }  // namespace

@@ -110,7 +110,7 @@ expect 2 "the spec sweeps vehicle.mass_ratio" -- "$APOGEE" dispersion \
 expect 2 "drag_coefficient must be >= 0" -- "$APOGEE" dispersion --set vehicle.mass_ratio=6 \
   --vary vehicle.drag_coefficient=normal:-1:0.1
 
-# Sizing: the three strategies reach the target; an unreachable one is exit 3, naming the ends.
+# Sizing: the three strategies reach the target.
 "$APOGEE" size --set vehicle.mass_ratio=6 --target-apogee-m 40000 --solve-for vehicle.mass_ratio \
   -o "$WORK/size.json" || fail "size"
 python3 -c "
@@ -122,27 +122,55 @@ for s in d['strategies']:
 # The optimal program needs the least, constant flow the most (the paper's ranking).
 v = [s['value'] for s in d['strategies']]
 assert v[2] < v[0] < v[1], v" "$WORK/size.json" || fail "the sizing's output"
-expect 3 "out of reach for constant_q with vehicle.mass_ratio" -- "$APOGEE" size \
-  --set vehicle.mass_ratio=6 --target-apogee-m 1e9 --solve-for vehicle.mass_ratio
-# The spec's value on the upper bound: the same root; a target reached up to the bound: the bound.
+# An unreachable target: that strategy fails in its place (exit 4), naming the apogee at the
+# bound; the others are sized as usual.
+expect 4 "constant-q has no value: the target apogee 1e+09 m is out of reach with vehicle.mass_ratio" \
+  -- "$APOGEE" size --set vehicle.mass_ratio=6 --target-apogee-m 1e9 --solve-for vehicle.mass_ratio
+# The spec's value on the upper bound: the same root. A target exceeded over the whole range
+# has no value that flies to it: the strategy fails (the bound would fly higher).
 "$APOGEE" size --set vehicle.mass_ratio=6 --target-apogee-m 40000 --solve-for vehicle.mass_ratio \
   --bounds 1.5:6 --strategy constant-q --format csv -o "$WORK/size_hi.csv" || fail "size, on the bound"
-"$APOGEE" size --set vehicle.mass_ratio=6 --target-apogee-m 40000 --solve-for vehicle.diameter_m \
-  --bounds 0.1:0.3 --strategy constant-q --format csv -o "$WORK/size_reached.csv" ||
-  fail "size, a target reached up to the bound"
+expect 4 "exceeded over the whole range with vehicle.diameter_m in [0.1, 0.3]" -- "$APOGEE" size \
+  --set vehicle.mass_ratio=6 --target-apogee-m 40000 --solve-for vehicle.diameter_m \
+  --bounds 0.1:0.3 --strategy constant-q --format csv -o "$WORK/size_reached.csv"
 python3 - "$WORK" <<'PY' || fail "the sizing on a bound"
 import csv, json, sys
 w = sys.argv[1]
 inside = json.load(open(f"{w}/size.json"))["strategies"][0]
 [hi] = csv.DictReader(open(f"{w}/size_hi.csv"))
-assert abs(float(hi["value"]) - inside["value"]) < 1e-9 * inside["value"] and hi["value_on_bound"] == "false", hi
+assert abs(float(hi["value"]) - inside["value"]) < 1e-9 * inside["value"] and hi["status"] == "ok", hi
 [reached] = csv.DictReader(open(f"{w}/size_reached.csv"))
-assert reached["value"] == "0.3" and reached["value_on_bound"] == "true", reached
-assert reached["apogee_grows_with_value"] == "false" and float(reached["apogee_m"]) > 40000, reached
+assert reached["status"] == "failed" and reached["value"] == "" and reached["apogee_m"] == "", reached
+assert "exceeded over the whole range" in reached["error"], reached
 PY
 expect 2 "the spec sweeps vehicle.mass_ratio" -- "$APOGEE" size --target-apogee-m 40000
-expect 2 "the spec gives no number there" -- "$APOGEE" size --set vehicle.mass_ratio=6 \
+expect 2 "vehicle.propellant_mass_kg is no numeric leaf of this spec" -- "$APOGEE" size --set vehicle.mass_ratio=6 \
   --target-apogee-m 40000 --solve-for vehicle.propellant_mass_kg
+
+# One strategy that cannot fly the case (constant q without drag) fails in its place; the
+# others are computed as usual, and the run exits 4 (dispersion, size and optimize alike).
+nodrag=(--set vehicle.mass_ratio=4 --set vehicle.drag_coefficient=0)
+expect 4 "constant-q fails on the nominal case: constant q is undefined without drag" -- \
+  "$APOGEE" dispersion "${nodrag[@]}" --strategy constant-q,constant-mdot \
+  --vary vehicle.dry_mass_kg=uniform:190:210 --samples 20 -o "$WORK/nodrag_disp.json"
+expect 4 "constant-q has no value" -- "$APOGEE" size "${nodrag[@]}" --target-apogee-m 300000 \
+  -o "$WORK/nodrag_size.json"
+expect 4 "case 0, constant-q: constant q is undefined without drag" -- "$APOGEE" optimize \
+  "${nodrag[@]}" -o "$WORK/nodrag_opt.json"
+python3 - "$WORK" <<'PY' || fail "a failed strategy in its place"
+import json, sys
+w = sys.argv[1]
+d = json.load(open(f"{w}/nodrag_disp.json"))["strategies"]
+assert [(s["strategy"], s["status"]) for s in d] == [("constant_q", "failed"),
+                                                     ("constant_mdot", "ok")], d
+assert "without drag" in d[0]["error"] and d[1]["apogee_m"]["count"] == 20, d
+z = json.load(open(f"{w}/nodrag_size.json"))["strategies"]
+assert [(s["strategy"], s["status"]) for s in z] == [("constant_q", "failed"),
+                                                     ("constant_mdot", "ok"), ("optimal", "ok")], z
+assert all(abs(s["apogee_m"] - 300000) <= s["apogee_tolerance_m"] for s in z[1:]), z
+o = json.load(open(f"{w}/nodrag_opt.json"))["cases"][0]
+assert [o[s]["status"] for s in ("constant_q", "constant_mdot", "optimal")] == ["failed", "ok", "ok"]
+PY
 
 [ $failures -eq 0 ] || { echo "$failures check(s) failed"; exit 1; }
 echo "all dispersion and sizing checks passed"

@@ -31,15 +31,18 @@ for r in rows:
     assert math.isfinite(h) and h > 0, r
 PY
 
-# Extreme values whose default search bounds are no interval: the case fails (exit 4) and says
-# that the default bounds of this case are the problem, not options the user never gave.
+# Extreme values whose default search bounds are no interval: the constant flow fails (exit 4)
+# and says that the default bounds of this case are the problem, not options the user never
+# gave; the other strategies are in their places (failed or not), never as a NaN.
 for set in vehicle.dry_mass_kg=5e-324 vehicle.drag_coefficient=1e308; do
   "$APOGEE" optimize --set "$set" --set vehicle.mass_ratio=4 --quiet --format csv \
     -o "$WORK/x.csv" 2>"$WORK/x.err"
   rc=$?
   [ "$rc" = 4 ] || fail "$set: exit $rc, expected 4 (the case fails)"
   grep -q "usage error" "$WORK/x.err" && fail "$set: reported as a usage error"
-  grep -q "default mass flow bounds" "$WORK/x.err" || fail "$set: message: $(head -c 300 "$WORK/x.err")"
+  grep -q "constant_mdot,failed,.*default mass flow bounds" "$WORK/x.csv" ||
+    fail "$set: message: $(head -c 300 "$WORK/x.csv")"
+  grep -qi "nan" "$WORK/x.csv" "$WORK/x.err" && fail "$set: a NaN printed"
 done
 
 # A mass ratio at the next double above 1: no negative altitude or velocity, finite everywhere.

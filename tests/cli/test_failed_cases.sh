@@ -20,23 +20,28 @@ failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 ok() { echo "ok: $*"; }
 
-# Case 1 of 2 has no drag: constant q is undefined there, so the case fails.
+# Case 1 of 2 has no drag: constant q is undefined there, so that strategy fails alone; the
+# constant flow and the optimal program are computed and written as usual (issue: one failing
+# strategy used to lose the whole case).
 sweep=(--set vehicle.mass_ratio=4 --set vehicle.drag_coefficient=0.9,0)
 for format in json jsonl csv; do
   "$APOGEE" optimize "${sweep[@]}" --format "$format" -o "out.$format" 2>err
   rc=$?
   [ $rc -eq 4 ] && ok "$format: exit 4" || fail "$format: exit $rc, expected 4"
-  grep -q "1 of 2 cases failed (first: case 1: constant q is undefined without drag" err \
+  grep -q "1 of 2 cases failed (first: case 1, constant-q: constant q is undefined without drag" err \
     && ok "$format: summary on stderr" || fail "$format: summary: $(cat err)"
-  python3 - "out.$format" "$format" <<'PY' && ok "$format: both cases written, case 1 marked" \
+  python3 - "out.$format" "$format" <<'PY' && ok "$format: every strategy written, constant q failed" \
     || fail "$format: content"
 import csv, json, sys
 path, fmt = sys.argv[1:]
 if fmt == "csv":
     rows = list(csv.DictReader(open(path)))
-    assert [r["status"] for r in rows] == ["ok"] * 3 + ["failed"], [r["status"] for r in rows]
-    assert rows[-1]["case"] == "1" and rows[-1]["strategy"] == "" and rows[-1]["apogee_m"] == ""
-    assert "without drag" in rows[-1]["error"] and all(r["error"] == "" for r in rows[:3])
+    assert [(r["case"], r["strategy"], r["status"]) for r in rows] == [
+        ("0", "constant_q", "ok"), ("0", "constant_mdot", "ok"), ("0", "optimal", "ok"),
+        ("1", "constant_q", "failed"), ("1", "constant_mdot", "ok"), ("1", "optimal", "ok")], rows
+    assert rows[3]["apogee_m"] == "" and "without drag" in rows[3]["error"]
+    assert float(rows[4]["apogee_m"]) > 0 and float(rows[5]["apogee_m"]) > 0
+    assert all(r["error"] == "" for i, r in enumerate(rows) if i != 3)
 else:
     if fmt == "json":
         cases = json.load(open(path))["cases"]
@@ -46,9 +51,12 @@ else:
         cases = lines[1:]
     assert [c["status"] for c in cases] == ["ok", "failed"], cases
     assert cases[0]["constant_q"]["apogee_m"] > 0
-    assert list(cases[1]) == ["case", "parameters", "status", "error"], list(cases[1])
     assert cases[1]["case"] == 1 and cases[1]["parameters"] == {"vehicle.drag_coefficient": 0}
-    assert "without drag" in cases[1]["error"]
+    q = cases[1]["constant_q"]
+    assert list(q) == ["status", "error"] and q["status"] == "failed", q
+    assert "without drag" in q["error"]
+    for s in ("constant_mdot", "optimal"):
+        assert cases[1][s]["status"] == "ok" and cases[1][s]["apogee_m"] > 0, cases[1][s]
 PY
 done
 ls -A | grep -q '\.tmp' && fail "a temporary file was left: $(ls -A)" || ok "no temporary file left"

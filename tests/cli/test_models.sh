@@ -32,7 +32,7 @@ run() {
 run optimize-json 0 '"stationarity_root": {' optimize "$spec" --set vehicle.mass_ratio=4
 run optimize-json-na 0 '"applicable": false' optimize "$spec" --set vehicle.mass_ratio=4
 run optimize-jsonl 0 '"models":' optimize "$spec" --format jsonl
-run optimize-csv 0 'constant_mdot,,' optimize "$spec" --format csv
+run optimize-csv 0 'constant_mdot,ok,,' optimize "$spec" --format csv
 run optimize-csv-na 0 'not applicable' optimize "$spec" --format csv --set vehicle.mass_ratio=6
 run optimize-exponential 0 'exponential air' optimize --set atmosphere.model=exponential \
   --set vehicle.mass_ratio=4

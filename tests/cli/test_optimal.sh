@@ -48,10 +48,11 @@ PY
 # optimize, CSV: the header (time_scale: the motor strategy's decision), a third row per case.
 "$APOGEE" optimize --format csv -o "$WORK/opt.csv" || fail "optimize --format csv"
 header=$(head -1 "$WORK/opt.csv")
-[ "$header" = "case,vehicle.mass_ratio,strategy,q_m_s,mass_flow_kg_s,time_scale,burnout_velocity_m_s,burn_time_s,burnout_altitude_m,coast_altitude_m,apogee_m,apogee_time_s,apogee_error_estimate_m,search_evaluations,on_bound,search_status,root_found,root_evaluations,root_burnout_velocity_m_s,root_mass_flow_kg_s,root_apogee_m,apogee_flown_at_root_m,status,error" ] \
+[ "$header" = "case,vehicle.mass_ratio,strategy,status,q_m_s,mass_flow_kg_s,time_scale,method,structure,motor,liftoff_time_s,burnout_velocity_m_s,burn_time_s,burnout_altitude_m,coast_altitude_m,apogee_m,apogee_time_s,apogee_error_estimate_m,apogee_extrapolated_m,apogee_gain_m,apogee_fraction_of_optimal,thrust_to_weight_at_launch,search_status,search_nlopt_code,search_evaluations,search_lower_bound,search_upper_bound,on_bound,max_thrust_N,max_acceleration_g,max_dynamic_pressure_Pa,max_mach,flyable,warning,limits_active,broken_limits,root_found,root_evaluations,root_burnout_velocity_m_s,root_mass_flow_kg_s,root_apogee_m,apogee_flown_at_root_m,error" ] \
   || fail "optimize CSV header changed: $header"
 [ "$(grep -c ',optimal,' "$WORK/opt.csv")" = 3 ] || fail "optimize CSV: expected 3 optimal rows"
-[ "$(awk -F, '{print NF}' "$WORK/opt.csv" | sort -u)" = 24 ] || fail "optimize CSV: ragged rows"
+python3 -c 'import csv, sys; n = {len(r) for r in csv.reader(open(sys.argv[1]))}; assert len(n) == 1, n' \
+  "$WORK/opt.csv" || fail "optimize CSV: ragged rows"
 
 # A thrust bound: full thrust onto the arc, a lower apogee.
 "$APOGEE" optimize --set engine.max_thrust_to_weight=5 --format json -o "$WORK/bounded.json" \
@@ -169,6 +170,8 @@ LIMITS=(--set vehicle.mass_ratio=4 --set vehicle.max_acceleration_g=5
   || fail "simulate: shooting"
 python3 - "$WORK/shot.json" "$WORK/shot.csv" "$WORK/shot_sim.json" <<'PY' || fail "shooting fields"
 import csv, json, sys
+def row_limits(path):
+    return [r for r in csv.DictReader(open(path)) if r["strategy"] == "optimal"][0]["limits_active"]
 o = json.load(open(sys.argv[1]))["cases"][0]["optimal"]
 assert o["method"] == "shooting", o["method"]
 assert "the necessary conditions do not hold" in o["indirect_failure"], o["indirect_failure"]
@@ -180,7 +183,9 @@ assert o["start"] in ("direct", "indirect"), o["start"]
 assert o["phases"][-1]["phase"] == "coast", o["phases"]
 assert "_".join(p["phase"] for p in o["phases"]) == o["structure"], o["structure"]
 assert o["direct_check"]["gap_m"] > 0, o["direct_check"]
-assert "broken_limits" not in o and o["loads"]["max_dynamic_pressure_Pa"] <= 50000 * (1 + 1e-6)
+assert o["broken_limits"] == [] and o["loads"]["max_dynamic_pressure_Pa"] <= 50000 * (1 + 1e-6)
+assert o["limits_active"] == ["vehicle.max_acceleration_g", "vehicle.max_dynamic_pressure_Pa"], o
+assert row_limits(sys.argv[2]) == "vehicle.max_acceleration_g;vehicle.max_dynamic_pressure_Pa"
 row = [r for r in csv.DictReader(open(sys.argv[2])) if r["strategy"] == "optimal"][0]
 assert float(row["apogee_m"]) == o["apogee_m"], row
 assert row["search_evaluations"] == str(n["flights"]), row

@@ -13,13 +13,10 @@
 #include <utility>
 #include <vector>
 
+#include "apogee/case/case_result.hpp"
 #include "apogee/case/case_spec.hpp"
 #include "apogee/case/flight_limits.hpp"
-#include "apogee/case/general_optimum.hpp"
-#include "apogee/paper/goddard.hpp"
-#include "apogee/paper/goddard_max_q.hpp"
-#include "apogee/paper/optimum.hpp"
-#include "apogee/solvers/motor_flight.hpp"
+#include "apogee/case/strategy.hpp"
 
 namespace apogee {
 
@@ -28,178 +25,6 @@ namespace apogee {
 inline constexpr const char* kNotApplicable =
     "not applicable: the paper's closed-form, approximate and implicit solvers and the Eq. 19 "
     "roots assume constant air, gravity, jet velocity and Cd";
-
-//! The burn strategies; kThrustCurve is the motor of engine.thrust_curve (README "Real
-//! motors"), for cases that have one.
-enum class Strategy { kConstantQ, kConstantMdot, kOptimal, kThrustCurve };
-//! Identifier in outputs: "constant_q", "constant_mdot", "optimal", "thrust_curve".
-const char* strategy_id(Strategy s);
-
-//! Which strategies a run computes (apogee optimize --strategy); default all (the motor's for
-//! cases with a motor).
-struct StrategySelection {
-  bool constant_q = true, constant_mdot = true, optimal = true, thrust_curve = true;
-  //! The flag of a strategy.
-  bool& flag(Strategy s) {
-    switch (s) {
-      case Strategy::kConstantQ:
-        return constant_q;
-      case Strategy::kConstantMdot:
-        return constant_mdot;
-      case Strategy::kOptimal:
-        return optimal;
-      case Strategy::kThrustCurve:
-        break;
-    }
-    return thrust_curve;
-  }
-  bool has(Strategy s) const { return StrategySelection(*this).flag(s); }
-  //! Only `strategies`; empty: all of them.
-  static StrategySelection of(const std::vector<Strategy>& strategies) {
-    if (strategies.empty())
-      return {};
-    StrategySelection out{false, false, false, false};
-    for (Strategy s : strategies)
-      out.flag(s) = true;
-    return out;
-  }
-};
-
-//! A bounded one-dimensional search with its bounds (q in m/s or mass flow in kg/s).
-struct SearchSummary {
-  ScalarOptimum result;
-  double lo = 0, hi = 0;
-};
-
-//! The second, independent method of the paper for constant q: the root of the corrected
-//! dh/dq = 0 (Eq. 19), and the same burn integrated by the implicit scheme (Eq. 17).
-struct ConstantQChecks {
-  ScalarRoot root;                            //!< over q (m/s)
-  std::optional<Trajectory> root_trajectory;  //!< at root.x, when found
-  Trajectory implicit;                        //!< implicit scheme at the searched q
-  ErrorEstimate implicit_error;               //!< Richardson, N vs N/2
-};
-
-//! The paper's approximate constant-flow model (Eqs. 10-13) at its own optimum (Eq. 19).
-struct ApproximateFlowCheck {
-  std::optional<std::string> unavailable;  //!< why, when the model does not apply to the case
-  ScalarRoot root;                         //!< over v_r (m/s)
-  double mass_flow_kg_s = 0;               //!< Eq. 13 at the root
-  Trajectory trajectory;                   //!< approximate model at its optimum
-  Trajectory flown;                        //!< the real trajectory flown at mass_flow_kg_s
-};
-
-//! One of the simple strategies at its optimum. The checks exist for the paper's model only;
-//! empty means "not applicable" to the case's model.
-struct StrategyOptimum {
-  double decision = 0;  //!< q (m/s) or the mass flow (kg/s) at the optimum
-  Trajectory trajectory;
-  double apogee_error_estimate_m = 0;
-  std::optional<double> apogee_extrapolated_m;  //!< Richardson-extrapolated apogee, when known
-  SearchSummary search;
-  std::optional<ConstantQChecks> constant_q_checks;
-  std::optional<ApproximateFlowCheck> approximate;
-  FlightLoads loads;  //!< of the flight at `decision`
-  //! With limits in the spec: the unconstrained optimum and the limit that binds (then
-  //! decision and trajectory are the limited optimum's, flown by the adaptive integrator; the
-  //! search, the checks and the approximate model are the unconstrained problem's).
-  std::optional<LimitedOptimum> limited;
-};
-
-//! The optimal program over all burns (the Goddard problem, docs/goddard.md).
-struct OptimalProgram {
-  Trajectory trajectory;                          //!< of the method that gives the result
-  std::optional<double> apogee_error_estimate_m;  //!< known for the indirect and direct methods
-  std::optional<GoddardResult> semi_analytic;     //!< the paper's model
-  //! The paper's model under a dynamic-pressure limit (docs/limits.md §3), when it binds.
-  std::optional<GoddardMaxQ> semi_analytic_max_q;
-  std::optional<GeneralIndirectOptimum> indirect;  //!< from the necessary conditions
-  std::optional<GeneralDirectOptimum> direct;      //!< the direct method (result or check)
-  //! Shooting on the switching times of the direct method's structure, where the direct
-  //! method would give the result (the indirect solve failed or its conditions did not hold).
-  std::optional<GeneralShootingOptimum> shooting;
-  //! Which of them gives the result: "semi_analytic", "semi_analytic_max_q", "indirect",
-  //! "shooting" or "direct".
-  std::string method;
-  //! Why the direct method gives the result instead of the indirect one, when it does because
-  //! the indirect solve failed or its conditions did not hold.
-  std::optional<std::string> fallback_reason;
-  double dry_mass_kg = 0;  //!< m_r, for the arc's propellant
-  FlightLoads loads;       //!< of its flight (an impulse: unbounded thrust)
-  //! The spec's limits it breaks (the structures hold max-q on their boundary arcs, the direct
-  //! method carries max-q and acceleration limits as path constraints: none should be broken).
-  std::vector<std::string> broken_limits;
-};
-
-//! The motor of engine.thrust_curve flown as it is (time scale 1) and at its best time scale s
-//! (the thrust curve T(t / s) / s: the same impulse and shape, burnt s times slower).
-struct MotorResult {
-  explicit MotorResult(Motor m) : motor(std::move(m)) {}
-  Motor motor;
-  MotorFlight as_is;                         //!< s = 1
-  double apogee_error_estimate_m = 0;        //!< the apogee minus that of a run at tolerances / 100
-  SearchSummary search;                      //!< over s, bounded by lift-off (motor_max_time_scale)
-  double best_unconstrained_time_scale = 0;  //!< search.result.x
-  //! The best time scale: search.result.x, or the one nearest to it within the spec's limits.
-  double best_time_scale = 0;
-  MotorFlight best;  //!< at best_time_scale
-  FlightLoads as_is_loads, best_loads;
-  std::vector<std::string> as_is_broken_limits;  //!< the limits the motor as it is breaks
-  std::string best_active_limit;  //!< the limit that binds the best time scale; empty: none
-  std::string best_infeasible;    //!< why no time scale keeps within the limits; empty: one does
-};
-
-//! The strategies of one case at their optimum (those selected; the others empty).
-struct CaseResult {
-  std::optional<StrategyOptimum> constant_q, constant_mdot;
-  std::optional<OptimalProgram> optimal;
-  std::optional<MotorResult> thrust_curve;  //!< cases with a motor
-  double thrust_to_weight_at_launch = 0;    //!< of the optimal constant mass flow, when computed
-  std::vector<std::string> models;          //!< the case's models in words; empty: the paper's
-};
-
-//! A time series of one flight, the same columns for every strategy and model (README
-//! "simulate"). Extras are model-specific solutions beside the common ones (NaN: no value).
-struct TimeSeries {
-  std::vector<std::string> phase;
-  std::vector<double> t_s, mass_kg, mass_flow_kg_s, thrust_N, v_m_s, h_m;
-  //! Derived from the state by the flight model: sensed axial acceleration (T - D) / m, Mach
-  //! number (NaN when the air's speed of sound is unknown), 1/2 rho v^2 and the drag force.
-  std::vector<double> a_m_s2, mach, dynamic_pressure_Pa, drag_N;
-  struct Extra {
-    std::string name;  //!< column name with its unit
-    std::vector<double> values;
-  };
-  std::vector<Extra> extras;
-  std::size_t size() const { return t_s.size(); }
-  //! Room for n rows in the state columns.
-  void reserve(std::size_t n);
-  //! Appends a row of the state columns (the derived ones are filled in by the solver).
-  void push(const char* phase_name, double t, double m, double mdot, double thrust, double v,
-            double h);
-};
-
-//! One simulated flight.
-struct Simulation {
-  std::optional<double> q_m_s, mass_flow_kg_s, time_scale;  //!< the decision flown
-  //! Burn and coast summaries, one per solution (the series' own first), by solution name.
-  std::vector<std::pair<std::string, Trajectory>> summaries;
-  std::optional<OptimalProgram> optimal;  //!< Strategy::kOptimal only
-  TimeSeries series;
-  std::vector<std::string> models;  //!< the case's models in words; empty: the paper's
-};
-
-//! One point of the apogee against the offset phi from the optimum (Eqs. 30-31).
-struct CurvePoint {
-  double phi_percent = 0;
-  //! Absent where no burn of the family reaches the point (e.g. below the lift-off flow).
-  std::optional<double> decision, burnout_velocity_m_s, apogee_m;
-  std::optional<double> approximate_apogee_m;  //!< constant flow, paper's model only
-};
-struct Curve {
-  double optimum = 0;  //!< q_opt (m/s, Eq. 30) or v_r,opt (m/s, Eq. 31)
-  std::vector<CurvePoint> points;
-};
 
 //! What the output's meta states about the solvers of a spec (model names do not sweep, so it
 //! holds for every case).
@@ -213,11 +38,26 @@ struct SolverDescription {
 //! The solvers of one case.
 class CaseSolver {
  public:
+  explicit CaseSolver(const CaseSpec& spec) : spec_(spec) {}
   virtual ~CaseSolver() = default;
-  //! The selected strategies at their optimum (the simple ones and the optimal program).
-  //! @throw PhysicsError when the physics fails.
-  virtual CaseResult optimize(const SearchBounds& bounds,
-                              const StrategySelection& selection) const = 0;
+  CaseSolver(const CaseSolver&) = delete;
+  CaseSolver& operator=(const CaseSolver&) = delete;
+
+  //! The strategies of `selection` at their optimum, each by its registry entry (those that
+  //! need a motor only where the case has one). A strategy whose physics fails is recorded in
+  //! its place, failed with the reason, and the others are computed as usual; with `fail_fast`
+  //! its exception propagates instead. SpecError, UsageError and bad_alloc always propagate.
+  CaseResult optimize(const SearchBounds& bounds, const StrategySet& selection,
+                      bool fail_fast = false) const;
+
+  //! The registry's solver entries (kStrategies[i].solve): one strategy at its optimum.
+  //! @throw PhysicsError when its physics fails.
+  virtual StrategyOutcome constant_q(const SearchBounds& bounds) const = 0;
+  virtual StrategyOutcome constant_mdot(const SearchBounds& bounds) const = 0;
+  virtual StrategyOutcome optimal(const SearchBounds& bounds) const = 0;
+  //! The motor as it is and at its best time scale (the same for every model).
+  StrategyOutcome thrust_curve(const SearchBounds& bounds) const;
+
   //! The flight of `strategy` at `decision` (q, mass flow or the motor's time scale; empty:
   //! the optimum, or the motor as it is), with the
   //! coast sampled at `coast_points` times where the solution is in closed form.
@@ -232,14 +72,19 @@ class CaseSolver {
   //! Apogee against phi (percent) for a simple strategy. @throw UsageError for phi <= -100.
   virtual Curve curve(Strategy strategy, const std::vector<double>& phis) const = 0;
   virtual SolverDescription describe() const = 0;
+  //! The case's models in words (CaseResult::models); empty for the paper's.
+  virtual std::vector<std::string> models() const { return {}; }
+
+ protected:
+  CaseSpec spec_;
 };
 
 //! The solver for a case: the paper's when every model is the paper's, the general one else.
 std::unique_ptr<CaseSolver> make_case_solver(const CaseSpec& spec);
 
-//! The optimum of one case: make_case_solver(spec)->optimize(bounds, selection).
+//! The optimum of one case: make_case_solver(spec)->optimize(bounds, selection, fail_fast).
 CaseResult solve_case(const CaseSpec& spec, const SearchBounds& bounds = {},
-                      const StrategySelection& selection = {});
+                      const StrategySet& selection = StrategySet::all(), bool fail_fast = false);
 
 //! Fills a series' derived columns (acceleration, Mach, dynamic pressure, drag) from its state
 //! columns through the flight model.

@@ -69,6 +69,9 @@ struct SampleFlight {
 //! One strategy over the samples.
 struct StrategyDispersion {
   Strategy strategy = Strategy::kConstantQ;
+  //! Why the strategy has no nominal burn to fly (it fails, or no burn keeps within the
+  //! limits, on the nominal case): then it flies no sample. Empty: it has one.
+  std::string nominal_error;
   double decision = 0;  //!< the nominal optimum flown by every sample (q, mass flow, scale)
   double nominal_apogee_m = 0;
   //! The optimal program: its nominal mass-flow schedule, flown open loop by every sample
@@ -94,7 +97,7 @@ struct DispersionSettings {
   std::size_t first = 0;  //!< the shard: samples first .. first + count - 1
   std::optional<std::size_t> count;
   int threads = 1;
-  StrategySelection selection{true, true, true, true};
+  StrategySet selection = StrategySet::all();
 };
 
 struct DispersionResult {
@@ -105,8 +108,9 @@ struct DispersionResult {
 
 //! The nominal case's optimum of each selected strategy (the motor as it is: time scale 1; the
 //! optimal program as its mass-flow schedule), then every sample flown at it (CaseSolver::fly,
-//! or fly_schedule, on the sample's case). @throw UsageError when no strategy is selected;
-//! PhysicsError when the nominal case fails.
+//! or fly_schedule, on the sample's case). A strategy that fails on the nominal case has its
+//! nominal_error and no flights; the others fly as usual. @throw UsageError when no strategy is
+//! selected.
 DispersionResult run_dispersion(const CaseSpec& nominal, const SampleCase& sample_case,
                                 const DispersionSettings& settings);
 
@@ -122,6 +126,10 @@ struct RobustBurn {
   double nominal_cost_m = 0;               //!< nominal optimum's apogee - nominal_apogee_m
   ScalarOptimum search;
 };
+//! True for the strategies whose burn the tool chooses by one number (q, the mass flow), which
+//! robust_burn searches; a motor's burn is given, the optimal program is no one-parameter burn.
+bool robust_applies(Strategy s);
+std::vector<Strategy> robust_strategies();
 RobustBurn robust_burn(const CaseSpec& nominal_case, const SampleCase& sample_case,
                        const DispersionResult& result, const StrategyDispersion& strategy,
                        double percentile, int threads);

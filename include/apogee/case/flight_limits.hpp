@@ -89,6 +89,15 @@ std::vector<std::string> broken_limits(const FlightLoads& loads, const FlightLim
 //! pass the limit by ~1e-6.
 inline constexpr double kLimitSlack = 1e-5;
 
+//! The limits a flight reaches: its peak load within kLimitReached (relative) of the limit, or
+//! beyond it; the limits that bind a program that flies on them (an optimal program's boundary
+//! arcs, full thrust at the thrust bound).
+std::vector<std::string> reached_limits(const FlightLoads& loads, const FlightLimits& limits);
+//! How close (relative) a peak must come to its limit to have reached it: the boundary arcs
+//! hold a limit to the integrator's tolerance (1e-10), the direct method's nodes to its
+//! optimizer's (1e-6), so 1e-4 tells a limit flown on from one kept with a margin.
+inline constexpr double kLimitReached = 1e-4;
+
 //! Peak acceleration (in g0) above which, or a burn phase shorter than which, a program is
 //! flagged as impulse-like: a mathematical optimum, not a flyable burn.
 inline constexpr double kImpulseLikeAcceleration_g = 100.0;

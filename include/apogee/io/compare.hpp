@@ -45,36 +45,6 @@ OutputRecords parse_output(std::string_view text, const std::string& source);
 //! parse_output of a file's contents. @throw SpecError naming `path` if it cannot be read.
 OutputRecords read_output(const std::string& path);
 
-//! The solver's bookkeeping in an apogee output: fields that record how a result was found, not
-//! what it is (evaluation counts, status words, NLopt codes, the condition checks' residuals,
-//! the gaps between two methods at round-off, the direct method run as a check, the tool
-//! version, the spec's path, the solver settings and their descriptions). Patterns as
-//! CompareOptions::ignore matches them. Every JSON output declares them in meta.bookkeeping;
-//! compare ignores them unless told to compare all fields.
-inline constexpr const char* kBookkeepingFields[] = {"meta.tool_version",
-                                                     "meta.spec",
-                                                     "meta.solver",
-                                                     "meta.resolved_spec.solver",
-                                                     "meta.bookkeeping",
-                                                     "evaluations",
-                                                     "nlopt_code",
-                                                     "search.status",
-                                                     "search_evaluations",
-                                                     "search_status",
-                                                     "root_evaluations",
-                                                     "optimizer",
-                                                     "surface_residual_max",
-                                                     "mach_hold_residual_max",
-                                                     "legendre_clebsch_min",
-                                                     "arc_switching_max",
-                                                     "full_thrust_switching_min",
-                                                     "coast_switching_max",
-                                                     "hamiltonian_max",
-                                                     "apogee_costate",
-                                                     "stationarity_root.relative_gap_q",
-                                                     "stationarity_root.apogee_gap_m",
-                                                     "direct_check"};
-
 struct CompareOptions {
   double rtol = 1e-9;  //!< numbers match when |a - b| <= atol + rtol |a|, a the expected value
   double atol = 0.0;
@@ -86,8 +56,10 @@ struct CompareOptions {
   //! Relative tolerances of some keys (matched as `ignore`, the longest matching key winning),
   //! replacing rtol for them: e.g. {"optimal", 1e-4}, {"optimal.apogee_m", 1e-7}.
   std::vector<std::pair<std::string, double>> field_rtol;
-  //! Ignore the bookkeeping fields: those the expected output declares in meta.bookkeeping, or
-  //! kBookkeepingFields for an output without meta (CSV).
+  //! Ignore the solver's bookkeeping (fields that record how a result was found, not what it
+  //! is: evaluation counts, status words, NLopt codes, residuals, the tool version): those the
+  //! code's description of the expected output's schema flags (bookkeeping_fields in
+  //! output_meta.hpp; for an output without meta, every schema's), not the file's own list.
   bool ignore_bookkeeping = true;
 };
 

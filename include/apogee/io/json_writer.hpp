@@ -17,7 +17,4 @@ void append_number(std::string& out, double x);
 //! format_number, and `indent` spaces per level (-1: one line, as for JSON Lines).
 std::string to_json_text(const nlohmann::ordered_json& value, int indent = 2);
 
-//! One CSV field quoted per RFC 4180 when it holds a comma, quote, CR or LF.
-std::string csv_field(const std::string& text);
-
 }  // namespace apogee
