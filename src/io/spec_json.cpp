@@ -1,15 +1,18 @@
 // The spec reader's pieces that know no schema: strict JSON parsing, the closest-name
-// suggestion, the range expander, and how messages point at and quote values.
+// suggestion, the range expander, and how messages point at, quote and list values.
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <optional>
 #include <stdexcept>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -49,6 +52,27 @@ std::string show(const ordered_json& v) {
     s = s.substr(0, 57) + "...";
   }
   return s;
+}
+
+std::string type_name(const ordered_json& v) {
+  if (v.is_number())
+    return "a number";
+  if (v.is_string())
+    return "a string";
+  if (v.is_boolean())
+    return "a boolean";
+  if (v.is_null())
+    return "null";
+  if (v.is_array())
+    return "a list";
+  return "an object";
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string list;
+  for (const auto& n : names)
+    list += (list.empty() ? "" : ", ") + n;
+  return list;
 }
 
 }  // namespace spec_reader

@@ -1,6 +1,8 @@
 #pragma once
-// Internals of the spec reader shared by src/io/spec.cpp, src/io/spec_rules.cpp and
-// src/io/spec_json.cpp; not part of the API (include/apogee/io/spec.hpp is).
+// The spec reader's steps and what they share (the document being read, its shape, how messages
+// point at and quote values): src/io/spec.cpp (the steps, the sweep), spec_rules.cpp (the rules
+// between keys and between values), spec_schema.cpp (the schema), spec_json.cpp (JSON, names,
+// ranges). Not part of the API (include/apogee/io/spec.hpp is).
 
 #include <string>
 #include <utility>
@@ -9,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apogee/io/spec.hpp"
+#include "spec_schema.hpp"
 
 namespace apogee::spec_reader {
 
@@ -20,6 +23,10 @@ std::string escape_token(const std::string& key);
 std::string pointer_of(const std::string& path);
 //! A value as messages quote it: JSON, cut to 60 characters; non-finite numbers by name.
 std::string show(const ordered_json& v);
+//! The JSON type of `v` as messages name it: "a number", "a list", ...
+std::string type_name(const ordered_json& v);
+//! `names` separated by ", ".
+std::string joined(const std::vector<std::string>& names);
 
 //! The document being read, after the --set overrides, and which --set wrote each pointer.
 struct Reader {
@@ -29,7 +36,10 @@ struct Reader {
 
   //! The value at a dotted path ("gravity_m_s2", "engine.gamma", or a section name), or null.
   const ordered_json* find(const std::string& path) const;
+  const ordered_json* find(const LeafDef& leaf) const { return find(leaf.path()); }
   bool present(const std::string& path) const { return find(path) != nullptr; }
+  bool present(const LeafDef& leaf) const { return find(leaf) != nullptr; }
+  bool present(Input input) const { return present(leaf(input)); }
   //! The source that gave `pointer`: the last --set that wrote it, else the file.
   std::string source_of(const std::string& pointer) const;
   //! The first of `pointers` written by a --set (the source to blame), else the file.
@@ -59,12 +69,62 @@ struct Shape {
   bool paper = false;            //!< every model the paper's
 };
 
+// ---- --unset and --set ----
+
+//! Removes the keys of the --unset paths from `doc`, in order. @throw SpecError naming the
+//! --unset: a path the schema does not know, or a key the document does not hold.
+void apply_removals(ordered_json& doc, const std::vector<std::string>& removals);
+//! Writes the --set overrides into `doc`, in order (PATH=null removes the key); returns which
+//! --set gave each pointer, in order. @throw SpecError naming the --set at fault.
+std::vector<std::pair<std::string, std::string>> apply_overrides(
+    ordered_json& doc, const std::string& source, const std::vector<std::string>& overrides);
+
+// ---- the document ----
+
+//! Structure: a JSON object of known sections and keys only, each section an object; the
+//! "dispersion" section's members name numeric leaves and their distributions.
+//! @throw SpecError naming the key at fault.
+void check_structure(const Reader& r);
+//! The model choices and the alternatives given. @throw SpecError for a bad model name or
+//! motor file name.
+Shape read_shape(const Reader& r);
+
+// ---- the rules between keys and between values (spec_rules.cpp) ----
+
 //! The rules between the keys present (README "The rocket spec"), in the order they are
 //! checked. @throw SpecError for the first rule broken.
 void check_cross_rules(const Reader& r, const Shape& shape);
-
 //! The rules between the values of the leaves, for every case of the sweep.
 //! @throw SpecError for the first rule broken.
 void check_case_rules(const std::vector<Spec::Leaf>& leaves, const ModelSpec& models);
+
+// ---- a leaf's values ----
+
+//! A finite JSON number. @throw SpecError naming `source` and `pointer` otherwise.
+double finite_number(const ordered_json& v, const std::string& source, const std::string& pointer);
+//! The values of a numeric leaf: a number, a non-empty list of numbers, or a range object.
+//! @throw SpecError naming `source` and the pointer at fault.
+std::vector<double> leaf_values(const ordered_json& v, const std::string& source,
+                                const std::string& pointer);
+//! Rejects keys of `object` other than `valid`, suggesting the closest ("in a range", ...).
+void check_object_keys(const ordered_json& object, const std::vector<std::string>& valid,
+                       const std::string& what, const std::string& source,
+                       const std::string& pointer);
+
+// ---- leaves, defaults and the resolved document ----
+
+//! A numeric leaf given in the spec (its values checked against its rule), or defaulted, or
+//! absent.
+std::optional<Spec::Leaf> read_leaf(const Reader& r, const Shape& shape, const LeafDef& d);
+//! vehicle.drag_coefficient as a Cd(Mach) table, into models.cd_mach and models.cd_table.
+void read_cd_table(const Reader& r, ModelSpec& models);
+//! Reads the motor file of engine.thrust_curve into `models`; a .eng file's masses become the
+//! leaves engine.propellant_mass_kg and engine.motor_mass_kg, their source the file.
+void read_motor(const Reader& r, ModelSpec& models, std::vector<Spec::Leaf>& leaves);
+//! The notes on what was assumed (Spec::notes).
+std::vector<std::string> reader_notes(const Reader& r, const Shape& shape);
+//! The resolved document: every leaf with its values, defaults included (Spec::resolved).
+ordered_json resolved_document(const std::vector<Spec::Leaf>& leaves, const Reader& r,
+                               const Shape& shape, const ModelSpec& models);
 
 }  // namespace apogee::spec_reader

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "apogee/case/case_inputs.hpp"
 #include "apogee/case/case_spec.hpp"
 #include "apogee/core/units.hpp"
 
@@ -68,12 +69,13 @@ class Spec {
   //! True when the spec gives a motor (engine.thrust_curve): the thrust_curve strategy applies.
   bool has_motor() const { return models_.thrust_curve != nullptr; }
 
+  //! A numeric leaf present (given or defaulted) and its values.
   struct Leaf {
     std::string path;     //!< dotted path, e.g. "vehicle.mass_ratio"
     std::string pointer;  //!< JSON pointer, e.g. "/vehicle/mass_ratio"
     std::string source;   //!< file name or the --set assignment that gave it
     std::vector<double> values;
-    std::string text;  //!< for string leaves (model names)
+    std::optional<double> CaseInputs::*input = nullptr;  //!< the member of a case's inputs
   };
 
  private:
@@ -82,7 +84,6 @@ class Spec {
                     const std::vector<std::string>& overrides,
                     const std::vector<std::string>& removals);
   void check_cases() const;
-  const Leaf* find(const std::string& path) const;
 
   std::string source_;
   std::vector<Leaf> leaves_;        // every numeric leaf present (given or defaulted)
