@@ -1,17 +1,10 @@
 // The spec reader's pieces that know no schema: strict JSON parsing, the closest-name
-// suggestion, the range expander, and how messages point at, quote and list values.
+// suggestion, and how messages point at, quote and list values.
 
 #include <algorithm>
-#include <array>
 #include <cctype>
-#include <charconv>
 #include <cmath>
-#include <cstdint>
-#include <cstdlib>
-#include <optional>
-#include <stdexcept>
 #include <string>
-#include <string_view>
 #include <vector>
 
 #include <fmt/format.h>
@@ -229,109 +222,6 @@ ordered_json parse_json_strict(const std::string& text, const std::string& sourc
                     fmt::format("invalid JSON: {} (numbers must be finite doubles, |x| < 1.8e308)",
                                 at == std::string::npos ? what : what.substr(at)));
   }
-}
-
-std::optional<RangeProblem> range_problem(double from, double to, double step) {
-  if (!(step > 0.0))
-    return RangeProblem::kStepNotPositive;
-  if (!(to >= from))
-    return RangeProblem::kToBelowFrom;
-  if (!((to - from) / step < static_cast<double>(kMaxValuesPerLeaf)))
-    return RangeProblem::kTooManyValues;
-  return std::nullopt;
-}
-
-namespace {
-
-// A finite double's shortest decimal form (the one that reads back as it), mantissa 10^exponent
-// with a whole mantissa of at most 17 digits: 0.1 is 1 10^-1, 250 is 25 10^1.
-struct Decimal {
-  std::int64_t mantissa = 0;
-  int exponent = 0;
-};
-
-Decimal shortest_decimal(double x) {
-  std::array<char, 40> text{};
-  const auto written =
-      std::to_chars(text.data(), text.data() + text.size(), x, std::chars_format::scientific);
-  const std::string_view s(text.data(), static_cast<std::size_t>(written.ptr - text.data()));
-  const auto e = s.find('e');
-  Decimal d;
-  int digits = 0;
-  for (char c : s.substr(0, e)) {
-    if (c >= '0' && c <= '9') {
-      d.mantissa = d.mantissa * 10 + (c - '0');
-      ++digits;
-    }
-  }
-  if (s.front() == '-') {
-    d.mantissa = -d.mantissa;
-  }
-  const std::string_view power = s.substr(e + 1);
-  std::from_chars(power.data() + (power.front() == '+' ? 1 : 0), power.data() + power.size(),
-                  d.exponent);
-  d.exponent -= digits - 1;
-  return d;
-}
-
-constexpr std::int64_t kExactIntegers = std::int64_t{1} << 53;  // doubles hold all |n| <= 2^53
-
-// m 10^k as a whole number when it stays within 2^53 (k >= 0).
-std::optional<std::int64_t> scaled(std::int64_t m, int k) {
-  for (; k > 0; --k) {
-    if (m > kExactIntegers / 10 || m < -kExactIntegers / 10)
-      return std::nullopt;
-    m *= 10;
-  }
-  return m;
-}
-
-// The values from + i step, i < count, as decimal numbers: with from and step written as short
-// decimals (their shortest forms), F + i S in whole units of 10^-k, divided once by the exact
-// 10^k, which is the double nearest to the decimal value (0.1:0.4:0.1 gives 0.3, not
-// 0.30000000000000004). Empty when the whole numbers or 10^k would not be exact.
-std::optional<std::vector<double>> decimal_grid(double from, double step, std::size_t count) {
-  const Decimal f = shortest_decimal(from);
-  const Decimal s = shortest_decimal(step);
-  const int unit = std::min({f.exponent, s.exponent, 0});  // values in whole units of 10^unit
-  if (unit < -22)
-    return std::nullopt;  // 1e22 is the largest power of ten a double holds exactly
-  const auto big_f = scaled(f.mantissa, f.exponent - unit);
-  const auto big_s = scaled(s.mantissa, s.exponent - unit);
-  if (!big_f || !big_s || *big_s <= 0 ||
-      static_cast<std::uint64_t>(count - 1) >
-          static_cast<std::uint64_t>((kExactIntegers - std::abs(*big_f)) / *big_s)) {
-    return std::nullopt;
-  }
-  double divisor = 1.0;
-  for (int k = 0; k < -unit; ++k)
-    divisor *= 10.0;
-  std::vector<double> out(count);
-  for (std::size_t i = 0; i < count; ++i) {
-    out[i] = static_cast<double>(*big_f + static_cast<std::int64_t>(i) * *big_s) / divisor;
-  }
-  return out;
-}
-
-}  // namespace
-
-std::vector<double> expand_range(double from, double to, double step) {
-  if (range_problem(from, to, step)) {
-    throw std::invalid_argument(
-        fmt::format("expand_range: {}:{}:{} needs step > 0, to >= from and at most {} values", from,
-                    to, step, kMaxValuesPerLeaf));
-  }
-  // `to` is included when within 1e-9 steps.
-  const auto count = static_cast<std::size_t>(std::floor((to - from) / step + 1e-9)) + 1;
-  if (auto decimal = decimal_grid(from, step, count)) {
-    return std::move(*decimal);
-  }
-  // Values from + i step (not accumulated).
-  std::vector<double> out(count);
-  for (std::size_t i = 0; i < count; ++i) {
-    out[i] = from + static_cast<double>(i) * step;
-  }
-  return out;
 }
 
 }  // namespace apogee

@@ -1,8 +1,10 @@
 #pragma once
 // The spec reader's steps and what they share (the document being read, its shape, how messages
-// point at and quote values): src/io/spec.cpp (the steps, the sweep), spec_rules.cpp (the rules
-// between keys and between values), spec_schema.cpp (the schema), spec_json.cpp (JSON, names,
-// ranges). Not part of the API (include/apogee/io/spec.hpp is).
+// point at and quote values), each step in a file of its own: spec_overrides.cpp (--unset and
+// --set), spec_document.cpp (structure and shape), spec_rules.cpp (the rules between keys and
+// between values), spec_leaves.cpp (leaves, defaults, the Cd table, the motor, the resolved
+// document), spec_values.cpp (a leaf's values), spec.cpp (the steps in order, the sweep). Not
+// part of the API (include/apogee/io/spec.hpp is).
 
 #include <string>
 #include <utility>
@@ -69,7 +71,7 @@ struct Shape {
   bool paper = false;            //!< every model the paper's
 };
 
-// ---- --unset and --set ----
+// ---- --unset and --set (spec_overrides.cpp) ----
 
 //! Removes the keys of the --unset paths from `doc`, in order. @throw SpecError naming the
 //! --unset: a path the schema does not know, or a key the document does not hold.
@@ -79,7 +81,7 @@ void apply_removals(ordered_json& doc, const std::vector<std::string>& removals)
 std::vector<std::pair<std::string, std::string>> apply_overrides(
     ordered_json& doc, const std::string& source, const std::vector<std::string>& overrides);
 
-// ---- the document ----
+// ---- the document (spec_document.cpp) ----
 
 //! Structure: a JSON object of known sections and keys only, each section an object; the
 //! "dispersion" section's members name numeric leaves and their distributions.
@@ -98,7 +100,7 @@ void check_cross_rules(const Reader& r, const Shape& shape);
 //! @throw SpecError for the first rule broken.
 void check_case_rules(const std::vector<Spec::Leaf>& leaves, const ModelSpec& models);
 
-// ---- a leaf's values ----
+// ---- a leaf's values (spec_values.cpp) ----
 
 //! A finite JSON number. @throw SpecError naming `source` and `pointer` otherwise.
 double finite_number(const ordered_json& v, const std::string& source, const std::string& pointer);
@@ -111,7 +113,7 @@ void check_object_keys(const ordered_json& object, const std::vector<std::string
                        const std::string& what, const std::string& source,
                        const std::string& pointer);
 
-// ---- leaves, defaults and the resolved document ----
+// ---- leaves, defaults and the resolved document (spec_leaves.cpp) ----
 
 //! A numeric leaf given in the spec (its values checked against its rule), or defaulted, or
 //! absent.

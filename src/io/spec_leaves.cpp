@@ -1,0 +1,165 @@
+// The leaves read: each numeric leaf's values checked against its rule or its default, the Cd
+// table, the motor file (a .eng file's masses become leaves), the notes on what was assumed, and
+// the resolved document (every leaf with its values, defaults included).
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "apogee/core/error.hpp"
+#include "apogee/io/input_file.hpp"
+#include "apogee/io/motor_file.hpp"
+#include "apogee/models/drag.hpp"
+#include "spec_reader.hpp"
+
+namespace apogee::spec_reader {
+namespace {
+
+Spec::Leaf leaf_of(const LeafDef& d, std::string source, std::vector<double> values) {
+  return {d.path(), d.pointer(), std::move(source), std::move(values), d.input};
+}
+
+// The member of `doc` at the leaf's path, created when missing.
+ordered_json& member_at(ordered_json& doc, const LeafDef& d) {
+  return *d.section ? doc[d.section][d.key] : doc[d.key];
+}
+
+// The path of engine.thrust_curve as opened: relative to the spec file's folder when the file
+// gives it, to the current directory when a --set, standard input or the embedded spec does.
+std::string motor_path(const Reader& r) {
+  const LeafDef& d = leaf(TextLeaf::kThrustCurve);
+  std::string path = r.find(d)->get<std::string>();
+  const bool from_file = r.source_of(d.pointer()) == r.source && r.source != kStandardInputName &&
+                         r.source != kEmbeddedSpecName;
+  if (!from_file || std::filesystem::path(path).is_absolute())
+    return path;
+  return (std::filesystem::path(r.source).parent_path() / path).lexically_normal().string();
+}
+
+}  // namespace
+
+void read_cd_table(const Reader& r, ModelSpec& models) {
+  const LeafDef& d = leaf(&CaseInputs::drag_coefficient);
+  const std::string pointer = d.pointer();
+  const ordered_json& t = *r.find(d);
+  const std::string src = r.source_of(pointer);
+  check_object_keys(t, {"mach", "cd"}, "in a Cd table", src, pointer);
+  for (const char* k : {"mach", "cd"}) {
+    if (!t.contains(k) || !t[k].is_array()) {
+      throw SpecError(src, pointer + (t.contains(k) ? std::string("/") + k : ""),
+                      t.contains(k) ? show(t[k]) : show(t),
+                      fmt::format("a Cd table is {{\"mach\": [...], \"cd\": [...]}}; \"{}\" "
+                                  "must be a list of numbers",
+                                  k));
+    }
+    auto& out = std::string(k) == "mach" ? models.cd_mach : models.cd_table;
+    for (std::size_t i = 0; i < t[k].size(); ++i) {
+      out.push_back(finite_number(t[k][i], src, fmt::format("{}/{}/{}", pointer, k, i)));
+    }
+  }
+  std::size_t bad = 0;
+  bool in_mach = true;
+  if (auto problem = mach_table_problem(models.cd_mach, models.cd_table, &bad, &in_mach)) {
+    const auto& list = in_mach ? models.cd_mach : models.cd_table;
+    const bool lengths = models.cd_mach.size() != models.cd_table.size();
+    const bool row = !lengths && models.cd_mach.size() >= 2;
+    throw SpecError(src,
+                    row ? fmt::format("{}/{}/{}", pointer, in_mach ? "mach" : "cd", bad) : pointer,
+                    row ? fmt::format("{}", list[bad]) : "", *problem);
+  }
+}
+
+void read_motor(const Reader& r, ModelSpec& models, std::vector<Spec::Leaf>& leaves) {
+  const LeafDef& d = leaf(TextLeaf::kThrustCurve);
+  const std::string at = d.pointer();
+  const std::string path = motor_path(r);
+  std::string text;
+  try {
+    text = read_input_file(path, "a motor file", kMaxMotorFileBytes);
+  } catch (const SpecError& e) {
+    throw SpecError(r.source_of(at), at, show(*r.find(d)),
+                    fmt::format("the motor file {}: {}", e.source(), e.rule()));
+  }
+  const std::string shown = quoted_text(path);
+  MotorFile m = parse_motor_file(text, *motor_file_format(path), shown);
+  models.thrust_curve = std::make_shared<const ThrustCurve>(std::move(m.curve));
+  models.motor_name = m.name;
+  models.motor_file = shown;
+  if (m.is_eng()) {
+    leaves.push_back(
+        leaf_of(leaf(&CaseInputs::motor_propellant_mass_kg), shown, {*m.propellant_mass_kg}));
+    leaves.push_back(leaf_of(leaf(&CaseInputs::motor_mass_kg), shown, {*m.total_mass_kg}));
+  }
+}
+
+std::optional<Spec::Leaf> read_leaf(const Reader& r, const Shape& shape, const LeafDef& d) {
+  const ordered_json* v = r.find(d);
+  if (v == nullptr) {
+    if (d.default_value == nullptr || !d.defaulted(shape))
+      return std::nullopt;
+    return leaf_of(d, "default", {d.default_value()});
+  }
+  Spec::Leaf leaf = leaf_of(d, r.source_of(d.pointer()), {});
+  leaf.values = leaf_values(*v, leaf.source, leaf.pointer);
+  for (std::size_t i = 0; i < leaf.values.size(); ++i) {
+    if (!satisfies(d.rule, leaf.values[i])) {
+      throw SpecError(leaf.source,
+                      v->is_array() ? fmt::format("{}/{}", leaf.pointer, i) : leaf.pointer,
+                      fmt::format("{}", leaf.values[i]), d.rule_broken());
+    }
+  }
+  return leaf;
+}
+
+// Air's gas properties for an exhaust given by its chamber state without its own.
+std::vector<std::string> reader_notes(const Reader& r, const Shape& shape) {
+  const bool gamma = r.present(&CaseInputs::gamma);
+  const bool gas = r.present(&CaseInputs::jet_gas_constant_J_kgK) || shape.has_molar_mass;
+  if (shape.direct_jet || (gamma && gas))
+    return {};
+  return {
+      fmt::format("the exhaust gas was assumed to be air ({}): give engine.gamma and "
+                  "engine.molar_mass_kg_kmol (or gas_constant_J_kgK) of the propellant's products, "
+                  "typically gamma 1.2 and 22-26 kg/kmol",
+                  !gamma && !gas ? fmt::format("gamma {}, R {} J/(kg K)", PaperDefaults{}.gamma,
+                                               PaperDefaults{}.jet_gas_constant_J_kgK)
+                  : !gamma       ? fmt::format("gamma {}", PaperDefaults{}.gamma)
+                           : fmt::format("R {} J/(kg K)", PaperDefaults{}.jet_gas_constant_J_kgK))};
+}
+
+ordered_json resolved_document(const std::vector<Spec::Leaf>& leaves, const Reader& r,
+                               const Shape& shape, const ModelSpec& models) {
+  ordered_json resolved = ordered_json::object();
+  for (const auto& l : leaves) {
+    member_at(resolved, leaf(l.input)) =
+        l.values.size() == 1 ? ordered_json(l.values[0]) : ordered_json(l.values);
+  }
+  // Model names and the Cd table, only when given or not the paper's (the paper spec's
+  // resolved document is unchanged).
+  const LeafDef& atmosphere = leaf(TextLeaf::kAtmosphereModel);
+  if (r.present(atmosphere) || shape.atmosphere_model != atmosphere.choices.front()) {
+    member_at(resolved, atmosphere) = shape.atmosphere_model;
+  }
+  if (shape.gravity_section) {
+    member_at(resolved, leaf(TextLeaf::kGravityModel)) = shape.gravity_model;
+  }
+  if (shape.optimal_method_given || !shape.paper) {
+    member_at(resolved, leaf(TextLeaf::kOptimalMethod)) = shape.optimal_method;
+  }
+  if (shape.cd_table) {
+    member_at(resolved, leaf(&CaseInputs::drag_coefficient)) = {{"mach", models.cd_mach},
+                                                                {"cd", models.cd_table}};
+  }
+  if (shape.thrust_curve) {
+    const LeafDef& curve = leaf(TextLeaf::kThrustCurve);
+    member_at(resolved, curve) = *r.find(curve);
+  }
+  return resolved;
+}
+
+}  // namespace apogee::spec_reader
