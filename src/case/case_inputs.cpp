@@ -64,7 +64,7 @@ void derive_model_parameters(const CaseInputs& in, ModelSpec& m) {
 // The air at launch: the standard's at the launch site (from the model flown), or as given.
 void derive_air(const CaseInputs& in, CaseSpec& s) {
   if (s.models.atmosphere == AtmosphereModel::kUs1976) {
-    const AirState air = UsStandardAtmosphere1976(s.models.launch_altitude_m).at(0.0);
+    const AirState air = standard_air_at_launch(s.models.launch_altitude_m);
     s.air_pressure_Pa = air.pressure_Pa;
     s.air_temperature_K = air.temperature_K;
     s.air_density_kg_m3 = air.density_kg_m3;
@@ -137,6 +137,10 @@ void derive_solver(const CaseInputs& in, SolverSettings& solver) {
 }
 
 }  // namespace
+
+AirState standard_air_at_launch(double launch_altitude_m) {
+  return UsStandardAtmosphere1976(launch_altitude_m).at(0.0);
+}
 
 CaseSpec case_spec_from(const CaseInputs& inputs, const ModelSpec& models) {
   CaseSpec s;

@@ -11,7 +11,6 @@
 
 #include "apogee/core/error.hpp"
 #include "apogee/core/units.hpp"
-#include "apogee/models/us1976.hpp"
 #include "spec_reader.hpp"
 
 namespace apogee::spec_reader {
@@ -335,7 +334,7 @@ std::optional<Violation> chamber_above_ambient(const Extremes& x) {
   auto p_a_max = x.pressure(&In::air_pressure_atm, &In::air_pressure_Pa, true);
   if (x.models.atmosphere == AtmosphereModel::kUs1976) {
     // The standard's pressure at the lowest launch site.
-    p_a_max = us1976_air(*x.of(&In::launch_altitude_m, false)).pressure_Pa;
+    p_a_max = standard_air_at_launch(*x.of(&In::launch_altitude_m, false)).pressure_Pa;
   }
   if (!p_c_min || !p_a_max || *p_c_min > *p_a_max)
     return std::nullopt;

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "apogee/case/case_spec.hpp"
+#include "apogee/models/atmosphere.hpp"
 
 namespace apogee {
 
@@ -38,5 +39,11 @@ struct CaseInputs {
 //! values are the model's own at launch (CaseSpec::models).
 //! @throw std::bad_optional_access when an input the case needs is missing.
 CaseSpec case_spec_from(const CaseInputs& inputs, const ModelSpec& models);
+
+//! The air at launch of the U.S. Standard Atmosphere 1976 flown from the geometric altitude
+//! `launch_altitude_m`: the case's air with that model (the spec reader's rule that the chamber
+//! pressure exceed the ambient one reads it too). @throw std::invalid_argument outside
+//! [-5 km, 1000 km).
+AirState standard_air_at_launch(double launch_altitude_m);
 
 }  // namespace apogee
