@@ -65,9 +65,11 @@ namespace {
 constexpr double kK0 = 0.04, kH = 7000.0, kR = 6.371e6, kG0 = 9.80665;
 constexpr double kC0 = 1800.0, kDc = 150.0, kHc = 8000.0;
 AscentDynamics synthetic_dynamics() {
-  return {[](double h, double v) { return kK0 * std::exp(-h / kH) * v * std::abs(v); },
-          [](double h) { return kG0 * std::pow(kR / (kR + h), 2); },
-          [](double h) { return kC0 + kDc * (1.0 - std::exp(-h / kHc)); }};
+  AscentDynamics d;
+  d.drag = [](double h, double v) { return kK0 * std::exp(-h / kH) * v * std::abs(v); };
+  d.gravity = [](double h) { return kG0 * std::pow(kR / (kR + h), 2); };
+  d.exhaust_velocity = [](double h) { return kC0 + kDc * (1.0 - std::exp(-h / kHc)); };
+  return d;
 }
 DynamicsPartials synthetic_partials(double h, double v) {
   DynamicsPartials p;
