@@ -64,3 +64,8 @@ add_test(NAME package.layers
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/test_layers.sh ${PROJECT_BINARY_DIR}
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CXX_COMPILER})
 set_tests_properties(package.layers PROPERTIES LABELS package)
+# Every strategy's JSON and CLI name is spelt in the registry only (src/case/strategy.cpp).
+add_test(NAME package.strategy_names
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/package/test_strategy_names.py
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(package.strategy_names PROPERTIES LABELS package)

@@ -186,11 +186,46 @@ TEST(Dispersion, DrawsFollowTheirDistributions) {
 TEST(Dispersion, BadDistributionsAreRefusedWithTheRule) {
   for (const char* bad :
        {"normal:0.9", "normal:0.9:0", "normal:0.9:-1", "uniform:2:1", "triangular:1:3:2",
-        "lognormal:1:2", "normal:a:1", "normal:nan:1", "uniform:1:2:3"}) {
+        "lognormal:1:2", "normal:a:1", "normal:nan:1", "uniform:1:2:3", "normal:0x1:1",
+        "normal:1:inf", "normal: 1:1"}) {
     EXPECT_THROW(parse_distribution(bad), UsageError) << bad;
   }
   EXPECT_THROW(parse_variation("normal:0.9:0.1"), UsageError);
   EXPECT_EQ(to_string(parse_distribution("triangular:1:2:3")), "triangular:1:2:3");
+}
+
+TEST(Dispersion, WidthsInPercentAndTheNominalCenterDrawTheAbsoluteFormsSamples) {
+  // normal:0.55:10% is SD 0.055 to the bit (the same text a person would write), so its samples
+  // are those of normal:0.55:0.055; every relative form equals the absolute form that writes out
+  // its numbers (to_string), and draws the same samples from the same seed.
+  const Distribution rel = parse_distribution("normal:0.55:10%");
+  const Distribution abs = parse_distribution("normal:0.55:0.055");
+  EXPECT_EQ(rel.b, abs.b);
+  EXPECT_EQ(to_string(rel), "normal:0.55:0.055");
+  EXPECT_EQ(parse_distribution("normal:nominal:10%", 0.55).b, abs.b);
+  const Distribution tri = parse_distribution("triangular:nominal:10%", 0.5);
+  EXPECT_EQ(tri.b, 0.5);
+  EXPECT_NEAR(tri.a, 0.45, 1e-16);
+  EXPECT_NEAR(tri.c, 0.55, 1e-16);
+  const Distribution uni = parse_distribution("uniform:-200:5%");  // |center| P / 100
+  EXPECT_EQ(uni.a, -210.0);
+  EXPECT_EQ(uni.b, -190.0);
+  for (const std::string& text :
+       {std::string("normal:0.55:10%"), std::string("triangular:0.5:10%"),
+        std::string("uniform:200:5%"), std::string("normal:nominal:2.5%")}) {
+    const Variation relative = parse_variation("x=" + text, [](const std::string&) {
+      return std::optional<double>(0.9);
+    });
+    const Variation absolute = parse_variation("x=" + to_string(relative.distribution));
+    for (std::size_t i = 0; i < 50; ++i)
+      EXPECT_EQ(sample_values({relative}, 7, i)[0].second, sample_values({absolute}, 7, i)[0].second)
+          << text;
+  }
+  // A percentage is a width only; `nominal` needs the spec's value; 0 % is no spread.
+  for (const char* bad : {"normal:10%:0.1", "triangular:0.1:10%:0.3", "normal:0.9:0%",
+                          "uniform:1:2%:3", "normal:0.9:x%"})
+    EXPECT_THROW(parse_distribution(bad), UsageError) << bad;
+  EXPECT_THROW(parse_distribution("normal:nominal:10%"), UsageError);
 }
 
 TEST(Dispersion, AValueThatBreaksARuleFailsItsSampleOnly) {

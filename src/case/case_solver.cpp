@@ -112,7 +112,7 @@ void apply_limits(StrategyOptimum& s, const FlightModel& model, BurnProgram prog
   }
   const bool cq = program == BurnProgram::kConstantQ;
   s.limited = limited_optimum(fly, s.decision, s.search.lo, true, limits,
-                              cq ? "constant-q" : "constant-flow");
+                              cq ? "constant q" : "constant-flow");
   s.loads = s.limited->flight.loads;
   s.broken_limits = broken_limits(s.loads, limits);
   if (s.limited->active.empty() || !s.limited->infeasible.empty())

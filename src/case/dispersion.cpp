@@ -16,6 +16,7 @@
 
 #include "apogee/case/general_optimum.hpp"
 #include "apogee/core/error.hpp"
+#include "apogee/core/numbers.hpp"
 #include "apogee/core/scalar_search.hpp"
 
 namespace apogee {
@@ -34,64 +35,105 @@ double Distribution::mean() const {
 
 namespace {
 
-// "a:b:c" into numbers, each finite. @throw UsageError.
-std::vector<double> numbers_of(const std::string& text, const std::string& all) {
-  std::vector<double> out;
+// One parameter of a distribution's text: a finite number, `nominal` (the leaf's value in the
+// spec) or, where `percent_of` is given, P% of it.
+struct Parameter {
+  double value;
+  bool percent;
+};
+
+// "a:b:c" into its parameters. @throw UsageError naming the text and the parameter.
+std::vector<Parameter> parameters_of(const std::string& text, const std::string& all,
+                                     const std::optional<double>& nominal) {
+  std::vector<Parameter> out;
   std::size_t start = 0;
   while (start <= text.size()) {
     const std::size_t colon = std::min(text.find(':', start), text.size());
-    const std::string field = text.substr(start, colon - start);
-    std::size_t used = 0;
-    double x = 0.0;
-    try {
-      x = std::stod(field, &used);
-    } catch (const std::exception&) {
-      used = 0;
+    std::string field = text.substr(start, colon - start);
+    const bool percent = !field.empty() && field.back() == '%';
+    if (percent)
+      field.pop_back();
+    std::optional<double> x = parse_decimal(field);
+    if (field == "nominal" && !percent) {
+      if (!nominal)
+        throw UsageError(fmt::format("distribution '{:.100}': 'nominal' needs the leaf's value in "
+                                     "the spec (give one)",
+                                     all));
+      x = nominal;
     }
-    if (field.empty() || used != field.size() || !std::isfinite(x)) {
-      throw UsageError(
-          fmt::format("distribution '{:.100}': '{:.40}' is no finite number", all, field));
+    if (!x) {
+      throw UsageError(fmt::format(
+          "distribution '{:.100}': '{:.40}' is no finite number (nor nominal, nor P%)", all,
+          text.substr(start, colon - start)));
     }
-    out.push_back(x);
+    out.push_back({*x, percent});
     start = colon + 1;
   }
   return out;
 }
 
+// |center| P / 100: a width given as a percentage of the center.
+double percent_of(double center, double p) { return std::abs(center * p) / 100.0; }
+
 }  // namespace
 
-Distribution parse_distribution(const std::string& text) {
+Distribution parse_distribution(const std::string& text, const std::optional<double>& nominal) {
   const std::size_t colon = text.find(':');
   const std::string kind = text.substr(0, colon);
-  const std::vector<double> p =
-      colon == std::string::npos ? std::vector<double>{} : numbers_of(text.substr(colon + 1), text);
+  const std::vector<Parameter> p = colon == std::string::npos
+                                       ? std::vector<Parameter>{}
+                                       : parameters_of(text.substr(colon + 1), text, nominal);
   auto need = [&](std::size_t n, const char* form) {
     if (p.size() != n) {
       throw UsageError(
           fmt::format("distribution '{:.100}': {} takes {} numbers ({})", text, kind, n, form));
     }
   };
+  auto no_percent = [&](std::size_t i) {
+    if (p[i].percent)
+      throw UsageError(fmt::format("distribution '{:.100}': only the width may be a percentage "
+                                   "(of the center before it)",
+                                   text));
+  };
+  // The symmetric forms with a width in percent of their center: C:P%.
+  const bool relative = p.size() == 2 && p[1].percent;
+  if (!p.empty())
+    no_percent(0);
   Distribution d;
   if (kind == "normal") {
-    need(2, "normal:MEAN:SD");
-    d = {Distribution::Kind::kNormal, p[0], p[1], 0.0};
+    need(2, "normal:MEAN:SD or normal:MEAN:P%");
+    d = {Distribution::Kind::kNormal, p[0].value,
+         relative ? percent_of(p[0].value, p[1].value) : p[1].value, 0.0};
     if (!(d.b > 0.0))
       throw UsageError(fmt::format("distribution '{:.100}': SD must be > 0", text));
   } else if (kind == "uniform") {
-    need(2, "uniform:LO:HI");
-    d = {Distribution::Kind::kUniform, p[0], p[1], 0.0};
+    if (relative) {
+      const double w = percent_of(p[0].value, p[1].value);
+      d = {Distribution::Kind::kUniform, p[0].value - w, p[0].value + w, 0.0};
+    } else {
+      need(2, "uniform:LO:HI or uniform:CENTER:P%");
+      no_percent(1);
+      d = {Distribution::Kind::kUniform, p[0].value, p[1].value, 0.0};
+    }
     if (!(d.a < d.b))
       throw UsageError(fmt::format("distribution '{:.100}': LO < HI fails", text));
   } else if (kind == "triangular") {
-    need(3, "triangular:LO:MODE:HI");
-    d = {Distribution::Kind::kTriangular, p[0], p[1], p[2]};
+    if (relative) {
+      const double w = percent_of(p[0].value, p[1].value);
+      d = {Distribution::Kind::kTriangular, p[0].value - w, p[0].value, p[0].value + w};
+    } else {
+      need(3, "triangular:LO:MODE:HI or triangular:MODE:P%");
+      no_percent(1);
+      no_percent(2);
+      d = {Distribution::Kind::kTriangular, p[0].value, p[1].value, p[2].value};
+    }
     if (!(d.a <= d.b && d.b <= d.c && d.a < d.c))
       throw UsageError(
           fmt::format("distribution '{:.100}': LO <= MODE <= HI, LO < HI fails", text));
   } else {
     throw UsageError(fmt::format(
         "distribution '{:.100}': unknown kind '{:.40}' (normal:MEAN:SD, uniform:LO:HI or "
-        "triangular:LO:MODE:HI)",
+        "triangular:LO:MODE:HI; a width may be P% of the center, the center nominal)",
         text, kind));
   }
   return d;
@@ -109,7 +151,8 @@ std::string to_string(const Distribution& d) {
   return "?";
 }
 
-Variation parse_variation(const std::string& text) {
+Variation parse_variation(const std::string& text,
+                          const std::function<std::optional<double>(const std::string&)>& nominal) {
   const std::size_t eq = text.find('=');
   if (eq == std::string::npos || eq == 0) {
     throw UsageError(
@@ -120,7 +163,7 @@ Variation parse_variation(const std::string& text) {
   // The message names the option and the leaf: with several --vary options, the one at fault.
   std::string path = text.substr(0, eq);
   try {
-    return {path, parse_distribution(text.substr(eq + 1))};
+    return {path, parse_distribution(text.substr(eq + 1), nominal ? nominal(path) : std::nullopt)};
   } catch (const UsageError& e) {
     throw UsageError(fmt::format("--vary {:.100}: {}", path, e.what()));
   }

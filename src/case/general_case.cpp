@@ -30,27 +30,44 @@ StrategyOptimum from_general(const GeneralStrategyOptimum& g) {
   return s;
 }
 
-std::vector<std::string> general_model_assumptions(const FlightModel& model) {
+// The assumptions of a case's models (meta.assumptions): only of the models it uses.
+std::vector<std::string> general_model_assumptions(const FlightModel& model, const CaseSpec& spec) {
+  const ModelSpec& m = spec.models;
   std::vector<std::string> a = {
       "vertical ascent; m dv/dt = mdot c(p_a(h)) - K(h, v) v |v| - m g(h) with K = Cd(M) rho(h) "
       "S / 2 (Eq. 1a with altitude-dependent air, gravity, exhaust velocity and Cd)",
   };
-  for (const auto& line : model.description()) {
+  for (const auto& line : model.description())
     a.push_back(line);
+  switch (m.atmosphere) {
+    case AtmosphereModel::kExponential:
+      a.emplace_back(
+          "exponential atmosphere: density and pressure fall as exp(-h / H), isothermal at the "
+          "launch temperature");
+      break;
+    case AtmosphereModel::kUs1976:
+      a.emplace_back(
+          "U.S. Standard Atmosphere 1976: layer equations to 86 km, its Table I log-linearly "
+          "interpolated above; the launch altitude shifts h");
+      break;
+    case AtmosphereModel::kConstant:
+      a.emplace_back("air of constant density, pressure and temperature along the whole flight");
+      break;
   }
+  if (m.gravity == GravityModel::kInverseSquare)
+    a.emplace_back("inverse-square gravity: g_s (R / (R + z_launch + h))^2");
+  if (m.exit_pressure_Pa) {
+    a.emplace_back(
+        "nozzle of design exit pressure: thrust per unit mass flow v_e + (p_e - p_a) / (rho_e "
+        "v_e), exit state isentropic from the chamber; for constant q as a throttle law the "
+        "chamber and exit states are held at their design values (only the throat area "
+        "changes)");
+  }
+  if (!m.cd_mach.empty())
+    a.emplace_back("Cd(Mach): linear in Mach between the table's rows, held at the end values outside");
   a.insert(
       a.end(),
       {
-          "exponential atmosphere: density and pressure fall as exp(-h / H), isothermal at the "
-          "launch "
-          "temperature; U.S. Standard Atmosphere 1976: layer equations to 86 km, its Table I "
-          "log-linearly interpolated above; the launch altitude shifts h",
-          "inverse-square gravity: g_s (R / (R + z_launch + h))^2",
-          "nozzle of design exit pressure: thrust per unit mass flow v_e + (p_e - p_a) / (rho_e "
-          "v_e), "
-          "exit state isentropic from the chamber; for the constant-q throttle law the chamber and "
-          "exit states are held at their design values (only the throat area changes)",
-          "Cd(Mach): linear in Mach between the table's rows, held at the end values outside",
           "constant q as a throttle law: thrust = m g(h) + K(h, v) q^2, mass flow = thrust / c(h)",
           "derived values (jet_velocity_m_s, drag_constant_kg_m, air_density_kg_m3) are at launch",
           "trajectories from Boost.Odeint's controlled Dormand-Prince 5(4) with dense output, "
@@ -431,9 +448,9 @@ SolverDescription GeneralCaseSolver::describe() const {
       {"events", "TOMS 748 (Boost.Math) on the dense-output interpolant"},
       {"root_finder", kNotApplicable},
       {"implicit_scheme", kNotApplicable},
-      {"optimal", optimal_method_text(spec_.models.optimal_method, kIndirectMethodText)},
+      {strategy_id(Strategy::kOptimal), optimal_method_text(spec_.models.optimal_method, kIndirectMethodText)},
   };
-  d.assumptions = general_model_assumptions(model_);
+  d.assumptions = general_model_assumptions(model_, spec_);
   d.models = model_.description();
   if (spec_.motor)
     d.methods.emplace_back(strategy_id(Strategy::kThrustCurve), kMotorMethodText);

@@ -401,7 +401,7 @@ SolverDescription PaperCaseSolver::describe() const {
       {"root_finder", "TOMS 748 (Boost.Math) on the Eq. 19 derivative"},
       {"implicit_scheme", "Eq. 17, N = solver.intervals equal steps"},
       {"quadrature", "Gauss-Legendre, 20 nodes (Boost.Math); error estimate against 30 nodes"},
-      {"optimal",
+      {strategy_id(Strategy::kOptimal),
        optimal_method_text(
            spec_.models.optimal_method,
            "Goddard problem, semi-analytic (docs/goddard.md): impulse or full thrust onto the "

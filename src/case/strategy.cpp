@@ -11,16 +11,18 @@ namespace apogee {
 const std::array<StrategyInfo, kStrategyCount> kStrategies = {{
     {Strategy::kConstantQ, "constant_q", "constant-q", "constant q",
      "a throttled burn at constant q = sqrt((T - m g) / K), closed form Eqs. 5-9",
-     DecisionKind::kQ, "q_m_s", "m/s", "m_s", false, &CaseSolver::constant_q},
+     DecisionKind::kQ, "q_m_s", "m/s", "m_s", false, nullptr, &CaseSolver::constant_q},
     {Strategy::kConstantMdot, "constant_mdot", "constant-mdot", "constant mass flow",
      "a constant mass flow (a solid motor's burn), implicit scheme Eq. 17",
-     DecisionKind::kMassFlow, "mass_flow_kg_s", "kg/s", "kg_s", false, &CaseSolver::constant_mdot},
+     DecisionKind::kMassFlow, "mass_flow_kg_s", "kg/s", "kg_s", false, nullptr,
+     &CaseSolver::constant_mdot},
     {Strategy::kOptimal, "optimal", "optimal", "optimal program",
      "the optimal thrust program over all burns (the Goddard problem)", DecisionKind::kNone,
-     nullptr, nullptr, nullptr, false, &CaseSolver::optimal},
+     nullptr, nullptr, nullptr, false, nullptr, &CaseSolver::optimal},
     {Strategy::kThrustCurve, "thrust_curve", "thrust-curve", "motor",
      "the motor of engine.thrust_curve as it is, and at its best time scale",
-     DecisionKind::kTimeScale, "time_scale", "", "time_scale", true, &CaseSolver::thrust_curve},
+     DecisionKind::kTimeScale, "time_scale", "", "time_scale", true, "thrust_curve_best_time_scale",
+     &CaseSolver::thrust_curve},
 }};
 
 const StrategyInfo& info(Strategy s) { return kStrategies.at(static_cast<std::size_t>(s)); }
@@ -50,6 +52,7 @@ std::string cli_names(const std::vector<Strategy>& strategies, const char* last_
 
 std::vector<Strategy> all_strategies() {
   std::vector<Strategy> out;
+  out.reserve(kStrategies.size());
   for (const StrategyInfo& row : kStrategies)
     out.push_back(row.strategy);
   return out;

@@ -6,12 +6,15 @@
 #include <cctype>
 #include <map>
 #include <cmath>
+#include <filesystem>
+#include <system_error>
 #include <limits>
 #include <sstream>
 
 #include <fmt/format.h>
 
 #include "apogee/core/error.hpp"
+#include "apogee/core/numbers.hpp"
 #include "apogee/io/json_writer.hpp"
 
 namespace apogee::cli {
@@ -137,10 +140,25 @@ void add_strategy_option(CLI::App& app, Strategy& strategy, const std::vector<St
 
 void add_strategies_option(CLI::App& app, std::vector<Strategy>& strategies,
                            const std::vector<Strategy>& allowed, const std::string& help) {
-  app.add_option("--strategy", strategies,
-                 fmt::format("{}: a comma list of {} (default: all)", help, cli_names(allowed)))
-      ->delimiter(',')
-      ->transform(strategy_names(allowed))
+  // Split by hand: CLI11's delimiter drops empty elements, and "constant-q," is a typo to name.
+  const CLI::Validator name = strategy_names(allowed);
+  app.add_option_function<std::vector<std::string>>(
+         "--strategy",
+         [&strategies, name](const std::vector<std::string>& lists) {
+           for (const std::string& list : lists) {
+             std::size_t start = 0;
+             for (std::size_t end = 0; end != std::string::npos; start = end + 1) {
+               end = list.find(',', start);
+               std::string element = list.substr(start, end == std::string::npos ? end : end - start);
+               if (const std::string problem = name(element); !problem.empty())
+                 throw CLI::ValidationError("--strategy", problem);
+               const auto s = static_cast<Strategy>(std::stoi(element));
+               if (std::find(strategies.begin(), strategies.end(), s) == strategies.end())
+                 strategies.push_back(s);
+             }
+           }
+         },
+         fmt::format("{}: a comma list of {} (default: all)", help, cli_names(allowed)))
       ->type_name("LIST");
 }
 
@@ -189,15 +207,9 @@ std::string FailureLog::summary(std::size_t cases) const {
 
 namespace {
 double parse_number(const std::string& s, const std::string& option, const std::string& text) {
-  try {
-    std::size_t used = 0;
-    const double x = std::stod(s, &used);
-    if (used == s.size() && std::isfinite(x)) {
-      return x;
-    }
-  } catch (const std::exception&) {
-  }
-  throw UsageError(fmt::format("{} {}: \"{}\" is not a finite number", option, text, s));
+  if (const auto x = parse_decimal(s))
+    return *x;
+  throw UsageError(fmt::format("{} {:.100}: \"{:.40}\" is not a finite number", option, text, s));
 }
 }  // namespace
 
@@ -228,6 +240,34 @@ std::vector<double> parse_range(const std::string& text, const std::string& opti
                                  option, text, kMaxValuesPerLeaf));
   }
   return expand_range(from, to, step);  // the spec's ranges' expander
+}
+
+void add_output_option(CLI::App& app, std::string& output, const std::string& what) {
+  app.add_option("-o,--output", output,
+                 fmt::format("Write {} to FILE (atomically: a temporary file renamed on "
+                             "success, nothing on failure) instead of standard output",
+                             what))
+      ->type_name("FILE")
+      ->check(CLI::Validator(
+          [](const std::string& name) {
+            return name.empty() ? std::string("an empty file name (omit -o for standard output)")
+                                : std::string();
+          },
+          ""));
+}
+
+void check_distinct_outputs(const std::string& a, const char* a_name, const std::string& b,
+                            const char* b_name) {
+  if (a.empty() || b.empty())
+    return;
+  std::error_code error;
+  const auto path_a = std::filesystem::weakly_canonical(std::filesystem::absolute(a, error), error);
+  const auto path_b = std::filesystem::weakly_canonical(std::filesystem::absolute(b, error), error);
+  if (path_a == path_b || (std::filesystem::exists(a, error) &&
+                           std::filesystem::equivalent(a, b, error)))
+    throw UsageError(fmt::format("{} and {} name the same file ({:.200}): one would overwrite "
+                                 "the other",
+                                 a_name, b_name, a));
 }
 
 void add_fail_fast_option(CLI::App& app, bool& fail_fast) {

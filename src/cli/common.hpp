@@ -85,6 +85,14 @@ class FailureLog {
   std::optional<First> first_;
 };
 
+//! -o,--output FILE into `output` (a file name: "" is refused), written atomically; `what` says
+//! what the file holds.
+void add_output_option(CLI::App& app, std::string& output, const std::string& what);
+//! @throw UsageError when two output options name the same file (one would overwrite the
+//! other): `a` of option `a_name` and `b` of `b_name`, either empty for not given.
+void check_distinct_outputs(const std::string& a, const char* a_name, const std::string& b,
+                            const char* b_name);
+
 //! --fail-fast into `fail_fast`.
 void add_fail_fast_option(CLI::App& app, bool& fail_fast);
 

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "apogee/case/strategy.hpp"
 #include "apogee/core/error.hpp"
 #include "apogee/io/compare.hpp"
 #include "apogee/io/input_file.hpp"
@@ -142,9 +143,10 @@ std::function<int()> setup_compare(CLI::App& app) {
       ->type_name("A")
       ->check(CLI::Validator(finite_non_negative, "A >= 0"));
   app.add_option("--ignore", o->compare.ignore,
-                 "Do not compare KEY: a full path (constant_q.search, matching what lies below "
-                 "it) or a last component (evaluations); repeatable or comma-separated. "
-                 "meta.tool_version is always ignored")
+                 fmt::format("Do not compare KEY: a full path ({}.search, matching what lies "
+                             "below it) or a last component (evaluations); repeatable or "
+                             "comma-separated. meta.tool_version is always ignored",
+                             strategy_id(Strategy::kConstantQ)))
       ->type_name("KEY")
       ->delimiter(',')
       ->allow_extra_args(false);
@@ -163,9 +165,10 @@ std::function<int()> setup_compare(CLI::App& app) {
                "Byte-level check: the two files must be identical (no tolerance, nothing "
                "ignored)");
   app.footer(
-      "Strings and booleans must match exactly; a missing or extra case or field is a "
-      "difference. Each difference is one line on standard output: `case 3  "
-      "constant_q.apogee_m  expected 35447.38  actual 35448.1  rel 2.0e-05`.\n" +
+      fmt::format("Strings and booleans must match exactly; a missing or extra case or field is "
+                  "a difference. Each difference is one line on standard output: `case 3  "
+                  "{}.apogee_m  expected 35447.38  actual 35448.1  rel 2.0e-05`.\n",
+                  strategy_id(Strategy::kConstantQ)) +
       app.get_footer());
   return [o] { return run_compare(*o); };
 }

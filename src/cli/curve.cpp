@@ -85,8 +85,7 @@ std::function<int()> setup_curve(CLI::App& app) {
   add_format_option(app, o->format, {Format::kCsv, Format::kJson, Format::kTable});
   add_max_cases_option(app, o->max_cases);
   add_fail_fast_option(app, o->fail_fast);
-  app.add_option("-o,--output", o->output, "Write to FILE atomically instead of standard output")
-      ->type_name("FILE");
+  add_output_option(app, o->output, "the curve");
   return [o] { return run_curve(*o); };
 }
 

@@ -142,7 +142,8 @@ CaseOutcome solve(const CaseRequest& q, const Case& c, FailureLog& failures,
                   std::atomic<std::size_t>& impulse_like_programs) {
   try {
     CaseOutcome out{solve_case(c.spec, q.bounds, q.selection, q.fail_fast), {}};
-    if (fail_non_finite(*out.result) && q.fail_fast) {
+    const bool json = q.format == Format::kJson || q.format == Format::kJsonl;
+    if (fail_non_finite(*out.result, json) && q.fail_fast) {
       for (const StrategyOutcome* s : out.result->computed()) {
         if (s->status() == StrategyStatus::kFailed)
           throw PhysicsError(s->error());
@@ -260,10 +261,7 @@ std::function<int()> setup_optimize(CLI::App& app) {
   auto o = std::make_shared<OptimizeOptions>();
   add_spec_options(app, o->spec);
   add_format_option(app, o->format, {Format::kJson, Format::kJsonl, Format::kCsv, Format::kTable});
-  app.add_option("-o,--output", o->output,
-                 "Write to FILE (atomically: a temporary file renamed on success) instead of "
-                 "standard output")
-      ->type_name("FILE");
+  add_output_option(app, o->output, "the cases");
   app.add_option("--q-bounds", o->q_bounds,
                  fmt::format("Search bounds of q for constant q, LOW:HIGH in m/s (default: {} to "
                              "{} times v_j ln r, v_j and g at launch)",

@@ -37,13 +37,16 @@ struct SimulateOptions {
 
 int run_simulate(const SimulateOptions& o) {
   if (o.q && o.strategy != Strategy::kConstantQ) {
-    throw UsageError("--q applies to --strategy constant-q only");
+    throw UsageError(fmt::format("--q applies to --strategy {} only",
+                                 info(Strategy::kConstantQ).cli_name));
   }
   if (o.mass_flow && o.strategy != Strategy::kConstantMdot) {
-    throw UsageError("--mass-flow applies to --strategy constant-mdot only");
+    throw UsageError(fmt::format("--mass-flow applies to --strategy {} only",
+                                 info(Strategy::kConstantMdot).cli_name));
   }
   if (o.time_scale && o.strategy != Strategy::kThrustCurve) {
-    throw UsageError("--time-scale applies to --strategy thrust-curve only");
+    throw UsageError(fmt::format("--time-scale applies to --strategy {} only",
+                                 info(Strategy::kThrustCurve).cli_name));
   }
   const Spec spec = load_spec(o.spec);
   check_motor_strategy(spec, o.strategy == Strategy::kThrustCurve);
@@ -115,7 +118,7 @@ std::function<int()> setup_simulate(CLI::App& app) {
   auto o = std::make_shared<SimulateOptions>();
   add_spec_options(app, o->spec);
   add_strategy_option(app, o->strategy, all_strategies(), "The burn to fly");
-  app.add_option("--q", o->q, "q of the constant-q burn, m/s (default: each case's optimum)")
+  app.add_option("--q", o->q, "q of the constant q burn, m/s (default: each case's optimum)")
       ->check(CLI::PositiveNumber)
       ->type_name("M_S");
   app.add_option("--mass-flow", o->mass_flow,
@@ -128,8 +131,7 @@ std::function<int()> setup_simulate(CLI::App& app) {
       ->check(CLI::PositiveNumber)
       ->type_name("S");
   add_format_option(app, o->format, {Format::kCsv, Format::kJson, Format::kTable});
-  app.add_option("-o,--output", o->output, "Write to FILE atomically instead of standard output")
-      ->type_name("FILE");
+  add_output_option(app, o->output, "the flights");
   app.add_option("--coast-points", o->coast_points,
                  fmt::format("Rows for the coast where it is in closed form (the paper's model; "
                              "other models print the integrator's steps); default {}",

@@ -122,11 +122,11 @@ std::function<int()> setup_size(CLI::App& app) {
                  "a factor 1000 of the spec's value)")
       ->type_name("LO:HI");
   add_strategies_option(app, o->strategies, all_strategies(),
-                        "Strategies (thrust-curve: the motor as it is, e.g. the ballast that "
-                        "flies it to the target), those that apply");
+                        fmt::format("Strategies ({}: the motor as it is, e.g. the ballast that "
+                                    "flies it to the target), those that apply",
+                                    info(Strategy::kThrustCurve).cli_name));
   add_format_option(app, o->format, {Format::kJson, Format::kCsv, Format::kTable});
-  app.add_option("-o,--output", o->output, "Write to FILE atomically instead of standard output")
-      ->type_name("FILE");
+  add_output_option(app, o->output, "the values");
   return [o] { return run_size(*o); };
 }
 

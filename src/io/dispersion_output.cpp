@@ -197,16 +197,22 @@ std::string dispersion_csv(const DispersionResult& r) {
     std::string tail;
     append_fields_csv(tail, error, d);
     if (failed(d)) {
-      out += head + "," + std::string(stats.size(), ',') + tail + "\n";
+      out += head;
+      out.append(stats.size() + 1, ',');
+      out += tail;
+      out += '\n';
       continue;
     }
     for (const Quantity& q : kQuantities) {
-      out += head + "," + q.name;
+      out += head;
+      out += ',';
+      out += q.name;
       if (const auto& st = d.*q.stats)
         append_fields_csv(out, stats, *st);
       else
         out += std::string(stats.size(), ',');
-      out += tail + "\n";
+      out += tail;
+      out += '\n';
     }
   }
   return out;

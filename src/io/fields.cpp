@@ -98,7 +98,7 @@ void put_at_path(ordered_json& object, std::string_view path, std::string_view u
     start = dot + 1;
   }
   if (merge && value.is_object()) {  // the block's keys beside the others
-    for (auto& [k, v] : value.items())
+    for (const auto& [k, v] : value.items())
       (*at)[k] = std::move(v);
     return;
   }

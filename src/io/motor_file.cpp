@@ -168,7 +168,7 @@ MotorFile read_csv(const std::vector<Line>& lines, const std::string& shown,
   if (lines.empty() ||
       fields(lines.front().text, ',') != std::vector<std::string>{"time_s", "thrust_N"}) {
     throw SpecError(at_line(shown, lines.empty() ? 1 : lines.front().number), "", "",
-                    "a thrust-curve CSV starts with the header \"time_s,thrust_N\"");
+                    "a thrust curve CSV starts with the header \"time_s,thrust_N\"");
   }
   return {file_name, "",
           curve_of(read_rows(lines, 1, ',', shown, "time_s,thrust_N"), shown, lines.front().number),

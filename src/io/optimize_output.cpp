@@ -62,7 +62,7 @@ Row motor_row(const Row& base, const MotorResult& m, bool best) {
   r.loads = best ? &m.best_loads : &m.as_is_loads;
   r.broken = best ? &m.best_broken_limits : &m.as_is_broken_limits;
   if (best) {
-    r.name = "thrust_curve_best_time_scale";
+    r.name = info(base.strategy).best_row_name;
     if (!m.best_active_limit.empty() && m.best_infeasible.empty())
       r.active = {m.best_active_limit};
   }
@@ -368,7 +368,7 @@ const Field<Row> kFields[] = {
     {.csv = "status", .json = "status", .doc = "ok, infeasible (no burn keeps within the limits) "
                                                "or failed (error says why)",
      .get = [](const Row& r) { return Cell::of_text(to_string(r.status)); }},
-    {.csv = "q_m_s", .json = "q_m_s", .unit = "m/s", .doc = "q of the constant-q burn",
+    {.csv = "q_m_s", .json = "q_m_s", .unit = "m/s", .doc = "q of the constant q burn",
      .get = [](const Row& r) { return decision(r, DecisionKind::kQ); }},
     {.csv = "mass_flow_kg_s", .json = "mass_flow_kg_s", .unit = "kg/s",
      .doc = "the constant mass flow",
@@ -503,7 +503,7 @@ const Field<Row> kFields[] = {
      .doc = "when the Mach number peaks; JSON only: the CSV has the peaks",
      .get = [](const Row& r) { return loads_cell(r, [](const FlightLoads& l) { return l.mach.time_s; }); }},
     {.csv = nullptr, .json = "loads.impulse",
-     .doc = "JSON only, present when true: the burn starts with an impulse (flyable says so in CSV)",
+     .doc = "present when true: the burn starts with an impulse; JSON only: flyable says so in CSV",
      .get = [](const Row& r) {
        return r.loads && r.loads->impulse ? Cell::of_flag(true) : Cell::absent();
      }},
@@ -529,7 +529,7 @@ const Field<Row> kFields[] = {
      .block = [](const Row& r) {
        return r.optimal ? text_or_null(limits_message(*r.optimal)) : ordered_json(nullptr);
      }},
-    {.csv = nullptr, .json = "optimal",
+    {.csv = nullptr, .json = "method_fields",
      .doc = "JSON only: the optimal method's own solution (boost, arcs, phases, conditions, the "
             "Newton iteration or the direct program; docs/goddard.md): no one row holds it",
      .block = [](const Row& r) { return r.optimal ? method_json(*r.optimal) : ordered_json(nullptr); },
@@ -596,7 +596,7 @@ const Field<Row> kFields[] = {
      .get = flown_at_root},
     {.csv = nullptr, .json = "best_time_scale",
      .doc = "JSON only: the motor at its best time scale, with the fields of a row (its CSV row "
-            "is thrust_curve_best_time_scale)",
+            "is the strategy's best-time-scale row)",
      .block = best_time_scale_json},
     {.csv = "error", .json = "error", .doc = "why the strategy failed or is infeasible",
      .get = [](const Row& r) { return r.error.empty() ? Cell::absent() : Cell::of_text(r.error); }},
@@ -635,10 +635,10 @@ bool all_finite(const ordered_json& j) {
 }
 
 // The first field of the row whose number is not finite, or nullptr.
-const char* non_finite_field(const Row& row) {
+const char* non_finite_field(const Row& row, bool json_blocks) {
   for (const Field<Row>& f : fields()) {
     if (f.block) {
-      if (!all_finite(f.block(row)))
+      if (json_blocks && !all_finite(f.block(row)))
         return f.json;
       continue;
     }
@@ -651,13 +651,13 @@ const char* non_finite_field(const Row& row) {
 
 }  // namespace
 
-std::size_t fail_non_finite(CaseResult& r) {
+std::size_t fail_non_finite(CaseResult& r, bool json_blocks) {
   std::size_t turned = 0;
   auto check = [&](std::optional<StrategyOutcome>& outcome, double h_opt) {
     if (!outcome || outcome->status() == StrategyStatus::kFailed)
       return;
     for (const Row& row : rows_of(*outcome, h_opt)) {
-      if (const char* field = non_finite_field(row)) {
+      if (const char* field = non_finite_field(row, json_blocks)) {
         outcome->value = fmt::format("the result is not a finite number: {} of {}", field, row.name);
         ++turned;
         return;

@@ -53,7 +53,8 @@ std::string decision_text(const OptimizeRow& r) {
                  : fmt::format("{:.5g} {}", c.number, s.decision_unit);
 }
 
-// The row's note: why it failed, the limits it breaks, why it is not flyable.
+// The row's note: why it failed, the limits it breaks, why it is not flyable, an optimum on
+// the search's bound.
 std::string note_text(const OptimizeRow& r) {
   constexpr std::size_t kShort = 100;
   if (!r.error.empty())
@@ -64,7 +65,11 @@ std::string note_text(const OptimizeRow& r) {
       joined += (joined.empty() ? "" : ", ") + b;
     return "breaks " + joined;
   }
-  return r.warning ? r.warning->substr(0, kShort) : "-";
+  if (r.warning)
+    return r.warning->substr(0, kShort);
+  const Field<OptimizeRow>* on_bound = field_named(optimize_fields(), "on_bound");
+  const Cell c = on_bound->get(r);
+  return c.kind == Cell::Kind::kFlag && c.flag ? "the optimum sits on a search bound" : "-";
 }
 
 }  // namespace

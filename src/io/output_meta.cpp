@@ -52,10 +52,8 @@ int schema_version(const std::string& schema) {
 std::vector<std::string> bookkeeping_fields(const std::string& schema) {
   std::vector<std::string> out(std::begin(kMetaBookkeeping), std::end(kMetaBookkeeping));
   std::vector<std::string> own;
-  if (schema == kOptimizeSchema)
+  if (schema == kOptimizeSchema || schema == kSimulateSchema)  // simulate's `optimal` is optimize's
     own = optimize_bookkeeping();
-  else if (schema == kSimulateSchema)
-    own = optimize_bookkeeping();  // its `optimal` object is optimize's
   for (std::string& f : own) {
     if (std::find(out.begin(), out.end(), f) == out.end())
       out.push_back(std::move(f));

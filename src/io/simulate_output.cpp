@@ -63,13 +63,14 @@ Cell flown(const SummaryRow& r) {
 
 const Field<SummaryRow> kSummaryFields[] = {
     {.csv = "solution", .json = nullptr,
-     .doc = "which solution (the series' own first; JSON: the key of summary)",
+     .doc = "which solution (the series' own first); CSV only: JSON names it by its key in summary",
      .get = [](const SummaryRow& r) { return Cell::of_text(*r.solution); }},
-    {.csv = "q_m_s", .json = nullptr, .unit = "m/s", .doc = "the q flown (JSON: the case's)",
+    {.csv = "q_m_s", .json = nullptr, .unit = "m/s", .doc = "the q flown; CSV only: JSON states it once, in the case",
      .get = flown<&Simulation::q_m_s>},
     {.csv = "mass_flow_kg_s", .json = nullptr, .unit = "kg/s",
-     .doc = "the mass flow flown (JSON: the case's)", .get = flown<&Simulation::mass_flow_kg_s>},
-    {.csv = "time_scale", .json = nullptr, .doc = "the motor's time scale (JSON: the case's)",
+     .doc = "the mass flow flown; CSV only: JSON states it once, in the case",
+     .get = flown<&Simulation::mass_flow_kg_s>},
+    {.csv = "time_scale", .json = nullptr, .doc = "the motor's time scale; CSV only: JSON states it once, in the case",
      .get = flown<&Simulation::time_scale>},
     {.csv = "burnout_velocity_m_s", .json = "burnout_velocity_m_s", .unit = "m/s",
      .doc = "velocity at burnout", .get = trajectory<&Trajectory::burnout_velocity_m_s>},
@@ -158,7 +159,7 @@ ordered_json simulation_json(const Case& c, Strategy strategy, const Simulation&
   if (sim.time_scale)
     j["time_scale"] = *sim.time_scale;
   if (sim.optimal)
-    j["optimal"] = optimal_json(*sim.optimal);
+    j[strategy_id(Strategy::kOptimal)] = optimal_json(*sim.optimal);
   ordered_json summaries = ordered_json::object();
   for (const auto& [solution, t] : sim.summaries)
     summaries[solution] = fields_json(summary_fields(), SummaryRow{&sim, &solution, &t}, "");

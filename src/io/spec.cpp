@@ -163,6 +163,14 @@ Case Spec::at(std::size_t index) const {
   return c;
 }
 
+std::optional<double> Spec::value(const std::string& path) const {
+  const auto leaf =
+      std::find_if(leaves_.begin(), leaves_.end(), [&](const Leaf& l) { return l.path == path; });
+  if (leaf == leaves_.end() || leaf->values.size() != 1)
+    return std::nullopt;
+  return leaf->values.front();
+}
+
 Case Spec::sample(const CaseParameters& values, const std::string& origin) const {
   if (!swept_.empty()) {
     const std::string& path = leaves_[swept_.front()].path;
@@ -177,7 +185,17 @@ Case Spec::sample(const CaseParameters& values, const std::string& origin) const
     const auto leaf =
         std::find_if(leaves.begin(), leaves.end(), [&](const Leaf& l) { return l.path == path; });
     const LeafDef* def = spec_reader::numeric_leaf(path);
-    if (leaf == leaves.end() || def == nullptr) {
+    if (def == nullptr) {
+      std::vector<std::string> numeric;
+      for (const LeafDef& d : spec_reader::schema_leaves()) {
+        if (d.type == spec_reader::Type::kNumber)
+          numeric.push_back(d.path());
+      }
+      const std::string near = closest_name(path, numeric);
+      throw UsageError(fmt::format("{}: unknown numeric leaf \"{:.100}\"{}", origin, path,
+                                   near.empty() ? "" : fmt::format("; did you mean \"{}\"?", near)));
+    }
+    if (leaf == leaves.end()) {
       throw UsageError(fmt::format(
           "{}: {} is no numeric leaf of this spec (give it a nominal value in the spec)", origin,
           path));

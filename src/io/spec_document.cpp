@@ -97,7 +97,7 @@ void check_dispersion_section(const Reader& r, const ordered_json& value) {
                       "triangular:LO:MODE:HI)");
     }
     try {
-      parse_distribution(dist.get<std::string>());
+      parse_distribution(dist.get<std::string>(), 1.0);  // the rules; `nominal` read at run time
     } catch (const UsageError& e) {
       throw SpecError(r.source, at, show(dist), e.what());
     }

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "apogee/core/error.hpp"
+#include "apogee/core/numbers.hpp"
 #include "apogee/io/input_file.hpp"
 #include "spec_reader.hpp"
 
@@ -17,15 +18,15 @@ namespace {
 
 ordered_json override_number(const std::string& s, const std::string& source,
                              const std::string& pointer) {
-  try {
-    std::size_t used = 0;
-    const double x = std::stod(s, &used);
-    if (used == s.size()) {
-      return ordered_json(x);
-    }
-  } catch (const std::exception&) {
+  if (const auto x = parse_decimal(s))
+    return ordered_json(*x);
+  // inf and nan are numbers the leaf's own rule refuses, with the list element's pointer.
+  for (const char* special : {"inf", "-inf", "+inf", "nan", "-nan", "infinity", "-infinity"}) {
+    if (s == special)
+      return ordered_json(std::stod(s));
   }
-  throw SpecError(source, pointer, fmt::format("\"{}\"", s), "expected a number");
+  throw SpecError(source, pointer, fmt::format("\"{:.100}\"", s),
+                  "expected a number in decimal notation");
 }
 
 std::vector<std::string> split(const std::string& s, char sep) {

@@ -124,17 +124,17 @@ const CrossRule kCrossRules[] = {
      Check::kForbid,
      {&In::motor_propellant_mass_kg, &In::motor_mass_kg},
      "the .eng file's header gives the motor's masses; remove it (or give the curve as a CSV)"},
-    {"a thrust-curve CSV needs the motor's masses",
+    {"a thrust curve CSV needs the motor's masses",
      [](const Shape& s) { return s.thrust_curve && !s.eng_motor; },
      Check::kRequire,
      {&In::motor_propellant_mass_kg, &In::motor_mass_kg},
-     "missing required key: a thrust-curve CSV needs the motor's \"propellant_mass_kg\" and "
+     "missing required key: a thrust curve CSV needs the motor's \"propellant_mass_kg\" and "
      "\"motor_mass_kg\" (loaded) in \"engine\""},
     {"motor masses only with a thrust curve",
      [](const Shape& s) { return !s.thrust_curve; },
      Check::kForbid,
      {&In::motor_propellant_mass_kg, &In::motor_mass_kg},
-     "applies only to a motor given as a thrust-curve CSV (\"thrust_curve\"); the rocket's "
+     "applies only to a motor given as a thrust curve CSV (\"thrust_curve\"); the rocket's "
      "propellant is \"vehicle.propellant_mass_kg\" or \"mass_ratio\""},
     {"one jet velocity", always, Check::kAtMostOne, {&In::jet_velocity_m_s, &In::isp_s}, ""},
     {"one exhaust gas constant",

@@ -18,7 +18,7 @@ ConstantQBurn::ConstantQBurn(const PaperModel& model, double q)
       two_g_over_q_(2.0 * model.g / q) {
   if (!(model.K > 0.0)) {
     throw PhysicsError(
-        "the constant-q strategy needs drag (K > 0): with K = 0, q = sqrt((mdot v_j - m g)/K) is "
+        "constant q needs drag (K > 0): with K = 0, q = sqrt((mdot v_j - m g)/K) is "
         "undefined");
   }
   if (!(q > 0.0) || !std::isfinite(q)) {

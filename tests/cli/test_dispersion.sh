@@ -103,7 +103,7 @@ expect 2 "LO < HI fails" -- "$APOGEE" dispersion --set vehicle.mass_ratio=6 \
   --vary vehicle.drag_coefficient=uniform:1:0.5
 expect 2 "unknown kind 'gauss'" -- "$APOGEE" dispersion --set vehicle.mass_ratio=6 \
   --vary vehicle.drag_coefficient=gauss:1:0.5
-expect 2 "vehicle.drag_coeff is no numeric leaf" -- "$APOGEE" dispersion --set vehicle.mass_ratio=6 \
+expect 2 "unknown numeric leaf \"vehicle.drag_coeff\"; did you mean \"vehicle.drag_coefficient\"" -- "$APOGEE" dispersion --set vehicle.mass_ratio=6 \
   --vary vehicle.drag_coeff=normal:0.9:0.1
 expect 2 "the spec sweeps vehicle.mass_ratio" -- "$APOGEE" dispersion \
   --vary vehicle.drag_coefficient=normal:0.9:0.1

@@ -77,7 +77,7 @@ refused "eng and motor mass" "/engine/motor_mass_kg: the .eng file's header give
   optimize "$WORK/s.json"
 printf 'time_s,thrust_N\n0,0\n0.5,2000\n3,0\n' >"$WORK/m.csv"
 spec "$WORK/s.json" "{ \"thrust_curve\": \"m.csv\", \"propellant_mass_kg\": 3 }"
-refused "csv without motor mass" "a thrust-curve CSV needs the motor's" optimize "$WORK/s.json"
+refused "csv without motor mass" "a thrust curve CSV needs the motor's" optimize "$WORK/s.json"
 spec "$WORK/s.json" "{ \"thrust_curve\": \"m.csv\", \"propellant_mass_kg\": [3, 6], \"motor_mass_kg\": 5 }"
 refused "csv propellant above motor mass" \
   "/engine/propellant_mass_kg: value 6: the propellant must weigh less than the loaded motor" \

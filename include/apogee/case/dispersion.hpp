@@ -25,8 +25,13 @@ struct Distribution {
   double mean() const;
 };
 //! "normal:MEAN:SD" (SD > 0), "uniform:LO:HI" (LO < HI), "triangular:LO:MODE:HI" (LO <= MODE <=
-//! HI, LO < HI), all finite. @throw UsageError naming the text and the rule.
-Distribution parse_distribution(const std::string& text);
+//! HI, LO < HI), all finite; the width may be given as a percentage of the center,
+//! "normal:MEAN:P%" (SD = |MEAN| P / 100), "uniform:CENTER:P%" and "triangular:MODE:P%" (the
+//! half-width |CENTER| P / 100), and the center as `nominal`, the leaf's value in the spec
+//! (`nominal`). The same numbers as the absolute form that writes them out, so the same
+//! samples. @throw UsageError naming the text and the rule.
+Distribution parse_distribution(const std::string& text,
+                                const std::optional<double>& nominal = std::nullopt);
 //! The text parse_distribution reads back.
 std::string to_string(const Distribution& d);
 
@@ -35,8 +40,11 @@ struct Variation {
   std::string path;
   Distribution distribution;
 };
-//! "PATH=DIST" (--vary). @throw UsageError.
-Variation parse_variation(const std::string& text);
+//! "PATH=DIST" (--vary), `nominal(PATH)` the leaf's value in the spec for a `nominal` center.
+//! @throw UsageError.
+Variation parse_variation(
+    const std::string& text,
+    const std::function<std::optional<double>(const std::string&)>& nominal = {});
 
 //! The values of sample `index`: one generator (Boost.Random mt19937_64) seeded from (seed,
 //! index) alone by SplitMix64, drawing each variation in order; so a sample's values depend on

@@ -44,6 +44,9 @@ struct StrategyInfo {
   const char* decision_unit;  //!< for people ("m/s"; "" for the time scale); nullptr: none
   const char* unit_suffix;    //!< the search bounds' key suffix ("m_s"); nullptr: none
   bool needs_motor;           //!< only cases with engine.thrust_curve have it
+  //! The name of a second row the strategy writes (the motor at its best time scale); nullptr:
+  //! none.
+  const char* best_row_name;
   //! Its apogee at the answer of `optimize`, by the solver of the case's model. @throw
   //! PhysicsError when the strategy fails on the case (then it fails alone).
   StrategyOutcome (CaseSolver::*solve)(const SearchBounds& bounds) const;

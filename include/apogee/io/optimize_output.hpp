@@ -47,8 +47,9 @@ std::vector<OptimizeRow> rows_of(const CaseResult& r);
 
 //! Turns every strategy of `r` with a field that is not a finite number (where the field needs
 //! one: a null is a value's absence) into a failure naming the field, so that the others are
-//! written as usual and no NaN is ever printed as a result. @return how many it turned.
-std::size_t fail_non_finite(CaseResult& r);
+//! written as usual and no NaN is ever printed as a result; with `json_blocks`, the JSON-only
+//! blocks are checked too (CSV and the table print none of them). @return how many it turned.
+std::size_t fail_non_finite(CaseResult& r, bool json_blocks);
 
 //! The description: every field of a row, in JSON and CSV order.
 std::span<const Field<OptimizeRow>> optimize_fields();

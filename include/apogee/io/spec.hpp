@@ -52,9 +52,13 @@ class Spec {
   //! The one case of an unswept spec with the numeric leaves in `values` replaced (a sample of
   //! a dispersion, README "Dispersion"), each value checked against its leaf's rule and the
   //! rules between values; `origin` names where the values came from in messages.
-  //! @throw UsageError when the spec sweeps or a path is no numeric leaf of it; SpecError
+  //! @throw UsageError when the spec sweeps or a path is no numeric leaf of it (an unknown one
+  //! named with the closest the schema knows); SpecError
   //! naming `origin`, the pointer, the value and the rule it breaks.
   Case sample(const CaseParameters& values, const std::string& origin) const;
+  //! The value of the numeric leaf at `path` (given or defaulted), or nothing when the spec has
+  //! no such leaf or sweeps it.
+  std::optional<double> value(const std::string& path) const;
   //! Dotted paths of the swept leaves, in sweep order.
   std::vector<std::string> swept_paths() const;
   const std::string& source() const { return source_; }
