@@ -21,13 +21,13 @@
 namespace {
 
 constexpr const char* kExitCodes =
-    "Exit codes: 0 success; 1 `compare` found differences; 2 bad usage or bad spec; "
-    "3 the physics or the numerics failed for a valid spec, or the output could not be "
-    "written, or out of memory; 4 `optimize`: some cases failed "
-    "(every case is in the output, the failed ones with \"status\": \"failed\"), "
-    "`dispersion`: some samples failed (counted in the output, the statistics over the "
-    "others); 128+N "
-    "killed by signal N (-o FILE is left as it was, no temporary file remains).";
+    "Exit codes: 0 success; 1 `compare` found differences; 2 bad usage, a bad spec or a bad "
+    "input file; 3 the physics or the numerics failed for a valid spec (with --fail-fast: the "
+    "first failure), the output could not be written, or out of memory; 4 part of the run "
+    "failed and the rest is written, each failure in its place with \"status\": \"failed\" and "
+    "its error: a case or a strategy of a case (`optimize`, `simulate`, `curve`), a strategy "
+    "or some samples (`dispersion`), a strategy without a value (`size`); 128+N killed by "
+    "signal N (-o FILE is left as it was, no temporary file remains).";
 
 void report(const char* kind, const char* what) {
   std::fprintf(stderr, "apogee: %s: %s\n", kind, what);
@@ -107,6 +107,10 @@ void add_subcommands(CLI::App& app, std::function<int()>& run) {
       "Compare two apogee outputs (JSON, JSON Lines or CSV) field by field within a "
       "tolerance: the regression check for CI",
       apogee::cli::setup_compare);
+  add("fields",
+      "What an output prints: each CSV column and JSON path with its unit and meaning, from the "
+      "description the writers use (docs/reference/outputs.md)",
+      apogee::cli::setup_fields);
 }
 
 //! Names an unknown subcommand (CLI11 would only say that one is required); false if it did.

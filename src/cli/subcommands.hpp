@@ -13,5 +13,6 @@ std::function<int()> setup_curve(CLI::App& app);
 std::function<int()> setup_compare(CLI::App& app);
 std::function<int()> setup_dispersion(CLI::App& app);
 std::function<int()> setup_size(CLI::App& app);
+std::function<int()> setup_fields(CLI::App& app);
 
 }  // namespace apogee::cli

@@ -149,6 +149,10 @@ ordered_json robust_json(const StrategyDispersion& d, const RobustBurn& robust) 
 
 }  // namespace
 
+std::span<const Field<StrategyDispersion>> dispersion_strategy_fields() { return kStrategyFields; }
+std::span<const Field<Statistics>> dispersion_statistics_fields() { return kStatisticsFields; }
+std::span<const Field<SampleFlight>> dispersion_sample_fields() { return kSampleFields; }
+
 ordered_json dispersion_json(const Spec& spec, const DispersionRun& run,
                              const DispersionResult& r) {
   ordered_json meta = meta_json(spec, kDispersionSchema);

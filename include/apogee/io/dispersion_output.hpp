@@ -21,6 +21,11 @@ struct DispersionRun {
   std::vector<std::pair<Strategy, RobustBurn>> robust;  //!< --robust, per strategy
 };
 
+//! The descriptions: a strategy's fields, the statistics of a quantity, a sample's flight.
+std::span<const Field<StrategyDispersion>> dispersion_strategy_fields();
+std::span<const Field<Statistics>> dispersion_statistics_fields();
+std::span<const Field<SampleFlight>> dispersion_sample_fields();
+
 //! {"meta": ..., "strategies": [...]}: per strategy its status, decision, nominal apogee,
 //! sample and failure counts, and the statistics of the apogee and the peak loads.
 nlohmann::ordered_json dispersion_json(const Spec& spec, const DispersionRun& run,

@@ -186,6 +186,23 @@ void add_bookkeeping(std::vector<std::string>& out, std::span<const Field<Row>, 
   }
 }
 
+//! The description as a Markdown table (docs/reference/outputs.md): CSV column, JSON path, unit
+//! and what the field is, one row a field.
+template <class Row, std::size_t N>
+std::string fields_markdown(std::span<const Field<Row>, N> fields) {
+  std::string out = "| CSV column | JSON path | unit | what it is |\n|---|---|---|---|\n";
+  auto code = [](const char* name) {
+    return name ? "`" + std::string(name) + "`" : std::string("-");
+  };
+  for (const Field<Row>& f : fields) {
+    if (!f.csv && (f.flags & kMergeBlock))
+      out += "| - | (its own keys) | " + std::string(f.unit) + " | " + f.doc + " |\n";
+    else
+      out += "| " + code(f.csv) + " | " + code(f.json) + " | " + f.unit + " | " + f.doc + " |\n";
+  }
+  return out;
+}
+
 //! An aligned plain-text table: a heading line, then one line a row; each column as wide as
 //! its widest cell, numbers right-aligned, text left-aligned.
 class TextTable {
