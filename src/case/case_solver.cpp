@@ -44,6 +44,7 @@ CaseResult CaseSolver::optimize(const SearchBounds& bounds, const StrategySet& s
     slot->strategy = s;
   }
   r.models = models();
+  r.launch_altitude_m = spec_.launch_altitude_m();
   return r;
 }
 

@@ -25,8 +25,9 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // ---- the rows ----------------------------------------------------------------------------------
 
-Row row_base(const StrategyOutcome& o, double optimal_apogee_m) {
+Row row_base(const StrategyOutcome& o, double optimal_apogee_m, double launch_altitude_m) {
   Row r;
+  r.launch_altitude_m = launch_altitude_m;
   r.strategy = o.strategy;
   r.name = info(o.strategy).json_name;
   r.status = o.status();
@@ -71,8 +72,9 @@ Row motor_row(const Row& base, const MotorResult& m, bool best) {
 
 }  // namespace
 
-std::vector<Row> rows_of(const StrategyOutcome& o, double optimal_apogee_m) {
-  Row r = row_base(o, optimal_apogee_m);
+std::vector<Row> rows_of(const StrategyOutcome& o, double optimal_apogee_m,
+                         double launch_altitude_m) {
+  Row r = row_base(o, optimal_apogee_m, launch_altitude_m);
   if (const auto* s = o.as<StrategyOptimum>())
     simple_row(r, *s);
   if (const auto* p = o.as<OptimalProgram>())
@@ -93,7 +95,7 @@ std::vector<Row> rows_of(const CaseResult& r) {
   const double h_opt = o ? o->trajectory.apogee_m : kNaN;
   std::vector<Row> rows;
   for (const StrategyOutcome* s : r.computed()) {
-    for (Row& row : rows_of(*s, h_opt))
+    for (Row& row : rows_of(*s, h_opt, r.launch_altitude_m))
       rows.push_back(std::move(row));
   }
   return rows;
@@ -414,6 +416,14 @@ const Field<Row> kFields[] = {
      .get = [](const Row& r) {
        return trajectory_cell(r, [](const Trajectory& t) { return t.apogee_m; });
      }},
+    {.csv = "apogee_above_sea_level_m", .json = "apogee_above_sea_level_m", .unit = "m",
+     .doc = "apogee above sea level, where the launch site is not at sea level "
+            "(atmosphere.launch_altitude_m)",
+     .get = [](const Row& r) {
+       return r.trajectory && r.launch_altitude_m != 0.0
+                  ? Cell::of(r.trajectory->apogee_m + r.launch_altitude_m)
+                  : Cell::absent();
+     }},
     {.csv = "apogee_time_s", .json = "apogee_time_s", .unit = "s", .doc = "time of the apogee",
      .get = [](const Row& r) {
        return trajectory_cell(r, [](const Trajectory& t) { return t.apogee_time_s(); });
@@ -656,7 +666,7 @@ std::size_t fail_non_finite(CaseResult& r, bool json_blocks) {
   auto check = [&](std::optional<StrategyOutcome>& outcome, double h_opt) {
     if (!outcome || outcome->status() == StrategyStatus::kFailed)
       return;
-    for (const Row& row : rows_of(*outcome, h_opt)) {
+    for (const Row& row : rows_of(*outcome, h_opt, r.launch_altitude_m)) {
       if (const char* field = non_finite_field(row, json_blocks)) {
         outcome->value = fmt::format("the result is not a finite number: {} of {}", field, row.name);
         ++turned;

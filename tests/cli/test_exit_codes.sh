@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Exit codes (README "Exit codes"): 0 ok, 1 compare differences, 2 bad usage or bad spec,
+# Exit codes (README "Exit codes"): 0 ok, 1 compare differences, 2 bad usage, a bad spec or a bad input file,
 # 3 physics or numerics failure, 4 some cases of an optimize sweep failed (each written in its
 # place, marked failed). Errors go to stderr, never to stdout.
 #
@@ -54,7 +54,7 @@ expect() {
 
 # 0: help, version, a good run.
 expect "--help exits 0" 0 nonempty "Exit codes" -- --help
-expect "--help names exit code 2" 0 nonempty "2 bad usage or bad spec" -- --help
+expect "--help names exit code 2" 0 nonempty "2 bad usage, a bad spec or a bad input file" -- --help
 expect "--help names exit code 3" 0 nonempty "3 the physics or the numerics failed" -- --help
 expect "optimize --help exits 0 with exit codes" 0 nonempty "Exit codes" -- optimize --help
 expect "simulate --help exits 0 with exit codes" 0 nonempty "Exit codes" -- simulate --help

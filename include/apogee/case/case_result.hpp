@@ -156,6 +156,9 @@ struct StrategyOutcome {
 struct CaseResult {
   std::array<std::optional<StrategyOutcome>, kStrategyCount> outcomes;
   std::vector<std::string> models;  //!< the case's models in words; empty: the paper's
+  //! The launch site's altitude above sea level (m): every altitude of the results is above
+  //! the site.
+  double launch_altitude_m = 0;
 
   const StrategyOutcome* operator[](Strategy s) const {
     const auto& o = outcomes[static_cast<std::size_t>(s)];

@@ -100,6 +100,11 @@ struct CaseSpec {
   //! paper's solvers apply and the output is the paper model's.
   bool is_paper_model() const;
   double propellant_mass_kg() const { return launch_mass_kg - dry_mass_kg; }
+  //! The launch site's altitude above sea level (m; atmosphere.launch_altitude_m of U.S. 1976,
+  //! else 0): the results' altitudes are above the site.
+  double launch_altitude_m() const {
+    return models.atmosphere == AtmosphereModel::kUs1976 ? models.launch_altitude_m : 0.0;
+  }
   double drag_constant_kg_m() const;
   PaperModel paper_model() const;
 };

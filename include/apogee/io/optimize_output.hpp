@@ -37,11 +37,13 @@ struct OptimizeRow {
   std::optional<std::string> warning;  //!< why the burn is impulse-like
   std::string structure;               //!< the optimal program's
   double optimal_apogee_m = 0;         //!< of the case's optimal program; NaN: not computed
+  double launch_altitude_m = 0;        //!< of the site above sea level
 };
 
 //! The rows of one strategy's outcome (the motor: two), given the case's optimal apogee (NaN
-//! when not computed) for the fractions.
-std::vector<OptimizeRow> rows_of(const StrategyOutcome& o, double optimal_apogee_m);
+//! when not computed) for the fractions and the launch site's altitude.
+std::vector<OptimizeRow> rows_of(const StrategyOutcome& o, double optimal_apogee_m,
+                                 double launch_altitude_m = 0.0);
 //! The rows of a case.
 std::vector<OptimizeRow> rows_of(const CaseResult& r);
 
