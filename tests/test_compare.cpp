@@ -434,6 +434,18 @@ TEST(CompareBadInput, NumberBeyondDoubleIsMalformedJson) {
             std::string::npos);
 }
 
+TEST(CompareBadInput, DuplicateKeyNamesTheFileLineAndKey) {
+  // nlohmann keeps the last of two equal keys: the first value would never be compared.
+  const std::string json = replace(kJson, "\"evaluations\": 19}", "\"evaluations\": 19},\n \"apogee_m\": 1");
+  EXPECT_EQ(parse_error(json, "dup.json"),
+            "dup.json: line 7: duplicate key /cases/0/constant_q/apogee_m (each key may appear "
+            "once in an object)");
+  const std::string jsonl = replace(kJsonl, "{\"case\":1,", "{\"case\":1,\"case\":1,");
+  EXPECT_NE(parse_error(jsonl, "dup.jsonl").find("line 3: duplicate key /case"), std::string::npos);
+  const std::string meta = replace(kJson, "\"tool_version\": \"0.1.0\"", "\"tool\": 1, \"tool\": 2");
+  EXPECT_NE(parse_error(meta).find("line 2: duplicate key /meta/tool"), std::string::npos);
+}
+
 TEST(CompareBadInput, RaggedCsvNamesTheLine) {
   const std::string msg = parse_error("case,x,y\n0,1,2\n1,2\n", "ragged.csv");
   EXPECT_NE(msg.find("ragged.csv"), std::string::npos) << msg;

@@ -15,6 +15,7 @@
 #include "apogee/core/error.hpp"
 #include "apogee/io/input_file.hpp"
 #include "apogee/io/json_writer.hpp"
+#include "apogee/io/strict_json.hpp"
 #include "output_records_build.hpp"
 
 namespace apogee {
@@ -67,8 +68,11 @@ using records::add_record;
 //! recurse once per level, so deeper input is refused before it can exhaust the stack.
 constexpr int kMaxNesting = 64;
 
-//! ordered_json::parse refusing nesting deeper than kMaxNesting (SpecError naming `source`).
-ordered_json parse_json(std::string_view text, const std::string& source) {
+//! `text` parsed strictly (parse_json_unique_keys: a key once an object) and no deeper than
+//! kMaxNesting; `first_line` is the line of the file `text` starts at. @throw SpecError naming
+//! `source` (a duplicate key by its line, key and pointer); nlohmann's parse_error.
+ordered_json parse_json(std::string_view text, const std::string& source,
+                        std::size_t first_line = 1) {
   int depth = 0;
   const ordered_json::parser_callback_t limit =
       [&](int /*depth*/, ordered_json::parse_event_t event, ordered_json& /*parsed*/) {
@@ -85,7 +89,11 @@ ordered_json parse_json(std::string_view text, const std::string& source) {
         return true;
       };
   try {
-    return ordered_json::parse(text, limit);
+    return parse_json_unique_keys(text, limit);
+  } catch (const DuplicateJsonKey& e) {
+    throw SpecError(source, "", "",
+                    fmt::format("line {}: duplicate key {} (each key may appear once in an object)",
+                                first_line + e.line() - 1, quoted_text(e.pointer())));
   } catch (const ordered_json::out_of_range& e) {  // a number beyond double (found by fuzzing)
     std::string what = e.what();
     const auto bracket = what.find("] ");
@@ -266,7 +274,7 @@ OutputRecords from_json_lines(const std::vector<Line>& lines, const std::string&
   for (std::size_t i = 0; i < lines.size(); ++i) {
     ordered_json v;
     try {
-      v = parse_json(lines[i].text, source);
+      v = parse_json(lines[i].text, source, lines[i].number);
     } catch (const ordered_json::parse_error& e) {
       throw SpecError(source, "", "", json_error(e, lines[i].text, lines[i].number));
     }
@@ -305,7 +313,8 @@ OutputRecords parse_json_family(std::string_view text, const std::string& source
     if (lines.size() > 1) {
       bool first_is_object = false;
       try {
-        first_is_object = parse_json(lines.front().text, source).is_object();
+        first_is_object =
+            parse_json(lines.front().text, source, lines.front().number).is_object();
       } catch (const ordered_json::parse_error&) {
       }
       if (first_is_object) {

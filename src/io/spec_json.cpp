@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "apogee/core/error.hpp"
+#include "apogee/io/strict_json.hpp"
 #include "spec_reader.hpp"
 
 namespace apogee {
@@ -17,17 +18,7 @@ namespace apogee {
 namespace spec_reader {
 
 std::string escape_token(const std::string& key) {
-  std::string out;
-  for (char c : key) {
-    if (c == '~') {
-      out += "~0";
-    } else if (c == '/') {
-      out += "~1";
-    } else {
-      out += c;
-    }
-  }
-  return out;
+  return json_pointer_token(key);
 }
 
 std::string pointer_of(const std::string& path) {
@@ -71,7 +62,6 @@ std::string joined(const std::vector<std::string>& names) {
 }  // namespace spec_reader
 
 using nlohmann::ordered_json;
-using spec_reader::escape_token;
 
 namespace {
 
@@ -90,80 +80,6 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   }
   return row[b.size()];
 }
-
-// Tracks the path of keys while nlohmann parses, to reject duplicate keys (nlohmann keeps the
-// last silently) and nesting deeper than kMaxSpecDepth.
-class StrictParse {
- public:
-  explicit StrictParse(const std::string& source) : source_(source) {}
-
-  bool on_event(int depth, ordered_json::parse_event_t event, const ordered_json& parsed) {
-    using E = ordered_json::parse_event_t;
-    if (depth > kMaxSpecDepth) {
-      throw SpecError(source_, "", "",
-                      fmt::format("nesting deeper than {} levels is not a spec", kMaxSpecDepth));
-    }
-    switch (event) {
-      case E::object_start:
-      case E::array_start: {
-        std::string name = element_name();
-        stack_.push_back({event == E::array_start, -1, {}, std::move(name)});
-        break;
-      }
-      case E::object_end:
-      case E::array_end:
-        stack_.pop_back();
-        break;
-      case E::key:
-        on_key(parsed.get<std::string>());
-        break;
-      case E::value:
-        if (!stack_.empty() && stack_.back().is_array) {
-          ++stack_.back().index;
-        }
-        break;
-    }
-    return true;
-  }
-
- private:
-  struct Frame {
-    bool is_array;
-    long index;
-    std::vector<std::string> keys;
-    std::string name;  // this container's key or index in its parent
-  };
-
-  void on_key(std::string key) {
-    pending_key_ = std::move(key);
-    auto& keys = stack_.back().keys;
-    if (std::find(keys.begin(), keys.end(), pending_key_) != keys.end()) {
-      throw SpecError(source_, pointer(pending_key_), "",
-                      "duplicate key (each key may appear once in an object)");
-    }
-    keys.push_back(pending_key_);
-  }
-  std::string pointer(const std::string& leaf) const {
-    std::string p;
-    for (std::size_t i = 1; i < stack_.size(); ++i) {
-      p += fmt::format("/{}", escape_token(stack_[i].name));
-    }
-    return fmt::format("{}/{}", p, escape_token(leaf));
-  }
-  std::string element_name() {
-    if (stack_.empty())
-      return "";
-    Frame& top = stack_.back();
-    if (top.is_array) {
-      return std::to_string(++top.index);
-    }
-    return pending_key_;
-  }
-
-  const std::string& source_;
-  std::vector<Frame> stack_;
-  std::string pending_key_;
-};
 
 }  // namespace
 
@@ -201,12 +117,19 @@ ordered_json parse_json_strict(const std::string& text, const std::string& sourc
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
     throw SpecError(source, "", "", "the spec is empty (expected a JSON object)");
   }
-  StrictParse strict(source);
+  // Duplicate keys are refused by parse_json_unique_keys (nlohmann keeps the last silently).
+  const auto depth_limit = [&source](int depth, ordered_json::parse_event_t /*event*/,
+                                     ordered_json& /*parsed*/) {
+    if (depth > kMaxSpecDepth) {
+      throw SpecError(source, "", "",
+                      fmt::format("nesting deeper than {} levels is not a spec", kMaxSpecDepth));
+    }
+    return true;
+  };
   try {
-    return ordered_json::parse(
-        text, [&strict](int depth, ordered_json::parse_event_t event, ordered_json& parsed) {
-          return strict.on_event(depth, event, parsed);
-        });
+    return parse_json_unique_keys(text, depth_limit);
+  } catch (const DuplicateJsonKey& e) {
+    throw SpecError(source, e.pointer(), "", "duplicate key (each key may appear once in an object)");
   } catch (const ordered_json::parse_error& e) {
     std::string what = e.what();
     const auto at = what.find("parse error");
