@@ -346,19 +346,18 @@ TEST(Compare, ToolVersionIsIgnored) {
   EXPECT_FALSE(is_ignored("meta.schema", {}));
 }
 
-TEST(Compare, IgnoreMatchesFullPathPrefixOrLastComponent) {
-  const std::string changed =
-      replace(replace(kJson, "\"evaluations\": 19", "\"evaluations\": 25"),
-              "\"schema\": \"apogee.optimize\"", "\"schema\": \"apogee.other\"");
+TEST(Compare, IgnoreMatchesARunOfComponentsAnywhere) {
+  const std::string changed = replace(replace(kJson, "\"evaluations\": 19", "\"evaluations\": 25"),
+                                      "\"tool_version\"", "\"tool\": \"x\", \"tool_version\"");
   EXPECT_EQ(compare_texts(kJson, changed).differences.size(), 2u);
   CompareOptions o = all_fields();
-  o.ignore = {"evaluations", "meta.schema"};
+  o.ignore = {"evaluations", "meta.tool"};  // a name anywhere; a full path
   EXPECT_TRUE(compare_texts(kJson, changed, o).match());
-  o.ignore = {"constant_q.search.evaluations", "schema"};
+  o.ignore = {"constant_q.search.evaluations", "tool"};
   EXPECT_TRUE(compare_texts(kJson, changed, o).match());
-  o.ignore = {"constant_q.search", "meta"};
+  o.ignore = {"constant_q.search", "meta"};  // what lies below a path
   EXPECT_TRUE(compare_texts(kJson, changed, o).match());
-  o.ignore = {"search.evaluations"};  // the last components
+  o.ignore = {"search.evaluations"};  // components at the end
   EXPECT_EQ(compare_texts(kJson, changed, o).differences.size(), 1u);
   o.ignore = {"q.search.evaluations"};  // not at a component boundary
   EXPECT_EQ(compare_texts(kJson, changed, o).differences.size(), 2u);
@@ -369,11 +368,25 @@ TEST(Compare, IgnoreMatchesFullPathPrefixOrLastComponent) {
                                     "\"apogee_m\": 35447.388821233704, \"apogee_time_s\": 1,"),
                             o)
                   .match());
-  // Array elements: by the path without index or by the name.
+  // A run of components anywhere: at the start, inside, at the end, or all of them.
+  EXPECT_TRUE(key_matches("constant_q.loads.max_mach", "loads"));
+  EXPECT_TRUE(key_matches("optimal.limits.unconstrained.loads.max_mach", "loads"));
+  EXPECT_TRUE(key_matches("x.search.status", "search.status"));
+  EXPECT_TRUE(key_matches("constant_q.limits.unconstrained.loads.max_mach", "unconstrained.loads"));
+  EXPECT_FALSE(key_matches("constant_q.limits.unconstrained.loads", "limits.loads"));  // not consecutive
+  EXPECT_FALSE(key_matches("constant_q.loads_max", "loads"));  // whole components only
+  EXPECT_FALSE(key_matches("constant_q.reloads", "loads"));
+  // Array indices: ignored unless the pattern gives them.
   EXPECT_TRUE(is_ignored("series.t_s[3]", ignoring({"series.t_s"})));
   EXPECT_TRUE(is_ignored("series.t_s[3]", ignoring({"t_s"})));
   EXPECT_TRUE(is_ignored("constant_q.burn[2].t_s", ignoring({"t_s"})));
+  EXPECT_TRUE(is_ignored("constant_q.burn[2].t_s", ignoring({"burn.t_s"})));
+  EXPECT_TRUE(key_matches("series.t_s[3]", "t_s[3]"));
+  EXPECT_FALSE(key_matches("series.t_s[4]", "t_s[3]"));
   EXPECT_FALSE(is_ignored("series.t_s_end", ignoring({"series.t_s"})));
+  // Patterns that name nothing.
+  for (const char* bad : {"", ".", "a..b", ".loads", "loads.", "[3]"})
+    EXPECT_FALSE(key_matches("a.b.loads.max", bad)) << bad;
 }
 
 TEST(Compare, FieldToleranceLongestMatchWins) {
@@ -389,6 +402,230 @@ TEST(Compare, FieldToleranceLongestMatchWins) {
   o.field_rtol = {{"constant_q", 1e-9}, {"constant_q.apogee_m", 2e-6}};
   EXPECT_TRUE(compare_texts(kJson, moved, o).match());
   EXPECT_DOUBLE_EQ(rtol_of("constant_mdot.apogee_m", o), o.rtol);  // no match: the default
+  // Specificity counts components, wherever they match; equally specific: the last given.
+  o.field_rtol = {{"loads", 1e-2}, {"loads.max_mach", 1e-3}, {"max_mach", 1e-4}};
+  EXPECT_DOUBLE_EQ(rtol_of("optimal.loads.max_mach", o), 1e-3);
+  EXPECT_DOUBLE_EQ(rtol_of("optimal.loads.max_thrust_N", o), 1e-2);
+  EXPECT_DOUBLE_EQ(rtol_of("optimal.max_mach", o), 1e-4);
+  o.field_rtol = {{"apogee_m", 1e-3}, {"apogee_m", 1e-5}};
+  EXPECT_DOUBLE_EQ(rtol_of("constant_q.apogee_m", o), 1e-5);
+}
+
+// ---- Error estimates --------------------------------------------------------------------------
+
+// An optimize case whose constant-q apogee has an error estimate `estimate`, at `apogee`.
+std::string with_estimate(const std::string& apogee, const std::string& estimate) {
+  return fmt::format(R"({{"meta": {{"schema": "apogee.optimize"}}, "cases": [
+    {{"case": 0, "constant_q": {{"coast_altitude_m": 3414.1, "apogee_m": {},
+      "apogee_error_estimate_m": {}}}}}]}})",
+                     apogee, estimate);
+}
+
+TEST(CompareEstimates, AnErrorEstimateWidensItsFieldsTolerance) {
+  // An apogee with an error estimate of 0.4 m is not different at 0.1 m: the tolerance is
+  // max(atol + rtol |a|, 3 x 0.4 m) = 1.2 m.
+  const std::string e = with_estimate("35447.3888", "0.4");
+  EXPECT_TRUE(compare_texts(e, with_estimate("35447.4888", "0.4")).match());
+  EXPECT_TRUE(compare_texts(e, with_estimate("35448.5887", "0.4")).match());  // 1.1999 m
+  const CompareResult r = compare_texts(e, with_estimate("35448.5889", "0.4"));  // 1.2001 m
+  ASSERT_EQ(r.differences.size(), 1u);
+  EXPECT_EQ(r.differences[0].key, "constant_q.apogee_m");
+  // The larger of the two files' estimates: 0.8 m within 3 x 0.4 m, not within 3 x 0.04 m (the
+  // estimates themselves let through by a tolerance of their own).
+  CompareOptions loose_estimates = all_fields();
+  loose_estimates.field_rtol = {{"apogee_error_estimate_m", 10.0}};
+  EXPECT_TRUE(compare_texts(with_estimate("35447.3888", "0.04"), with_estimate("35448.1888", "0.4"),
+                            loose_estimates)
+                  .match());
+  EXPECT_TRUE(compare_texts(with_estimate("35447.3888", "0.4"), with_estimate("35448.1888", "0.04"),
+                            loose_estimates)
+                  .match());
+  EXPECT_FALSE(compare_texts(with_estimate("35447.3888", "0.04"),
+                             with_estimate("35448.1888", "0.04"))
+                   .match());
+  // A negative estimate counts by its size; a zero one widens nothing.
+  EXPECT_TRUE(compare_texts(with_estimate("35447.3888", "-0.4"), with_estimate("35447.4888", "-0.4"))
+                  .match());
+  EXPECT_FALSE(compare_texts(with_estimate("35447.3888", "0"), with_estimate("35447.3889", "0"))
+                   .match());
+  // Off: every number at its own tolerance.
+  CompareOptions off = all_fields();
+  off.use_error_estimates = false;
+  EXPECT_FALSE(compare_texts(e, with_estimate("35447.4888", "0.4"), off).match());
+}
+
+TEST(CompareEstimates, AnEstimateCoversItsOwnFieldOnly) {
+  // The coast altitude beside the apogee has no estimate of its own: 0.1 m is a difference.
+  const std::string e = with_estimate("35447.3888", "0.4");
+  const CompareResult r = compare_texts(e, replace(e, "3414.1", "3414.2"));
+  ASSERT_EQ(r.differences.size(), 1u);
+  EXPECT_EQ(r.differences[0].key, "constant_q.coast_altitude_m");
+  EXPECT_EQ(estimated_key("constant_q.apogee_error_estimate_m"), "constant_q.apogee_m");
+  EXPECT_EQ(estimated_key("constant_q.implicit_scheme.apogee_error_estimate_m"),
+            "constant_q.implicit_scheme.apogee_m");
+  EXPECT_EQ(estimated_key("apogee_error_estimate_m"), "apogee_m");
+  EXPECT_EQ(estimated_key("constant_q.apogee_m"), "");
+  EXPECT_EQ(estimated_key("x_error_estimate.apogee_m"), "") << "only the last component";
+  EXPECT_EQ(estimated_key("_error_estimate_m"), "") << "no field named";
+}
+
+TEST(CompareEstimates, EstimatesMatchWithinTheirFieldsTolerance) {
+  // Two estimates of one apogee agree when they differ by no more than the apogee's own
+  // tolerance: 0.4 and 0.5 m at rtol 1e-9 (35 um) differ; at rtol 1e-5 (0.35 m) they match.
+  const std::string e = with_estimate("35447.3888", "0.4");
+  const std::string a = with_estimate("35447.3888", "0.5");
+  const CompareResult r = compare_texts(e, a);
+  ASSERT_EQ(r.differences.size(), 1u);
+  EXPECT_EQ(r.differences[0].key, "constant_q.apogee_error_estimate_m");
+  CompareOptions o = all_fields();
+  o.rtol = 1e-5;
+  EXPECT_TRUE(compare_texts(e, a, o).match());
+  // ... with the apogee's own --tol.
+  o = all_fields();
+  o.field_rtol = {{"apogee_m", 1e-5}};
+  EXPECT_TRUE(compare_texts(e, a, o).match());
+  // An estimate at round-off (0 against 1.5e-11 m) is no difference at any useful tolerance.
+  EXPECT_TRUE(compare_texts(with_estimate("35447.3888", "0"),
+                            with_estimate("35447.3888", "1.4551915228366852e-11"))
+                  .match());
+  // CSV: the estimate column beside the apogee column of the same row.
+  const std::string csv =
+      "case,strategy,apogee_m,apogee_error_estimate_m\n0,constant_q,35447.3888,0.4\n"
+      "0,constant_mdot,33010.15,0.37\n";
+  EXPECT_TRUE(compare_texts(csv, replace(csv, "35447.3888", "35447.9")).match());
+  EXPECT_FALSE(compare_texts(csv, replace(csv, "33010.15", "33011.3")).match());  // 1.15 > 1.11
+}
+
+// ---- Numbers inside strings -------------------------------------------------------------------
+
+TEST(CompareText, NumbersInsideStringsMatchWithinTheFieldsTolerance) {
+  const std::string csv =
+      "case,strategy,error\n0,constant_mdot,the peak acceleration is 400 g (above 100 g)\n";
+  const std::string near = replace(csv, "400 g", "400.0001 g");  // 2.5e-7
+  EXPECT_FALSE(compare_texts(csv, near).match());
+  CompareOptions o = all_fields();
+  o.rtol = 1e-6;
+  EXPECT_TRUE(compare_texts(csv, near, o).match());
+  o = all_fields();
+  o.field_rtol = {{"error", 1e-6}};
+  EXPECT_TRUE(compare_texts(csv, near, o).match());
+  // The difference shows the largest relative difference of the numbers.
+  const CompareResult r = compare_texts(csv, replace(csv, "400 g", "404 g"));
+  ASSERT_EQ(r.differences.size(), 1u);
+  ASSERT_TRUE(r.differences[0].relative.has_value());
+  EXPECT_NEAR(*r.differences[0].relative, 0.01, 1e-12);
+  // Other text, or another count of numbers, is a difference whatever the tolerance.
+  o.rtol = 1.0;
+  EXPECT_FALSE(compare_texts(csv, replace(csv, "above", "over"), o).match());
+  EXPECT_FALSE(compare_texts(csv, replace(csv, "(above 100 g)", "(above g)"), o).match());
+  EXPECT_FALSE(compare_texts(csv, replace(csv, "400 g", "400 1 g"), o).match());
+}
+
+TEST(CompareText, WhatCountsAsANumber) {
+  auto same_words = [](const char* a, const char* b) {
+    return compare_text_numbers(a, b, 1.0, 0.0).same_words;
+  };
+  auto within = [](const char* a, const char* b, double rtol) {
+    return compare_text_numbers(a, b, rtol, 0.0).within;
+  };
+  EXPECT_TRUE(within("tolerance 1e-3 reached", "tolerance 1.0000001e-3 reached", 1e-6));
+  EXPECT_TRUE(within("q = -368.5 m/s", "q = -368.5001 m/s", 1e-6));
+  EXPECT_FALSE(within("q = -368.5 m/s", "q = 368.5 m/s", 1.5));  // sign: |a - b| = 737 > 553
+  EXPECT_TRUE(within("t = .5 s", "t = 0.5 s", 0.0));
+  // Digits inside a word are the word's: a motor's name, a key, a version's later parts.
+  EXPECT_FALSE(same_words("Cesaroni M1670", "Cesaroni M1671"));
+  EXPECT_FALSE(same_words("series.t_s2", "series.t_s3"));
+  // A '-' after a letter is a hyphen, not a sign: "x-" then the number 3.
+  EXPECT_TRUE(same_words("x-3", "x-4"));
+  EXPECT_FALSE(within("x-3", "x-4", 0.1));
+  EXPECT_TRUE(same_words("version 0.1.0", "version 0.2.0"));  // 0.1 and 0.2, then ".0"
+  EXPECT_FALSE(same_words("version 0.1.0", "version 0.1.1"));
+  // Not numbers: inf, nan, a lone sign or point.
+  EXPECT_FALSE(same_words("x inf", "x 1"));
+  EXPECT_TRUE(within("a - b . c", "a - b . c", 0.0));
+  const TextComparison zero = compare_text_numbers("gap 0 m", "gap 1e-300 m", 1.0, 0.0);
+  EXPECT_TRUE(zero.same_words);
+  EXPECT_FALSE(zero.within);
+  EXPECT_TRUE(std::isinf(zero.relative));
+  EXPECT_TRUE(compare_text_numbers("gap 0 m", "gap 1e-300 m", 0.0, 1e-200).within);
+}
+
+// ---- Kinds of output --------------------------------------------------------------------------
+
+constexpr const char* kSimulateJson = R"({
+  "meta": {"schema": "apogee.simulate", "tool_version": "0.1.0"},
+  "cases": [{"case": 0, "strategy": "constant_q", "series": {"t_s": [0, 1], "h_m": [0, 5]}}]
+})";
+
+TEST(CompareKinds, OutputsOfDifferentKindsAreRefusedInOneLine) {
+  try {
+    compare_texts(kJson, kSimulateJson);
+    FAIL() << "no SpecError";
+  } catch (const SpecError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "actual: a simulate output, but expected is an optimize output: different kinds of "
+              "output are not compared");
+  }
+  // CSV: the kind told by the columns.
+  const std::string simulate_csv = "case,strategy,t_s,h_m,phase\n0,constant_q,0,0,burn\n";
+  EXPECT_EQ(parse_output(simulate_csv, "s.csv").schema, "apogee.simulate");
+  EXPECT_EQ(parse_output(kCsv, "o.csv").schema, "apogee.optimize");
+  EXPECT_THROW(compare_texts(kCsv, simulate_csv), SpecError);
+  EXPECT_THROW(compare_texts(simulate_csv, kCsv), SpecError);
+  // A file of unknown kind compares with any (then field by field).
+  EXPECT_EQ(parse_output("case,x\n0,1\n", "u.csv").schema, "");
+  EXPECT_FALSE(compare_texts("case,x\n0,1\n", kCsv).match());
+}
+
+TEST(CompareKinds, CsvKindByAColumnOnlyThatOutputHas) {
+  EXPECT_EQ(csv_schema({"case", "strategy", "t_s", "h_m"}), "apogee.simulate");
+  EXPECT_EQ(csv_schema({"case", "strategy", "solution", "apogee_m"}), "apogee.simulate");
+  EXPECT_EQ(csv_schema({"case", "strategy", "phi_percent", "apogee_m"}), "apogee.curve");
+  EXPECT_EQ(csv_schema({"strategy", "status", "quantity", "mean"}), "apogee.dispersion");
+  EXPECT_EQ(csv_schema({"strategy", "status", "target_apogee_m", "value"}), "apogee.size");
+  EXPECT_EQ(csv_schema({"case", "strategy", "apogee_m", "search_status"}), "apogee.optimize");
+  EXPECT_EQ(csv_schema({"case", "strategy", "apogee_m"}), "");
+  EXPECT_EQ(output_kind_name("apogee.optimize"), "optimize");
+  EXPECT_EQ(output_kind_name(""), "unknown");
+}
+
+TEST(CompareKinds, DispersionAndSizeOutputsAreReadPerStrategy) {
+  const std::string dispersion =
+      "strategy,status,decision,nominal_apogee_m,failed,quantity,count,mean,error\n"
+      "constant_q,ok,368.5,35447.4,0,apogee_m,200,35493.5,\n"
+      "constant_q,ok,368.5,35447.4,0,max_dynamic_pressure_Pa,200,79808.8,\n"
+      "optimal,failed,,,,,,,the optimal program failed\n";
+  const OutputRecords d = parse_output(dispersion, "d.csv");
+  EXPECT_EQ(d.schema, "apogee.dispersion");
+  ASSERT_EQ(d.records.size(), 2u);
+  EXPECT_EQ(d.records[0].kind, OutputRecord::Kind::kStrategy);
+  EXPECT_EQ(d.records[0].label, "constant_q");
+  EXPECT_DOUBLE_EQ(field(d, "constant_q", "max_dynamic_pressure_Pa.mean")->number, 79808.8);
+  EXPECT_EQ(field(d, "optimal", "error")->text, "the optimal program failed");
+  const CompareResult r = compare_texts(dispersion, replace(dispersion, "35493.5", "35493.6"));
+  ASSERT_EQ(r.differences.size(), 1u);
+  EXPECT_EQ(format_difference(r.differences[0]),
+            "strategy constant_q  apogee_m.mean  expected 35493.5  actual 35493.6  rel 2.8e-06");
+  // A strategy missing is a missing record.
+  const CompareResult gone = compare_texts(dispersion, replace(dispersion, "optimal,failed,,,,,,,the optimal program failed\n", ""));
+  ASSERT_EQ(gone.differences.size(), 1u);
+  EXPECT_EQ(format_difference(gone.differences[0]),
+            "strategy optimal  (strategy)  expected (present)  actual (missing)  rel -");
+  const std::string size =
+      "strategy,status,solve_for,target_apogee_m,value,apogee_m,error\n"
+      "constant_q,ok,vehicle.mass_ratio,40000,4.572882847614457,39999.99999999999,\n";
+  EXPECT_EQ(parse_output(size, "s.csv").schema, "apogee.size");
+  EXPECT_DOUBLE_EQ(field(parse_output(size, "s.csv"), "constant_q", "value")->number,
+                   4.572882847614457);
+  EXPECT_THROW(compare_texts(size, dispersion), SpecError);
+  // JSON: the "strategies" array, one record each; the rest is the meta record.
+  const std::string json = R"({"meta": {"schema": "apogee.size"}, "target_apogee_m": 40000,
+    "strategies": [{"strategy": "constant_q", "status": "ok", "value": 4.57}]})";
+  const OutputRecords j = parse_output(json, "s.json");
+  ASSERT_EQ(j.records.size(), 2u);
+  EXPECT_NE(field(j, "meta", "target_apogee_m"), nullptr);
+  EXPECT_DOUBLE_EQ(field(j, "constant_q", "value")->number, 4.57);
+  EXPECT_EQ(compare_texts(json, replace(json, "4.57", "4.58")).cases_compared, 1u);
 }
 
 TEST(Compare, CsvAgainstJsonIsRefused) {
@@ -463,10 +700,13 @@ TEST(CompareBadInput, BadCsvQuoting) {
 }
 
 TEST(CompareBadInput, UnrecognisedFormat) {
-  for (const char* text : {"", "   \n", "[1, 2, 3]", "{\"a\": 1}", "hello world\n", "x,y\n1,2\n"}) {
+  for (const char* text : {"", "   \n", "[1, 2, 3]", "{\"a\": 1}", "hello world\n", "x,y\n1,2\n",
+                           "sample,constant_q_apogee_m\n0,1\n"}) {
     EXPECT_NE(parse_error(text).find("unrecognised format"), std::string::npos) << text;
   }
   EXPECT_NE(parse_error("{\"meta\": {}, \"cases\": 3}").find("/cases"), std::string::npos);
+  EXPECT_NE(parse_error("{\"meta\": {}, \"strategies\": [1]}").find("/strategies/0: not a strategy object"),
+            std::string::npos);
 }
 
 TEST(CompareBadInput, UnreadableFileIsNamed) {

@@ -1,7 +1,9 @@
 // apogee compare: the regression check of one apogee output against another.
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <optional>
 #include <cstdio>
 #include <string>
 #include <utility>
@@ -21,7 +23,7 @@ struct CompareCliOptions {
   std::string expected, actual;
   CompareOptions compare;
   std::vector<std::string> tolerances;  // --tol KEY=R
-  bool all_fields = false, strict = false;
+  bool all_fields = false, strict = false, no_estimates = false;
 };
 
 // The text of an input: a file, or standard input for "-".
@@ -55,22 +57,56 @@ int compare_bytes(const CompareCliOptions& o, const std::string& e, const std::s
   return kExitDifferences;
 }
 
-std::string finite_non_negative(const std::string& text);
+// A number as the options take it: the whole text read by std::from_chars (no hex, no
+// spaces, no "inf"), finite and >= 0.
+std::optional<double> non_negative_number(const std::string& text) {
+  double x = 0.0;
+  const char* end = text.data() + text.size();
+  const auto [stop, ec] = std::from_chars(text.data(), end, x);
+  if (text.empty() || ec != std::errc() || stop != end || !std::isfinite(x) || x < 0.0)
+    return std::nullopt;
+  return x + 0.0;  // -0 as 0
+}
 
-// --tol KEY=R into (KEY, R). @throw UsageError naming the option.
+// The CLI11 check of --rtol and --atol.
+std::string finite_non_negative(const std::string& text) {
+  if (non_negative_number(text))
+    return {};
+  return fmt::format("\"{}\" is not a finite number >= 0", quoted_text(text));
+}
+
+// --tol KEY=R into (KEY, R). @throw UsageError naming the option and the value.
 std::vector<std::pair<std::string, double>> parse_tolerances(const std::vector<std::string>& t) {
   std::vector<std::pair<std::string, double>> out;
   for (const std::string& item : t) {
-    const auto eq = item.rfind('=');
-    const std::string key = eq == std::string::npos ? "" : item.substr(0, eq);
-    const std::string value = eq == std::string::npos ? "" : item.substr(eq + 1);
-    if (key.empty() || !finite_non_negative(value).empty()) {
-      throw UsageError(
-          fmt::format("--tol {:.80}: expected KEY=R with R a finite number >= 0", item));
+    const std::string shown = quoted_text(item);
+    const auto eq = item.find('=');
+    if (eq == std::string::npos || item.find('=', eq + 1) != std::string::npos) {
+      throw UsageError(fmt::format("--tol {}: expected KEY=R, one '=' (e.g. apogee_m=1e-6)", shown));
     }
-    out.emplace_back(key, std::stod(value));
+    const std::string key = item.substr(0, eq);
+    if (!valid_key_pattern(key)) {
+      throw UsageError(fmt::format(
+          "--tol {}: KEY must be dotted names, none empty (e.g. loads or constant_q.apogee_m)",
+          shown));
+    }
+    const auto r = non_negative_number(item.substr(eq + 1));
+    if (!r)
+      throw UsageError(fmt::format("--tol {}: R must be a finite number >= 0", shown));
+    out.emplace_back(key, *r);
   }
   return out;
+}
+
+// --ignore KEY: each a pattern that can match. @throw UsageError naming it.
+void check_ignored(const std::vector<std::string>& keys) {
+  for (const std::string& key : keys) {
+    if (!valid_key_pattern(key)) {
+      throw UsageError(fmt::format(
+          "--ignore \"{}\": KEY must be dotted names, none empty (e.g. loads or search.status)",
+          quoted_text(key)));
+    }
+  }
 }
 
 int run_compare(const CompareCliOptions& o) {
@@ -78,7 +114,11 @@ int run_compare(const CompareCliOptions& o) {
     throw UsageError("only one of EXPECTED and ACTUAL can be standard input (-)");
   CompareOptions options = o.compare;
   options.field_rtol = parse_tolerances(o.tolerances);
+  check_ignored(options.ignore);
   options.ignore_bookkeeping = !o.all_fields;
+  options.use_error_estimates = !o.no_estimates;
+  options.rtol += 0.0;  // -0 as 0
+  options.atol += 0.0;
   const std::string expected_text = input_text(o.expected);
   const std::string actual_text = input_text(o.actual);
   if (o.strict)
@@ -86,7 +126,11 @@ int run_compare(const CompareCliOptions& o) {
   const OutputRecords expected = parse_output(expected_text, input_name(o.expected));
   const OutputRecords actual = parse_output(actual_text, input_name(o.actual));
   const CompareResult result = compare_outputs(expected, actual, options);
-  const std::string tolerance = fmt::format("rtol {}, atol {}", o.compare.rtol, o.compare.atol);
+  const std::string tolerance =
+      fmt::format("rtol {}, atol {}{}", options.rtol, options.atol,
+                  options.use_error_estimates
+                      ? fmt::format(", error estimates x{}", kErrorEstimateFactor)
+                      : "");
   if (result.match()) {
     fmt::print(stderr, "apogee compare: {} fields in {} cases match ({})\n", result.fields_compared,
                result.cases_compared, tolerance);
@@ -108,29 +152,17 @@ int run_compare(const CompareCliOptions& o) {
   return kExitDifferences;
 }
 
-std::string finite_non_negative(const std::string& text) {
-  try {
-    std::size_t used = 0;
-    const double x = std::stod(text, &used);
-    if (used == text.size() && std::isfinite(x) && x >= 0.0) {
-      return {};
-    }
-  } catch (const std::exception&) {
-  }
-  return fmt::format("\"{}\" is not a finite number >= 0", text);
-}
-
 }  // namespace
 
 std::function<int()> setup_compare(CLI::App& app) {
   auto o = std::make_shared<CompareCliOptions>();
   app.add_option("expected", o->expected,
-                 "The reference output (JSON, JSON Lines or CSV of apogee optimize, simulate or "
-                 "curve; told apart by content); - reads standard input")
+                 "The reference output (JSON, JSON Lines or CSV of apogee optimize, simulate, "
+                 "curve, dispersion or size; told apart by content); - reads standard input")
       ->required()
       ->type_name("EXPECTED");
   app.add_option("actual", o->actual,
-                 "The output to check, of the same format; - reads standard input")
+                 "The output to check, of the same kind and format; - reads standard input")
       ->required()
       ->type_name("ACTUAL");
   app.add_option("--rtol", o->compare.rtol,
@@ -142,30 +174,43 @@ std::function<int()> setup_compare(CLI::App& app) {
       ->type_name("A")
       ->check(CLI::Validator(finite_non_negative, "A >= 0"));
   app.add_option("--ignore", o->compare.ignore,
-                 "Do not compare KEY: a full path (constant_q.search, matching what lies below "
-                 "it) or a last component (evaluations); repeatable or comma-separated. "
-                 "meta.tool_version is always ignored")
+                 "Do not compare KEY: dotted names that match a key where they appear in it as "
+                 "consecutive components, anywhere (loads: every strategy's loads; "
+                 "search.status; constant_q.apogee_m; t_s: every series.t_s[i], t_s[3] only "
+                 "that one); repeatable or comma-separated. meta.tool_version is always ignored")
       ->type_name("KEY")
       ->delimiter(',')
       ->allow_extra_args(false);
   app.add_option("--tol", o->tolerances,
-                 "Relative tolerance of some keys, KEY=R (KEY matched as for --ignore, the "
-                 "longest match winning; e.g. optimal=1e-4 --tol optimal.apogee_m=1e-7); "
-                 "repeatable or comma-separated")
+                 "Relative tolerance R of the keys KEY matches (as for --ignore), instead of "
+                 "--rtol; the most specific KEY wins (most components, then the last given): "
+                 "--tol optimal=1e-4 --tol optimal.apogee_m=1e-7; repeatable or comma-separated")
       ->type_name("KEY=R")
       ->delimiter(',')
       ->allow_extra_args(false);
+  app.add_flag("--no-error-estimates", o->no_estimates,
+               "Compare every number at its tolerance alone: no field's error estimate widens "
+               "it (by default X_error_estimate_U widens the tolerance of the X_U beside it to "
+               "3 times the larger of the two files' estimates)");
   app.add_flag("--all-fields", o->all_fields,
-               "Compare the solver's bookkeeping too (by default ignored: the fields the "
-               "expected output lists in meta.bookkeeping, e.g. evaluation counts, status words, "
-               "NLopt codes, the spec's path, the solver settings)");
+               "Compare the solver's bookkeeping too (by default ignored: the fields the code "
+               "flags as bookkeeping for the expected output's kind, e.g. evaluation counts, "
+               "status words, NLopt codes, the conditions' residuals, the spec's path, the "
+               "solver settings)");
   app.add_flag("--strict", o->strict,
                "Byte-level check: the two files must be identical (no tolerance, nothing "
                "ignored)");
   app.footer(
-      "Strings and booleans must match exactly; a missing or extra case or field is a "
-      "difference. Each difference is one line on standard output: `case 3  "
-      "constant_q.apogee_m  expected 35447.38  actual 35448.1  rel 2.0e-05`.\n" +
+      "Numbers match within the tolerance; a number with an error estimate beside it "
+      "(apogee_m and apogee_error_estimate_m) within max(atol + rtol |a|, 3 max(|e_expected|, "
+      "|e_actual|)), and the two estimates within that tolerance of the apogee (atol + rtol "
+      "|a|). Strings match when equal but for the numbers in them, and those within the "
+      "field's tolerance (an error message quoting a value); booleans and null exactly. A "
+      "missing or extra case or field is a difference; outputs of different kinds (optimize "
+      "against simulate) or formats (CSV against JSON) are an input error (exit 2). Each "
+      "difference is one line on standard output: `case 3  constant_q.apogee_m  expected "
+      "35447.38  actual 35448.1  rel 2.0e-05`. Exit 0: match, 1: differences, 2: bad usage or "
+      "input.\n" +
       app.get_footer());
   return [o] { return run_compare(*o); };
 }

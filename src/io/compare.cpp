@@ -1,9 +1,13 @@
-// The comparator of `apogee compare`: which keys are ignored and with what tolerance, and two
-// outputs' records compared field by field.
+// The comparator of `apogee compare`: two outputs' records compared field by field, numbers
+// within their tolerance (widened by a field's error estimate), strings exactly but for the
+// numbers in them; the outputs must be of the same kind and format. Which keys are ignored and
+// with what tolerance is compare_keys.cpp.
 
 #include "apogee/io/compare.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <charconv>
 #include <cmath>
 #include <limits>
 #include <unordered_map>
@@ -12,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apogee/core/error.hpp"
+#include "apogee/io/input_file.hpp"
 #include "apogee/io/optimize_output.hpp"
 #include "apogee/io/output_meta.hpp"
 
@@ -26,122 +31,119 @@ std::string display(const FieldValue& v) {
   return v.text;
 }
 
-//! The key without trailing array indices, then its part after the last dot.
-std::string last_component(const std::string& key) {
-  std::string k = key;
-  while (!k.empty() && k.back() == ']') {
-    const auto open = k.rfind('[');
-    if (open == std::string::npos) {
-      break;
-    }
-    k.erase(open);
-  }
-  const auto dot = k.rfind('.');
-  return dot == std::string::npos ? k : k.substr(dot + 1);
+double relative_difference(double expected, double actual) {
+  const double diff = std::fabs(actual - expected);
+  if (diff == 0.0)
+    return 0.0;
+  return expected != 0.0 ? diff / std::fabs(expected) : std::numeric_limits<double>::infinity();
 }
 
-}  // namespace
+using FieldMap = std::unordered_map<std::string, const FieldValue*>;
 
-namespace {
-// `pattern` names `key`: the same path, a path above it (followed by '.' or '['), its last
-// component, or its last components (`search.status` names `constant_q.search.status`).
-bool key_matches(const std::string& key, const std::string& pattern) {
-  if (pattern.empty()) {
-    return false;
-  }
-  if (key == pattern) {
-    return true;
-  }
-  if (key.size() > pattern.size() && key.compare(0, pattern.size(), pattern) == 0 &&
-      (key[pattern.size()] == '.' || key[pattern.size()] == '[')) {
-    return true;
-  }
-  const std::size_t tail = key.size() - pattern.size();
-  if (key.size() > pattern.size() && key.compare(tail, pattern.size(), pattern) == 0 &&
-      key[tail - 1] == '.') {
-    return true;
-  }
-  return last_component(key) == pattern;
-}
-}  // namespace
-
-bool is_ignored(const std::string& key, const CompareOptions& options) {
-  auto matches = [&](const std::string& k) { return key_matches(key, k); };
-  return matches("meta.tool_version") ||
-         std::any_of(options.ignore.begin(), options.ignore.end(), matches);
+FieldMap field_map(const OutputRecord& r) {
+  FieldMap map;
+  for (const auto& [key, value] : r.fields)
+    map.emplace(key, &value);
+  return map;
 }
 
-double rtol_of(const std::string& key, const CompareOptions& options) {
-  double rtol = options.rtol;
-  std::size_t longest = 0;
-  for (const auto& [pattern, tolerance] : options.field_rtol) {
-    if (pattern.size() > longest && key_matches(key, pattern)) {
-      longest = pattern.size();
-      rtol = tolerance;
+//! The number at `key` of a record's fields, if it is one.
+std::optional<double> number_at(const FieldMap& fields, const std::string& key) {
+  const auto it = fields.find(key);
+  if (it == fields.end() || it->second->kind != FieldValue::Kind::kNumber)
+    return std::nullopt;
+  return it->second->number;
+}
+
+//! One record of each output, for the tolerances of its numbers: the expected field values and
+//! the actual ones, and for each estimated field the key of its error estimate.
+struct RecordPair {
+  FieldMap expected, actual;
+  std::unordered_map<std::string, std::string> estimate_of;  // estimated key -> estimate key
+
+  RecordPair(const OutputRecord& e, const OutputRecord& a)
+      : expected(field_map(e)), actual(field_map(a)) {
+    for (const auto& [key, value] : e.fields) {
+      if (std::string x = estimated_key(key); !x.empty())
+        estimate_of.emplace(std::move(x), key);
     }
   }
-  return rtol;
-}
 
-namespace {
+  //! The base tolerance of the number `key` with expected value `a`.
+  static double base(const std::string& key, double a, const CompareOptions& o) {
+    return o.atol + rtol_of(key, o) * std::fabs(a);
+  }
+
+  //! The tolerance of the number `key` with expected value `a` (CompareOptions::
+  //! use_error_estimates).
+  double tolerance(const std::string& key, double a, const CompareOptions& o) const {
+    double t = base(key, a, o);
+    if (!o.use_error_estimates)
+      return t;
+    if (const std::string x = estimated_key(key); !x.empty()) {  // an estimate: X's tolerance
+      if (const auto ax = number_at(expected, x))
+        t = std::max(t, base(x, *ax, o));
+      return t;
+    }
+    const auto e = estimate_of.find(key);
+    if (e == estimate_of.end())
+      return t;
+    const double ee = std::fabs(number_at(expected, e->second).value_or(0.0));
+    const double ea = std::fabs(number_at(actual, e->second).value_or(0.0));
+    return std::max(t, kErrorEstimateFactor * std::max(ee, ea));
+  }
+};
+
+// Compares one field present in both records; appends a difference if they differ.
+void compare_field(const std::string& label, OutputRecord::Kind record, const std::string& key,
+                   const FieldValue& ev, const FieldValue& av, const RecordPair& pair,
+                   const CompareOptions& options, CompareResult& result) {
+  using K = FieldValue::Kind;
+  if (ev.kind == K::kNumber && av.kind == K::kNumber) {
+    if (ev.number == av.number ||
+        std::fabs(av.number - ev.number) <= pair.tolerance(key, ev.number, options))
+      return;
+    result.differences.push_back({label, key, display(ev), display(av),
+                                  relative_difference(ev.number, av.number), record});
+  } else if (ev.kind == K::kString && av.kind == K::kString && ev.text != av.text) {
+    const TextComparison c =
+        compare_text_numbers(ev.text, av.text, rtol_of(key, options), options.atol);
+    if (c.within)
+      return;
+    result.differences.push_back({label, key, display(ev), display(av),
+                                  c.same_words ? std::optional(c.relative) : std::nullopt, record});
+  } else if (ev.kind != av.kind || ev.text != av.text) {
+    result.differences.push_back({label, key, display(ev), display(av), {}, record});
+  }
+}
 
 // Compares the fields of one record present in both outputs.
 void compare_record(const OutputRecord& e, const OutputRecord& a, const CompareOptions& options,
                     CompareResult& result) {
-  std::unordered_map<std::string, const FieldValue*> actual_fields;
-  for (const auto& [key, value] : a.fields) {
-    actual_fields.emplace(key, &value);
-  }
-  std::unordered_map<std::string, bool> expected_keys;
+  const RecordPair pair(e, a);
   for (const auto& [key, ev] : e.fields) {
-    expected_keys.emplace(key, true);
-    if (is_ignored(key, options)) {
+    if (is_ignored(key, options))
       continue;
-    }
-    const auto af = actual_fields.find(key);
-    if (af == actual_fields.end()) {
-      result.differences.push_back({e.label, key, display(ev), "(missing)", {}});
+    const auto af = pair.actual.find(key);
+    if (af == pair.actual.end()) {
+      result.differences.push_back({e.label, key, display(ev), "(missing)", {}, e.kind});
       continue;
     }
     ++result.fields_compared;
-    const FieldValue& av = *af->second;
-    using K = FieldValue::Kind;
-    if (ev.kind == K::kNumber && av.kind == K::kNumber) {
-      const double diff = std::fabs(av.number - ev.number);
-      if (ev.number == av.number ||
-          diff <= options.atol + rtol_of(key, options) * std::fabs(ev.number)) {
-        continue;
-      }
-      const double rel =
-          ev.number != 0.0 ? diff / std::fabs(ev.number) : std::numeric_limits<double>::infinity();
-      result.differences.push_back({e.label, key, display(ev), display(av), rel});
-    } else if (ev.kind != av.kind || ev.text != av.text) {
-      result.differences.push_back({e.label, key, display(ev), display(av), {}});
-    }
+    compare_field(e.label, e.kind, key, ev, *af->second, pair, options, result);
   }
   for (const auto& [key, av] : a.fields) {
-    if (!expected_keys.count(key) && !is_ignored(key, options)) {
-      result.differences.push_back({e.label, key, "(missing)", display(av), {}});
-    }
+    if (!pair.expected.count(key) && !is_ignored(key, options))
+      result.differences.push_back({e.label, key, "(missing)", display(av), {}, e.kind});
   }
 }
 
-}  // namespace
-
-namespace {
-
 // The bookkeeping fields of an output, as the code describes its schema (bookkeeping_fields):
 // not the file's own meta.bookkeeping list, so that a regenerated file cannot widen what its
-// comparison ignores. An output without meta (CSV) gets those of every schema.
+// comparison ignores. An output of unknown schema gets those of every schema.
 std::vector<std::string> bookkeeping_of(const OutputRecords& output) {
-  for (const auto& r : output.records) {
-    if (r.label != "meta")
-      continue;
-    for (const auto& [key, value] : r.fields) {
-      if (key == "meta.schema" && value.kind == FieldValue::Kind::kString)
-        return bookkeeping_fields(value.text);
-    }
-  }
+  if (!output.schema.empty())
+    return bookkeeping_fields(output.schema);
   std::vector<std::string> all;
   for (const char* schema : {kOptimizeSchema, kSimulateSchema, kCurveSchema, kDispersionSchema,
                              kSizeSchema}) {
@@ -153,45 +155,141 @@ std::vector<std::string> bookkeeping_of(const OutputRecords& output) {
   return all;
 }
 
-}  // namespace
+// "an optimize", "a simulate".
+std::string with_article(const std::string& noun) {
+  const bool vowel = !noun.empty() && std::string_view("aeiou").find(noun[0]) != std::string_view::npos;
+  return (vowel ? "an " : "a ") + noun;
+}
 
-CompareResult compare_outputs(const OutputRecords& expected, const OutputRecords& actual,
-                              const CompareOptions& options_given) {
-  CompareOptions options = options_given;
-  if (options.ignore_bookkeeping) {
-    const std::vector<std::string> b = bookkeeping_of(expected);
-    options.ignore.insert(options.ignore.end(), b.begin(), b.end());
+// Outputs of one kind and format, else SpecError naming both files.
+void check_comparable(const OutputRecords& expected, const OutputRecords& actual) {
+  if (!expected.schema.empty() && !actual.schema.empty() && expected.schema != actual.schema) {
+    throw SpecError(actual.source, "", "",
+                    fmt::format("{} output, but {} is {} output: different kinds of output are "
+                                "not compared",
+                                with_article(output_kind_name(actual.schema)),
+                                quoted_text(expected.source),
+                                with_article(output_kind_name(expected.schema))));
   }
-  const bool expected_csv = expected.format == OutputFormat::kCsv;
-  if (expected_csv != (actual.format == OutputFormat::kCsv)) {
+  if ((expected.format == OutputFormat::kCsv) != (actual.format == OutputFormat::kCsv)) {
     throw SpecError(actual.source, "", "",
                     fmt::format("is {} but {} is {}: compare outputs of the same format (JSON and "
                                 "JSON Lines compare with each other)",
-                                output_format_name(actual.format), expected.source,
+                                output_format_name(actual.format), quoted_text(expected.source),
                                 output_format_name(expected.format)));
   }
-  CompareResult result;
-  auto whole = [](const std::string& label) { return label == "meta" ? "(meta)" : "(case)"; };
-  std::unordered_map<std::string, const OutputRecord*> actual_records;
-  for (const auto& r : actual.records) {
-    actual_records.emplace(r.label, &r);
+}
+
+const char* whole_record_key(OutputRecord::Kind kind) {
+  switch (kind) {
+    case OutputRecord::Kind::kMeta:
+      return "(meta)";
+    case OutputRecord::Kind::kStrategy:
+      return "(strategy)";
+    case OutputRecord::Kind::kCase:
+      break;
   }
-  std::unordered_map<std::string, bool> expected_labels;
-  for (const auto& e : expected.records) {
-    expected_labels.emplace(e.label, true);
-    const auto found = actual_records.find(e.label);
-    if (found == actual_records.end()) {
-      result.differences.push_back({e.label, whole(e.label), "(present)", "(missing)", {}});
+  return "(case)";
+}
+
+std::string record_id(const OutputRecord& r) {
+  return fmt::format("{}:{}", static_cast<int>(r.kind), r.label);
+}
+
+}  // namespace
+
+// ---- numbers in text -------------------------------------------------------------------------
+
+namespace {
+
+bool word_char(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '.';
+}
+
+//! A string cut at its numbers: words[i] precedes numbers[i]; words has one more entry.
+struct Tokens {
+  std::vector<std::string_view> words;
+  std::vector<double> numbers;
+};
+
+Tokens tokens(std::string_view text) {
+  Tokens t;
+  std::size_t word_start = 0, i = 0;
+  while (i < text.size()) {
+    const char c = text[i];
+    const bool may_start = (i == 0 || !word_char(text[i - 1])) &&
+                           (std::isdigit(static_cast<unsigned char>(c)) != 0 || c == '-' ||
+                            c == '.');
+    double x = 0.0;
+    const auto [end, ec] = may_start ? std::from_chars(text.data() + i, text.data() + text.size(), x)
+                                     : std::from_chars_result{text.data() + i, std::errc::invalid_argument};
+    if (!may_start || ec != std::errc() || !std::isfinite(x)) {
+      ++i;
       continue;
     }
-    if (e.label != "meta") {
-      ++result.cases_compared;
+    t.words.push_back(text.substr(word_start, i - word_start));
+    t.numbers.push_back(x);
+    i = static_cast<std::size_t>(end - text.data());
+    word_start = i;
+  }
+  t.words.push_back(text.substr(word_start));
+  return t;
+}
+
+}  // namespace
+
+TextComparison compare_text_numbers(std::string_view expected, std::string_view actual,
+                                    double rtol, double atol) {
+  const Tokens e = tokens(expected), a = tokens(actual);
+  TextComparison c;
+  c.same_words = e.words == a.words && e.numbers.size() == a.numbers.size();
+  if (!c.same_words)
+    return c;
+  c.within = true;
+  for (std::size_t i = 0; i < e.numbers.size(); ++i) {
+    c.relative = std::max(c.relative, relative_difference(e.numbers[i], a.numbers[i]));
+    c.within = c.within && std::fabs(a.numbers[i] - e.numbers[i]) <= atol + rtol * std::fabs(e.numbers[i]);
+  }
+  return c;
+}
+
+// ---- outputs ---------------------------------------------------------------------------------
+
+std::string output_kind_name(const std::string& schema) {
+  if (schema.empty())
+    return "unknown";
+  return schema.rfind("apogee.", 0) == 0 ? schema.substr(7) : quoted_text(schema);
+}
+
+CompareResult compare_outputs(const OutputRecords& expected, const OutputRecords& actual,
+                              const CompareOptions& options_given) {
+  check_comparable(expected, actual);
+  CompareOptions options = options_given;
+  if (options.ignore_bookkeeping) {
+    const std::vector<std::string> b = bookkeeping_of(expected.schema.empty() ? actual : expected);
+    options.ignore.insert(options.ignore.end(), b.begin(), b.end());
+  }
+  CompareResult result;
+  std::unordered_map<std::string, const OutputRecord*> actual_records;
+  for (const auto& r : actual.records)
+    actual_records.emplace(record_id(r), &r);
+  std::unordered_map<std::string, bool> expected_ids;
+  for (const auto& e : expected.records) {
+    expected_ids.emplace(record_id(e), true);
+    const auto found = actual_records.find(record_id(e));
+    if (found == actual_records.end()) {
+      result.differences.push_back(
+          {e.label, whole_record_key(e.kind), "(present)", "(missing)", {}, e.kind});
+      continue;
     }
+    if (e.kind != OutputRecord::Kind::kMeta)
+      ++result.cases_compared;
     compare_record(e, *found->second, options, result);
   }
   for (const auto& a : actual.records) {
-    if (!expected_labels.count(a.label)) {
-      result.differences.push_back({a.label, whole(a.label), "(missing)", "(present)", {}});
+    if (!expected_ids.count(record_id(a))) {
+      result.differences.push_back(
+          {a.label, whole_record_key(a.kind), "(missing)", "(present)", {}, a.kind});
     }
   }
   return result;
@@ -202,9 +300,13 @@ std::string format_difference(const Difference& d) {
   if (d.relative) {
     rel = std::isfinite(*d.relative) ? fmt::format("{:.1e}", *d.relative) : "inf";
   }
-  return fmt::format("{}  {}  expected {}  actual {}  rel {}",
-                     d.case_label == "meta" ? std::string("meta") : "case " + d.case_label, d.key,
-                     d.expected, d.actual, rel);
+  std::string record = "meta";
+  if (d.record == OutputRecord::Kind::kCase)
+    record = "case " + d.case_label;
+  else if (d.record == OutputRecord::Kind::kStrategy)
+    record = "strategy " + d.case_label;
+  return fmt::format("{}  {}  expected {}  actual {}  rel {}", record, d.key, d.expected,
+                     d.actual, rel);
 }
 
 }  // namespace apogee

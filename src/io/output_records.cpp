@@ -164,22 +164,39 @@ void flatten(const ordered_json& v, const std::string& path, Fields& fields,
   }
 }
 
-//! The record of everything but "cases" in a JSON document (or the first JSON Lines line):
+//! The arrays of records in a JSON document: "cases" (optimize, simulate, curve) and
+//! "strategies" (dispersion, size).
+bool is_record_array(const std::string& key) { return key == "cases" || key == "strategies"; }
+
+//! The record of everything but the records in a JSON document (or the first JSON Lines line):
 //! `meta.*` and any other top-level key under its own name.
 OutputRecord meta_record(const ordered_json& doc) {
-  OutputRecord r{"meta", {}};
+  OutputRecord r{OutputRecord::Kind::kMeta, "meta", {}};
   std::unordered_map<std::string, int> seen;
   for (const auto& [key, value] : doc.items()) {
-    if (key != "cases") {
+    if (!is_record_array(key)) {
       flatten(value, key, r.fields, seen);
     }
   }
   return r;
 }
 
-OutputRecord case_record(const ordered_json& c, std::size_t index) {
+//! The schema the meta object names, or "".
+std::string schema_of(const ordered_json& doc) {
+  const auto meta = doc.find("meta");
+  if (meta == doc.end() || !meta->is_object())
+    return "";
+  const auto schema = meta->find("schema");
+  return schema != meta->end() && schema->is_string() ? schema->get<std::string>() : "";
+}
+
+//! The record of a case (`label_key` "case") or of a strategy ("strategy"), labelled by that
+//! field (else by its index) and holding the others.
+OutputRecord case_record(const ordered_json& c, std::size_t index,
+                         const std::string& label_key = "case") {
   OutputRecord r;
-  const auto it = c.find("case");
+  r.kind = label_key == "case" ? OutputRecord::Kind::kCase : OutputRecord::Kind::kStrategy;
+  const auto it = c.find(label_key);
   if (it == c.end()) {
     r.label = std::to_string(index);
   } else if (it->is_string()) {
@@ -189,7 +206,7 @@ OutputRecord case_record(const ordered_json& c, std::size_t index) {
   }
   std::unordered_map<std::string, int> seen;
   for (const auto& [key, value] : c.items()) {
-    if (key != "case") {
+    if (key != label_key) {
       flatten(value, key, r.fields, seen);
     }
   }
@@ -219,19 +236,27 @@ OutputRecords from_json_document(const ordered_json& doc, const std::string& sou
   OutputRecords out;
   out.format = OutputFormat::kJson;
   out.source = source;
+  out.schema = schema_of(doc);
   if (doc.contains("meta")) {
     out.records.push_back(meta_record(doc));
   }
-  std::unordered_map<std::string, int> seen{{"meta", 1}};
-  if (const auto it = doc.find("cases"); it != doc.end()) {
+  for (const char* array : {"cases", "strategies"}) {
+    const auto it = doc.find(array);
+    if (it == doc.end())
+      continue;
+    const bool cases = std::string(array) == "cases";
+    const char* what = cases ? "case" : "strategy";
     if (!it->is_array()) {
-      throw SpecError(source, "/cases", "", "not an array of case objects");
+      throw SpecError(source, fmt::format("/{}", array), "",
+                      fmt::format("not an array of {} objects", what));
     }
+    std::unordered_map<std::string, int> seen{{"meta", 1}};
     for (std::size_t i = 0; i < it->size(); ++i) {
       if (!(*it)[i].is_object()) {
-        throw SpecError(source, fmt::format("/cases/{}", i), "", "not a case object");
+        throw SpecError(source, fmt::format("/{}/{}", array, i), "",
+                        fmt::format("not a {} object", what));
       }
-      add_record(out, seen, case_record((*it)[i], i));
+      add_record(out, seen, case_record((*it)[i], i, what));
     }
   }
   return out;
@@ -289,6 +314,7 @@ OutputRecords from_json_lines(const std::vector<Line>& lines, const std::string&
             "JSON Lines: the first line must hold {\"meta\": ...}; " + std::string(kNotAnOutput));
       }
       out.records.push_back(meta_record(v));
+      out.schema = schema_of(v);
     } else if (v.contains("meta") && !v.contains("case")) {
       throw SpecError(
           source, "", "",

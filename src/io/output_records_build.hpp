@@ -16,8 +16,9 @@ namespace apogee::records {
 using Fields = std::vector<std::pair<std::string, FieldValue>>;
 
 inline constexpr const char* kNotAnOutput =
-    "unrecognised format: not an apogee output (a JSON object with \"meta\" and \"cases\", "
-    "JSON Lines starting with {\"meta\": ...}, or CSV with a header holding a \"case\" column)";
+    "unrecognised format: not an apogee output (a JSON object with \"meta\" and \"cases\" or "
+    "\"strategies\", JSON Lines starting with {\"meta\": ...}, or CSV with a header holding a "
+    "\"case\" or \"strategy\" column)";
 
 //! Appends (key, value), renaming a key already present (dotted JSON keys can collide with
 //! nested ones) so that no field is lost.

@@ -1,5 +1,7 @@
-// An apogee output read as records, CSV: the rows of each case keyed by the columns that tell
-// them apart (strategy, solution, phase) and, where a group holds several rows, their index.
+// An apogee output read as records, CSV: the rows of each case (or, without a case column, of
+// each strategy) keyed by the columns that tell them apart (strategy, solution, phase,
+// quantity) and, where a group holds several rows, their index; the output's kind told by its
+// columns.
 
 #include <algorithm>
 #include <charconv>
@@ -13,6 +15,8 @@
 
 #include "apogee/core/error.hpp"
 #include "apogee/io/csv.hpp"
+#include "apogee/io/optimize_output.hpp"
+#include "apogee/io/output_meta.hpp"
 #include "output_records_build.hpp"
 
 namespace apogee::records {
@@ -58,11 +62,13 @@ void check_csv_rows(const std::vector<CsvRow>& rows, const std::string& source) 
   }
 }
 
-// How the rows of a CSV output map to records: the case column, the columns that tell the rows
-// of one case apart (strategy, solution, phase, in key order), and whether rows are indexed
-// within their group ([k]), as they are as soon as any group holds several rows.
+// How the rows of a CSV output map to records: the record column (the case; the strategy in the
+// outputs of dispersion and size, which have no case), the columns that tell the rows of one
+// record apart (strategy, solution, phase, quantity, in key order), and whether rows are
+// indexed within their group ([k]), as they are as soon as any group holds several rows.
 struct CsvLayout {
   std::size_t case_column = 0;
+  OutputRecord::Kind kind = OutputRecord::Kind::kCase;
   std::vector<std::size_t> key_columns;
   bool indexed = false;
 
@@ -90,14 +96,18 @@ CsvLayout csv_layout(const std::vector<CsvRow>& rows, const std::string& source)
     }
     return static_cast<std::size_t>(it - header.begin());
   };
-  const auto case_column = column("case");
-  if (!case_column) {
+  CsvLayout layout;
+  if (const auto c = column("case")) {
+    layout.case_column = *c;
+  } else if (const auto s = column("strategy")) {
+    layout.case_column = *s;
+    layout.kind = OutputRecord::Kind::kStrategy;
+  } else {
     throw SpecError(source, "", "", kNotAnOutput);
   }
-  CsvLayout layout;
-  layout.case_column = *case_column;
-  for (const char* name : {"strategy", "solution", "phase"}) {
-    if (const auto c = column(name)) {
+  for (const char* name : {"strategy", "solution", "phase", "quantity"}) {
+    const auto c = column(name);
+    if (c && *c != layout.case_column) {
       layout.key_columns.push_back(*c);
     }
   }
@@ -129,6 +139,7 @@ OutputRecords parse_csv_output(std::string_view text, const std::string& source)
   OutputRecords out;
   out.format = OutputFormat::kCsv;
   out.source = source;
+  out.schema = csv_schema(header);
   std::unordered_map<std::string, std::size_t> record_of;
   std::vector<std::unordered_map<std::string, int>> seen;
   std::map<std::pair<std::string, std::string>, std::size_t> next_index;
@@ -137,7 +148,7 @@ OutputRecords parse_csv_output(std::string_view text, const std::string& source)
     const std::string& label = row.fields[layout.case_column];
     auto [it, inserted] = record_of.try_emplace(label, out.records.size());
     if (inserted) {
-      out.records.push_back({label, {}});
+      out.records.push_back({layout.kind, label, {}});
       seen.emplace_back();
     }
     std::string base = layout.group_of(row);
@@ -155,3 +166,21 @@ OutputRecords parse_csv_output(std::string_view text, const std::string& source)
 }
 
 }  // namespace apogee::records
+
+namespace apogee {
+
+std::string csv_schema(const std::vector<std::string>& header) {
+  // A column only that output's description has (tests/cli/test_compare.sh reads each real
+  // output's kind back).
+  static constexpr std::pair<const char*, const char*> kSignatures[] = {
+      {"t_s", kSimulateSchema},        {"solution", kSimulateSchema},
+      {"phi_percent", kCurveSchema},   {"quantity", kDispersionSchema},
+      {"target_apogee_m", kSizeSchema}, {"search_status", kOptimizeSchema}};
+  for (const auto& [column, schema] : kSignatures) {
+    if (std::find(header.begin(), header.end(), column) != header.end())
+      return schema;
+  }
+  return "";
+}
+
+}  // namespace apogee

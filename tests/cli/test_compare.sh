@@ -73,7 +73,7 @@ for format in json jsonl csv; do
   run_compare "$base" same.$format
   [ "$rc" -eq 0 ] || fail "$format: identical files: exit $rc, expected 0 ($(cat err.txt))"
   [ ! -s out.txt ] || fail "$format: identical files: stdout not empty: $(cat out.txt)"
-  grep -q "fields in 3 cases match (rtol 1e-09, atol 0)" err.txt ||
+  grep -q "fields in 3 cases match (rtol 1e-09, atol 0, error estimates x3)" err.txt ||
     fail "$format: identical files: no match summary on stderr: $(cat err.txt)"
 
   # One number moved by 1e-3 relative: exit 1, one line naming the case and the key.

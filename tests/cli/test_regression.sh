@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Regression cases: for each tests/regression/CASE/ run `apogee optimize` on spec.json and
 # compare the output with expected.json, expected.jsonl and expected.csv (each present one) through
-# `apogee compare --rtol 1e-9`, plus the case's compare.args if it has one
+# `apogee compare --rtol 1e-9 --no-error-estimates`, plus the case's compare.args if it has one
 # (tests/regression/README.md says why that tolerance and how to regenerate the files).
 # Usage: bash test_regression.sh /path/to/apogee /path/to/source_root
 # Exit 0: pass; non-zero: fail; 77: skipped.
@@ -40,7 +40,9 @@ for dir in tests/regression/*/; do
     if [ -f "$dir/compare.args" ]; then
       mapfile -t extra < <(grep -v '^[[:space:]]*\(#\|$\)' "$dir/compare.args")
     fi
-    if "$APOGEE" compare "$expected" "$actual" --rtol 1e-9 "${extra[@]}"; then
+    # --no-error-estimates: the run is deterministic, so an apogee is pinned to 1e-9 like every
+    # number, not to three times its error estimate (which CI checks across builds allow).
+    if "$APOGEE" compare "$expected" "$actual" --rtol 1e-9 --no-error-estimates "${extra[@]}"; then
       echo "ok: $dir ($format)"
     else
       echo "FAIL: $dir ($format): $actual differs from $expected (lines above)"
