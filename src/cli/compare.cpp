@@ -109,6 +109,16 @@ void check_ignored(const std::vector<std::string>& keys) {
   }
 }
 
+// "3 cases", "1 strategy": the records compared, as the expected output holds them.
+std::string records_text(const OutputRecords& expected, std::size_t n) {
+  const bool strategies =
+      std::any_of(expected.records.begin(), expected.records.end(),
+                  [](const OutputRecord& r) { return r.kind == OutputRecord::Kind::kStrategy; });
+  if (strategies)
+    return fmt::format("{} {}", n, n == 1 ? "strategy" : "strategies");
+  return fmt::format("{} {}", n, n == 1 ? "case" : "cases");
+}
+
 int run_compare(const CompareCliOptions& o) {
   if (o.expected == "-" && o.actual == "-")
     throw UsageError("only one of EXPECTED and ACTUAL can be standard input (-)");
@@ -131,9 +141,10 @@ int run_compare(const CompareCliOptions& o) {
                   options.use_error_estimates
                       ? fmt::format(", error estimates x{}", kErrorEstimateFactor)
                       : "");
+  const std::string records = records_text(expected, result.cases_compared);
   if (result.match()) {
-    fmt::print(stderr, "apogee compare: {} fields in {} cases match ({})\n", result.fields_compared,
-               result.cases_compared, tolerance);
+    fmt::print(stderr, "apogee compare: {} fields in {} match ({})\n", result.fields_compared,
+               records, tolerance);
     return kExitSuccess;
   }
   std::string lines;
@@ -144,11 +155,11 @@ int run_compare(const CompareCliOptions& o) {
   std::fputs(lines.c_str(), stdout);
   std::fflush(stdout);
   fmt::print(stderr,
-             "apogee compare: {} difference{} between {} and {} ({} fields in {} cases compared; "
+             "apogee compare: {} difference{} between {} and {} ({} fields in {} compared; "
              "{})\n",
              result.differences.size(), result.differences.size() == 1 ? "" : "s",
              quoted_text(input_name(o.expected)), quoted_text(input_name(o.actual)),
-             result.fields_compared, result.cases_compared, tolerance);
+             result.fields_compared, records, tolerance);
   return kExitDifferences;
 }
 
@@ -203,14 +214,19 @@ std::function<int()> setup_compare(CLI::App& app) {
   app.footer(
       "Numbers match within the tolerance; a number with an error estimate beside it "
       "(apogee_m and apogee_error_estimate_m) within max(atol + rtol |a|, 3 max(|e_expected|, "
-      "|e_actual|)), and the two estimates within that tolerance of the apogee (atol + rtol "
+      "|e_actual|)), and the two estimates within the apogee's own tolerance (atol + rtol "
       "|a|). Strings match when equal but for the numbers in them, and those within the "
       "field's tolerance (an error message quoting a value); booleans and null exactly. A "
       "missing or extra case or field is a difference; outputs of different kinds (optimize "
       "against simulate) or formats (CSV against JSON) are an input error (exit 2). Each "
       "difference is one line on standard output: `case 3  constant_q.apogee_m  expected "
       "35447.38  actual 35448.1  rel 2.0e-05`. Exit 0: match, 1: differences, 2: bad usage or "
-      "input.\n" +
+      "input.\nIn CI, against a reference made by the same command line: `apogee compare "
+      "expected.json actual.json --rtol 1e-2 --tol apogee_m=1e-6 --tol loads=1e-1` pins the "
+      "apogees to 1e-6 (or 3 times their error estimate), the loads to 10 % and the rest to "
+      "1 %: the decisions of the flat optima in real air, and the times of flat peaks, move "
+      "with any change of the integrator's steps; a change of the rocket moves the apogees "
+      "(README, compare).\n" +
       app.get_footer());
   return [o] { return run_compare(*o); };
 }

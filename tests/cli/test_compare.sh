@@ -129,22 +129,27 @@ run_compare base.json base.json --rtol -1
 [ "$rc" -eq 2 ] || fail "--rtol -1: exit $rc, expected 2"
 
 # CI use: two runs whose solver settings differ agree in their results; compare ignores the
-# bookkeeping the output declares (meta.bookkeeping: evaluation counts, status words, the solver
-# settings, the spec's path) and still catches a real change of a result. (The gradient searches
-# stop on their slope well inside xtol_rel 1e-9; at 1e-3 they stop earlier, results within 1e-6.
-# The constant-q error estimate is the 20-node quadrature against the 30-node one: round-off,
-# 0 to 1.5e-11 m at any q, so it is compared absolutely, --atol 1e-9 m.)
+# bookkeeping the code flags (evaluation counts, status words, the solver settings, the spec's
+# path) and still catches a real change of a result. (The paper's gradient searches stop on
+# their slope well inside xtol_rel 1e-9; at 1e-3 they stop earlier, results within 1e-6. The
+# constant-q error estimate, the 20-node quadrature against the 30-node one, is round-off: 0 to
+# 1.5e-11 m at any q, matched within the apogee's tolerance. tests/cli/test_compare_ci.sh has
+# the other models.)
 for format in json jsonl csv; do
   "$APOGEE" optimize --quiet --format $format -o "xtol9.$format" || fail "optimize $format"
   "$APOGEE" optimize --quiet --format $format --set solver.xtol_rel=1e-3 -o "xtol3.$format" \
     || fail "optimize $format xtol 1e-3"
-  run_compare "xtol9.$format" "xtol3.$format" --rtol 1e-6 --atol 1e-9
-  [ "$rc" -eq 0 ] || fail "$format: xtol_rel 1e-9 vs 1e-3 at --rtol 1e-6 --atol 1e-9: exit $rc ($(head -c 300 out.txt))"
+  run_compare "xtol9.$format" "xtol3.$format" --rtol 1e-6
+  [ "$rc" -eq 0 ] || fail "$format: xtol_rel 1e-9 vs 1e-3 at --rtol 1e-6: exit $rc ($(head -c 300 out.txt))"
   run_compare "xtol9.$format" "xtol3.$format" --rtol 1e-6 --all-fields
   [ "$rc" -eq 1 ] || fail "$format: --all-fields must see the evaluation counts: exit $rc"
   "$APOGEE" optimize --quiet --format $format --set vehicle.diameter_m=0.3001 -o "wider.$format"
   run_compare "xtol9.$format" "wider.$format" --rtol 1e-6
   [ "$rc" -eq 1 ] || fail "$format: a 0.03 % wider rocket must differ at --rtol 1e-6: exit $rc"
+  "$APOGEE" optimize --quiet --format $format --set vehicle.dry_mass_kg=200.2 -o "heavier.$format"
+  run_compare "xtol9.$format" "heavier.$format" --rtol 1e-6
+  [ "$rc" -eq 1 ] && grep -q 'constant_q\.apogee_m' out.txt ||
+    fail "$format: a 0.1 % heavier dry mass must differ at --rtol 1e-6 in the apogees: exit $rc"
 done
 python3 -c 'import json,sys; m=json.load(open(sys.argv[1]))["meta"]; assert "meta.spec" in m["bookkeeping"] and "evaluations" in m["bookkeeping"], m.get("bookkeeping")' xtol9.json \
   || fail "meta.bookkeeping lists the bookkeeping"
@@ -157,6 +162,63 @@ rc=$?
 [ "$rc" -eq 1 ] && grep -q "differ at byte" err.txt || fail "--strict on two runs: exit $rc, $(cat err.txt)"
 "$APOGEE" compare - - </dev/null 2>err.txt
 [ "$?" -eq 2 ] || fail "compare - -: expected a usage error"
+
+# Outputs of different kinds: one line naming both files and their kinds, exit 2; each kind
+# read and compared with itself (the kind of a CSV told by its columns, as each output writes
+# them).
+"$APOGEE" optimize --quiet --format csv --set vehicle.mass_ratio=4 -o kind.optimize.csv
+"$APOGEE" simulate --format csv --set vehicle.mass_ratio=4 -o kind.simulate.csv
+"$APOGEE" simulate --format csv --summary --set vehicle.mass_ratio=4 -o kind.summary.csv
+"$APOGEE" curve --format csv --set vehicle.mass_ratio=4 -o kind.curve.csv
+"$APOGEE" dispersion --vary vehicle.drag_coefficient=normal:0.9:0.05 --samples 20 \
+  --set vehicle.mass_ratio=4 --strategy constant-q,constant-mdot --format csv -o kind.dispersion.csv
+"$APOGEE" size --set vehicle.mass_ratio=4 --target-apogee-m 40000 --strategy constant-q \
+  --format csv -o kind.size.csv
+"$APOGEE" optimize --quiet --format json --set vehicle.mass_ratio=4 -o kind.optimize.json
+"$APOGEE" simulate --format json --set vehicle.mass_ratio=4 -o kind.simulate.json
+"$APOGEE" size --set vehicle.mass_ratio=4 --target-apogee-m 40000 --strategy constant-q \
+  --format json -o kind.size.json
+kind_of() { case $1 in *summary*) echo simulate ;; *) basename "$1" | cut -d. -f2 ;; esac; }
+for a in kind.*.csv kind.*.json; do
+  run_compare "$a" "$a"
+  [ "$rc" -eq 0 ] || fail "$a against itself: exit $rc: $(head -c 300 err.txt)"
+  for b in kind.*.csv kind.*.json; do
+    [ "${a##*.}" = "${b##*.}" ] || continue
+    ka=$(kind_of "$a") kb=$(kind_of "$b")
+    [ "$ka" != "$kb" ] || continue
+    run_compare "$a" "$b"
+    [ "$rc" -eq 2 ] && [ ! -s out.txt ] && [ "$(wc -l <err.txt)" -eq 1 ] &&
+      grep -q "$b: an\? $kb output, but $a is an\? $ka output: different kinds of output" err.txt ||
+      fail "$a against $b: exit $rc, expected one line naming both kinds: $(head -c 300 err.txt) $(head -c 200 out.txt)"
+  done
+done
+# Dispersion and size CSVs compare per strategy: a changed mean is one line naming it.
+awk -F, -v OFS=, 'NR == 2 { $8 = $8 * 1.001 } { print }' kind.dispersion.csv >nudged.dispersion.csv
+run_compare kind.dispersion.csv nudged.dispersion.csv
+[ "$rc" -eq 1 ] && grep -Eq '^strategy constant_q  apogee_m\.mean  expected [0-9.]+  actual [0-9.]+  rel 1\.0e-03$' out.txt ||
+  fail "dispersion CSV: a changed mean: exit $rc: $(head -3 out.txt) $(head -c 200 err.txt)"
+
+# A key twice in one JSON object, in either file: exit 2, the file and the line named.
+awk 'NR == 1 { print; next } /"apogee_m":/ && !done { sub(/"apogee_m":/, "\"apogee_m\": 0, \"apogee_m\":"); done = 1 } { print }' \
+  kind.optimize.json >dup.json
+line=$(grep -n '"apogee_m": 0, "apogee_m":' dup.json | head -1 | cut -d: -f1)
+for order in "kind.optimize.json dup.json" "dup.json kind.optimize.json"; do
+  # shellcheck disable=SC2086
+  run_compare $order
+  [ "$rc" -eq 2 ] && grep -q "dup.json: line $line: duplicate key /cases/0/constant_q/apogee_m" err.txt ||
+    fail "duplicate key ($order): exit $rc: $(cat err.txt)"
+done
+
+# Malformed tolerances and keys: exit 2, the option and the value named.
+for bad in "--tol apogee_m=1e-3=4" "--tol apogee_m=-1" "--tol apogee_m=nan" "--tol apogee_m=inf" \
+  "--tol apogee_m=0x10" "--tol =1e-3" "--tol apogee_m" "--tol a..b=1" "--rtol nan" "--rtol inf" \
+  "--rtol -1e-9" "--atol 1e-3x" "--atol -1"; do
+  # shellcheck disable=SC2086
+  run_compare kind.optimize.json kind.optimize.json $bad
+  option=${bad%% *} value=${bad#* }
+  [ "$rc" -eq 2 ] && grep -q -- "$option" err.txt && grep -qF -- "$value" err.txt ||
+    fail "$bad: exit $rc, expected a usage error naming it: $(cat err.txt)"
+done
 
 if [ "$failures" -ne 0 ]; then
   echo "$failures check(s) failed"
