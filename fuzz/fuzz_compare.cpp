@@ -21,6 +21,7 @@
 
 #include "apogee/core/error.hpp"
 #include "apogee/io/compare.hpp"
+#include "apogee/io/csv.hpp"
 #include "apogee/io/json_writer.hpp"
 
 namespace {

@@ -173,7 +173,8 @@ const Field<Row>* field_named(std::span<const Field<Row>, N> fields, std::string
 }
 
 //! The bookkeeping fields' JSON paths and CSV columns (meta.bookkeeping: `compare` matches
-//! them as the last components of a key, so "search.status" ignores every strategy's).
+//! them as consecutive components anywhere in a key, key_matches: "search.status" ignores
+//! every strategy's, "direct_check" the block wherever it is).
 template <class Row, std::size_t N>
 void add_bookkeeping(std::vector<std::string>& out, std::span<const Field<Row>, N> fields) {
   for (const Field<Row>& f : fields) {
