@@ -19,10 +19,14 @@
 #include "apogee/io/input_file.hpp"
 #include "apogee/io/optimize_output.hpp"
 #include "apogee/io/output_meta.hpp"
+#include "compare_keys.hpp"
 
 namespace apogee {
 
 namespace {
+
+using compare_keys::CompiledKeys;
+using compare_keys::Components;
 
 std::string display(const FieldValue& v) {
   if (v.kind == FieldValue::Kind::kString) {
@@ -56,87 +60,99 @@ std::optional<double> number_at(const FieldMap& fields, const std::string& key) 
 }
 
 //! One record of each output, for the tolerances of its numbers: the expected field values and
-//! the actual ones, and for each estimated field the key of its error estimate.
+//! the actual ones, and for each estimated field the key of its error estimate (in either).
 struct RecordPair {
   FieldMap expected, actual;
   std::unordered_map<std::string, std::string> estimate_of;  // estimated key -> estimate key
 
   RecordPair(const OutputRecord& e, const OutputRecord& a)
       : expected(field_map(e)), actual(field_map(a)) {
-    for (const auto& [key, value] : e.fields) {
-      if (std::string x = estimated_key(key); !x.empty())
-        estimate_of.emplace(std::move(x), key);
+    for (const OutputRecord* r : {&e, &a}) {
+      for (const auto& [key, value] : r->fields) {
+        if (std::string x = estimated_key(key); !x.empty())
+          estimate_of.emplace(std::move(x), key);
+      }
     }
   }
+};
 
-  //! The base tolerance of the number `key` with expected value `a`.
-  static double base(const std::string& key, double a, const CompareOptions& o) {
-    return o.atol + rtol_of(key, o) * std::fabs(a);
+//! What a comparison holds throughout: its options and their keys parsed once.
+struct Comparison {
+  const CompareOptions& options;
+  const CompiledKeys& keys;
+  CompareResult& result;
+
+  //! The base tolerance of the number `key` (its components `parts`) with expected value `a`.
+  double base(const Components& parts, double a) const {
+    return options.atol + keys.rtol(parts) * std::fabs(a);
   }
 
   //! The tolerance of the number `key` with expected value `a` (CompareOptions::
   //! use_error_estimates).
-  double tolerance(const std::string& key, double a, const CompareOptions& o) const {
-    double t = base(key, a, o);
-    if (!o.use_error_estimates)
+  double tolerance(const std::string& key, const Components& parts, double a,
+                   const RecordPair& pair) const {
+    double t = base(parts, a);
+    if (!options.use_error_estimates)
       return t;
     if (const std::string x = estimated_key(key); !x.empty()) {  // an estimate: X's tolerance
-      if (const auto ax = number_at(expected, x))
-        t = std::max(t, base(x, *ax, o));
+      if (const auto ax = number_at(pair.expected, x))
+        t = std::max(t, base(compare_keys::split(x), *ax));
       return t;
     }
-    const auto e = estimate_of.find(key);
-    if (e == estimate_of.end())
+    const auto e = pair.estimate_of.find(key);
+    if (e == pair.estimate_of.end())
       return t;
-    const double ee = std::fabs(number_at(expected, e->second).value_or(0.0));
-    const double ea = std::fabs(number_at(actual, e->second).value_or(0.0));
+    const double ee = std::fabs(number_at(pair.expected, e->second).value_or(0.0));
+    const double ea = std::fabs(number_at(pair.actual, e->second).value_or(0.0));
     return std::max(t, kErrorEstimateFactor * std::max(ee, ea));
   }
-};
 
-// Compares one field present in both records; appends a difference if they differ.
-void compare_field(const std::string& label, OutputRecord::Kind record, const std::string& key,
-                   const FieldValue& ev, const FieldValue& av, const RecordPair& pair,
-                   const CompareOptions& options, CompareResult& result) {
-  using K = FieldValue::Kind;
-  if (ev.kind == K::kNumber && av.kind == K::kNumber) {
-    if (ev.number == av.number ||
-        std::fabs(av.number - ev.number) <= pair.tolerance(key, ev.number, options))
+  // Compares one field present in both records; appends a difference if they differ.
+  void field(const OutputRecord& r, const std::string& key, const Components& parts,
+             const FieldValue& ev, const FieldValue& av, const RecordPair& pair) const {
+    using K = FieldValue::Kind;
+    std::optional<double> relative;
+    if (ev.kind == K::kNumber && av.kind == K::kNumber) {
+      if (ev.number == av.number ||
+          std::fabs(av.number - ev.number) <= tolerance(key, parts, ev.number, pair))
+        return;
+      relative = relative_difference(ev.number, av.number);
+    } else if (ev.kind == K::kString && av.kind == K::kString) {
+      if (ev.text == av.text)
+        return;
+      const TextComparison c =
+          compare_text_numbers(ev.text, av.text, keys.rtol(parts), options.atol);
+      if (c.within)
+        return;
+      if (c.same_words)
+        relative = c.relative;
+    } else if (ev.kind == av.kind && ev.text == av.text) {
       return;
-    result.differences.push_back({label, key, display(ev), display(av),
-                                  relative_difference(ev.number, av.number), record});
-  } else if (ev.kind == K::kString && av.kind == K::kString && ev.text != av.text) {
-    const TextComparison c =
-        compare_text_numbers(ev.text, av.text, rtol_of(key, options), options.atol);
-    if (c.within)
-      return;
-    result.differences.push_back({label, key, display(ev), display(av),
-                                  c.same_words ? std::optional(c.relative) : std::nullopt, record});
-  } else if (ev.kind != av.kind || ev.text != av.text) {
-    result.differences.push_back({label, key, display(ev), display(av), {}, record});
-  }
-}
-
-// Compares the fields of one record present in both outputs.
-void compare_record(const OutputRecord& e, const OutputRecord& a, const CompareOptions& options,
-                    CompareResult& result) {
-  const RecordPair pair(e, a);
-  for (const auto& [key, ev] : e.fields) {
-    if (is_ignored(key, options))
-      continue;
-    const auto af = pair.actual.find(key);
-    if (af == pair.actual.end()) {
-      result.differences.push_back({e.label, key, display(ev), "(missing)", {}, e.kind});
-      continue;
     }
-    ++result.fields_compared;
-    compare_field(e.label, e.kind, key, ev, *af->second, pair, options, result);
+    result.differences.push_back({r.label, key, display(ev), display(av), relative, r.kind});
   }
-  for (const auto& [key, av] : a.fields) {
-    if (!pair.expected.count(key) && !is_ignored(key, options))
-      result.differences.push_back({e.label, key, "(missing)", display(av), {}, e.kind});
+
+  // Compares the fields of one record present in both outputs.
+  void record(const OutputRecord& e, const OutputRecord& a) const {
+    const RecordPair pair(e, a);
+    for (const auto& [key, ev] : e.fields) {
+      const Components parts = compare_keys::split(key);
+      if (keys.ignored(parts))
+        continue;
+      const auto af = pair.actual.find(key);
+      if (af == pair.actual.end()) {
+        result.differences.push_back({e.label, key, display(ev), "(missing)", {}, e.kind});
+        continue;
+      }
+      ++result.fields_compared;
+      field(e, key, parts, ev, *af->second, pair);
+    }
+    for (const auto& [key, av] : a.fields) {
+      if (!pair.expected.count(key) && !keys.ignored(compare_keys::split(key)))
+        result.differences.push_back({e.label, key, "(missing)", display(av), {}, e.kind});
+    }
   }
-}
+};
 
 // The bookkeeping fields of an output, as the code describes its schema (bookkeeping_fields):
 // not the file's own meta.bookkeeping list, so that a regenerated file cannot widen what its
@@ -270,6 +286,8 @@ CompareResult compare_outputs(const OutputRecords& expected, const OutputRecords
     options.ignore.insert(options.ignore.end(), b.begin(), b.end());
   }
   CompareResult result;
+  const CompiledKeys keys(options);
+  const Comparison comparison{options, keys, result};
   std::unordered_map<std::string, const OutputRecord*> actual_records;
   for (const auto& r : actual.records)
     actual_records.emplace(record_id(r), &r);
@@ -284,7 +302,7 @@ CompareResult compare_outputs(const OutputRecords& expected, const OutputRecords
     }
     if (e.kind != OutputRecord::Kind::kMeta)
       ++result.cases_compared;
-    compare_record(e, *found->second, options, result);
+    comparison.record(e, *found->second);
   }
   for (const auto& a : actual.records) {
     if (!expected_ids.count(record_id(a))) {

@@ -2,34 +2,25 @@
 // anywhere in it (what --ignore and --tol name), the tolerance of a key, and which field an
 // error estimate estimates.
 
+#include "compare_keys.hpp"
+
 #include <algorithm>
 #include <cstddef>
-#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include "apogee/io/compare.hpp"
-
 namespace apogee {
 
-namespace {
+namespace compare_keys {
 
-//! A component of a key: its name and its array indices ("burn[2]": "burn", "[2]").
-struct Component {
-  std::string_view name, indices;
-};
-
-//! The dotted components of a key; nullopt if one is empty ("a..b", ".a").
-std::optional<std::vector<Component>> components(std::string_view key) {
-  std::vector<Component> out;
+Components split(std::string_view key) {
+  Components out;
   std::size_t start = 0;
   while (true) {
     const std::size_t dot = std::min(key.find('.', start), key.size());
     const std::string_view part = key.substr(start, dot - start);
     const std::size_t bracket = std::min(part.find('['), part.size());
-    if (bracket == 0)
-      return std::nullopt;
     out.push_back({part.substr(0, bracket), part.substr(bracket)});
     if (dot == key.size())
       return out;
@@ -37,54 +28,86 @@ std::optional<std::vector<Component>> components(std::string_view key) {
   }
 }
 
+namespace {
+
 bool component_matches(const Component& key, const Component& pattern) {
   return key.name == pattern.name && (pattern.indices.empty() || key.indices == pattern.indices);
 }
 
-//! How many components `pattern` has (0 when it matches nothing).
-std::size_t specificity(const std::string& pattern) {
-  const auto p = pattern.empty() ? std::nullopt : components(pattern);
-  return p ? p->size() : 0;
+//! A pattern's components, or none when it cannot match (empty, or a part without a name).
+Components pattern_components(std::string_view pattern) {
+  Components p = pattern.empty() ? Components{} : split(pattern);
+  const bool named = std::all_of(p.begin(), p.end(), [](const Component& c) { return !c.name.empty(); });
+  return named ? p : Components{};
 }
 
 }  // namespace
 
-bool valid_key_pattern(const std::string& pattern) { return specificity(pattern) > 0; }
-
-bool key_matches(const std::string& key, const std::string& pattern) {
-  if (pattern.empty())
+bool contains(const Components& key, const Components& pattern) {
+  if (pattern.empty() || pattern.size() > key.size())
     return false;
-  const auto p = components(pattern);
-  const auto k = components(key);
-  if (!p || !k || p->size() > k->size())
-    return false;
-  for (std::size_t i = 0; i + p->size() <= k->size(); ++i) {
-    if (std::equal(p->begin(), p->end(), k->begin() + static_cast<std::ptrdiff_t>(i),
-                   [](const Component& pc, const Component& kc) {
-                     return component_matches(kc, pc);
-                   }))
+  for (std::size_t i = 0; i + pattern.size() <= key.size(); ++i) {
+    if (std::equal(pattern.begin(), pattern.end(), key.begin() + static_cast<std::ptrdiff_t>(i),
+                   [](const Component& p, const Component& k) { return component_matches(k, p); }))
       return true;
   }
   return false;
 }
 
-bool is_ignored(const std::string& key, const CompareOptions& options) {
-  auto matches = [&](const std::string& k) { return key_matches(key, k); };
-  return matches("meta.tool_version") ||
-         std::any_of(options.ignore.begin(), options.ignore.end(), matches);
+CompiledKeys::CompiledKeys(const CompareOptions& options) : rtol_(options.rtol) {
+  texts_.reserve(options.ignore.size() + options.field_rtol.size() + 1);
+  texts_.emplace_back("meta.tool_version");  // always ignored
+  texts_.insert(texts_.end(), options.ignore.begin(), options.ignore.end());
+  for (const auto& [pattern, tolerance] : options.field_rtol)
+    texts_.push_back(pattern);
+  const std::size_t ignored = options.ignore.size() + 1;
+  for (std::size_t i = 0; i < texts_.size(); ++i) {
+    Components p = pattern_components(texts_[i]);
+    if (p.empty())
+      continue;
+    if (i < ignored)
+      ignored_.push_back(std::move(p));
+    else
+      tolerances_.emplace_back(std::move(p), options.field_rtol[i - ignored].second);
+  }
 }
 
-double rtol_of(const std::string& key, const CompareOptions& options) {
-  double rtol = options.rtol;
+bool CompiledKeys::ignored(const Components& key) const {
+  return std::any_of(ignored_.begin(), ignored_.end(),
+                     [&](const Components& p) { return contains(key, p); });
+}
+
+double CompiledKeys::rtol(const Components& key) const {
+  double rtol = rtol_;
   std::size_t most = 0;
-  for (const auto& [pattern, tolerance] : options.field_rtol) {
-    const std::size_t n = specificity(pattern);
-    if (n > 0 && n >= most && key_matches(key, pattern)) {
-      most = n;
+  for (const auto& [pattern, tolerance] : tolerances_) {
+    if (pattern.size() >= most && contains(key, pattern)) {
+      most = pattern.size();
       rtol = tolerance;
     }
   }
   return rtol;
+}
+
+}  // namespace compare_keys
+
+using compare_keys::CompiledKeys;
+using compare_keys::split;
+
+bool valid_key_pattern(const std::string& pattern) {
+  return !compare_keys::pattern_components(pattern).empty();
+}
+
+bool key_matches(const std::string& key, const std::string& pattern) {
+  return compare_keys::contains(split(key), compare_keys::pattern_components(pattern));
+}
+
+bool is_ignored(const std::string& key, const CompareOptions& options) {
+  return CompiledKeys(options).ignored(split(key));
+}
+
+double rtol_of(const std::string& key, const CompareOptions& options) {
+  return CompiledKeys(options).rtol(split(key));
 }
 
 std::string estimated_key(const std::string& key) {
