@@ -384,6 +384,8 @@ TEST(Compare, IgnoreMatchesARunOfComponentsAnywhere) {
   EXPECT_TRUE(key_matches("series.t_s[3]", "t_s[3]"));
   EXPECT_FALSE(key_matches("series.t_s[4]", "t_s[3]"));
   EXPECT_FALSE(is_ignored("series.t_s_end", ignoring({"series.t_s"})));
+  // A key's empty component (a dotted JSON key "a.") stops nothing else from matching.
+  EXPECT_TRUE(key_matches("x..loads.max_mach", "loads"));
   // Patterns that name nothing.
   for (const char* bad : {"", ".", "a..b", ".loads", "loads.", "[3]"})
     EXPECT_FALSE(key_matches("a.b.loads.max", bad)) << bad;
