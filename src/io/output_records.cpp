@@ -262,13 +262,13 @@ OutputRecords from_json_document(const ordered_json& doc, const std::string& sou
   return out;
 }
 
-struct Line {
+struct TextLine {
   std::size_t number;
   std::string_view text;
 };
 
-std::vector<Line> nonblank_lines(std::string_view text) {
-  std::vector<Line> lines;
+std::vector<TextLine> nonblank_lines(std::string_view text) {
+  std::vector<TextLine> lines;
   std::size_t start = 0, number = 1;
   while (start <= text.size()) {
     auto end = text.find('\n', start);
@@ -291,7 +291,7 @@ std::vector<Line> nonblank_lines(std::string_view text) {
   return lines;
 }
 
-OutputRecords from_json_lines(const std::vector<Line>& lines, const std::string& source) {
+OutputRecords from_json_lines(const std::vector<TextLine>& lines, const std::string& source) {
   OutputRecords out;
   out.format = OutputFormat::kJsonl;
   out.source = source;
@@ -335,7 +335,7 @@ OutputRecords parse_json_family(std::string_view text, const std::string& source
     return from_json_document(doc, source);
   } catch (const ordered_json::parse_error& whole) {
     // Several JSON objects, one a line? The first line parses on its own.
-    const std::vector<Line> lines = nonblank_lines(text);
+    const std::vector<TextLine> lines = nonblank_lines(text);
     if (lines.size() > 1) {
       bool first_is_object = false;
       try {

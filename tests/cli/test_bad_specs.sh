@@ -95,20 +95,23 @@ fi
 check missing_file "$work/no-such-spec.json: no such file" "$work/no-such-spec.json"
 mkdir -p "$work/a-directory.json"
 check directory "$work/a-directory.json: is a directory" "$work/a-directory.json"
+# Root reads a mode-000 file; a write-only sysctl (mode 0200) refuses even root (as CI runs).
 if [[ $(id -u) -ne 0 ]]; then
   cp "$root/configs/paper.json" "$work/unreadable.json"
   chmod 000 "$work/unreadable.json"
   check unreadable_file "$work/unreadable.json: cannot be read: permission denied" \
     "$work/unreadable.json"
+else
+  check unreadable_file "/proc/sys/vm/compact_memory: cannot be read: permission denied" \
+    /proc/sys/vm/compact_memory
 fi
 # Each reason a file cannot be read is reported as it is, the file named (README "Hardening").
 check endless_file "/dev/zero: larger than 16 MiB (16777216 bytes), the limit for a spec file" \
   /dev/zero
 truncate -s 17M "$work/too-large.json"
 check too_large_file "$work/too-large.json: larger than 16 MiB" "$work/too-large.json"
-if [[ -r /proc/self/mem ]]; then
-  check io_error "/proc/self/mem: cannot be read: input/output error" /proc/self/mem
-fi
+# The process's own memory at offset 0 is unmapped: reading it is an I/O error on Linux.
+check io_error "/proc/self/mem: cannot be read: input/output error" /proc/self/mem
 ln -s "$work/loop-b.json" "$work/loop-a.json"
 ln -s "$work/loop-a.json" "$work/loop-b.json"
 check symlink_loop "$work/loop-a.json: cannot be read: too many levels of symbolic links" \

@@ -43,8 +43,11 @@ if command -v parallel >/dev/null; then
   (cd "$work" && parallel -j2 "$apogee" optimize "${sweep[@]}" --format csv --threads 1 --shard {}/4 -o part-{}.csv ::: 1 2 3 4)
   cat "$work"/part-{1..4}.csv >"$work/parallel.csv"
   check "GNU parallel recipe (README) equals the whole run" cmp -s "$work/whole.csv" "$work/parallel.csv"
+elif [[ -n ${APOGEE_TEST_REQUIRE_ALL:-} ]]; then
+  check "GNU parallel is installed (scripts/setup --with-sweep-tools) for the README's recipe" false
 else
-  echo "note: GNU parallel not installed (scripts/setup installs it); recipe not run"
+  echo "SKIP (at the end): GNU parallel not installed (scripts/setup --with-sweep-tools); recipe not run"
+  skipped=1
 fi
 
 "$apogee" optimize --set vehicle.mass_ratio=2:10:0.001 --max-cases 1000 >"$work/out" 2>"$work/err"
@@ -67,4 +70,5 @@ check "no progress bar when stderr is not a terminal" test "$(grep -c "cases/s" 
 # The paper's unbounded optimal programs are impulses: one note for the run, counting them.
 check "one note counts the impulse-like programs" grep -q "the optimal program of 3 of 3 case(s) is impulse-like" "$work/err"
 echo "$passed passed, $failed failed"
-[[ $failed -eq 0 ]]
+[[ $failed -eq 0 ]] || exit 1
+[[ -z ${skipped:-} ]] || exit 77
