@@ -114,9 +114,13 @@ class KeyTracker {
   }
   std::string pointer(const std::string& leaf) const {
     std::string p;
-    for (std::size_t i = 1; i < stack_.size(); ++i)
-      p += "/" + json_pointer_token(stack_[i].name);
-    return p + "/" + json_pointer_token(leaf);
+    for (std::size_t i = 1; i < stack_.size(); ++i) {
+      p += '/';
+      p += json_pointer_token(stack_[i].name);
+    }
+    p += '/';
+    p += json_pointer_token(leaf);
+    return p;
   }
   std::string element_name() {
     if (stack_.empty())

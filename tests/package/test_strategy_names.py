@@ -20,6 +20,22 @@ whole = ['"optimal"', '"thrust_curve"']  # these only as whole literals (English
 spec_key = re.compile(r'engine\.thrust_curve|\\"thrust_curve\\"|\.key = "thrust_curve"')
 literal = re.compile(r'"(?:[^"\\]|\\.)*"')
 
+def code_of(line):
+    """The line without its trailing // comment (a // inside a string literal is code)."""
+    in_string = False
+    i = 0
+    while i < len(line):
+        c = line[i]
+        if in_string and c == "\\":
+            i += 2
+            continue
+        if c == '"':
+            in_string = not in_string
+        elif not in_string and line.startswith("//", i):
+            return line[:i]
+        i += 1
+    return line
+
 bad = []
 seen_in_registry = set()
 for path in sorted(list(root.glob("src/**/*.cpp")) + list(root.glob("src/**/*.hpp")) +
@@ -28,7 +44,7 @@ for path in sorted(list(root.glob("src/**/*.cpp")) + list(root.glob("src/**/*.hp
         stripped = line.strip()
         if stripped.startswith(("//", "#include")):
             continue
-        checked = spec_key.sub("", line)
+        checked = spec_key.sub("", code_of(line))
         for lit in literal.findall(checked):
             found = [x for x in names if re.search(r"(?<![\w.-])" + re.escape(x) + r"(?![\w-])", lit)]
             found += [w for w in whole if lit == w]
