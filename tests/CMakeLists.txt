@@ -1,34 +1,19 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# CTest labels (README "Tests"): `ctest -L unit` is the fast loop (GoogleTest, under a second
+# CTest labels (docs: testing): `ctest -L unit` is the fast loop (GoogleTest, under a second
 # each); `slow` the GoogleTest cases that take seconds (optimal programs in real air, direct-
-# method convergence); `cli` the command-line tests; `regression` the pinned cases and their
-# independent references; `package` the install + find_package consumer build.
-set(APOGEE_SLOW_TESTS
-    GeneralOptimum.Us1976WithInverseSquareGravity
-    DirectOptimal.ConvergesToTheSemiAnalyticOptimum
-    DirectOptimal.CopsGoddardBenchmark
-    DirectOptimal.PerturbedBenchmarkProgramIsWorse
-    DirectOptimal.BoundedThrustMatchesTheSemiAnalyticOptimum
-    DirectGeneral.*
-    IndirectOptimal.AgreesWithTheDirectMethodOnTheSyntheticModel
-    Goddard.ScaledOrShapedArcThrustLowersTheApogee
-    FlightLimits.OptimalProgramUnderMaxQAgainstTheConstrainedStructure
-    FlightLimits.OptimalProgramWithinAnAccelerationLimitInStandardAir
-    FlightLimits.IndirectMaxQInStandardAirAgainstTheDirectMethod
-    FlightLimits.IndirectMaxQUnderAThrustBoundInStandardAir
-    FlightLimits.IndirectAccelerationLimitInStandardAir
-    FlightLimits.IndirectAccelerationAndMaxQLimitsInStandardAir
-    Shooting.ASecondBoundaryArcKeepsTheLimitsAndBeatsTheDirectMethod
-    Shooting.AMachHoldUnderABoundOrALimit
-    Shooting.JumpsAcrossKinksFromTheFailedIndirectProgram
-    Shooting.TheDirectMethodAtManySegmentsConfirmsABoundedKinkStructure)
-list(JOIN APOGEE_SLOW_TESTS ":" APOGEE_SLOW_FILTER)
+# method convergence), marked where they are written: a test or a test suite whose name ends in
+# "Slow"; `cli` the command-line tests; `regression` the pinned cases and their independent
+# references; `package` the install + find_package consumer build.
+set(APOGEE_SLOW_FILTER "*Slow.*:*.*Slow")
 
 # Every tests/test_*.cpp is a unit-test source of one executable.
 file(GLOB APOGEE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(apogee_tests ${APOGEE_TEST_SOURCES})
+# Test files are compiled one by one (their helpers share names) where the libraries are unity
+# batches (CMAKE_UNITY_BUILD in the sanitizer builds).
+set_target_properties(apogee_tests PROPERTIES UNITY_BUILD OFF)
 target_link_libraries(apogee_tests PRIVATE apogee_lib GTest::gtest_main)
 target_compile_definitions(apogee_tests PRIVATE
   APOGEE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" APOGEE_BINARY="$<TARGET_FILE:apogee>"

@@ -153,7 +153,7 @@ TEST(GeneralOptimum, ExponentialAtmosphere) {
   expect_good_optimum(c, paper);
 }
 
-TEST(GeneralOptimum, Us1976WithInverseSquareGravity) {
+TEST(GeneralOptimum, Us1976WithInverseSquareGravitySlow) {
   const Spec spec = Spec::from_file(std::string(APOGEE_SOURCE_DIR) + "/configs/us1976.json");
   ASSERT_EQ(spec.case_count(), 3u);
   for (std::size_t i = 0; i < 3; ++i) {

@@ -19,7 +19,7 @@
 namespace apogee {
 namespace {
 
-TEST(DirectGeneral, Us1976OptimumBeatsTheSimpleStrategies) {
+TEST(DirectGeneralSlow, Us1976OptimumBeatsTheSimpleStrategies) {
   const Spec spec = Spec::from_file(std::string(APOGEE_SOURCE_DIR) + "/configs/us1976.json",
                                     {"vehicle.mass_ratio=4", "solver.optimal_method=direct"});
   const CaseSpec c = spec.at(0).spec;
@@ -42,7 +42,7 @@ TEST(DirectGeneral, Us1976OptimumBeatsTheSimpleStrategies) {
   EXPECT_LT(std::abs(o.apogee_error_estimate_m), 0.1);
 }
 
-TEST(DirectGeneral, ReducesToThePaperOptimum) {
+TEST(DirectGeneralSlow, ReducesToThePaperOptimum) {
   // An exponential atmosphere of scale height 1e12 m (the paper's constant g): over a flight of
   // tens of km rho changes by < 1e-7, so the general optimum (direct method) is the paper's
   // (solve_goddard of the sea-level model) within 0.1 %.
@@ -67,7 +67,7 @@ TEST(DirectGeneral, ReducesToThePaperOptimum) {
 namespace apogee {
 namespace {
 
-TEST(DirectGeneral, IndirectOptimumAgreesWithTheDirectMethodInUs1976) {
+TEST(DirectGeneralSlow, IndirectOptimumAgreesWithTheDirectMethodInUs1976) {
   // solver.optimal_method = both: the indirect optimum with the direct method (12 segments) as
   // its check, unbounded and with the bound cutting the arc short (3 launch weights). The direct
   // program is a restriction of the continuous one: below the indirect optimum by its
@@ -99,7 +99,7 @@ TEST(DirectGeneral, IndirectOptimumAgreesWithTheDirectMethodInUs1976) {
 namespace apogee {
 namespace {
 
-TEST(DirectGeneral, MachHoldsOfACdMachTableAgreeWithTheDirectMethod) {
+TEST(DirectGeneralSlow, MachHoldsOfACdMachTableAgreeWithTheDirectMethod) {
   // A Cd(Mach) table (tests/regression/cd_mach_nozzle: U.S. 1976, inverse-square gravity, a
   // nozzle; Cd 0.3, 0.35, 0.6, 0.4 at Mach 0, 0.8, 1.2, 3). At r = 4 the indirect program jumps
   // from the transonic arc across Mach 1.2, where the slope of Cd falls, and holds Mach 3, where
@@ -140,7 +140,7 @@ TEST(DirectGeneral, MachHoldsOfACdMachTableAgreeWithTheDirectMethod) {
   }
 }
 
-TEST(DirectGeneral, TheDirectMethodStandsInForALowerExtremalAcrossKinks) {
+TEST(DirectGeneralSlow, TheDirectMethodStandsInForALowerExtremalAcrossKinks) {
   // A table whose kinks give several extremals (found in a sweep of random tables): the only
   // program from the necessary conditions that flies (the impulse to Mach 5 and its hold,
   // 200393 m) satisfies them, but the direct method from the launch model's program flies

@@ -88,7 +88,7 @@ TEST(DirectFlight, WarmStartTendsToTheSemiAnalyticOptimum) {
 // docs/goddard.md, "Direct method": on the paper's model the direct optimum rises towards the
 // semi-analytic one as N doubles, with an observed order of about 4, and never exceeds it by
 // more than the integration error.
-TEST(DirectOptimal, ConvergesToTheSemiAnalyticOptimum) {
+TEST(DirectOptimal, ConvergesToTheSemiAnalyticOptimumSlow) {
   for (double r : {4.0, 8.0}) {
     const PaperModel model = paper_model(r);
     const DirectProblem p = paper_direct_problem(model);
@@ -118,7 +118,7 @@ TEST(DirectOptimal, ConvergesToTheSemiAnalyticOptimum) {
   }
 }
 
-TEST(DirectOptimal, BoundedThrustMatchesTheSemiAnalyticOptimum) {
+TEST(DirectOptimal, BoundedThrustMatchesTheSemiAnalyticOptimumSlow) {
   const PaperModel model = paper_model(6.0);
   const double t_max = 5.0 * model.m_o * model.g;
   const GoddardResult exact = solve_goddard(model, t_max);
@@ -148,7 +148,7 @@ TEST(DirectOptimal, RejectsInvalidProblems) {
 // optimum lies a few 1e-6 above COPS's trapezoidal discretisations (nh = 100: 1.0128319,
 // nh = 400: 1.0128363), so the tolerance is 1e-5: the published rounding (5e-6) plus the
 // discretisation spread of the published solutions. This run: 1.0128369, flat in N to 3e-9.
-TEST(DirectOptimal, CopsGoddardBenchmark) {
+TEST(DirectOptimal, CopsGoddardBenchmarkSlow) {
   const DirectProblem p = cops_goddard_problem();
   const PaperModel launch = launch_paper_model(p);
   EXPECT_DOUBLE_EQ(launch.K, 310.0);
@@ -178,7 +178,7 @@ TEST(DirectOptimal, CopsGoddardBenchmark) {
 // Perturbing the direct optimum of the benchmark (altitude-dependent drag and gravity) lowers
 // h_f: shift the switch from full thrust, scale the arc flows (all propellant still burnt:
 // durations rescaled).
-TEST(DirectOptimal, PerturbedBenchmarkProgramIsWorse) {
+TEST(DirectOptimal, PerturbedBenchmarkProgramIsWorseSlow) {
   const DirectProblem p = cops_goddard_problem();
   const DirectResult r = solve_direct(p, with_segments(8));
   const double best = r.flight.apogee_m;

@@ -303,7 +303,7 @@ TEST(FlightLimits, TheMotorsBestTimeScaleUnderAnAccelerationLimit) {
 namespace apogee {
 namespace {
 
-TEST(FlightLimits, OptimalProgramUnderMaxQAgainstTheConstrainedStructure) {
+TEST(FlightLimits, OptimalProgramUnderMaxQAgainstTheConstrainedStructureSlow) {
   // The paper's model (constant air) at r = 6 with max-q below the impulse's speed: the optimal
   // structure is an impulse onto the limit speed v_l = sqrt(2 q_max / rho), the boundary arc at
   // v = v_l with thrust K v_l^2 + m g (so m(t) = (m_1 + K v_l^2 / g) exp(-g t / c) - K v_l^2 / g),
@@ -363,7 +363,7 @@ TEST(FlightLimits, OptimalProgramUnderMaxQAgainstTheConstrainedStructure) {
 namespace apogee {
 namespace {
 
-TEST(FlightLimits, OptimalProgramWithinAnAccelerationLimitInStandardAir) {
+TEST(FlightLimits, OptimalProgramWithinAnAccelerationLimitInStandardAirSlow) {
   // configs/us1976.json at r = 4 within 10 g, both methods: the indirect program reaches the
   // limit and keeps within it; the direct method (solver.optimal_method both: its check) with
   // the path constraint keeps within it (to 1e-5) too. Both fly below the unconstrained optimum
@@ -464,7 +464,7 @@ void check_structure(const std::vector<std::string>& sets, const std::string& st
   EXPECT_LT(previous_gap, last_gap);
 }
 
-TEST(FlightLimits, IndirectMaxQInStandardAirAgainstTheDirectMethod) {
+TEST(FlightLimits, IndirectMaxQInStandardAirAgainstTheDirectMethodSlow) {
   // r = 4 within 50 kPa: impulse, max-q boundary arc (T = D + m g - m rho_h v^2 / (2 rho)),
   // singular arc, coast. Measured gaps: 8.75 m (N = 12), 1.98 m (24), 0.44 m (48). From the
   // default warm start (the launch model's unconstrained program) SLSQP stalls on local optima
@@ -473,7 +473,7 @@ TEST(FlightLimits, IndirectMaxQInStandardAirAgainstTheDirectMethod) {
                   "impulse_max_q_arc_coast", {12, 24, 48}, 1.0);
 }
 
-TEST(FlightLimits, IndirectMaxQUnderAThrustBoundInStandardAir) {
+TEST(FlightLimits, IndirectMaxQUnderAThrustBoundInStandardAirSlow) {
   // r = 6 within 50 kPa and 3 launch weights: full thrust onto the limit, the boundary arc
   // until holding q needs more than the bound, then full thrust to burnout and the coast (q
   // falls below the limit as the air thins); the conditions of the last full-thrust phase and
@@ -484,7 +484,7 @@ TEST(FlightLimits, IndirectMaxQUnderAThrustBoundInStandardAir) {
                   "full_thrust_max_q_full_thrust_coast", {12, 24, 48}, 5.0);
 }
 
-TEST(FlightLimits, IndirectAccelerationLimitInStandardAir) {
+TEST(FlightLimits, IndirectAccelerationLimitInStandardAirSlow) {
   // r = 4 within 10 g: thrust m a_max + D (the mixed constraint's boundary, whose multiplier,
   // the switching function, enters the costates: docs/limits.md Eq. L2) until the singular
   // surface, the singular arc until its thrust would pass the limit, the limit again to burnout,
@@ -531,7 +531,7 @@ TEST(FlightLimits, IndirectAccelerationLimitsArcExitIsTheBestExit) {
   EXPECT_NEAR(r.flight.apogee_m, -minus_best, 1e-9 * r.flight.apogee_m);
 }
 
-TEST(FlightLimits, IndirectAccelerationAndMaxQLimitsInStandardAir) {
+TEST(FlightLimits, IndirectAccelerationAndMaxQLimitsInStandardAirSlow) {
   // r = 4 within 10 g and 50 kPa: the acceleration limit onto max-q, the max-q arc, the
   // singular arc, the acceleration limit to burnout, the coast. Measured gaps: 319.8 m (N = 12),
   // 131.3 m (24); first order in 1 / N as above.

@@ -247,7 +247,7 @@ TEST(Goddard, PerturbedBoostLowersTheApogee) {
   }
 }
 
-TEST(Goddard, ScaledOrShapedArcThrustLowersTheApogee) {
+TEST(Goddard, ScaledOrShapedArcThrustLowersTheApogeeSlow) {
   for (double r : {2.0, 4.0, 8.0}) {
     const PaperModel model = paper_model(r);
     const GoddardResult res = solve_goddard(model);

@@ -168,7 +168,7 @@ TEST(IndirectOptimal, ConditionsHoldWithAnAltitudeDependentExhaustVelocity) {
   EXPECT_GT(r.checks.min_legendre_clebsch, 0.0);
 }
 
-TEST(IndirectOptimal, AgreesWithTheDirectMethodOnTheSyntheticModel) {
+TEST(IndirectOptimal, AgreesWithTheDirectMethodOnTheSyntheticModelSlow) {
   // The direct method (16 or 24 segments) is a restriction of the continuous problem: below the
   // indirect optimum by its discretisation gap (docs/goddard.md: order 4 in N, ~1e-7 at N = 16)
   // up to its integration error; never above it by more than that error.

@@ -134,7 +134,7 @@ TEST(Shooting, FlyStructureRepeatsTheIndirectProgram) {
   EXPECT_NEAR(again.flight.burn_time_s, ind.flight.burn_time_s, 1e-9 * ind.flight.burn_time_s);
 }
 
-TEST(Shooting, ASecondBoundaryArcKeepsTheLimitsAndBeatsTheDirectMethod) {
+TEST(Shooting, ASecondBoundaryArcKeepsTheLimitsAndBeatsTheDirectMethodSlow) {
   // U.S. 1976, r = 4, 5 g and 50 kPa: the acceleration limit after a short boundary arc drives
   // q back onto the limit, a structure solve_indirect does not build. Its optimum lies between
   // those of 45 kPa and 55 kPa (both from the necessary conditions), within both limits, and
@@ -162,7 +162,7 @@ TEST(Shooting, ASecondBoundaryArcKeepsTheLimitsAndBeatsTheDirectMethod) {
   EXPECT_LE(band.loads.acceleration_m_s2.value, 5.0 * units::kStandardGravity * (1.0 + 1e-9));
 }
 
-TEST(Shooting, AMachHoldUnderABoundOrALimit) {
+TEST(Shooting, AMachHoldUnderABoundOrALimitSlow) {
   // cd_mach_nozzle within 10 g, and within 5 launch weights: the arc meets the table's Mach 3
   // kink, where solve_indirect builds no hold under a bound or a limit. The direct method's
   // segments name the hold; the shooting flies it, above the direct method and at a local
@@ -183,7 +183,7 @@ TEST(Shooting, AMachHoldUnderABoundOrALimit) {
   }
 }
 
-TEST(Shooting, TheDirectMethodAtManySegmentsConfirmsABoundedKinkStructure) {
+TEST(Shooting, TheDirectMethodAtManySegmentsConfirmsABoundedKinkStructureSlow) {
   // cd_mach_nozzle within 5 launch weights (full thrust, arc, full thrust, the Mach 3 hold, arc):
   // the direct method, from the failed indirect program on N segments, comes to the shooting's
   // apogee within the 1e-6. Measured gaps 2.2e-7 (N = 48), -1.9e-7 (64); from the shot
@@ -206,7 +206,7 @@ TEST(Shooting, TheDirectMethodAtManySegmentsConfirmsABoundedKinkStructure) {
   }
 }
 
-TEST(Shooting, JumpsAcrossKinksFromTheFailedIndirectProgram) {
+TEST(Shooting, JumpsAcrossKinksFromTheFailedIndirectProgramSlow) {
   // cd_mach_nozzle unbounded, within 150 kPa (a jump and a hold of the indirect program pass the
   // limit) and at 0.5 m (H drifts on a 45 g stretch of an arc): the shooting from the indirect
   // program, its jump a parameter, is stationary, within the limit, above the direct method,
