@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -928,6 +929,17 @@ TEST(SpecRange, OneExpanderFromPlusIStepWithTheLeafLimit) {
   EXPECT_EQ(range_problem(0, limit, 1), RangeProblem::kTooManyValues);
   EXPECT_FALSE(range_problem(0, limit - 1, 1));
   EXPECT_THROW(expand_range(0, 1, -1), std::invalid_argument);
+}
+
+TEST(SpecRange, NoValueLeavesTheRangeNorOverflows) {
+  // TO is taken within 1e-9 steps: the last value from + step rounds past TO, here past the
+  // largest double to inf (exit 3 "a result is not a finite number" before); it is TO itself.
+  const double top = std::numeric_limits<double>::max();
+  const double step = (top - 1e308) * (1 + 1e-10);
+  ASSERT_TRUE(std::isinf(1e308 + step));
+  EXPECT_EQ(expand_range(1e308, top, step), (std::vector<double>{1e308, top}));
+  // Below the top likewise: 1 + 3 x (1/3 + 1e-12) is past 2 by 3e-12, 2 is the last value.
+  EXPECT_EQ(expand_range(1, 2, 1.0 / 3 + 1e-12).back(), 2.0);
 }
 
 TEST(SpecRange, ValuesAreTheDecimalGridValues) {

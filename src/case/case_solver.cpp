@@ -5,6 +5,9 @@
 #include <cmath>
 #include <limits>
 #include <new>
+#include <stdexcept>
+#include <string>
+#include <variant>
 
 #include <fmt/format.h>
 
@@ -46,6 +49,19 @@ CaseResult CaseSolver::optimize(const SearchBounds& bounds, const StrategySet& s
   r.models = models();
   r.launch_altitude_m = spec_.launch_altitude_m();
   return r;
+}
+
+double CaseSolver::optimum_decision(Strategy strategy) const {
+  const StrategyOutcome o = (this->*info(strategy).solve)(SearchBounds{});
+  if (const auto* error = std::get_if<std::string>(&o.value))
+    throw PhysicsError(*error);
+  if (const auto* s = o.as<StrategyOptimum>()) {
+    if (s->infeasible())  // its decision is the unconstrained one, which breaks a limit
+      throw PhysicsError(fmt::format("{}: {}", info(strategy).title, s->limited->infeasible));
+    return s->decision;
+  }
+  throw std::invalid_argument(
+      fmt::format("optimum_decision: {} has no one-parameter decision", info(strategy).title));
 }
 
 StrategyOutcome CaseSolver::thrust_curve(const SearchBounds& /*bounds: the motor's own*/) const {

@@ -363,7 +363,7 @@ Simulation GeneralCaseSolver::simulate(
     fill_derived_columns(model_, out);
   } else {
     const BurnProgram program = program_of(strategy);
-    const double x = decision ? *decision : optimize_general(model_, program, spec_).search.x;
+    const double x = decision ? *decision : optimum_decision(strategy);
     (strategy == Strategy::kConstantQ ? sim.q_m_s : sim.mass_flow_kg_s) = x;
     std::vector<FlightSample> samples;
     sim.summaries.emplace_back(

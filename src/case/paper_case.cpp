@@ -251,7 +251,7 @@ Simulation PaperCaseSolver::simulate_burn(Strategy strategy, std::optional<doubl
   BurnoutState implicit_burnout{};
   if (strategy == Strategy::kConstantQ) {
     name = "closed_form";
-    const double q = decision ? *decision : optimize_constant_q(model_, s).search.x;
+    const double q = decision ? *decision : optimum_decision(strategy);
     sim.q_m_s = q;
     cq.emplace(model_, q);
     implicit_burnout = integrate_implicit(model_, *cq, N, &nodes);
@@ -260,7 +260,7 @@ Simulation PaperCaseSolver::simulate_burn(Strategy strategy, std::optional<doubl
     h_model = [&](double t) { return cq->altitude(t); };
   } else {
     name = "approximate";
-    const double mdot = decision ? *decision : optimize_constant_flow(model_, s).search.x;
+    const double mdot = decision ? *decision : optimum_decision(strategy);
     sim.mass_flow_kg_s = mdot;
     implicit_burnout = integrate_implicit(model_, ConstantFlowProgram(model_, mdot), N, &nodes);
     try {

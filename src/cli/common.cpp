@@ -242,6 +242,17 @@ std::vector<double> parse_range(const std::string& text, const std::string& opti
   return expand_range(from, to, step);  // the spec's ranges' expander
 }
 
+CLI::Validator positive_number() {
+  return CLI::Validator(
+      [](const std::string& text) {
+        const auto x = parse_decimal(text);
+        return x && *x > 0.0
+                   ? std::string()
+                   : fmt::format("\"{}\" is not a finite number > 0", quoted_text(text));
+      },
+      "POSITIVE");
+}
+
 void add_output_option(CLI::App& app, std::string& output, const std::string& what) {
   app.add_option("-o,--output", output,
                  fmt::format("Write {} to FILE (atomically: a temporary file renamed on "

@@ -47,6 +47,9 @@ void add_format_option(CLI::App& app, FormatChoice& format, const std::vector<Fo
 //! --strategy: one strategy among `allowed` (registry names), `strategy` holding the default.
 void add_strategy_option(CLI::App& app, Strategy& strategy, const std::vector<Strategy>& allowed,
                          const std::string& help);
+//! The validator of a finite number > 0 in decimal notation (CLI::PositiveNumber's message
+//! prints DBL_MAX in 300 digits): "\"0\" is not a finite number > 0".
+CLI::Validator positive_number();
 //! The validator of strategy names (constant-q or constant_q, any case) among `allowed`.
 CLI::Validator strategy_names(const std::vector<Strategy>& allowed);
 //! --strategy LIST: a comma list of strategies among `allowed`; empty: all of them.

@@ -29,8 +29,11 @@ constexpr const char* kExitCodes =
     "or some samples (`dispersion`), a strategy without a value (`size`); 128+N killed by "
     "signal N (-o FILE is left as it was, no temporary file remains).";
 
+//! Prints `apogee: KIND: WHAT`. The library cuts the user text it quotes (quoted_text); a
+//! message from elsewhere (CLI11 echoes its arguments) is cut here, so none is unbounded.
 void report(const char* kind, const char* what) {
-  std::fprintf(stderr, "apogee: %s: %s\n", kind, what);
+  const std::string text = apogee::quoted_text(what, 8 * apogee::kMaxQuotedChars);
+  std::fprintf(stderr, "apogee: %s: %s\n", kind, text.c_str());
 }
 
 //! The last resort when an exception cannot be caught (one leaving a destructor or a noexcept
@@ -111,6 +114,10 @@ void add_subcommands(CLI::App& app, std::function<int()>& run) {
       "What an output prints: each CSV column and JSON path with its unit and meaning, from the "
       "description the writers use (docs/reference/outputs.md)",
       apogee::cli::setup_fields);
+  add("init",
+      "A first spec to start from: a rocket on a motor file (--motor FILE.eng) or a liquid "
+      "concept (--isp S), valid and ready to run",
+      apogee::cli::setup_init);
 }
 
 //! Names an unknown subcommand (CLI11 would only say that one is required); false if it did.
@@ -125,8 +132,8 @@ bool subcommand_known(const CLI::App& app, int argc, char** argv) {
     known = known || sub->get_name() == argv[1];
   }
   if (!known) {
-    std::fprintf(stderr, "apogee: usage error: unknown subcommand \"%s\" (valid: %s)\n", argv[1],
-                 valid.c_str());
+    std::fprintf(stderr, "apogee: usage error: unknown subcommand \"%s\" (valid: %s)\n",
+                 apogee::quoted_text(argv[1]).c_str(), valid.c_str());
     std::fprintf(stderr, "Run 'apogee --help' for usage.\n");
   }
   return known;

@@ -119,16 +119,16 @@ std::function<int()> setup_simulate(CLI::App& app) {
   add_spec_options(app, o->spec);
   add_strategy_option(app, o->strategy, all_strategies(), "The burn to fly");
   app.add_option("--q", o->q, "q of the constant q burn, m/s (default: each case's optimum)")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number())
       ->type_name("M_S");
   app.add_option("--mass-flow", o->mass_flow,
                  "Constant mass flow, kg/s (default: each case's numerical optimum)")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number())
       ->type_name("KG_S");
   app.add_option("--time-scale", o->time_scale,
                  "Time scale s of the motor's thrust curve, flown as T(t / s) / s (the same "
                  "impulse burnt s times slower); default 1, the motor as it is")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number())
       ->type_name("S");
   add_format_option(app, o->format, {Format::kCsv, Format::kJson, Format::kTable});
   add_output_option(app, o->output, "the flights");

@@ -108,7 +108,7 @@ std::function<int()> setup_size(CLI::App& app) {
   add_spec_options(app, o->spec);
   app.add_option("--target-apogee-m", o->target_m, "The apogee to reach, m")
       ->required()
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number())
       ->type_name("H");
   app.add_option("--solve-for", o->solve_for,
                  "The spec leaf to size, any numeric leaf, e.g. vehicle.propellant_mass_kg, "

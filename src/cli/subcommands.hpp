@@ -14,5 +14,6 @@ std::function<int()> setup_compare(CLI::App& app);
 std::function<int()> setup_dispersion(CLI::App& app);
 std::function<int()> setup_size(CLI::App& app);
 std::function<int()> setup_fields(CLI::App& app);
+std::function<int()> setup_init(CLI::App& app);
 
 }  // namespace apogee::cli

@@ -13,17 +13,6 @@
 
 namespace apogee {
 
-std::string quoted_text(std::string_view text) {
-  if (text.size() <= kMaxQuotedChars) {
-    return std::string(text);
-  }
-  std::size_t cut = kMaxQuotedChars - 3;
-  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0U) == 0x80U) {
-    --cut;  // not inside a UTF-8 sequence
-  }
-  return fmt::format("{}...", text.substr(0, cut));
-}
-
 namespace {
 
 // The system's reason, as a message continues it: "input/output error".

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "apogee/case/case_inputs.hpp"
+#include "apogee/case/plausibility.hpp"
 #include "apogee/core/error.hpp"
 #include "apogee/io/input_file.hpp"
 #include "spec_reader.hpp"
@@ -58,6 +59,18 @@ Spec Spec::paper_default(const std::vector<std::string>& overrides,
   return from_text(paper_default_text(), kEmbeddedSpecName, overrides, removals);
 }
 
+namespace {
+
+// Every value the leaf of `input` takes in the spec's cases (none when it has no such leaf).
+std::vector<double> values_of(const std::vector<Spec::Leaf>& leaves,
+                              std::optional<double> CaseInputs::*input) {
+  const auto it = std::find_if(leaves.begin(), leaves.end(),
+                               [&](const Spec::Leaf& l) { return l.input == input; });
+  return it == leaves.end() ? std::vector<double>{} : it->values;
+}
+
+}  // namespace
+
 // The reader in its steps: --unset, --set, structure, shape (models), cross-field rules, leaves and
 // defaults, the resolved document, the rules between values.
 Spec Spec::build(ordered_json doc, const std::string& source,
@@ -104,6 +117,9 @@ Spec Spec::build(ordered_json doc, const std::string& source,
     spec.resolved_["dispersion"] = *d;
   }
   spec.notes_ = spec_reader::reader_notes(r, shape);
+  for (std::string& note : plausibility_notes(values_of(spec.leaves_, &CaseInputs::diameter_m),
+                                              values_of(spec.leaves_, &CaseInputs::dry_mass_kg)))
+    spec.notes_.push_back(std::move(note));
   spec.check_cases();
   return spec;
 }

@@ -135,6 +135,10 @@ std::vector<std::string> reader_notes(const Reader& r, const Shape& shape) {
 ordered_json resolved_document(const std::vector<Spec::Leaf>& leaves, const Reader& r,
                                const Shape& shape, const ModelSpec& models) {
   ordered_json resolved = ordered_json::object();
+  for (const std::string& name : top_level_text_names()) {  // "description", as given or set
+    if (const ordered_json* text = r.find(name))
+      resolved[name] = *text;
+  }
   for (const auto& l : leaves) {
     member_at(resolved, leaf(l.input)) =
         l.values.size() == 1 ? ordered_json(l.values[0]) : ordered_json(l.values);

@@ -78,7 +78,8 @@ ordered_json override_value(const std::string& text, const std::string& source,
   }
 }
 
-// One --set PATH=VALUE, split and its path checked against the schema.
+// One --set PATH=VALUE, split and its path checked against the schema (a leaf, or a top-level
+// text key: --set description=TEXT).
 struct Assignment {
   std::string where;  // "--set PATH=VALUE", the source its errors name
   std::string path, pointer, section, key, value;
@@ -113,7 +114,7 @@ Assignment parse_assignment(const std::string& assignment) {
   a.section = dot == std::string::npos ? "" : a.path.substr(0, dot);
   a.key = dot == std::string::npos ? a.path : a.path.substr(dot + 1);
   a.value = assignment.substr(eq + 1);
-  if (!is_leaf(a.section, a.key)) {
+  if (!is_leaf(a.section, a.key) && !is_top_level_text(a.path)) {
     throw_unknown_path(a, {});
   }
   return a;
@@ -174,7 +175,9 @@ std::vector<std::pair<std::string, std::string>> apply_overrides(
   std::vector<std::pair<std::string, std::string>> set_sources;
   for (const std::string& assignment : overrides) {
     const Assignment a = parse_assignment(assignment);
-    ordered_json value = override_value(a.value, a.where, a.pointer);
+    // A text key (description=...) takes the text as it is: "4,6" or "null" are its words.
+    ordered_json value = is_top_level_text(a.path) ? ordered_json(a.value)
+                                                   : override_value(a.value, a.where, a.pointer);
     if (value.is_null()) {  // PATH=null removes the key, as --unset PATH does
       remove_key(doc, a);
       continue;

@@ -263,11 +263,16 @@ std::vector<std::string> leaf_paths() {
   return paths;
 }
 
+std::vector<std::string> top_level_text_names() {
+  return {std::begin(kTopLevelText), std::end(kTopLevelText)};
+}
+
 std::vector<std::string> top_level_names() {
   std::vector<std::string> names;
   for (const auto& s : kSections)
     names.emplace_back(s.name);
-  names.insert(names.end(), std::begin(kTopLevelText), std::end(kTopLevelText));
+  const auto text = top_level_text_names();
+  names.insert(names.end(), text.begin(), text.end());
   return names;
 }
 

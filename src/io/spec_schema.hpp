@@ -89,6 +89,8 @@ bool is_leaf(const std::string& section, const std::string& key);
 std::vector<std::string> section_keys(const std::string& section);
 //! The paths of every leaf, in schema order.
 std::vector<std::string> leaf_paths();
+//! The top-level text keys ("description").
+std::vector<std::string> top_level_text_names();
 //! The top-level keys that are no leaves: the sections and the text keys.
 std::vector<std::string> top_level_names();
 //! A key an earlier version read: the rule says what replaced it (not a near miss).

@@ -108,16 +108,18 @@ std::vector<double> expand_range(double from, double to, double step) {
         fmt::format("expand_range: {}:{}:{} needs step > 0, to >= from and at most {} values", from,
                     to, step, kMaxValuesPerLeaf));
   }
-  // `to` is included when within 1e-9 steps.
+  // `to` is included when within 1e-9 steps; a last value past `to` (by those 1e-9 steps, or
+  // rounded past the largest double to inf) is `to` itself, so no value leaves [from, to].
   const auto count = static_cast<std::size_t>(std::floor((to - from) / step + 1e-9)) + 1;
-  if (auto decimal = decimal_grid(from, step, count)) {
-    return std::move(*decimal);
-  }
-  // Values from + i step (not accumulated).
   std::vector<double> out(count);
-  for (std::size_t i = 0; i < count; ++i) {
-    out[i] = from + static_cast<double>(i) * step;
+  if (auto decimal = decimal_grid(from, step, count)) {
+    out = std::move(*decimal);
+  } else {
+    for (std::size_t i = 0; i < count; ++i) {  // from + i step (not accumulated)
+      out[i] = from + static_cast<double>(i) * step;
+    }
   }
+  out.back() = std::min(out.back(), to);
   return out;
 }
 

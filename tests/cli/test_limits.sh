@@ -32,6 +32,33 @@ fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
   --set vehicle.max_acceleration_g=4:6:2 -o "$WORK/range.json" 2>"$WORK/range.err" ||
   fail "a range sweep of the limits"
 [ ! -s "$WORK/range.err" ] || fail "a bounded sweep notes impulse-like programs: $(cat "$WORK/range.err")"
+# simulate without --q / --mass-flow flies the optimum optimize reports within the limits (it
+# flew the unlimited one, q 1210.9 m/s and 230 kPa against a 50 kPa limit, with exit 0). Where
+# no burn keeps within them (constant flow at 50 kPa in the paper's air: the mildest flow
+# reaches 149 kPa) the case fails with that reason, exit 4.
+"$APOGEE" simulate --set vehicle.mass_ratio=4 --set vehicle.max_dynamic_pressure_Pa=50000 \
+  --strategy constant-mdot --format json >"$WORK/inf.json" 2>"$WORK/inf.err"
+[ $? -eq 4 ] || fail "simulate of an infeasible limited constant flow exits 4"
+grep -q '"status": "failed"' "$WORK/inf.json" || fail "... the case is failed in its place"
+grep -q 'constant mass flow: ' "$WORK/inf.err" || fail "... saying why: $(cat "$WORK/inf.err")"
+for strategy in constant-q constant-mdot; do
+  for spec in "" "$ROOT/configs/us1976.json"; do
+    [ "$strategy$spec" = constant-mdot ] && continue  # infeasible, above
+    "$APOGEE" optimize $spec --set vehicle.mass_ratio=4 --set vehicle.max_dynamic_pressure_Pa=50000 \
+      --strategy $strategy -o "$WORK/lim-opt.json" || fail "optimize $strategy within 50 kPa ($spec)"
+    "$APOGEE" simulate $spec --set vehicle.mass_ratio=4 --set vehicle.max_dynamic_pressure_Pa=50000 \
+      --strategy $strategy --format json -o "$WORK/lim-sim.json" || fail "simulate $strategy within 50 kPa"
+    python3 - "$WORK" "$strategy" <<'PY' || fail "simulate $strategy flies optimize's limited optimum ($spec)"
+import json, sys
+w, strategy = sys.argv[1], sys.argv[2].replace("-", "_")
+opt = json.load(open(f"{w}/lim-opt.json"))["cases"][0][strategy]
+sim = json.load(open(f"{w}/lim-sim.json"))["cases"][0]
+key = "q_m_s" if strategy == "constant_q" else "mass_flow_kg_s"
+assert sim[key] == opt[key], (sim[key], opt[key])
+assert max(sim["series"]["dynamic_pressure_Pa"]) <= 50000 * (1 + 1e-5), max(sim["series"]["dynamic_pressure_Pa"])
+PY
+  done
+done
 python3 - "$WORK" <<'PY' || fail "the limits' outputs"
 import csv, json, sys
 w = sys.argv[1]

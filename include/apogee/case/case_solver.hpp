@@ -57,6 +57,11 @@ class CaseSolver {
   virtual StrategyOutcome optimal(const SearchBounds& bounds) const = 0;
   //! The motor as it is and at its best time scale (the same for every model).
   StrategyOutcome thrust_curve(const SearchBounds& bounds) const;
+  //! The decision of constant q or constant mass flow (q, the mass flow) at the optimum that
+  //! `optimize` reports for it, the spec's limits kept: what `simulate` flies when not given
+  //! one. @throw PhysicsError with the strategy's failure, or why no burn of it keeps within
+  //! the limits.
+  double optimum_decision(Strategy strategy) const;
 
   //! The flight of `strategy` at `decision` (q, mass flow or the motor's time scale; empty:
   //! the optimum, or the motor as it is), with the

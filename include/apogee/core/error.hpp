@@ -1,8 +1,18 @@
 #pragma once
+#include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace apogee {
+
+//! Most characters of user text (a file name, a key, a value) a message quotes; longer text is
+//! cut with "...". Messages stay short however long the input (README "Exit codes").
+inline constexpr std::size_t kMaxQuotedChars = 200;
+
+//! `text` as a message quotes it: at most `max_chars` characters, cut with "..." at a UTF-8
+//! character boundary.
+std::string quoted_text(std::string_view text, std::size_t max_chars = kMaxQuotedChars);
 
 //! Process exit codes (README "Exit codes"). The library throws; only the CLI maps to these.
 enum ExitCode : int {
@@ -14,7 +24,8 @@ enum ExitCode : int {
 };
 
 //! A spec (or a --set override) that breaks a rule. The message names where and why:
-//! `FILE: /json/pointer: value V: rule`.
+//! `FILE: /json/pointer: value V: rule`, the file, pointer and value each cut by quoted_text
+//! (the rule at 4 kMaxQuotedChars); the accessors keep them whole.
 class SpecError : public std::runtime_error {
  public:
   SpecError(std::string source, std::string pointer, std::string value, std::string rule);

@@ -3,20 +3,16 @@
 #include <string>
 #include <string_view>
 
+#include "apogee/core/error.hpp"  // quoted_text
+
 namespace apogee {
 
 //! Largest spec file read, in bytes (16 MiB; a spec is a few hundred bytes, long lists included).
 inline constexpr std::size_t kMaxSpecFileBytes = std::size_t{16} << 20;
 //! Largest apogee output `compare` reads, in bytes (64 MiB; about 50000 optimize cases in JSON).
 inline constexpr std::size_t kMaxOutputFileBytes = std::size_t{64} << 20;
-//! Most characters of user text (a file name) a message quotes; longer text is cut with "...".
-inline constexpr std::size_t kMaxQuotedChars = 200;
 //! How standard input is named in messages and in the output's meta.spec (a SPEC of "-").
 inline constexpr const char* kStandardInputName = "(standard input)";
-
-//! `text` as a message quotes it: at most kMaxQuotedChars characters, cut with "..." (at a
-//! UTF-8 character boundary).
-std::string quoted_text(std::string_view text);
 
 //! The whole content of the input file `path`, read as bytes in chunks (FIFOs, process
 //! substitution and /dev/stdin work), at most `max_bytes`. `kind` names what it should be in
