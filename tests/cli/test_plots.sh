@@ -1,133 +1,296 @@
 #!/usr/bin/env bash
-# scripts/plot_figures.py draws every figure as a valid, non-blank PNG (a small case: mass ratios
-# 4 and 6, a coarse phi grid). Skipped (exit 77) when Debian's Python has no matplotlib.
+# scripts/plot draws each kind of apogee output (simulate CSV and JSON, several files overlaid,
+# optimize against one and two swept leaves with a failed point, dispersion from the summary and
+# from the samples, curve, simulate --summary, size) and the pictures hold their panels' axis
+# labels, legend entries and titles (checked in the SVG's text, tests/cli/svg_texts.py); bad input
+# is exit 2 naming the file, never a traceback or a partial picture. scripts/plot_figures.py
+# draws every README figure through the same code. Needs Debian's python3-matplotlib: without it
+# the test FAILS (scripts/test installs it), it does not skip.
 #   bash test_plots.sh /path/to/apogee /path/to/source_root
 set -uo pipefail
 apogee=${1:?usage: test_plots.sh APOGEE SOURCE_ROOT}
 root=${2:?usage: test_plots.sh APOGEE SOURCE_ROOT}
+apogee=$(cd "$(dirname "$apogee")" && pwd)/$(basename "$apogee")
+root=$(cd "$root" && pwd)
 python=/usr/bin/python3
+plot=$root/scripts/plot
+texts=$root/tests/cli/svg_texts.py
 
 if ! [ -x "$python" ] || ! "$python" -c 'import matplotlib' >/dev/null 2>&1; then
-  echo "SKIP: matplotlib not installed (scripts/setup --with-plots installs it)"
-  exit 77
+  echo "FAIL: Debian's python3-matplotlib is missing (scripts/setup --with-plots installs it; scripts/test does)"
+  exit 1
 fi
 
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-passed=0
-failed=0
-ok() { passed=$((passed + 1)); echo "ok: $*"; }
-bad() { failed=$((failed + 1)); echo "FAIL: $*"; }
+cd "$tmp" || exit 1
+# Each check appends one line to results (the pictures are drawn two at a time, in background
+# jobs: loading matplotlib takes most of a second).
+: >results
+ok() { echo "ok: $*" | tee -a results; }
+bad() { echo "FAIL: $*" | tee -a results; }
+background() {
+  "$@" &
+  while [ "$(jobs -rp | wc -l)" -ge 2 ]; do wait -n; done
+}
 
+# draws NAME OUT.svg "EXPECT..." -- PLOT-ARGS: scripts/plot writes OUT.svg and its text holds every
+# EXPECT (svg_texts.py: TEXT contained, N*TEXT exactly N times, !TEXT absent).
+draw_and_check() {
+  local name=$1 svg=$2 expects=$3
+  shift 4
+  if ! "$plot" "$@" -o "$svg" >"$svg.log" 2>&1; then bad "$name: scripts/plot failed: $(cat "$svg.log")"; return; fi
+  local expect=()
+  while IFS= read -r line; do [ -n "$line" ] && expect+=("$line"); done <<<"$expects"
+  if msg=$("$python" "$texts" "$svg" "${expect[@]}" 2>&1); then ok "$name"; else bad "$name: $msg"; fi
+}
+draws() { background draw_and_check "$@"; }
+
+# A spec with the three limits: the simulate pictures draw them as lines.
+"$python" - "$root/configs/us1976.json" limits.json <<'PY'
+import json, sys
+spec = json.load(open(sys.argv[1]))
+spec["vehicle"].update(mass_ratio=[4, 6], max_acceleration_g=12, max_dynamic_pressure_Pa=50000)
+spec["engine"]["max_thrust_to_weight"] = 8
+spec["description"] = "limits test: " + spec["description"]
+json.dump(spec, open(sys.argv[2], "w"))
+PY
+motor=$root/configs/motor_m1670.json
+"$apogee" simulate limits.json -o sim.csv || bad "simulate CSV"
+"$apogee" simulate limits.json --strategy constant-mdot -o sim_mdot.csv || bad "simulate CSV, constant flow"
+"$apogee" simulate limits.json --strategy optimal --format json -o sim.json || bad "simulate JSON"
+"$apogee" simulate "$motor" --strategy thrust-curve --format json -o motor1.json || bad "simulate motor"
+"$apogee" simulate "$motor" --strategy thrust-curve --time-scale 2 --format json -o motor2.json || bad "simulate motor x2"
+"$apogee" simulate "$motor" --strategy constant-mdot --format json -o motor_mdot.json || bad "simulate motor mdot"
+"$apogee" optimize --set vehicle.mass_ratio=4 --set vehicle.drag_coefficient=0.3,0,0.6,0.9 --quiet \
+  --format csv -o failed.csv 2>/dev/null; [ $? = 4 ] || bad "optimize with a failed point: exit 4 expected"
+"$apogee" optimize --set vehicle.mass_ratio=4 --set vehicle.drag_coefficient=0.3,0,0.6,0.9 --quiet \
+  --format json -o failed.json 2>/dev/null; [ $? = 4 ] || bad "optimize JSON with a failed point: exit 4 expected"
+"$apogee" optimize --set vehicle.mass_ratio=3:6:1 --set vehicle.diameter_m=0.2,0.4 --quiet \
+  --strategy constant-q,constant-mdot --format jsonl -o two.jsonl || bad "optimize, two swept leaves"
+"$apogee" dispersion --set vehicle.mass_ratio=6 --vary vehicle.drag_coefficient=normal:0.9:0.05 \
+  --vary vehicle.dry_mass_kg=uniform:190:210 --samples 400 --seed 1 --samples-out samples.csv \
+  -o dispersion.json || bad "dispersion"
+"$apogee" dispersion --set vehicle.mass_ratio=6 --vary vehicle.drag_coefficient=normal:0.9:0.05 \
+  --samples 200 --seed 2 --samples-out samples.jsonl -o dispersion2.json || bad "dispersion, JSON Lines samples"
+"$apogee" curve --strategy constant-mdot --phi=-30:30:10 --set vehicle.mass_ratio=4,6 -o curve.csv || bad "curve"
+"$apogee" simulate --summary --set vehicle.mass_ratio=4,6 -o summary.csv || bad "simulate --summary"
+"$apogee" size --target-apogee-m 40000 --set vehicle.mass_ratio=6 -o size.json || bad "size"
+
+# scripts/plot_figures.py draws every README figure (a small case), while scripts/plot runs.
+figures_run() {
+  if "$python" "$root/scripts/plot_figures.py" --apogee "$apogee" --out figs --svg \
+       --set vehicle.mass_ratio=4,6 --phi=-30:30:5 --samples 1000 >figs.log 2>&1; then
+    ok "plot_figures.py exits 0"
+  else
+    bad "plot_figures.py failed: $(cat figs.log)"
+  fi
+}
+us1976_run() {
+  if "$python" "$root/scripts/plot_figures.py" --apogee "$apogee" --out us1976 --spec "$root/configs/us1976.json" \
+       --set vehicle.mass_ratio=4 --only fig1_constant_q_burn >us1976.log 2>&1 && [ -s us1976/fig1_constant_q_burn.png ]; then
+    ok "figure 1 draws from a U.S. 1976 spec (no closed-form columns)"
+  else
+    bad "figure 1 from a U.S. 1976 spec: $(cat us1976.log)"
+  fi
+}
+background figures_run
+background us1976_run
+
+panels='Altitude h (km)
+Velocity v (m/s)
+Acceleration (T − D)/m (g)
+Mach number M (-)
+Dynamic pressure q (kPa)
+Thrust T (kN)
+6*Time t (s)
+burnout
+max-q
+apogee
+!case 0'
+
+draws "simulate CSV with --spec: its description as the title, its limits as lines" sim_spec.svg \
+  "$panels
+limits test: the paper's vehicle
+limit: max acceleration = 12 g
+limit: max dynamic pressure = 50000 Pa
+limit: max thrust to weight = 8 launch weights
+the spec's limit" -- sim.csv --spec limits.json
+draws "simulate JSON: the limits and the title from meta" sim_json.svg \
+  "$panels
+1*optimal program, mass ratio = 4
+limits test: the paper's vehicle
+limit: max dynamic pressure = 50000 Pa
+limit: max acceleration = 12 g" -- sim.json
+draws "simulate, three files overlaid: named by strategy, motor and time scale" motors.svg \
+  "$panels
+1*thrust curve, M1670-BS, time scale 1
+1*thrust curve, M1670-BS, time scale 2
+1*constant mass flow, M1670-BS
+a 4-inch rocket (5 kg without its motor)" -- motor1.json motor2.json motor_mdot.json
+draws "simulate CSV, strategies and cases overlaid: a colour per case, a line style per strategy; no meta: no limits" \
+  overlay.svg "$panels
+1*constant q
+1*constant mass flow
+1*mass ratio = 4
+1*mass ratio = 6
+sim.csv; sim_mdot.csv
+!limit" -- sim.csv sim_mdot.csv
+
+for fmt in csv json; do
+  draws "optimize $fmt, one swept leaf: a line per strategy, the failed point said" failed_$fmt.svg \
+    "Drag coefficient, vehicle.drag_coefficient (-)
+Apogee above the launch site (km)
+1*constant q (failed at 1 of 4 points: gaps, x)
+1*constant mass flow
+1*optimal program" -- failed.$fmt
+done
+draw_and_check "optimize JSON Lines on standard input, two swept leaves: a panel per strategy" two.svg \
+  "2*Mass ratio, vehicle.mass_ratio (-)
+1*constant q
+1*constant mass flow
+2*diameter = 0.2 m
+2*diameter = 0.4 m
+embedded paper spec" -- - <two.jsonl
+
+percentiles='3*P1
+3*P5
+3*P10
+3*P50
+3*P90
+3*P95
+3*P99
+constant q: mean
+constant mass flow: mean
+optimal program: mean
+3*Apogee above the launch site (km)'
+draws "dispersion summary: the density its percentiles imply, the percentiles marked" disp_summary.svg \
+  "$percentiles
+density implied by the percentiles
+nominal optimum
+3*Probability density (1/km)
+drag coefficient ~ normal:0.9:0.05, dry mass ~ uniform:190:210" -- dispersion.json
+draws "dispersion samples CSV: histograms, the samples' percentiles" disp_samples.svg \
+  "$percentiles
+3*Samples
+percentiles P1, P5, P10, P50, P90, P95, P99 of the samples
+400 samples" -- samples.csv
+draws "dispersion summary with its JSON Lines samples" disp_both.svg \
+  "$percentiles
+3*Samples
+nominal optimum
+!of the samples
+200 samples" -- dispersion2.json samples.jsonl
+
+# The percentiles drawn from a samples file are the tool's own (type 7), mean and SD too.
+if msg=$(PYTHONPATH=$root/scripts "$python" - samples.csv dispersion.json <<'PY' 2>&1
+import math, sys
+from apogee_plot.dispersion import statistics
+from apogee_plot.read import read_output
+samples, summary = (read_output(p) for p in sys.argv[1:])
+for s, spread in zip(samples.items, summary.items):
+    assert s.strategy == spread.strategy
+    mine = statistics([a for a in s.apogee_m if math.isfinite(a)])
+    for key, value in spread.apogee.items():
+        if key in mine:
+            assert math.isclose(mine[key], value, rel_tol=1e-12), (s.strategy, key, mine[key], value)
+print("ok")
+PY
+); then ok "the samples' percentiles, mean and SD equal the summary's"; else bad "samples' statistics: $msg"; fi
+
+draws "curve: the paper's Fig. 4 (constant mass flow, the approximate model dashed)" curve.svg \
+  "Offset from the optimum φ (%)
+Apogee above the launch site (km)
+Constant mass flow: apogee against φ = (v_r − v_r,opt)/v_r,opt (Eq. 31)
+optimum (Eq. 20b), φ = 0
+approximate model (Eqs. 10-13)
+1*constant mass flow, mass ratio = 4
+1*constant mass flow, mass ratio = 6" -- curve.csv
+draws "simulate --summary: burn and coast altitudes" summary.svg \
+  "Altitude above the launch site (km)
+burn: altitude at burnout
+constant q, closed form, mass ratio = 6
+apogee" -- summary.csv
+draws "size: the sized value per strategy" size.svg \
+  "Mass ratio, vehicle.mass_ratio (-)
+reaches 40 km
+constant mass flow" -- size.json
+
+# PNG: by default FILE's name with .png, the same bytes twice (deterministic); checked below.
+background "$plot" failed.json >/dev/null 2>&1
+background "$plot" failed.json -o again.png >/dev/null 2>&1
+
+# Bad input: exit 2, one line naming the file, no traceback, the existing picture untouched.
+printf 'a,b\n1,2\n' >unknown.csv
+printf '{"x": 1}\n' >nometa.json
+printf '\x89PNG\x00\x01' >binary.dat
+head -c 2500 sim.csv >truncated.csv
+echo keep >kept.png
+for input in missing.csv unknown.csv nometa.json binary.dat truncated.csv; do
+  "$plot" "$input" -o kept.png >out 2>err
+  rc=$?
+  if [ $rc = 2 ] && grep -q "^plot: $input: " err && ! grep -q Traceback err && [ "$(cat kept.png)" = keep ]; then
+    ok "$input: exit 2, named: $(head -c 120 err)"
+  else
+    bad "$input: exit $rc: $(cat err)"
+  fi
+done
+"$plot" sim.csv -o picture.jpg >out 2>err
+if [ $? = 2 ] && grep -q "write .png or .svg" err && ! [ -e picture.jpg ]; then ok "-o .jpg refused"; else bad "-o .jpg: $(cat err)"; fi
+"$plot" sim.csv failed.json -o mixed.png >out 2>err
+if [ $? = 2 ] && grep -q "outputs of one kind" err; then ok "outputs of two kinds refused"; else bad "two kinds: $(cat err)"; fi
+
+# scripts/plot_figures.py's figures (drawn above): titled SVGs.
 figures=(fig1_constant_q_burn fig2_constant_q_phi fig3_constant_mdot_burn fig4_constant_mdot_phi
          fig5_goddard_vs_simple fig6_us1976 fig7_dispersion)
-
-if "$python" "$root/scripts/plot_figures.py" --apogee "$apogee" --out "$tmp/out" --svg \
-     --set vehicle.mass_ratio=4,6 --phi=-30:30:5 >"$tmp/log" 2>&1; then
-  ok "plot_figures.py exits 0"
-else
-  bad "plot_figures.py failed:"; cat "$tmp/log"
-fi
-
-for name in "${figures[@]}"; do
-  png=$tmp/out/$name.png
-  if msg=$("$python" - "$png" <<'PY' 2>&1
-import sys
-import matplotlib
-matplotlib.use("Agg")
-import matplotlib.image as mpimg
-path = sys.argv[1]
-with open(path, "rb") as f:
-    head = f.read(8)
-if head != b"\x89PNG\r\n\x1a\n":
-    sys.exit(f"{path}: not a PNG (magic bytes {head!r})")
-img = mpimg.imread(path)
-if img.ndim != 3 or img.shape[0] < 200 or img.shape[1] < 200:
-    sys.exit(f"{path}: unexpected image shape {img.shape}")
-rgb = img[..., :3]
-std = float(rgb.std())
-inked = float((rgb.mean(axis=2) < 0.5).mean())
-coloured = float((rgb.max(axis=2) - rgb.min(axis=2) > 0.3).mean())  # the curves, not the axes
-if std < 0.05 or inked < 0.005:
-    sys.exit(f"{path}: looks blank (pixel std {std:.4f}, dark fraction {inked:.4f})")
-if coloured < 0.002:
-    sys.exit(f"{path}: axes but no curves (coloured fraction {coloured:.4f})")
-print(f"{img.shape[1]}x{img.shape[0]}, pixel std {std:.3f}, coloured fraction {coloured:.3f}")
-PY
-  ); then
-    ok "$name.png valid and not blank ($msg)"
-  else
-    bad "$name.png: $msg"
-  fi
-  svg=$tmp/out/$name.svg
-  if [ -s "$svg" ] && grep -q '<svg' "$svg"; then ok "$name.svg written"; else bad "$name.svg missing"; fi
+titles=("Fig. 1 Constant q: burn at each case's optimum" "Fig. 2 Constant q" "Fig. 3 Constant mass flow"
+        "Fig. 4 Constant mass flow" "Optimal thrust program against constant q"
+        "Optimum apogee against mass ratio" "The paper's case at mass ratio r = 6")
+wait
+if ls .plot-* figs/.plot-* >/dev/null 2>&1; then bad "a temporary picture was left behind"; else ok "no temporary file left"; fi
+for i in "${!figures[@]}"; do
+  name=${figures[$i]}
+  if msg=$("$python" "$texts" "figs/$name.svg" "${titles[$i]}" 2>&1); then ok "$name.svg titled"; else bad "$name.svg: $msg"; fi
 done
-
-# The dispersion's histograms mark the seven percentiles of the summary (matplotlib's SVG keeps
-# each label's text in a comment beside its glyphs): both panels, each label once per panel.
-svg=$tmp/out/fig7_dispersion.svg
-for p in P1 P5 P10 P50 P90 P95 P99; do
-  n=$(grep -c -- "<!-- $p -->" "$svg" 2>/dev/null || true)
-  if [ "$n" = 2 ]; then ok "fig7_dispersion marks $p in both panels"; else bad "fig7_dispersion: $p marked ${n:-0} times (expected 2)"; fi
-done
-
-# The same run twice gives the same bytes (fixed style, no dates in the metadata).
-if "$python" "$root/scripts/plot_figures.py" --apogee "$apogee" --out "$tmp/again" \
-     --set vehicle.mass_ratio=4,6 --phi=-30:30:5 --only fig2_constant_q_phi >/dev/null 2>&1 &&
-   cmp -s "$tmp/out/fig2_constant_q_phi.png" "$tmp/again/fig2_constant_q_phi.png"; then
-  ok "output is deterministic"
+if msg=$("$python" "$texts" figs/fig7_dispersion.svg 2*P1 2*P5 2*P10 2*P50 2*P90 2*P95 2*P99 2>&1); then
+  ok "fig7_dispersion marks the seven percentiles in both panels"
 else
-  bad "a second run gives different bytes for fig2_constant_q_phi.png"
+  bad "fig7_dispersion: $msg"
 fi
-
-# Any spec's output draws: the burn and optimal-program figures on U.S. 1976 air, whose series
-# have only the common columns (no closed-form or approximate extras).
-if "$python" "$root/scripts/plot_figures.py" --apogee "$apogee" --out "$tmp/us1976" \
-     --spec "$root/configs/us1976.json" --set vehicle.mass_ratio=4 --only fig1_constant_q_burn \
-     --only fig3_constant_mdot_burn --only fig5_goddard_vs_simple >"$tmp/log" 2>&1 &&
-   [ -s "$tmp/us1976/fig1_constant_q_burn.png" ] && [ -s "$tmp/us1976/fig3_constant_mdot_burn.png" ] &&
-   [ -s "$tmp/us1976/fig5_goddard_vs_simple.png" ]; then
-  ok "figures 1, 3 and 5 draw from a U.S. 1976 spec"
-else
-  bad "figures from a U.S. 1976 spec:"; cat "$tmp/log"
-fi
-
-# A missing binary is a clear error, not a traceback.
-if "$python" "$root/scripts/plot_figures.py" --apogee "$tmp/no-such-apogee" --out "$tmp/none" \
-     >"$tmp/log" 2>&1; then
+if "$python" "$root/scripts/plot_figures.py" --apogee no-such-apogee --out none >log 2>&1; then
   bad "a missing apogee binary was accepted"
-elif grep -q "no apogee binary" "$tmp/log" && ! grep -q Traceback "$tmp/log"; then
+elif grep -q "no apogee binary" log && ! grep -q Traceback log; then
   ok "a missing apogee binary is reported"
 else
-  bad "a missing apogee binary: unexpected message:"; cat "$tmp/log"
+  bad "a missing apogee binary: $(cat log)"
 fi
 
-# scripts/plot_output.py draws any output: apogee against one and two swept parameters (U.S.
-# 1976 air, the optimal program from the conditions among the strategies), and a simulate series.
-"$apogee" optimize "$root/configs/us1976.json" --set vehicle.mass_ratio=2:8:2 --quiet \
-  -o "$tmp/one.json" || bad "optimize for plot_output (one swept parameter)"
-"$apogee" optimize "$root/configs/us1976.json" --set vehicle.mass_ratio=2:8:3 \
-  --set vehicle.diameter_m=0.2,0.4 --strategy constant-mdot,optimal --format jsonl --quiet \
-  -o "$tmp/two.jsonl" || bad "optimize for plot_output (two swept parameters)"
-"$apogee" simulate "$root/configs/us1976.json" --strategy optimal --set vehicle.mass_ratio=4,6 \
-  --format json -o "$tmp/sim.json" || bad "simulate for plot_output"
-for input in one.json two.jsonl sim.json; do
-  if "$python" "$root/scripts/plot_output.py" "$tmp/$input" -o "$tmp/$input.png" >"$tmp/log" 2>&1 &&
-     "$python" - "$tmp/$input.png" <<'PY' >>"$tmp/log" 2>&1
+# Every PNG written is a valid, non-blank picture.
+if msg=$("$python" - failed.png figs/*.png <<'PY' 2>&1
 import sys
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.image as mpimg
-img = mpimg.imread(sys.argv[1])[..., :3]
-coloured = float((img.max(axis=2) - img.min(axis=2) > 0.3).mean())
-assert img.shape[0] >= 200 and img.std() > 0.05 and coloured > 0.002, (img.shape, coloured)
+for path in sys.argv[1:]:
+    with open(path, "rb") as f:
+        head = f.read(8)
+    if head != b"\x89PNG\r\n\x1a\n":
+        sys.exit(f"{path}: not a PNG (magic bytes {head!r})")
+    img = mpimg.imread(path)
+    if img.ndim != 3 or img.shape[0] < 200 or img.shape[1] < 200:
+        sys.exit(f"{path}: unexpected image shape {img.shape}")
+    rgb = img[..., :3]
+    coloured = float((rgb.max(axis=2) - rgb.min(axis=2) > 0.3).mean())  # the curves, not the axes
+    if float(rgb.std()) < 0.05 or coloured < 0.002:
+        sys.exit(f"{path}: looks blank (pixel std {rgb.std():.4f}, coloured fraction {coloured:.4f})")
+print(f"{len(sys.argv) - 1} pictures")
 PY
-  then
-    ok "plot_output.py draws $input"
-  else
-    bad "plot_output.py on $input:"; cat "$tmp/log"
-  fi
-done
+); then ok "PNGs valid and not blank: $msg"; else bad "PNG: $msg"; fi
+[ "$(ls figs/*.png 2>/dev/null | wc -l)" = ${#figures[@]} ] && ok "plot_figures.py wrote ${#figures[@]} PNGs" ||
+  bad "plot_figures.py wrote $(ls figs/*.png 2>/dev/null | wc -l) PNGs"
+cmp -s failed.png again.png && ok "the same PNG bytes twice" || bad "a second run gives different PNG bytes"
 
+passed=$(grep -c '^ok:' results)
+failed=$(grep -c '^FAIL:' results)
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
