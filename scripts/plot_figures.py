@@ -189,6 +189,7 @@ def fig6_us1976(ctx):
         out = ctx.output("optimize", "--quiet", sets=sets, spec=spec)
         if len(out.swept) == 1:
             optimize.sweep_axes(ax, [out], out.swept[0])
+            optimize.from_zero(ax)
         else:
             optimize.bars(ax, [out])
         ax.set_title(heading)
@@ -268,8 +269,8 @@ def main(argv=None):
                         help="forwarded to apogee as --set PATH=VALUE (repeatable), e.g. "
                              "vehicle.mass_ratio=4,6")
     parser.add_argument("--phi", default="-50:50:1",
-                        help="phi range of figures 2 and 4, FROM:TO:STEP in percent; write --phi=-30:30:5 "
-                             "for a negative FROM (default -50:50:1)")
+                        help="phi range of figures 2 and 4, FROM:TO:STEP in percent; write "
+                             "--phi=-30:30:5 for a negative FROM (default -50:50:1)")
     parser.add_argument("--samples", type=int, default=10000, metavar="N",
                         help="samples of the dispersion of fig7 (default 10000)")
     parser.add_argument("--only", action="append", default=[], metavar="NAME",

@@ -72,8 +72,8 @@ def swept_leaves(outputs):
     for o in outputs[1:]:
         if o.swept != swept:
             raise InputError(f"{o.name} sweeps {', '.join(o.swept) or 'nothing'} and "
-                             f"{outputs[0].name} {', '.join(swept) or 'nothing'}: overlaid optimize "
-                             "outputs must sweep the same leaves")
+                             f"{outputs[0].name} {', '.join(swept) or 'nothing'}: overlaid "
+                             "optimize outputs must sweep the same leaves")
     if len(swept) > 2:
         raise InputError(f"{outputs[0].name}: {len(swept)} swept leaves ({', '.join(swept)}); the "
                          "apogee is drawn against one or two: pin the others with --set PATH=VALUE")
@@ -103,8 +103,13 @@ def sweep_axes(ax, outputs, x_leaf, strategy=None, second=None, first_colour=0):
         ax.set_xticks(range(len(categories)), [names.number(c) for c in categories])
     ax.set_xlabel(names.leaf_axis_label(x_leaf))
     ax.set_ylabel(APOGEE_LABEL)
-    ax.set_ylim(bottom=0)
     ax.legend(fontsize=8)
+
+
+def from_zero(ax):
+    """The apogee axis from 0 to above every line (of every panel that shares it)."""
+    ax.autoscale(axis="y")
+    ax.set_ylim(bottom=0)
 
 
 def bars(ax, outputs):
@@ -126,6 +131,7 @@ def draw(outputs, options):
     elif len(swept) == 1:
         fig, ax = plt.subplots(figsize=(7.0, 4.6))
         sweep_axes(ax, outputs, swept[0])
+        from_zero(ax)
     else:
         strategies = list(dict.fromkeys(p.strategy for o in outputs for p in o.items if p.strategy))
         columns = min(len(strategies), 3) or 1
@@ -138,6 +144,7 @@ def draw(outputs, options):
             ax.set_title(strategy_label(points, strategy))
         for ax in list(axes.flat)[len(strategies):]:
             ax.set_visible(False)
+        from_zero(axes.flat[0])
     style.title(fig, title)
     fig.tight_layout()
     return fig
