@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # scripts/plot draws each kind of apogee output (simulate CSV and JSON, several files overlaid,
-# optimize against one and two swept leaves with a failed point, dispersion from the summary and
-# from the samples, curve, simulate --summary, size) and the pictures hold their panels' axis
-# labels, legend entries and titles (checked in the SVG's text, tests/cli/svg_texts.py); bad input
-# is exit 2 naming the file, never a traceback or a partial picture. scripts/plot_figures.py
-# draws every README figure through the same code. Needs Debian's python3-matplotlib: without it
-# the test FAILS (scripts/test installs it), it does not skip.
+# optimize against one swept leaf with a failed point and against two with infeasible points,
+# read from standard input, dispersion from the summary and from the samples, curve, simulate
+# --summary, size) and the pictures hold their panels' axis labels, legend entries and titles
+# (checked in the SVG's text, tests/cli/svg_texts.py), with every line inside its panel; every
+# field the pictures read is one `apogee fields` lists; the README's scripts/plot command lines
+# run; bad input is exit 2 naming the file, never a traceback or a partial picture.
+# scripts/plot_figures.py draws every README figure through the same code. Needs Debian's
+# python3-matplotlib: without it the test FAILS (scripts/test installs it), it does not skip.
 #   bash test_plots.sh /path/to/apogee /path/to/source_root
 set -uo pipefail
 apogee=${1:?usage: test_plots.sh APOGEE SOURCE_ROOT}
@@ -66,8 +68,9 @@ motor=$root/configs/motor_m1670.json
   --format csv -o failed.csv 2>/dev/null; [ $? = 4 ] || bad "optimize with a failed point: exit 4 expected"
 "$apogee" optimize --set vehicle.mass_ratio=4 --set vehicle.drag_coefficient=0.3,0,0.6,0.9 --quiet \
   --format json -o failed.json 2>/dev/null; [ $? = 4 ] || bad "optimize JSON with a failed point: exit 4 expected"
-"$apogee" optimize --set vehicle.mass_ratio=3:6:1 --set vehicle.diameter_m=0.2,0.4 --quiet \
-  --strategy constant-q,constant-mdot --format jsonl -o two.jsonl || bad "optimize, two swept leaves"
+"$apogee" optimize "$root/configs/us1976.json" --set vehicle.mass_ratio=3:6:1 --quiet \
+  --set vehicle.max_dynamic_pressure_Pa=20000,50000 --strategy constant-q,constant-mdot --format jsonl \
+  -o two.jsonl || bad "optimize, two swept leaves"
 "$apogee" dispersion --set vehicle.mass_ratio=6 --vary vehicle.drag_coefficient=normal:0.9:0.05 \
   --vary vehicle.dry_mass_kg=uniform:190:210 --samples 400 --seed 1 --samples-out samples.csv \
   -o dispersion.json || bad "dispersion"
@@ -107,7 +110,8 @@ Thrust T (kN)
 burnout
 max-q
 apogee
-!case 0'
+!case 0
+!in this output'
 
 draws "simulate CSV with --spec: its description as the title, its limits as lines" sim_spec.svg \
   "$panels
@@ -145,13 +149,15 @@ Apogee above the launch site (km)
 1*constant mass flow
 1*optimal program" -- failed.$fmt
 done
-draw_and_check "optimize JSON Lines on standard input, two swept leaves: a panel per strategy" two.svg \
+draw_and_check "optimize JSON Lines on standard input, two swept leaves: a panel per strategy, a line per value of the second, the infeasible points said" two.svg \
   "2*Mass ratio, vehicle.mass_ratio (-)
+2*Apogee above the launch site (km)
 1*constant q
 1*constant mass flow
-2*diameter = 0.2 m
-2*diameter = 0.4 m
-embedded paper spec" -- - <two.jsonl
+1*max dynamic pressure = 20000 Pa (infeasible at 3 of 4 points: gaps, x)
+1*max dynamic pressure = 20000 Pa
+2*max dynamic pressure = 50000 Pa
+the paper's vehicle (Lee 2012, section 3.3) under the U.S. Standard Atmosphere 1976" -- - <two.jsonl
 
 percentiles='3*P1
 3*P5
@@ -197,6 +203,61 @@ for s, spread in zip(samples.items, summary.items):
 print("ok")
 PY
 ); then ok "the samples' percentiles, mean and SD equal the summary's"; else bad "samples' statistics: $msg"; fi
+
+# Every field the pictures read is one `apogee fields OUTPUT` lists (a CSV column or a JSON path),
+# and every panel's column and percentile is among those read: a field renamed in the tool fails
+# here, not as an empty panel.
+for kind in optimize simulate simulate-summary curve dispersion dispersion-samples size; do
+  "$apogee" fields "$kind" >"fields_$kind.md" || bad "apogee fields $kind"
+done
+if msg=$(PYTHONPATH=$root/scripts "$python" - <<'PY' 2>&1
+import re
+from apogee_plot import dispersion, fields, simulate
+wrong = []
+for kind, read in fields.READ.items():
+    listed = set(re.findall(r"`([^`]+)`", "".join(
+        "|".join(line.split("|")[1:3]) for line in open(f"fields_{kind}.md") if line.startswith("|"))))
+    wrong += [f"{kind}: {name}" for name in read if name not in listed]
+wrong += [f"simulate panel: {q.column}" for q in simulate.QUANTITIES.values()
+          if q.column not in fields.SERIES]
+wrong += [f"dispersion: {key}" for key, _ in dispersion.PERCENTILES if key not in fields.STATISTICS]
+print("not listed by apogee fields: " + ", ".join(wrong) if wrong else "ok")
+PY
+) && [ "$msg" = ok ]; then ok "every field read is listed by apogee fields"; else bad "fields: $msg"; fi
+
+# Every line drawn lies inside its panel (the panels of a sweep of two leaves share the apogee
+# axis: it must reach the highest line of all of them).
+if msg=$(PYTHONPATH=$root/scripts "$python" - two.jsonl sim.csv <<'PY' 2>&1
+import math, sys
+from types import SimpleNamespace
+from apogee_plot import optimize, simulate, style
+from apogee_plot.read import read_output
+style.apply_style()
+out = []
+for path, draw in zip(sys.argv[1:], (optimize.draw, simulate.draw)):
+    fig = draw([read_output(path)], SimpleNamespace(title=None))
+    for ax in fig.axes:
+        lo, hi = ax.get_ylim()
+        for line in ax.get_lines():
+            ys = [y for y in line.get_ydata() if math.isfinite(y)]
+            if line.get_transform() == ax.transData and ys and not lo <= min(ys) <= max(ys) <= hi:
+                out.append(f"{path}: {ax.get_ylabel()}: {min(ys)}..{max(ys)} outside {lo}..{hi}")
+print("; ".join(out) or "ok")
+PY
+) && [ "$msg" = ok ]; then ok "every line lies inside its panel"; else bad "clipped: $msg"; fi
+
+# The README's scripts/plot command lines (section "Figures") run as written.
+readme=$(awk '/Two pictures of its own, and the commands that made them/ {f = 1} f && /^```sh/ {g = 1; next} g && /^```/ {exit} g' "$root/README.md")
+mkdir -p readme/docs/figures
+if [ -z "$readme" ]; then
+  bad "README: no scripts/plot command lines found"
+elif (cd readme && cp -r "$root/configs" . && apogee() { "$apogee" "$@"; } &&
+      eval "${readme//scripts\/plot/\"\$plot\"}") >readme.log 2>&1 &&
+     [ -s readme/docs/figures/plot_simulate_m1670.png ] && [ -s readme/docs/figures/plot_optimize_sweep.png ]; then
+  ok "the README's scripts/plot command lines draw its two pictures"
+else
+  bad "README's command lines: $(cat readme.log)"
+fi
 
 draws "curve: the paper's Fig. 4 (constant mass flow, the approximate model dashed)" curve.svg \
   "Offset from the optimum φ (%)
@@ -266,7 +327,7 @@ else
 fi
 
 # Every PNG written is a valid, non-blank picture.
-if msg=$("$python" - failed.png figs/*.png <<'PY' 2>&1
+if msg=$("$python" - failed.png figs/*.png readme/docs/figures/*.png <<'PY' 2>&1
 import sys
 import matplotlib
 matplotlib.use("Agg")
