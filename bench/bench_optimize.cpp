@@ -48,7 +48,7 @@ BENCHMARK(BM_OptimizeCaseUs1976)->Arg(4)->Arg(6)->Arg(8)->Unit(benchmark::kMilli
 
 // The Cd(Mach) table of tests/regression/cd_mach_nozzle (with a nozzle, launched at 1500 m,
 // r = 4), all three strategies: the optimal program across the table's kinks (a jump and a Mach
-// hold, docs/goddard.md "Cd(Mach) tables") and the direct method beside it as its check.
+// hold, docs/theory/goddard.md "Cd(Mach) tables") and the direct method beside it as its check.
 void BM_OptimizeCaseCdMach(benchmark::State& state) {
   const apogee::CaseSpec spec =
       apogee::Spec::from_file(APOGEE_SOURCE_DIR "/tests/regression/cd_mach_nozzle/spec.json", {})

@@ -66,7 +66,7 @@ TEST(CaseInputs, ThePaperCaseFromItsLeaves) {
   EXPECT_EQ(s.chamber->gas_constant_J_kgK, 287.05);
   const double v_j = expanded(2500.0, 100.0 * kAtm, 1.4, 287.05, kAtm);
   EXPECT_NEAR(s.jet_velocity_m_s, v_j, kRounding * v_j);
-  EXPECT_NEAR(s.jet_velocity_m_s, 1917.226, 5e-4);  // docs/derivation.md §2, 7 digits
+  EXPECT_NEAR(s.jet_velocity_m_s, 1917.226, 5e-4);  // docs/theory/derivation.md §2, 7 digits
   EXPECT_EQ(s.gravity_m_s2, 9.80665);
   EXPECT_EQ(s.solver.intervals, SolverSettings{}.intervals);
   EXPECT_FALSE(s.max_thrust_to_weight || s.max_acceleration_g || s.max_dynamic_pressure_Pa);

@@ -37,11 +37,12 @@ TEST(ApproximateFlow, VelocityErrorAgainstImplicitScheme) {
   //
   // Measured (this test prints them): max |v_approx - v_true| / v_r =
   //   r = 4: 6.57 %, r = 6: 6.24 %, r = 8: 5.84 %  (v_r the true burnout speed),
-  // each at t/t_r = 0.22-0.24, i.e. the 5.8-6.7 % of docs/derivation.md §4.5, below the paper's
-  // "about 10 %". The band [3 %, 10 %] brackets both published statements with margin for the
-  // choice of v_r (approximate vs true burnout speed differ by < 1 %).
+  // each at t/t_r = 0.22-0.24, i.e. the 5.8-6.7 % of docs/theory/derivation.md §4.5, below the
+  // paper's "about 10 %". The band [3 %, 10 %] brackets both published statements with margin for
+  // the choice of v_r (approximate vs true burnout speed differ by < 1 %).
   const double r[] = {4, 6, 8};
-  const double mdot[] = {6.334, 8.666, 10.967};  // docs/derivation.md §10.6, approximate optimum
+  const double mdot[] = {6.334, 8.666,
+                         10.967};  // docs/theory/derivation.md §10.6, approximate optimum
   for (int i = 0; i < 3; ++i) {
     const PaperModel m = paper_model(r[i]);
     const ApproximateConstantFlowBurn approx(m, mdot[i]);
@@ -67,7 +68,7 @@ TEST(ApproximateFlow, VelocityErrorAgainstImplicitScheme) {
     EXPECT_GE(worst, 0.03);
     EXPECT_LE(worst, 0.10);
     EXPECT_LT(t_worst, t_r / 3.0) << "the error is largest early in the burn";
-    // Eq. 13 burnout speed against the true one: docs/derivation.md §4.4 gives the ratio
+    // Eq. 13 burnout speed against the true one: docs/theory/derivation.md §4.4 gives the ratio
     // true/q_r = 1.003/1.006/1.008 at the optimum, so within 1.5 %.
     EXPECT_NEAR(approx.burnout_velocity() / v_r, 1.0, 0.015);
     EXPECT_NEAR(approx.burn_time(), t_r, 1e-12 * t_r);
@@ -117,7 +118,7 @@ TEST(ApproximateFlow, MinimumMassFlowIsWherePhiOThrustEqualsWeight) {
     // Sign change across the root, from the independent formula.
     EXPECT_LT(launch_margin(m, mdot_min * (1.0 - 1e-6), c), 0.0);
     EXPECT_GT(launch_margin(m, mdot_min * (1.0 + 1e-6), c), 0.0);
-    // docs/derivation.md §4.2: the model needs T/W_0 >~ 1.27-1.28.
+    // docs/theory/derivation.md §4.2: the model needs T/W_0 >~ 1.27-1.28.
     const double tw = mdot_min * m.v_j / (m.m_o * m.g);
     EXPECT_GT(tw, 1.26);
     EXPECT_LT(tw, 1.29);

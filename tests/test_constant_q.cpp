@@ -21,13 +21,14 @@ namespace {
 
 constexpr double kG = units::kStandardGravity;
 
-// The paper case (docs/derivation.md §1): m_r = 200 kg, T_c 2500 K, p_c 100 atm, Cd 0.9, d 0.3 m.
+// The paper case (docs/theory/derivation.md §1): m_r = 200 kg, T_c 2500 K, p_c 100 atm, Cd 0.9, d
+// 0.3 m.
 using testing_support::paper_model;
 
 struct Case {
   double r, q;
 };
-// q near the optima of docs/derivation.md §12, plus a slow and a fast burn.
+// q near the optima of docs/theory/derivation.md §12, plus a slow and a fast burn.
 const std::vector<Case> kCases = {{4, 368.545}, {6, 407.787}, {8, 442.292}, {4, 150.0}, {8, 900.0}};
 
 TEST(ConstantQ, MassReachesBurnoutMassAtBurnTime) {

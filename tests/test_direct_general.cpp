@@ -71,9 +71,9 @@ TEST(DirectGeneral, IndirectOptimumAgreesWithTheDirectMethodInUs1976) {
   // solver.optimal_method = both: the indirect optimum with the direct method (12 segments) as
   // its check, unbounded and with the bound cutting the arc short (3 launch weights). The direct
   // program is a restriction of the continuous one: below the indirect optimum by its
-  // discretisation gap (measured at N = 12: 1.1e-6 and 2.0e-6 of the apogee; docs/goddard.md:
-  // 4.3e-8 at N = 24, 5.4e-9 at N = 48 unbounded), never above it by more than the two stated
-  // integration errors.
+  // discretisation gap (measured at N = 12: 1.1e-6 and 2.0e-6 of the apogee;
+  // docs/theory/goddard.md: 4.3e-8 at N = 24, 5.4e-9 at N = 48 unbounded), never above it by more
+  // than the two stated integration errors.
   for (const char* bound : {"vehicle.mass_ratio=4", "engine.max_thrust_to_weight=3"}) {
     const CaseSpec c =
         Spec::from_file(std::string(APOGEE_SOURCE_DIR) + "/configs/us1976.json",
@@ -103,7 +103,7 @@ TEST(DirectGeneral, MachHoldsOfACdMachTableAgreeWithTheDirectMethod) {
   // A Cd(Mach) table (tests/regression/cd_mach_nozzle: U.S. 1976, inverse-square gravity, a
   // nozzle; Cd 0.3, 0.35, 0.6, 0.4 at Mach 0, 0.8, 1.2, 3). At r = 4 the indirect program jumps
   // from the transonic arc across Mach 1.2, where the slope of Cd falls, and holds Mach 3, where
-  // it rises from -0.11 to 0; at r = 6 it holds Mach 3 only (docs/goddard.md, "Cd(Mach)
+  // it rises from -0.11 to 0; at r = 6 it holds Mach 3 only (docs/theory/goddard.md, "Cd(Mach)
   // tables"). The direct method knows nothing of kinks, jumps or holds. At N = 12, 24 and 48
   // segments (warm-started next to the indirect program) it must stay below the indirect
   // optimum up to the integration errors, and approach it: measured at r = 4 2.1e-4, 2.5e-6,

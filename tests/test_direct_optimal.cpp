@@ -1,4 +1,4 @@
-// The direct method for the Goddard problem (docs/goddard.md, "Direct method") and its
+// The direct method for the Goddard problem (docs/theory/goddard.md, "Direct method") and its
 // validation against the published COPS benchmark.
 #include <gtest/gtest.h>
 
@@ -85,8 +85,8 @@ TEST(DirectFlight, WarmStartTendsToTheSemiAnalyticOptimum) {
   EXPECT_THROW(goddard_warm_start(model, opt, 0), std::invalid_argument);
 }
 
-// docs/goddard.md, "Direct method": on the paper's model the direct optimum rises towards the
-// semi-analytic one as N doubles, with an observed order of about 4, and never exceeds it by
+// docs/theory/goddard.md, "Direct method": on the paper's model the direct optimum rises towards
+// the semi-analytic one as N doubles, with an observed order of about 4, and never exceeds it by
 // more than the integration error.
 TEST(DirectOptimal, ConvergesToTheSemiAnalyticOptimum) {
   for (double r : {4.0, 8.0}) {

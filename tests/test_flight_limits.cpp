@@ -201,7 +201,7 @@ TEST(FlightLimits, TheImpulseOfTheUnboundedOptimumIsFlagged) {
 }
 
 TEST(FlightLoads, TheUnboundedOptimumPeaksWhereTheImpulseEnds) {
-  // After the impulse the speed falls along the arc and the coast (docs/goddard.md "Thrust
+  // After the impulse the speed falls along the arc and the coast (docs/theory/goddard.md "Thrust
   // along the arc"), so the dynamic pressure and the Mach number peak at the impulse's end
   // speed v_0 at t = 0: 1/2 rho v_0^2 and v_0 / a. The loads (the arc's ends only) match that
   // closed form and the loads of simulate's 101 samples a phase, which sees the whole arc.
@@ -486,7 +486,7 @@ TEST(FlightLimits, IndirectMaxQUnderAThrustBoundInStandardAir) {
 
 TEST(FlightLimits, IndirectAccelerationLimitInStandardAir) {
   // r = 4 within 10 g: thrust m a_max + D (the mixed constraint's boundary, whose multiplier,
-  // the switching function, enters the costates: docs/limits.md Eq. L2) until the singular
+  // the switching function, enters the costates: docs/theory/limits.md Eq. L2) until the singular
   // surface, the singular arc until its thrust would pass the limit, the limit again to burnout,
   // the coast. Constant flow holds the acceleration limit at one point of a segment only (a
   // falling mass raises (T - D) / m along it), so the direct method loses to first order in

@@ -1,4 +1,4 @@
-// The Goddard problem for the paper's model (docs/goddard.md): the optimal thrust program.
+// The Goddard problem for the paper's model (docs/theory/goddard.md): the optimal thrust program.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -47,7 +47,7 @@ TEST(Implicit, ConstantQConvergesAtSecondOrderToClosedForm) {
       ev[k] = b.v_r - exact.v_r;
       eh[k] = b.h_r - exact.h_r;
     }
-    // docs/derivation.md §5: with N = 100 the relative error is 2e-6 to 1.4e-5.
+    // docs/theory/derivation.md §5: with N = 100 the relative error is 2e-6 to 1.4e-5.
     EXPECT_LT(std::abs(ev[0]) / exact.v_r, 3e-5);
     EXPECT_LT(std::abs(eh[0]) / exact.h_r, 3e-5);
     for (int k = 0; k < 2; ++k) {
@@ -65,7 +65,7 @@ TEST(Implicit, ConstantQConvergesAtSecondOrderToClosedForm) {
 
 TEST(Implicit, ConstantFlowApogeeConvergesAtSecondOrder) {
   // No closed form: Richardson order p = log2((A_2N - A_N)/(A_4N - A_2N)) from N, 2N, 4N, 8N
-  // (two estimates), at the numerical optima of docs/derivation.md §12.
+  // (two estimates), at the numerical optima of docs/theory/derivation.md §12.
   const double mdot[] = {6.183, 8.589, 11.017};
   const double r[] = {4, 6, 8};
   for (int i = 0; i < 3; ++i) {
@@ -82,9 +82,9 @@ TEST(Implicit, ConstantFlowApogeeConvergesAtSecondOrder) {
       EXPECT_GE(p, 1.9);
       EXPECT_LE(p, 2.1);
     }
-    // The extrapolated apogee agrees with the independent DOP853 apogee (docs/derivation.md §12) at
-    // the ODE optimum (33009.8 / 44762.7 / 53445.5 m, printed to 0.1 m; mdot is given to 1e-3 kg/s,
-    // which at a flat maximum changes the apogee by far less than 0.05 m).
+    // The extrapolated apogee agrees with the independent DOP853 apogee (docs/theory/derivation.md
+    // §12) at the ODE optimum (33009.8 / 44762.7 / 53445.5 m, printed to 0.1 m; mdot is given to
+    // 1e-3 kg/s, which at a flat maximum changes the apogee by far less than 0.05 m).
     const double ode[] = {33009.8, 44762.7, 53445.5};
     const double extrapolated = (4.0 * A[3] - A[2]) / 3.0;
     EXPECT_NEAR(extrapolated, ode[i], 0.1);
@@ -134,8 +134,8 @@ TEST(Implicit, DragFreeConstantFlowMatchesRocketEquation) {
   }
 }
 
-// The scheme's exact slope (docs/derivation.md §5.1) against central differences of the scheme
-// itself, at three flows of each paper case. Step 1e-5 mdot: the truncation error (third
+// The scheme's exact slope (docs/theory/derivation.md §5.1) against central differences of the
+// scheme itself, at three flows of each paper case. Step 1e-5 mdot: the truncation error (third
 // derivative times delta^2 / 6) is ~1e-11 relative, the round-off eps h / delta ~1e-11; 1e-7
 // leaves room and still fails for any wrong term (dropping d(1/dt)/dmdot changes the slope by
 // O(1)). The burnout state is integrate_implicit's to the bit.

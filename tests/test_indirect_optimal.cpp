@@ -1,6 +1,6 @@
 // The optimal program from the necessary conditions (src/solvers/indirect_optimal.cpp) against
 // independent references: the closed-form semi-analytic optimum of the paper's model
-// (solve_goddard, docs/goddard.md), the COPS benchmark's published optimum, and the direct
+// (solve_goddard, docs/theory/goddard.md), the COPS benchmark's published optimum, and the direct
 // method on the same dynamics.
 #include <gtest/gtest.h>
 
@@ -155,7 +155,7 @@ TEST(IndirectOptimal, ArcMassFlowHoldsTheSurface) {
 
 TEST(IndirectOptimal, ConditionsHoldWithAnAltitudeDependentExhaustVelocity) {
   // The costates integrated along the solution keep the switching function at 0 on the arc
-  // only if the surface has the c(h) terms right (docs/goddard.md, Eq. G1: -m v^2 c_h / c);
+  // only if the surface has the c(h) terms right (docs/theory/goddard.md, Eq. G1: -m v^2 c_h / c);
   // dropping them moves the surface by ~m v^2 c_h / c ~ 1e-2 of m g, which the switching
   // function would show at that order.
   const IndirectResult r = solve_indirect(synthetic_problem());
@@ -170,10 +170,10 @@ TEST(IndirectOptimal, ConditionsHoldWithAnAltitudeDependentExhaustVelocity) {
 
 TEST(IndirectOptimal, AgreesWithTheDirectMethodOnTheSyntheticModel) {
   // The direct method (16 or 24 segments) is a restriction of the continuous problem: below the
-  // indirect optimum by its discretisation gap (docs/goddard.md: order 4 in N, ~1e-7 at N = 16)
-  // up to its integration error; never above it by more than that error.
-  // Tolerance below: 1e-9 of the apogee, the size of both flights' integration errors (the
-  // indirect at rtol 1e-10 moves by ~2e-9 at rtol 1e-13; the direct's RK4 alike).
+  // indirect optimum by its discretisation gap (docs/theory/goddard.md: order 4 in N, ~1e-7 at N =
+  // 16) up to its integration error; never above it by more than that error. Tolerance below: 1e-9
+  // of the apogee, the size of both flights' integration errors (the indirect at rtol 1e-10 moves
+  // by ~2e-9 at rtol 1e-13; the direct's RK4 alike).
   const double launch_weight_flow = 800.0 * kG0 / kC0;
   for (std::optional<double> bound :
        {std::optional<double>{}, std::optional<double>{3.0 * launch_weight_flow},
@@ -193,7 +193,7 @@ TEST(IndirectOptimal, AgreesWithTheDirectMethodOnTheSyntheticModel) {
 }
 
 TEST(IndirectOptimal, TinyDragIsAPureImpulse) {
-  // Below K* (docs/goddard.md) the propellant is gone before the surface is reached: one
+  // Below K* (docs/theory/goddard.md) the propellant is gone before the surface is reached: one
   // impulse to c ln r, then the coast; with K -> 0 the apogee tends to (c ln r)^2 / (2 g).
   PaperModel m = paper_model(4.0);
   m.K = 1e-7;
@@ -208,7 +208,8 @@ TEST(IndirectOptimal, TinyDragIsAPureImpulse) {
 
 TEST(IndirectOptimal, TightBoundIsFullThrustThroughout) {
   // Little drag and a bound: the surface is never reached, full thrust to burnout, as the
-  // semi-analytic solution finds (docs/goddard.md: "tiny drag gives full thrust throughout").
+  // semi-analytic solution finds (docs/theory/goddard.md: "tiny drag gives full thrust
+  // throughout").
   PaperModel m = paper_model(4.0);
   m.K = 1e-6;
   const double t_max = 2.0 * m.m_o * m.g;

@@ -1,6 +1,6 @@
 // Nozzle (section 3.3), drag constant (Eq. 1b) and the closed-form coast (Eqs. 14-16) against
-// hand-worked values of docs/derivation.md §1, §2, §6 and an independent RK4 integration of the
-// coast ODE.
+// hand-worked values of docs/theory/derivation.md §1, §2, §6 and an independent RK4 integration of
+// the coast ODE.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -23,8 +23,8 @@ ChamberState paper_chamber() {
 }
 
 TEST(Nozzle, JetVelocityMatchesDerivation) {
-  // docs/derivation.md §2: |v_j| = 1917.226 m/s, printed to 7 significant digits: half a unit of
-  // the last digit is 5e-4 m/s.
+  // docs/theory/derivation.md §2: |v_j| = 1917.226 m/s, printed to 7 significant digits: half a
+  // unit of the last digit is 5e-4 m/s.
   EXPECT_NEAR(ideal_jet_velocity(paper_chamber(), 1.0 * kAtm), 1917.226, 5e-4);
   // Hand evaluation of the formula, 2 gamma/(gamma-1) = 7, (gamma-1)/gamma = 2/7: only rounding
   // (a few ulp of ~1.9e3) separates the two.
@@ -61,14 +61,14 @@ TEST(Nozzle, JetVelocityVanishesAsExitPressureApproachesChamber) {
 }
 
 TEST(DragConstant, MatchesDerivation) {
-  // docs/derivation.md §1: rho = 1.176624 kg/m^3, S = 0.0706858 m^2, K = 0.0374268 kg/m (7 and 6
-  // significant digits: half a unit of the last digit).
+  // docs/theory/derivation.md §1: rho = 1.176624 kg/m^3, S = 0.0706858 m^2, K = 0.0374268 kg/m (7
+  // and 6 significant digits: half a unit of the last digit).
   const double rho = ideal_gas_density(1.0 * kAtm, 300.0, 287.05);
   EXPECT_NEAR(rho, 1.176624, 5e-7);
   EXPECT_NEAR(cross_section_area(0.3), 0.0706858, 5e-8);
   const double K = drag_constant(0.9, rho, 0.3);
   EXPECT_NEAR(K, 0.0374268, 5e-8);
-  EXPECT_NEAR(K / 200.0, 1.87134e-4, 5e-10);  // k_r of docs/derivation.md §1
+  EXPECT_NEAR(K / 200.0, 1.87134e-4, 5e-10);  // k_r of docs/theory/derivation.md §1
 }
 
 // ---- coast ------------------------------------------------------------------------------------

@@ -1,5 +1,5 @@
 // The optimal program in `apogee optimize`'s output (report.cpp): the `optimal` object, the
-// fractions of the simple strategies and the CSV row (docs/goddard.md, "In the CLI").
+// fractions of the simple strategies and the CSV row (docs/theory/goddard.md, "In the CLI").
 #include <gtest/gtest.h>
 
 #include <string>
@@ -44,7 +44,8 @@ TEST(OptimalReport, ThrustBoundFromTheSpec) {
   EXPECT_DOUBLE_EQ(*c.spec.max_thrust_N(), 5.0 * 1200.0 * 9.80665);
   const CaseResult r = solve_case(c.spec);
   EXPECT_EQ(r.optimal()->as<GoddardResult>()->structure, GoddardStructure::kFullThrustArc);
-  EXPECT_NEAR(r.optimal()->trajectory.apogee_m, 57654.5, 0.1);  // docs/goddard.md, bounded table
+  EXPECT_NEAR(r.optimal()->trajectory.apogee_m, 57654.5,
+              0.1);  // docs/theory/goddard.md, bounded table
   EXPECT_LT(r.constant_q()->trajectory.apogee_m, r.optimal()->trajectory.apogee_m);
   EXPECT_THROW(Spec::paper_default({"engine.max_thrust_to_weight=1"}), SpecError);
 }

@@ -1,5 +1,6 @@
 // The optimum of each strategy (optimum.hpp): the NLopt search and the root of the corrected
-// Eq. 19 agree, the optimum is a maximum, and the tables of docs/derivation.md §12 are reproduced.
+// Eq. 19 agree, the optimum is a maximum, and the tables of docs/theory/derivation.md §12 are
+// reproduced.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -183,9 +184,9 @@ TEST(OptimumConstantFlow, ApproximateSearchAndRootAgreeOverSpread) {
     const double gap = std::abs(search.x - v_root) / v_root;
     worst_gap = std::max(worst_gap, gap);
     EXPECT_LT(gap, 1e-6);
-    // The approximate optimum mass flow against the numerical one: docs/derivation.md §4.5 gives
-    // 0.5-2.5 % for the paper case; over this spread it reaches ~16 % (r = 8-10 with d = 1 m or
-    // low drag), a limitation of the approximation, not of the solvers. Bound: 20 %.
+    // The approximate optimum mass flow against the numerical one: docs/theory/derivation.md §4.5
+    // gives 0.5-2.5 % for the paper case; over this spread it reaches ~16 % (r = 8-10 with d = 1 m
+    // or low drag), a limitation of the approximation, not of the solvers. Bound: 20 %.
     const double ratio = std::abs(o.approximate_mass_flow / mdot - 1.0);
     worst_flow_ratio = std::max(worst_flow_ratio, ratio);
     EXPECT_LT(ratio, 0.20);
@@ -215,8 +216,8 @@ TEST(Optimum, ApogeeIncreasesWithMassRatio) {
 }
 
 TEST(Optimum, ConstantQReproducesDerivationTable) {
-  // docs/derivation.md §12 (an independent DOP853 + Gauss-Legendre solution): q_opt to 1e-3 m/s,
-  // h_max to 0.1 m; half a unit of the last printed digit. The implicit scheme extrapolated by
+  // docs/theory/derivation.md §12 (an independent DOP853 + Gauss-Legendre solution): q_opt to 1e-3
+  // m/s, h_max to 0.1 m; half a unit of the last printed digit. The implicit scheme extrapolated by
   // Richardson (N = 100 and 50) matches the closed form within 0.01 m: its own error at N = 100 is
   // ~0.1-0.5 m and the O(dt^3) remainder after extrapolation ~1e-3 m.
   const double q_opt[] = {368.545, 407.787, 442.292};
@@ -257,7 +258,8 @@ TEST(Optimum, ConstantFlowReproducesDerivationTable) {
               << o.implicit_error.extrapolated << " m\n";
     EXPECT_LE(std::abs(o.trajectory.apogee_m - h_ode[i]), 2.0 * est + 0.1);
     EXPECT_NEAR(o.implicit_error.extrapolated, h_ode[i], 0.1);
-    // docs/derivation.md §4.5: the approximate optimum flow is within 0.5-2.5 % of the true one.
+    // docs/theory/derivation.md §4.5: the approximate optimum flow is within 0.5-2.5 % of the true
+    // one.
     EXPECT_NEAR(o.approximate_mass_flow / mdot_ode[i], 1.0, 0.03);
     // The N = 100 optimum flow is shifted from the ODE optimum by the scheme's error
     // (measured ~5e-4 kg/s); with N = 800 the shift is 64 times smaller and only the

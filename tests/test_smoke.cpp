@@ -1,4 +1,4 @@
-// The paper's case end to end through the library: docs/derivation.md §12 table.
+// The paper's case end to end through the library: docs/theory/derivation.md §12 table.
 #include <gtest/gtest.h>
 
 #include "apogee/io/report.hpp"
@@ -10,9 +10,9 @@ namespace {
 TEST(Smoke, PaperDefaultReproducesDerivationTable) {
   const Spec spec = Spec::paper_default();
   ASSERT_EQ(spec.case_count(), 3u);
-  // q_opt and h_max of docs/derivation.md §12 (an independent DOP853 at rtol 1e-12, 200-point
-  // Gauss-Legendre), printed to 6 and 6 significant digits: agreement to half a unit of the last
-  // digit.
+  // q_opt and h_max of docs/theory/derivation.md §12 (an independent DOP853 at rtol 1e-12,
+  // 200-point Gauss-Legendre), printed to 6 and 6 significant digits: agreement to half a unit of
+  // the last digit.
   const double q_opt[] = {368.545, 407.787, 442.292};
   const double h_max[] = {35447.4, 49829.7, 61111.5};
   for (std::size_t i = 0; i < 3; ++i) {

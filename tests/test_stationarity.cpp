@@ -38,7 +38,8 @@ double richardson_fd(const std::function<double(double)>& f, double x, double h)
 
 constexpr double kRel = 1e-7;
 
-// Optima of docs/derivation.md (q_opt of §9.6, the approximate v_r root of §10.6; table §12).
+// Optima of docs/theory/derivation.md (q_opt of §9.6, the approximate v_r root of §10.6; table
+// §12).
 const double kRatios[] = {4, 6, 8};
 const double kQOpt[] = {368.545, 407.787, 442.292};
 const double kVrOpt[] = {509.01, 611.34, 697.78};
@@ -84,7 +85,7 @@ TEST(StationarityConstantQ, BurnTimeAndBurnoutVelocity) {
       const double dv =
           richardson_fd([&](double x) { return ConstantQBurn(m, x).burnout_velocity(); }, q, h);
       EXPECT_NEAR(constant_q_burnout_velocity_derivative(m, q), dv, kRel * std::abs(dv));
-      // docs/derivation.md §9.5: dv_r/dq ~ 1 (v_r ~ q).
+      // docs/theory/derivation.md §9.5: dv_r/dq ~ 1 (v_r ~ q).
       EXPECT_NEAR(dv, 1.0, 0.01);
     }
   }
@@ -171,7 +172,7 @@ TEST(StationarityConstantQ, FusedApogeeAndSlopeEqualTheSeparatePasses) {
 
 // v_r points of the approximate model: 0.6 x the optimum lies below the smallest v_r the model
 // admits (phi_o mdot v_j > m_o g; v_min ~ 450 m/s at r = 4), so the lowest point is 1.05 v_min
-// (the domain edge of docs/derivation.md §4.2), then the optimum and 1.5 x the optimum.
+// (the domain edge of docs/theory/derivation.md §4.2), then the optimum and 1.5 x the optimum.
 std::vector<double> flow_points(const PaperModel& m, double v_opt, FlowCorrection c) {
   const double mdot_min = ApproximateConstantFlowBurn::minimum_mass_flow(m, c);
   const double v_min = std::sqrt((c.phi_r * mdot_min * m.v_j - m.m_r * m.g) / m.K);
@@ -249,7 +250,7 @@ TEST(StationarityApproximateFlow, BurnTimeDerivative) {
 
 TEST(StationarityApproximateFlow, AltitudeDerivativeMatchesFdOfApogee) {
   // As the constant-q case: the node-motion discrepancy is at the rule's error; |dh/dv_r| up to
-  // ~30 (docs/derivation.md §10.6). Tolerance 1e-7 relative + 1e-6 m/(m/s).
+  // ~30 (docs/theory/derivation.md §10.6). Tolerance 1e-7 relative + 1e-6 m/(m/s).
   const FlowCorrection c;
   for (int i = 0; i < 3; ++i) {
     const PaperModel m = paper_model(kRatios[i]);
@@ -260,8 +261,8 @@ TEST(StationarityApproximateFlow, AltitudeDerivativeMatchesFdOfApogee) {
       EXPECT_NEAR(d.total(), fd, kRel * std::abs(fd) + 1e-6)
           << "r = " << kRatios[i] << ", v_r = " << v_r;
     }
-    // At the root of docs/derivation.md §10.6 (printed to 0.01 m/s) the derivative nearly vanishes:
-    // |dh/dv_r| <= |h''| * 0.005 with |h''| well below 1 m/(m/s)^2.
+    // At the root of docs/theory/derivation.md §10.6 (printed to 0.01 m/s) the derivative nearly
+    // vanishes: |dh/dv_r| <= |h''| * 0.005 with |h''| well below 1 m/(m/s)^2.
     EXPECT_NEAR(approximate_flow_altitude_derivative(m, kVrOpt[i], c).total(), 0.0, 5e-3);
   }
 }

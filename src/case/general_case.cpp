@@ -98,27 +98,31 @@ constexpr double kShootingMargin = 1e-5;
 
 // meta.solver.optimal of the indirect method.
 constexpr const char* kIndirectMethodText =
-    "Goddard problem from the necessary conditions (docs/goddard.md, \"General models\"): an "
+    "Goddard problem from the necessary conditions (docs/theory/goddard.md, \"General models\"): "
+    "an "
     "impulse, or full thrust when engine.max_thrust_to_weight bounds it, onto the singular "
     "surface S(h, v, m) = 0, the singular arc with the mass flow that holds dS/dt = 0, full "
     "thrust from where the bound cuts the arc short (the exit at which the switching function "
     "returns to 0 at burnout) to burnout, then the coast; under vehicle.max_dynamic_pressure_Pa "
     "the boundary arc that holds q on the limit where the boost would pass it, under "
-    "vehicle.max_acceleration_g full thrust capped at m a_max + D (docs/limits.md section 3); "
+    "vehicle.max_acceleration_g full thrust capped at m a_max + D (docs/theory/limits.md section "
+    "3); "
     "Boost.Odeint runge_kutta_dopri5 at "
     "solver.rtol and solver.atol_m, switches by TOMS 748 on the dense output; the conditions "
     "checked along the costates (optimal.conditions); across the kinks of a Cd(Mach) table "
     "the Mach number held where the slope of Cd rises and an impulse across where it falls "
-    "(docs/goddard.md, \"Cd(Mach) tables\"), the direct method run beside it as a check that "
+    "(docs/theory/goddard.md, \"Cd(Mach) tables\"), the direct method run beside it as a check "
+    "that "
     "gives the result where it flies higher; where they fail (optimal.indirect_failure), "
     "Newton's method on the switching times of the structure the direct method finds "
-    "(optimal.method shooting, optimal.newton; docs/goddard.md, \"Shooting on the switching "
+    "(optimal.method shooting, optimal.newton; docs/theory/goddard.md, \"Shooting on the switching "
     "times\"), else the direct method";
 
 // meta.solver.optimal: the direct method and the settings it runs with.
 std::string direct_method_text(const DirectSettings& s) {
   return fmt::format(
-      "Goddard problem, direct method (docs/goddard.md): N = {} segments of constant mass flow "
+      "Goddard problem, direct method (docs/theory/goddard.md): N = {} segments of constant mass "
+      "flow "
       "and free duration, fixed-step RK4 (>= {} burn steps, then {} coast steps in the "
       "velocity), NLopt LD_SLSQP with central-difference gradients (xtol_rel {}, ftol_rel {}, at "
       "most {} flights), warm start from the semi-analytic optimum of the model frozen at "
@@ -190,9 +194,9 @@ bool flies_no_lower(double apogee_m, double error_estimate_m, const GeneralDirec
 }
 
 // Where the direct method would give the result, shooting on the switching times of its
-// structure (and of the failed indirect program's) makes that structure exact (docs/goddard.md,
-// "Shooting on the switching times"). It stands in where it converges and flies no lower than
-// the direct method, to both error estimates and kShootingMargin.
+// structure (and of the failed indirect program's) makes that structure exact
+// (docs/theory/goddard.md, "Shooting on the switching times"). It stands in where it converges and
+// flies no lower than the direct method, to both error estimates and kShootingMargin.
 std::optional<GeneralShootingOptimum> shooting_result(const FlightModel& model,
                                                       const CaseSpec& spec,
                                                       const GeneralDirectOptimum& direct,
@@ -238,8 +242,8 @@ void run_indirect(NumericalRuns& runs, const FlightModel& model, const CaseSpec&
   }
 }
 
-// Across Cd(Mach) kinks the extremals are many (docs/goddard.md, "Cd(Mach) tables") and the one
-// the conditions give need not be the optimum: the direct method (from the launch model's
+// Across Cd(Mach) kinks the extremals are many (docs/theory/goddard.md, "Cd(Mach) tables") and the
+// one the conditions give need not be the optimum: the direct method (from the launch model's
 // program) stands in for it where it flies higher than both errors allow.
 void check_across_kinks(NumericalRuns& runs) {
   const double h = runs.indirect->result.flight.apogee_m;

@@ -86,7 +86,7 @@ std::vector<std::string> model_assumptions() {
       "(phi = 1) values and a_r = phi_r in Eq. 13",
       "coast: closed form Eqs. 14-16; the fall after apogee is not modelled",
       "Eq. 19 roots use the corrected derivatives (Eqs. 21, 23b, 24, 26a, 26b, 27 as in "
-      "docs/derivation.md section 14)",
+      "docs/theory/derivation.md section 14)",
       "apogee_error_estimate_m: Richardson estimate from N and N/2 intervals (implicit scheme) or "
       "the 20-node quadrature against the 30-node one (constant q)",
   };
@@ -95,7 +95,7 @@ std::vector<std::string> model_assumptions() {
 // Samples per burn phase of the semi-analytic program for its loads. After an impulse the
 // loads are the dynamic pressure and the Mach number (thrust and acceleration are the
 // impulse's), and both fall along the arc as v does (dv/dt < 0 on the singular arc,
-// docs/goddard.md "Thrust along the arc"): the arc's first sample holds both peaks and its
+// docs/theory/goddard.md "Thrust along the arc"): the arc's first sample holds both peaks and its
 // length is its ends', so the ends are all the loads need.
 int loads_points_per_phase(const OptimalProgram& o) {
   const auto* g = o.as<GoddardResult>();
@@ -201,7 +201,7 @@ OptimalProgram PaperCaseSolver::optimal_program() const {
   }
   if (has_path_limits(spec_) || method == OptimalMethod::kDirect) {
     // An acceleration limit, or max-q beside a thrust bound: the numerical methods (the
-    // indirect one with the limits' arcs, docs/limits.md §3) on the flight model.
+    // indirect one with the limits' arcs, docs/theory/limits.md §3) on the flight model.
     OptimalProgram numerical = numerical_optimal_program(flight_model(spec_), spec_);
     numerical.dry_mass_kg = model_.m_r;
     return numerical;
@@ -404,7 +404,8 @@ SolverDescription PaperCaseSolver::describe() const {
       {strategy_id(Strategy::kOptimal),
        optimal_method_text(
            spec_.models.optimal_method,
-           "Goddard problem, semi-analytic (docs/goddard.md): impulse or full thrust onto the "
+           "Goddard problem, semi-analytic (docs/theory/goddard.md): impulse or full thrust onto "
+           "the "
            "singular arc m g = K v^2 (1 + v/v_j), the arc in closed form, coast Eqs. 14-16; "
            "thrust bound engine.max_thrust_to_weight (unbounded when absent)")},
   };

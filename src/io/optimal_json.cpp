@@ -1,4 +1,4 @@
-// The optimal program's own fields in JSON, by the method that found it (docs/goddard.md).
+// The optimal program's own fields in JSON, by the method that found it (docs/theory/goddard.md).
 
 #include "optimal_json.hpp"
 

@@ -275,7 +275,7 @@ std::optional<std::string> retired_key_rule(const std::string& path) {
   if (path == "solver.simpson_panels") {
     return std::string(
         "no longer a setting: h_r and the Eq. 20b integrals use 20-node Gauss-Legendre "
-        "quadrature, exact to round-off (docs/derivation.md §3.5); remove the key");
+        "quadrature, exact to round-off (docs/theory/derivation.md §3.5); remove the key");
   }
   return std::nullopt;
 }

@@ -26,7 +26,7 @@ ConstantQSensitivity constant_q_sensitivity(const PaperModel& model, double q, d
   const double Kq = model.K * q;
   const double denom_o = model.m_o * model.g + Kq * q;
   const double dm_dq = 2.0 * Kq * (m - model.m_o) / denom_o;  // Eq. 23c
-  // Eq. 23a-b CORRECTED (compact form of docs/derivation.md §9.3, positive v_j):
+  // Eq. 23a-b CORRECTED (compact form of docs/theory/derivation.md §9.3, positive v_j):
   // q dL/dq = -L + 4 K q v_j (m_o - m) / (m (m_o g + K q^2)).
   // The printed 23b has m g + K q^2 where m_o g + K q^2 belongs.
   const double L = burn.log_x(m);
@@ -49,8 +49,8 @@ double burnout_velocity_derivative(const PaperModel& model, double q, double L_r
   const double Kq = model.K * q;
   const double Kq2 = Kq * q;
   // q dL_r/dq = -L_r + 4 K q g v_j (m_o - m_r) / ((m_o g + K q^2)(m_r g + K q^2)).
-  // (docs/derivation.md §9.5: the outside derivation prints K q^2 here; one power of q, checked
-  // against finite differences in tests/test_stationarity.cpp.)
+  // (docs/theory/derivation.md §9.5: the outside derivation prints K q^2 here; one power of q,
+  // checked against finite differences in tests/test_stationarity.cpp.)
   const double q_dL_dq = -L_r + 4.0 * Kq * model.g * model.v_j * (model.m_o - model.m_r) /
                                     ((model.m_o * model.g + Kq2) * (model.m_r * model.g + Kq2));
   const HalfTanh ht = half_tanh(L_r);

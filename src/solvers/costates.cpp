@@ -34,7 +34,7 @@ Conditions conditions_at(const Context& ctx, GoddardPhase phase, const Augmented
   return {phi / scale.switching, H / scale.hamiltonian};
 }
 
-// docs/goddard.md, Eq. G4.
+// docs/theory/goddard.md, Eq. G4.
 Augmented augmented_rate(const Context& ctx, GoddardPhase phase, const Augmented& y) {
   const AscentState x = y.head<3>();
   const DynamicsPartials p =
@@ -49,7 +49,7 @@ Augmented augmented_rate(const Context& ctx, GoddardPhase phase, const Augmented
   dy[5] = lv * (u * p.c - p.D) / (m * m);
   if (phase == GoddardPhase::kMaxAcceleration) {
     // On the mixed constraint u = u_a(x) = (m a_max + D) / c the costates carry its multiplier,
-    // the switching function phi (docs/limits.md §3, Eq. L2): lambda' = -H_x - phi du_a/dx.
+    // the switching function phi (docs/theory/limits.md §3, Eq. L2): lambda' = -H_x - phi du_a/dx.
     const double phi = lv * p.c / m - y[5];
     dy[3] -= phi * (p.D_h / p.c - u * p.c_h / p.c);
     dy[4] -= phi * p.D_v / p.c;

@@ -1,9 +1,9 @@
 #pragma once
 // The costates of the Goddard problem along a flight of the indirect solver (internal; for the
 // junction of a bounded arc and for check_optimality): their values on the singular arc
-// (docs/goddard.md, Eq. G3), their equations under each phase's law (Eq. G4; docs/limits.md §3,
-// Eq. L2 on the acceleration limit), the switching function and the Hamiltonian they give, and
-// their integration by Boost.Odeint's controlled Dormand-Prince stepper.
+// (docs/theory/goddard.md, Eq. G3), their equations under each phase's law (Eq. G4;
+// docs/theory/limits.md §3, Eq. L2 on the acceleration limit), the switching function and the
+// Hamiltonian they give, and their integration by Boost.Odeint's controlled Dormand-Prince stepper.
 
 #include <boost/numeric/odeint.hpp>
 
@@ -15,8 +15,8 @@ namespace apogee::indirect {
 // State and costates (h, v, m, lambda_h, lambda_v, lambda_m) for the checks and the junction.
 using Augmented = AdjointState;
 
-// The costates on the singular arc at x, scaled to lambda_h = 1 (docs/goddard.md, Eq. G3: from
-// H = 0 and the switching function = 0).
+// The costates on the singular arc at x, scaled to lambda_h = 1 (docs/theory/goddard.md, Eq. G3:
+// from H = 0 and the switching function = 0).
 Augmented with_arc_costates(const Context& ctx, const AscentState& x);
 
 // The switching function dH/du and H, both relative to lambda_h v at the arc's start (`scale`;
@@ -32,7 +32,7 @@ Scales scales_at(const Context& ctx, const Augmented& y);
 Conditions conditions_at(const Context& ctx, GoddardPhase phase, const Augmented& y,
                          const Scales& scale);
 
-// d/dt of the state and the costates under the phase's law (docs/goddard.md, Eq. G4).
+// d/dt of the state and the costates under the phase's law (docs/theory/goddard.md, Eq. G4).
 Augmented augmented_rate(const Context& ctx, GoddardPhase phase, const Augmented& y);
 
 // State and costates over [t0, t1] (t1 < t0 integrates backwards) by the controlled

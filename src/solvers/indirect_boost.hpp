@@ -1,6 +1,6 @@
 #pragma once
-// The start of the indirect solver's burn (internal; docs/goddard.md, "General models: the
-// singular surface", and docs/limits.md §3): the impulse at t = 0 onto the singular surface
+// The start of the indirect solver's burn (internal; docs/theory/goddard.md, "General models: the
+// singular surface", and docs/theory/limits.md §3): the impulse at t = 0 onto the singular surface
 // (unbounded flow: each end of it an extremal's start) or full flow at launch (bounded), and
 // under a max-q limit the boundary arcs q = q_max they meet before the surface.
 
@@ -22,7 +22,7 @@ struct ImpulseEnd {
 // The ends of the impulse: where G(v_0) = S(h_o, v_0, m_o exp(-v_0 / c)) changes sign from + to
 // -. Without kinks the one root on [0, c ln(m_o / m_r)], or the pure impulse where G stays >= 0.
 // With kinks G jumps at each of them, and every change of sign is an extremal's start: a root
-// between two kinks, or a kink where G jumps from >= 0 to < 0 (docs/goddard.md, "Cd(Mach)
+// between two kinks, or a kink where G jumps from >= 0 to < 0 (docs/theory/goddard.md, "Cd(Mach)
 // tables"); the pure impulse where G ends >= 0.
 std::vector<ImpulseEnd> impulse_ends(const Context& ctx);
 

@@ -84,7 +84,7 @@ double Context::dynamic_pressure(const AscentState& x) const {
   return 0.5 * problem.dynamics.density(x[kAltitude]) * x[kVelocity] * x[kVelocity];
 }
 
-// docs/limits.md §3, Eq. L1: dq/dt = 1/2 rho_h v^3 + rho v dv/dt = -(q - q_max) / tau, so
+// docs/theory/limits.md §3, Eq. L1: dq/dt = 1/2 rho_h v^3 + rho v dv/dt = -(q - q_max) / tau, so
 // dv/dt = -(rho_h v^2 / (2 rho)) - (q - q_max) / (tau rho v) and u c = D + m (g + dv/dt).
 // rho_h by central differences at a step of dh / 1000 (millimetres): the density's slope
 // jumps at the layers of a standard atmosphere, and a wider difference there blends both

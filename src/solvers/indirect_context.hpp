@@ -2,8 +2,9 @@
 // The problem as the indirect solver sees it (internal to solve_indirect, fly_structure and
 // check_optimality): the problem with its scales (finite-difference steps, relaxation time), its
 // limits (the mass-flow bound, the acceleration and max-q limits) and the flows they allow, the
-// partials of the dynamics, and the geometry of the kinks of a Cd(Mach) table (docs/goddard.md,
-// "Cd(Mach) tables"). The limits and partials: indirect_context.cpp; the kinks: mach_kinks.cpp.
+// partials of the dynamics, and the geometry of the kinks of a Cd(Mach) table
+// (docs/theory/goddard.md, "Cd(Mach) tables"). The limits and partials: indirect_context.cpp; the
+// kinks: mach_kinks.cpp.
 
 #include <cmath>
 #include <cstddef>
@@ -41,7 +42,7 @@ struct Context {
   // at x (< 0: holding q would need more than the bound).
   double boundary_headroom(const AscentState& x) const;
   // The flow at the acceleration limit, (m a_max + D) / c (sensed acceleration (T - D) / m =
-  // a_max), and the largest flow the bound and the limit allow (docs/limits.md §3).
+  // a_max), and the largest flow the bound and the limit allow (docs/theory/limits.md §3).
   double acceleration_flow(double D, double c, double m) const;
   double full_flow(double D, double c, double m) const;
   double full_flow(const AscentState& x) const;
@@ -55,8 +56,8 @@ struct Context {
   double arc_flow(const DynamicsPartials& p, const AscentState& x) const;
   bool limits_q() const { return std::isfinite(q_max); }
   double dynamic_pressure(const AscentState& x) const;
-  // The flow that holds q = q_max on the boundary arc (docs/limits.md §3, Eq. L1); not clipped:
-  // the caller compares it with the bound.
+  // The flow that holds q = q_max on the boundary arc (docs/theory/limits.md §3, Eq. L1); not
+  // clipped: the caller compares it with the bound.
   double boundary_flow(const LocalConditions& c, const AscentState& x) const;
 
   // -- Cd(Mach) kinks (mach_kinks.cpp): kink k lies at v_k(h) = M_k a(h) --
@@ -82,11 +83,12 @@ struct Context {
   // The singular surface at (h, v_k(h), m) on the kink nearest x, from the side `side`.
   SurfacePoint kink_surface(const AscentState& x, int side) const;
   // On a Mach hold: the partials of the generalized gradient that keeps the surface at 0 on the
-  // kink nearest x (docs/goddard.md, Eq. G6).
+  // kink nearest x (docs/theory/goddard.md, Eq. G6).
   DynamicsPartials hold_partials(const AscentState& x) const;
   // The surface at a state of an arc (the arc's own side where it ends on a kink).
   SurfacePoint arc_surface(const AscentState& x) const;
-  // The flow that holds M = M_k on the kink nearest x (docs/goddard.md, Eq. G5). Not clipped.
+  // The flow that holds M = M_k on the kink nearest x (docs/theory/goddard.md, Eq. G5). Not
+  // clipped.
   double hold_flow(const LocalConditions& c, const AscentState& x) const;
 };
 

@@ -16,7 +16,7 @@
 namespace apogee::indirect {
 namespace {
 
-// The jump across backward kink k from x on the arc below it (docs/goddard.md, Eq. G7): an
+// The jump across backward kink k from x on the arc below it (docs/theory/goddard.md, Eq. G7): an
 // impulse at constant h to the surface above the kink (before the next kink), and the
 // Hamiltonian after it relative to lambda_h v at x. Through an impulse lambda_v and the
 // switching function stay, and lambda_h grows by lambda_v c_h ln(m_2 / m_1); H = 0 before it

@@ -1,6 +1,7 @@
 #pragma once
-// The singular arc across the kinks of a Cd(Mach) table (internal; docs/goddard.md, "Cd(Mach)
-// tables"): the Mach number held on a forward kink, the jump across a backward one (Eq. G7).
+// The singular arc across the kinks of a Cd(Mach) table (internal; docs/theory/goddard.md,
+// "Cd(Mach) tables"): the Mach number held on a forward kink, the jump across a backward one (Eq.
+// G7).
 
 #include "phase_integrator.hpp"
 

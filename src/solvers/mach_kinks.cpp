@@ -1,7 +1,7 @@
 // The geometry of the kinks of a Cd(Mach) table for the indirect solver (Context,
-// indirect_context.hpp; docs/goddard.md, "Cd(Mach) tables"): where the kinks lie, the partials
-// and the singular surface from either side of one, and the flow that holds the Mach number on
-// one (the Mach hold).
+// indirect_context.hpp; docs/theory/goddard.md, "Cd(Mach) tables"): where the kinks lie, the
+// partials and the singular surface from either side of one, and the flow that holds the Mach
+// number on one (the Mach hold).
 #include "indirect_context.hpp"
 
 #include <cmath>
@@ -68,8 +68,8 @@ SurfacePoint Context::kink_surface(const AscentState& x, int side) const {
   return singular_surface(one_sided_partials(h, v_k, side, v_k), v_k, x[kMass]);
 }
 
-// w (below) + (1 - w) (above) with w = S_above / (S_above - S_below) (docs/goddard.md, Eq. G6);
-// w in [0, 1] on a hold that satisfies the conditions.
+// w (below) + (1 - w) (above) with w = S_above / (S_above - S_below) (docs/theory/goddard.md, Eq.
+// G6); w in [0, 1] on a hold that satisfies the conditions.
 DynamicsPartials Context::hold_partials(const AscentState& x) const {
   const double h = x[kAltitude], v = x[kVelocity], m = x[kMass];
   const double v_k = nearest_kink(h, v).v_k;
@@ -101,7 +101,7 @@ SurfacePoint Context::arc_surface(const AscentState& x) const {
   return surface(x);
 }
 
-// docs/goddard.md, Eq. G5: dv/dt = M_k a_h v - (v - v_k) / tau and u c = D + m (g + dv/dt);
+// docs/theory/goddard.md, Eq. G5: dv/dt = M_k a_h v - (v - v_k) / tau and u c = D + m (g + dv/dt);
 // a_h by central differences at dh / 1000 (a's slope jumps at a standard atmosphere's layers).
 double Context::hold_flow(const LocalConditions& c, const AscentState& x) const {
   const double h = x[kAltitude], v = x[kVelocity];

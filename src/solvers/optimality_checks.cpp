@@ -1,7 +1,7 @@
 // The necessary conditions checked along a solution of the indirect method (check_optimality,
-// indirect_optimal.hpp; docs/goddard.md, "Checks"): the costates integrated along its phases,
-// the switching function's sign on each phase, H = 0, the surface residual and the generalized
-// Legendre-Clebsch condition on the arc, the Mach holds, and the max-q limit.
+// indirect_optimal.hpp; docs/theory/goddard.md, "Checks"): the costates integrated along its
+// phases, the switching function's sign on each phase, H = 0, the surface residual and the
+// generalized Legendre-Clebsch condition on the arc, the Mach holds, and the max-q limit.
 #include "apogee/solvers/indirect_optimal.hpp"
 
 #include <algorithm>
@@ -58,7 +58,7 @@ void observe_phase(const Context& ctx, GoddardPhase phase, const Augmented& y, b
   }
 }
 
-// The costates carried through an impulse from x_1 to x_2 at constant h (docs/goddard.md,
+// The costates carried through an impulse from x_1 to x_2 at constant h (docs/theory/goddard.md,
 // Eq. G7): lambda_v and the switching function stay, lambda_h grows by lambda_v c_h ln(m_2/m_1).
 Augmented across_impulse(const Context& ctx, const Augmented& y, const AscentState& x_1,
                          const AscentState& x_2) {

@@ -95,8 +95,8 @@ class ArcExit {
 }  // namespace
 
 // The arc runs to burnout unless its flow would exceed the bound first; then the arc ends
-// earlier, at the exit where the switching function returns to 0 at burnout (docs/goddard.md,
-// "General models", bounded arcs), and full flow follows to burnout.
+// earlier, at the exit where the switching function returns to 0 at burnout
+// (docs/theory/goddard.md, "General models", bounded arcs), and full flow follows to burnout.
 void burn_along_surface(PhaseIntegrator& f, int kink) {
   const Context& ctx = f.ctx;
   const double m_r = ctx.problem.m_r;

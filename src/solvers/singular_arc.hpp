@@ -1,6 +1,6 @@
 #pragma once
-// The singular arc of the indirect solver's burn (internal; docs/goddard.md, "General models:
-// the singular surface"): from the surface to burnout, across the kinks of a Cd(Mach) table
+// The singular arc of the indirect solver's burn (internal; docs/theory/goddard.md, "General
+// models: the singular surface"): from the surface to burnout, across the kinks of a Cd(Mach) table
 // where it holds or jumps them (kink_arcs.hpp), or under a bound cut short where its flow would
 // exceed it, at the exit where the switching function returns to 0 at burnout, full flow
 // following to burnout.

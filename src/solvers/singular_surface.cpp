@@ -1,5 +1,5 @@
 // The singular surface of the Goddard problem for any smooth dynamics (indirect_optimal.hpp;
-// docs/goddard.md, "General models: the singular surface"): the partials of the dynamics by
+// docs/theory/goddard.md, "General models: the singular surface"): the partials of the dynamics by
 // central differences, the surface S(h, v, m) with its gradient (Eq. G1), and the feedback mass
 // flow that holds it (Eq. G2).
 #include "apogee/solvers/indirect_optimal.hpp"
@@ -28,7 +28,7 @@ DynamicsPartials partials_by_differences(const AscentDynamics& d, double h, doub
   return p;
 }
 
-// docs/goddard.md, Eq. G1 and its gradient: S = m A(h, v) + B(h, v).
+// docs/theory/goddard.md, Eq. G1 and its gradient: S = m A(h, v) + B(h, v).
 SurfacePoint singular_surface(const DynamicsPartials& p, double v, double m) {
   const double A = p.g - v * v * p.c_h / p.c;
   const double B = p.D - v * p.D_v - v * p.D / p.c;
@@ -39,7 +39,7 @@ SurfacePoint singular_surface(const DynamicsPartials& p, double v, double m) {
   return {m * A + B, m * A_h + B_h, m * A_v + B_v, A};
 }
 
-// docs/goddard.md, Eq. G2: dS/dt = S_h v + S_v (u c - D - m g) / m - S_m u = -S / tau.
+// docs/theory/goddard.md, Eq. G2: dS/dt = S_h v + S_v (u c - D - m g) / m - S_m u = -S / tau.
 double singular_mass_flow(const DynamicsPartials& p, const SurfacePoint& s, double v, double m,
                           double tau) {
   const double relax = tau > 0.0 ? s.S / tau : 0.0;

@@ -5,7 +5,7 @@ test_regression.sh proves that today's output is reproduced; this proves that to
 right, each number against something that does not share its error: a run at much tighter
 integrator tolerances, an independent integrator written here (stdlib only), the paper model's own
 closed-form / implicit / semi-analytic solvers through a different code path, published numbers
-(COPS 3.0, docs/goddard.md, README.md) and inequalities every optimum must satisfy. Each check
+(COPS 3.0, docs/theory/goddard.md, README.md) and inequalities every optimum must satisfy. Each check
 prints what it compared, the difference and the tolerance; every tolerance is justified where it
 is set. Usage: regression_reference.py APOGEE SOURCE_ROOT (run from anywhere).
 """
@@ -179,7 +179,7 @@ def fly(model, m_o, m_r, strategy, n):
             return [dt_dm, y[2] * dt_dm, (k * q * q - k * y[2] * abs(y[2])) / m * dt_dm]
 
         t_r, h_r, v_r = rk4(rhs, [0.0, 0.0, 0.0], m_o, m_r, n)
-    elif kind == "singular":  # the indirect program, written here from docs/goddard.md
+    elif kind == "singular":  # the indirect program, written here from docs/theory/goddard.md
         t_r, h_r, v_r = singular_flight(model, m_o, m_r, n)
     else:  # the direct program: segments (duration, mass flow); y = (h, v)
         y, m, t_r = [0.0, 0.0], m_o, 0.0
@@ -199,7 +199,7 @@ def fly(model, m_o, m_r, strategy, n):
 
 def singular_flight(model, m_o, m_r, n):
     """The unbounded optimal program in the exponential atmosphere, constant g and c: an impulse
-    onto the singular surface S = m g - K(h) v^2 (1 + v/c) = 0 (docs/goddard.md, Eq. G1 with
+    onto the singular surface S = m g - K(h) v^2 (1 + v/c) = 0 (docs/theory/goddard.md, Eq. G1 with
     c_h = 0), then the arc with the mass flow that keeps dS/dt = 0 (Eq. G2), written with the
     analytic partials of K = k0 exp(-h/H): S_h = K v^2 (1 + v/c) / H, S_v = -2 K v - 3 K v^2 / c,
     S_m = g. The impulse velocity v0 solves m_o g exp(-v0/c) = k0 v0^2 (1 + v0/c) (bisection);
@@ -279,12 +279,12 @@ def independent_flight_check(case):
 #    partials of Eq. G2 move the program to ~1e-9, the apogee to second order) + 1e-7 m;
 #  - optimal, direct method (run as optimal.direct_check): gap = semi-analytic - direct (12
 #    segments). The direct program is a restriction of the continuous one, so the gap is >= 0 up
-#    to the direct flight's integration error, and docs/goddard.md measured it falling
+#    to the direct flight's integration error, and docs/theory/goddard.md measured it falling
 #    monotonically with N: 1.029 / 3.664 m at N = 8 and 0.0503 / 0.181 m at N = 16 for r = 4 / 6
 #    (bounded r = 6, 5 m_o g: 3.08 and 0.152 m), so N = 12 must lie between (an optimiser
 #    stopping early could only widen the gap, but not beyond N=8's).
 HUGE_H = 1e18
-GAPS = {  # docs/goddard.md: (gap at N = 16, gap at N = 8), metres
+GAPS = {  # docs/theory/goddard.md: (gap at N = 16, gap at N = 8), metres
     (4.0, None): (5.03e-2, 1.029), (6.0, None): (0.181, 3.664), (8.0, None): (0.373, 7.465),
     (6.0, 5.0): (0.152, 3.08)}
 
@@ -352,12 +352,12 @@ cdm = pinned("cd_mach_nozzle")
 tight_check("cd_mach_nozzle")
 optimum_beats("cd_mach_nozzle", "case 0", cdm[0])
 program_propellant("cd_mach_nozzle", cdm[0])
-# The optimal program from the necessary conditions across the table's kinks (docs/goddard.md,
+# The optimal program from the necessary conditions across the table's kinks (docs/theory/goddard.md,
 # "Cd(Mach) tables": a jump across Mach 1.2, a hold at Mach 3), against a second method that
 # knows nothing of kinks: the 12-segment direct method (from the launch model's program, as
 # `--optimal-method direct` starts it) is a restriction of the continuous problem, so it lies
 # below the indirect optimum, never above it by more than the stated integration errors; its
-# gap at N = 12 is 2.1e-4 of the apogee (docs/goddard.md: 2.5e-6 at N = 24, 3.8e-7 at 48, in
+# gap at N = 12 is 2.1e-4 of the apogee (docs/theory/goddard.md: 2.5e-6 at N = 24, 3.8e-7 at 48, in
 # DirectGeneral.MachHoldsOfACdMachTableAgreeWithTheDirectMethod), so 1e-3 bounds it.
 check("cd_mach_nozzle optimal.structure: impulse, arc, jump, arc, Mach hold, arc, coast",
       float(cdm[0]["optimal"]["structure"] == "impulse_arc_impulse_arc_mach_hold_arc_coast"), 1.0, 0)
@@ -383,9 +383,9 @@ cops = pinned("goddard_cops")[0]
 # 4.4e-6 (nh = 100 ... 400): 1e-5, as tests/cli/test_goddard_benchmark.sh.
 check("goddard_cops optimal final height 1 + apogee_m vs COPS 3.0's 1.01283",
       1 + cops["optimal"]["apogee_m"], 1.01283, 1e-5)
-# docs/goddard.md: the direct method gives 1.0128369152 ... 1.0128369176 for N = 8 ... 64 (a
+# docs/theory/goddard.md: the direct method gives 1.0128369152 ... 1.0128369176 for N = 8 ... 64 (a
 # spread of 2.4e-9); N = 12 with the CLI's looser optimiser settings (xtol_rel 1e-6): 1e-7.
-check("goddard_cops optimal final height vs docs/goddard.md's converged 1.0128369 (N = 8 ... 64)",
+check("goddard_cops optimal final height vs docs/theory/goddard.md's converged 1.0128369 (N = 8 ... 64)",
       1 + cops["optimal"]["apogee_m"], 1.0128369165, 1e-7)
 check("goddard_cops: the mass-flow bound T_max / c = 3.5 / 0.5", cops["optimal"]["max_mass_flow_kg_s"],
       7.0, 1e-12)
@@ -400,9 +400,9 @@ tight_check("goddard_cops")
 
 print("== thrust_bounded_paper: paper model, r = 6, T_max = 5 m_o g (semi-analytic)")
 tbp = pinned("thrust_bounded_paper")[0]
-# docs/goddard.md, bounded table (printed to 0.1 m and 5 digits): 57654.5 m, 0.98454 of the
+# docs/theory/goddard.md, bounded table (printed to 0.1 m and 5 digits): 57654.5 m, 0.98454 of the
 # unbounded optimum (whose pinned value is in paper/expected.json, r = 6).
-check("thrust_bounded_paper optimal.apogee_m vs docs/goddard.md's 57654.5",
+check("thrust_bounded_paper optimal.apogee_m vs docs/theory/goddard.md's 57654.5",
       tbp["optimal"]["apogee_m"], 57654.5, 0.05)
 unb = [p for p in paper if p["derived"]["mass_ratio"] == 6][0]
 check("thrust_bounded_paper optimal / unbounded optimal (paper r = 6) vs docs' 0.98454",

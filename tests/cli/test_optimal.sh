@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The optimal program (Goddard problem, docs/goddard.md) through the CLI: `apogee optimize`
+# The optimal program (Goddard problem, docs/theory/goddard.md) through the CLI: `apogee optimize`
 # reports an `optimal` object and each simple strategy's apogee as a fraction of it (< 1), a
 # third CSV row "optimal"; `apogee simulate --strategy optimal` prints the program.
 # Usage: bash test_optimal.sh /path/to/apogee /path/to/source_root
@@ -23,7 +23,7 @@ import json, sys
 doc = json.load(open(sys.argv[1]))
 cases = doc["cases"]
 assert len(cases) == 3, len(cases)
-expected = {4: 40589.3, 6: 58559.8, 8: 73442.5}  # docs/goddard.md
+expected = {4: 40589.3, 6: 58559.8, 8: 73442.5}  # docs/theory/goddard.md
 for c in cases:
     keys = list(c.keys())
     assert keys.index("optimal") > keys.index("constant_mdot") > keys.index("constant_q"), keys
@@ -154,7 +154,7 @@ assert "checked by the Goddard problem, direct method" in both["meta"]["solver"]
 assert o["method"] == "indirect" and d["method"] == "direct", (o["method"], d["method"])
 check = o["direct_check"]
 assert check["apogee_m"] == d["apogee_m"], (check, d["apogee_m"])
-# The direct method (12 segments) is a lower bound, 1e-6 to 4e-6 below (docs/goddard.md).
+# The direct method (12 segments) is a lower bound, 1e-6 to 4e-6 below (docs/theory/goddard.md).
 assert -abs(check["apogee_error_estimate_m"]) < check["gap_m"] < 5e-6 * o["apogee_m"], check
 PY
 

@@ -74,7 +74,7 @@ struct StrategyOptimum {
 using OptimalSolution = std::variant<GoddardResult, GoddardMaxQ, GeneralIndirectOptimum,
                                      GeneralShootingOptimum, GeneralDirectOptimum>;
 
-//! The optimal program over all burns (the Goddard problem, docs/goddard.md).
+//! The optimal program over all burns (the Goddard problem, docs/theory/goddard.md).
 struct OptimalProgram {
   explicit OptimalProgram(OptimalSolution s) : solution(std::move(s)) {}
   OptimalSolution solution;  //!< the method that gives the result

@@ -1,5 +1,5 @@
 #pragma once
-// Flight loads and limits (README "Flight limits", docs/limits.md): the peak thrust, sensed
+// Flight loads and limits (README "Flight limits", docs/theory/limits.md): the peak thrust, sensed
 // axial acceleration, dynamic pressure and Mach number of a flight, the spec's limits on them,
 // and the optimum of a one-parameter family of burns among those within the limits.
 
@@ -79,7 +79,7 @@ struct FlightLimits {
 };
 FlightLimits flight_limits(const CaseSpec& spec);
 //! True when the spec limits the dynamic pressure or the acceleration (state constraints of the
-//! optimal program, docs/limits.md §3).
+//! optimal program, docs/theory/limits.md §3).
 bool has_path_limits(const CaseSpec& spec);
 //! The limits a flight breaks, by their spec key ("engine.max_thrust_to_weight", ...), allowing
 //! kLimitSlack (relative). An impulse breaks a thrust or acceleration limit.

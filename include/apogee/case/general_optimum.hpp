@@ -52,7 +52,7 @@ struct GeneralIndirectOptimum {
 };
 
 //! The optimal program of the structure the direct method found, by shooting on its switching
-//! times (solve_shooting; docs/goddard.md, "Shooting on the switching times").
+//! times (solve_shooting; docs/theory/goddard.md, "Shooting on the switching times").
 struct GeneralShootingOptimum {
   ShootingResult result;  //!< result.program.flight.apogee_m is the optimum of the structure
   //! Where the start came from: "direct" (the direct method's segments) or "indirect" (the

@@ -1,6 +1,6 @@
 #pragma once
-// How big the rocket must be (README "Dispersion and sizing", docs/dispersion.md): the value of
-// one spec leaf at which a strategy's apogee reaches a target.
+// How big the rocket must be (README "Dispersion and sizing", docs/theory/dispersion.md): the value
+// of one spec leaf at which a strategy's apogee reaches a target.
 
 #include <functional>
 #include <optional>

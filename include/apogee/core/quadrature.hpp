@@ -1,6 +1,6 @@
 #pragma once
 // The one quadrature of the paper's model: Gauss-Legendre with Boost.Math's nodes and weights
-// (docs/derivation.md §3.5). It replaces the paper's composite Simpson rule (64 panels, 129
+// (docs/theory/derivation.md §3.5). It replaces the paper's composite Simpson rule (64 panels, 129
 // nodes), whose error was 2-3e-4 m on h_r, by a rule that is exact to round-off on the burn's
 // analytic integrands with 20 nodes; the same rule at 30 nodes gives the error estimate. (Both
 // rules are Boost's precomputed tables.)

@@ -1,6 +1,6 @@
 #pragma once
 // exp and log of each element of a short array: the nodes of a quadrature, whose transcendental
-// functions are most of the paper model's closed forms (docs/derivation.md §3.5). Where the
+// functions are most of the paper model's closed forms (docs/theory/derivation.md §3.5). Where the
 // build found glibc's vector math library (libmvec, x86-64), two elements at a time by its
 // SSE2 functions of the x86-64 vector ABI (indirect functions that pick SSE4 code where the
 // processor has it); elsewhere one by one with std::exp and std::log. On 20 node values

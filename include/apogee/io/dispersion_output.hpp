@@ -1,5 +1,5 @@
 #pragma once
-// What `apogee dispersion` prints (docs/dispersion.md): per strategy its nominal burn, its
+// What `apogee dispersion` prints (docs/theory/dispersion.md): per strategy its nominal burn, its
 // sample and failure counts and the statistics of the apogee and the peak loads (one
 // description of a strategy's quantity row, kDispersionFields), as JSON, CSV or a table; and
 // the samples themselves (JSON Lines or CSV).

@@ -1,6 +1,6 @@
 #pragma once
-// What `apogee size` prints (docs/dispersion.md): per strategy the value of the leaf at which
-// its apogee reaches the target, or why it has none (one description, kSizeFields), as JSON,
+// What `apogee size` prints (docs/theory/dispersion.md): per strategy the value of the leaf at
+// which its apogee reaches the target, or why it has none (one description, kSizeFields), as JSON,
 // CSV or a table.
 
 #include <string>

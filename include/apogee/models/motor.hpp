@@ -1,7 +1,7 @@
 #pragma once
-// A solid motor given by its thrust curve (README "Real motors"; docs/motors.md): thrust linear
-// between the rows of the curve and zero after the last one, the mass flow proportional to the
-// thrust (a constant effective exhaust velocity c = total impulse / propellant mass, the
+// A solid motor given by its thrust curve (README "Real motors"; docs/theory/motors.md): thrust
+// linear between the rows of the curve and zero after the last one, the mass flow proportional to
+// the thrust (a constant effective exhaust velocity c = total impulse / propellant mass, the
 // convention of OpenRocket and RocketPy), and the curve stretched in time by a time scale s:
 //   T_s(t) = T(t / s) / s,
 // which keeps the total impulse and the shape (the grain burning s times slower).

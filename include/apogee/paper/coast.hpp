@@ -10,7 +10,7 @@ class Coast {
   //! Height gained from burnout to apogee, Eq. 16 (m); v_r^2 / (2 g) when k_r = 0.
   double height() const;
   //! Time from burnout to apogee, J_r / sqrt(g k_r) with J_r of Eq. 15b (corrected: v_r outside
-  //! the root, docs/derivation.md §6) (s); v_r / g when k_r = 0.
+  //! the root, docs/theory/derivation.md §6) (s); v_r / g when k_r = 0.
   double time_to_apogee() const;
   //! Velocity a time `tau` (s) after burnout, Eq. 15a (m/s), for 0 <= tau <= time_to_apogee().
   double velocity(double tau) const;

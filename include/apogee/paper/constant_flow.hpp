@@ -28,7 +28,7 @@ struct FlowCorrection {
 
 //! The paper's approximate solution for a constant-flow burn, Eqs. 10-13.
 //!
-//! Reading of Eq. 11b (docs/derivation.md §4.2): q_r and q_o inside the square root are the
+//! Reading of Eq. 11b (docs/theory/derivation.md §4.2): q_r and q_o inside the square root are the
 //! UNCORRECTED values of Eq. 10b (phi = 1) at burnout and at launch,
 //!   q_r = sqrt((mdot v_j - m_r g)/K),  q_o = sqrt((mdot v_j - m_o g)/K),
 //! which makes phi explicit. The corrected q of Eq. 11a is then frozen in the integration of

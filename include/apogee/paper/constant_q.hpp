@@ -13,7 +13,7 @@
 
 namespace apogee {
 
-//! tanh(L/2) and sech^2(L/2)/2 = 2x/(x+1)^2 (x = e^L, docs/derivation.md §9.1), without
+//! tanh(L/2) and sech^2(L/2)/2 = 2x/(x+1)^2 (x = e^L, docs/theory/derivation.md §9.1), without
 //! overflow: with e = exp(-|L|), (1 - e)/(1 + e) (the sign of L) and 2e/(1 + e)^2 (even in L),
 //! from one exp and one division.
 struct HalfTanh {

@@ -1,6 +1,6 @@
 #pragma once
 // The truly optimal thrust program for the paper's model (Eq. 1a: constant density, constant
-// gravity, constant jet speed): Goddard's problem. Derivation in docs/goddard.md.
+// gravity, constant jet speed): Goddard's problem. Derivation in docs/theory/goddard.md.
 //
 // Maximise the apogee over the thrust T(t) >= 0 (optionally T <= T_max) for
 //   m dv/dt = T - K v^2 - m g,   dm/dt = -T / v_j,   m: m_o -> m_r.
@@ -33,7 +33,7 @@ double goddard_arc_thrust(const PaperModel& model, double v);
 //! dv/dt on the surface at velocity v (negative, m/s^2).
 double goddard_arc_acceleration(const PaperModel& model, double v);
 
-//! The singular arc from (t_1, v_1, h_1) on the surface, in closed form (docs/goddard.md):
+//! The singular arc from (t_1, v_1, h_1) on the surface, in closed form (docs/theory/goddard.md):
 //!   t(v) = t_1 + [ (v_1 - v) + v_j ln(v_1/v) + v_j ln((2 v_j + v_1)/(2 v_j + v)) ] / g,
 //!   h(v) = h_1 + [ (v_1^2 - v^2)/2 + 2 v_j (v_1 - v) - 2 v_j^2 ln((2 v_j + v_1)/(2 v_j + v)) ] /
 //!   g, m(v) = goddard_surface_mass(v).  The velocity decreases from v_1 along the arc.

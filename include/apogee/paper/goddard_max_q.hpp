@@ -1,7 +1,7 @@
 #pragma once
 // The optimal program of the paper's model under a dynamic-pressure limit q <= q_max (constant
-// air of density rho, thrust unbounded), in closed form (docs/limits.md §3): an impulse onto the
-// limit speed v_l = sqrt(2 q_max / rho), the boundary arc at v = v_l with thrust K v_l^2 + m g,
+// air of density rho, thrust unbounded), in closed form (docs/theory/limits.md §3): an impulse onto
+// the limit speed v_l = sqrt(2 q_max / rho), the boundary arc at v = v_l with thrust K v_l^2 + m g,
 // the singular arc from where the surface m g = K v^2 (1 + v / v_j) passes v_l, the coast.
 
 #include <optional>

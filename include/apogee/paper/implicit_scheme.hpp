@@ -75,7 +75,7 @@ inline void check_implicit_step(double C, double v_next, double t_next, double m
 //! The coefficients of one step of Eq. 17b-d from v^n, m^k and mdot^k (dt the step): B, C and
 //! S = sqrt(B^2 + K C), so that v^{n+1} = C / (B + S). B^2 + K C is computed as
 //! (2 m^k/dt)^2 + 4 K (mdot^k v_j - m^k g) + 8 K (m^k/dt) v^n, its K^2 (v^n)^2 terms cancelled
-//! by hand (docs/derivation.md §5): v^n enters the square root linearly, which shortens the
+//! by hand (docs/theory/derivation.md §5): v^n enters the square root linearly, which shortens the
 //! chain of dependent operations that bounds a step's time.
 struct ImplicitStep {
   double B, C, S;
@@ -101,7 +101,7 @@ struct ImplicitNode {
 //! flights side by side).
 //!
 //! Eq. 17a as printed writes the drag as (K/4)(v^k)^2; with v^k = (v^n + v^{n+1})/2 the
-//! consistent form is K (v^k)^2 = (K/4)(v^n + v^{n+1})^2 (docs/derivation.md §5), which is
+//! consistent form is K (v^k)^2 = (K/4)(v^n + v^{n+1})^2 (docs/theory/derivation.md §5), which is
 //! what Eq. 17b-d follow from and what is implemented. m^k and mdot^k are the averages of the
 //! program's values at t^n and t^{n+1}. The positive root of Eq. 17b is taken in the
 //! cancellation-free form v^{n+1} = C / (B + sqrt(B^2 + K C)). The altitude is the trapezoidal
@@ -239,9 +239,9 @@ struct ImplicitFlowSlope {
 };
 
 //! integrate_implicit for ConstantFlowProgram(model, mass_flow), each step differentiated with
-//! respect to the flow (forward sensitivities, docs/derivation.md §5.1): the exact derivative
-//! of the scheme's burnout state at this N, not an approximation of the ODE's. With `series`,
-//! its nodes too (those of integrate_implicit, to the bit; the storage is reused).
+//! respect to the flow (forward sensitivities, docs/theory/derivation.md §5.1): the exact
+//! derivative of the scheme's burnout state at this N, not an approximation of the ODE's. With
+//! `series`, its nodes too (those of integrate_implicit, to the bit; the storage is reused).
 //! @throw PhysicsError as integrate_implicit.
 ImplicitFlowSlope constant_flow_implicit_slope(const PaperModel& model, double mass_flow,
                                                int intervals, ImplicitSeries* series = nullptr);

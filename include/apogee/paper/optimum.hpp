@@ -46,8 +46,8 @@ Trajectory constant_q_trajectory(const PaperModel& model, double q,
 Trajectory constant_flow_implicit_trajectory(const PaperModel& model, double mass_flow,
                                              int intervals, ImplicitSeries* nodes = nullptr);
 //! The same trajectory and the exact slope of its apogee, dh/dmdot = dh_r/dmdot + (dh_s/dv_r)
-//! dv_r/dmdot (the scheme's sensitivities, docs/derivation.md §5.1, and Eq. 21 corrected): the
-//! objective of the constant-flow search. @throw as constant_flow_implicit_trajectory.
+//! dv_r/dmdot (the scheme's sensitivities, docs/theory/derivation.md §5.1, and Eq. 21 corrected):
+//! the objective of the constant-flow search. @throw as constant_flow_implicit_trajectory.
 struct FlowApogeeSlope {
   Trajectory trajectory;
   double slope = 0;  //!< m per (kg/s)

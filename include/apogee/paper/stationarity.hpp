@@ -1,6 +1,6 @@
 #pragma once
 // The stationarity condition dh/dv_r = 0 of Eq. 19 with the CORRECTED derivatives of
-// Eqs. 20-28 (docs/derivation.md §7-§10). The printed Eqs. 21, 23b, 24, 26a, 26b and 27
+// Eqs. 20-28 (docs/theory/derivation.md §7-§10). The printed Eqs. 21, 23b, 24, 26a, 26b and 27
 // are wrong; each correction is marked where it is implemented in stationarity.cpp.
 
 #include "apogee/models/paper_model.hpp"

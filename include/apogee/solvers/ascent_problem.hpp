@@ -1,8 +1,9 @@
 #pragma once
-// The Goddard problem that the direct, indirect and shooting solvers share (docs/goddard.md):
-// the physics of a vertical ascent (AscentDynamics: any drag D(h, v), gravity g(h) and exhaust
-// velocity c(h), with their partials), and one problem on it (DirectProblem): maximise the
-// apogee burning exactly m_o - m_r, under an optional mass-flow bound and path limits.
+// The Goddard problem that the direct, indirect and shooting solvers share
+// (docs/theory/goddard.md): the physics of a vertical ascent (AscentDynamics: any drag D(h, v),
+// gravity g(h) and exhaust velocity c(h), with their partials), and one problem on it
+// (DirectProblem): maximise the apogee burning exactly m_o - m_r, under an optional mass-flow bound
+// and path limits.
 //
 //   dh/dt = v,   m dv/dt = mdot c(h) - D(h, v) - m g(h),   dm/dt = -mdot,   m: m_o -> m_r.
 
@@ -41,7 +42,7 @@ struct AscentDynamics {
   std::function<DynamicsPartials(double h, double v, double dh, double dv)> partials;
   //! Optional: the Mach numbers where D's slope in v jumps (a Cd(Mach) table's kinks, ascending)
   //! and the speed of sound a(h) (m/s); the indirect method takes its partials from one side of
-  //! a kink and holds the Mach number on it (docs/goddard.md, "Cd(Mach) tables").
+  //! a kink and holds the Mach number on it (docs/theory/goddard.md, "Cd(Mach) tables").
   std::vector<double> kink_mach;
   std::function<double(double h)> speed_of_sound;
 };

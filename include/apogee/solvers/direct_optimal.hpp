@@ -1,5 +1,5 @@
 #pragma once
-// A direct method for the Goddard problem with general dynamics (docs/goddard.md, "Direct
+// A direct method for the Goddard problem with general dynamics (docs/theory/goddard.md, "Direct
 // method"): the mass-flow program is transcribed on N segments (piecewise constant mass flow,
 // free segment durations), the flight (the one equation of motion, equation_of_motion.hpp) is
 // integrated by fixed-step RK4 (Boost.Odeint's runge_kutta4), and the apogee is

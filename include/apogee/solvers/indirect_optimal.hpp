@@ -1,19 +1,19 @@
 #pragma once
 // The optimal program of the Goddard problem from Pontryagin's necessary conditions, for any
-// smooth vertical-ascent dynamics D(h, v), g(h), c(h) (docs/goddard.md, "General models: the
+// smooth vertical-ascent dynamics D(h, v), g(h), c(h) (docs/theory/goddard.md, "General models: the
 // singular surface"): the boost (an impulse, or full mass flow when it is bounded) onto the
 // singular surface S(h, v, m) = 0, the singular arc along it with the feedback mass flow that
 // keeps dS/dt = 0, then the coast. Where the arc's flow would exceed a bound before burnout,
 // the arc ends earlier, where the switching function returns to 0 at burnout, and full flow
 // follows to burnout. Under a max-q limit (problem.max_dynamic_pressure_Pa) the boost ends on
-// the limit where it would pass it, and the boundary arc q = q_max (docs/limits.md §3, Eq. L1)
-// runs until it meets the surface, burnout, or (bounded) where it needs more than the bound.
-// Across the kinks of a Cd(Mach) table (unbounded, no max-q limit; docs/goddard.md, "Cd(Mach)
-// tables") the arc holds the Mach number on a kink where the slope of Cd rises (kMachHold) and
-// jumps across one where it falls (an impulse, Eq. G7); each end of the launch impulse starts an
-// extremal and the highest apogee is kept.
-// Every phase is integrated by Boost.Odeint's controlled Dormand-Prince 5(4) with dense output;
-// the switches (S = 0, m = m_r, v = 0) are located on the interpolant by TOMS 748.
+// the limit where it would pass it, and the boundary arc q = q_max (docs/theory/limits.md §3, Eq.
+// L1) runs until it meets the surface, burnout, or (bounded) where it needs more than the bound.
+// Across the kinks of a Cd(Mach) table (unbounded, no max-q limit; docs/theory/goddard.md,
+// "Cd(Mach) tables") the arc holds the Mach number on a kink where the slope of Cd rises
+// (kMachHold) and jumps across one where it falls (an impulse, Eq. G7); each end of the launch
+// impulse starts an extremal and the highest apogee is kept. Every phase is integrated by
+// Boost.Odeint's controlled Dormand-Prince 5(4) with dense output; the switches (S = 0, m = m_r, v
+// = 0) are located on the interpolant by TOMS 748.
 //
 // The result carries the checks of the conditions: the switching function's sign on each
 // phase and H = 0 (from the costate equations integrated along the flight), the surface
@@ -32,7 +32,7 @@ namespace apogee {
 DynamicsPartials partials_by_differences(const AscentDynamics& d, double h, double v, double dh,
                                          double dv);
 
-//! The singular surface and its gradient at (h, v, m) (docs/goddard.md, Eq. G1):
+//! The singular surface and its gradient at (h, v, m) (docs/theory/goddard.md, Eq. G1):
 //!   S = m (g - v^2 c_h / c) + D - v D_v - v D / c;
 //! S > 0 below the surface (full thrust), S < 0 above it (coast). S is linear in m.
 struct SurfacePoint {
@@ -72,7 +72,7 @@ struct IndirectPhase {
   AscentState x_start = AscentState::Zero(), x_end = AscentState::Zero();
 };
 
-//! The necessary conditions checked along the solution (docs/goddard.md, "Checks").
+//! The necessary conditions checked along the solution (docs/theory/goddard.md, "Checks").
 struct OptimalityChecks {
   //! Largest |S| / (m g) on the arc (the surface residual).
   double max_surface_residual = 0;

@@ -1,6 +1,6 @@
 #pragma once
 // The optimal program of a structure found by the direct method: shooting on its switching
-// times (docs/goddard.md, "Shooting on the switching times"). Where solve_indirect does not
+// times (docs/theory/goddard.md, "Shooting on the switching times"). Where solve_indirect does not
 // build the structure (a Cd(Mach) kink under a bound or a limit, a second boundary arc), the
 // direct method's segments say which phases the optimum has and roughly when they switch. The
 // phases are then flown with their exact laws (fly_structure: full flow, the singular arc's and

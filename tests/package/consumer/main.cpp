@@ -1,6 +1,6 @@
 // Uses the installed library as a downstream project would: the paper's case at mass ratio 4,
 // solved by the one case pipeline and written by the JSON writer. Exit 0 when the optimum is
-// the paper's (q_opt = 368.545 m/s, apogee 35 447.4 m: docs/derivation.md §12).
+// the paper's (q_opt = 368.545 m/s, apogee 35 447.4 m: docs/theory/derivation.md §12).
 #include <cmath>
 #include <cstdio>
 
