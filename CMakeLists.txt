@@ -53,7 +53,7 @@ endif()
 
 configure_file(include/apogee/version.hpp.in ${CMAKE_BINARY_DIR}/generated/apogee/version.hpp @ONLY)
 
-# ---- The library in layers (README "Layout") ----------------------------------------------------
+# ---- The library in layers (docs/dev/architecture.md) --------------------------------------
 # Bottom to top; each layer is a static library linked only to the layer below it. A layer
 # compiles against an include tree of its own: ${build}/layers/NAME/apogee/ holds links to its
 # own header folder and those of the layers below, and no others, so a header that includes

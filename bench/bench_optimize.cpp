@@ -1,4 +1,4 @@
-// Google Benchmark programs for apogee (README "Performance").
+// Google Benchmark programs for apogee (docs/dev/performance.md).
 //   scripts/bench            # builds with -DAPOGEE_BUILD_BENCH=ON and runs everything
 #include <benchmark/benchmark.h>
 
@@ -185,7 +185,7 @@ BENCHMARK(BM_Sweep)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-// A dispersion (README "Dispersion and sizing"): configs/paper_tolerances.json (the paper's
+// A dispersion (docs/reference/dispersion.md): configs/paper_tolerances.json (the paper's
 // rocket at r = 6, a normal Cd and a uniform dry mass), 10,000 samples of each strategy (arg 0:
 // constant q and constant flow, 1: the optimal program's schedule open loop), on arg 1 threads;
 // items are sample flights.

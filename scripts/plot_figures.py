@@ -421,7 +421,7 @@ def us1976_supported(ctx):
 
 
 def fig7_dispersion(ctx):
-    """The apogee's dispersion on the paper's case at r = 6 (README "Dispersion and sizing"):
+    """The apogee's dispersion on the paper's case at r = 6 (docs/reference/dispersion.md):
     Cd ~ N(0.9, 0.05^2), dry mass ~ U(190, 210) kg, 10,000 samples, each strategy's burn fixed at
     its nominal optimum; histograms with the 1, 5, 10, 50, 90, 95 and 99th percentiles (the
     summary's) and the nominal apogee marked."""

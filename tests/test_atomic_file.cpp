@@ -1,5 +1,5 @@
 // OutputSink (`-o FILE`): atomic replacement, symlinks written through, modes kept, write errors
-// named, the temporary file removed on a signal (README "Hardening").
+// named, the temporary file removed on a signal (docs/dev/testing.md, "Hardening").
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>

@@ -1,5 +1,6 @@
 // Input validation of the rocket spec (src/io/spec.cpp): every rule rejects its bad spec with the
-// right JSON pointer and a message that says why; the accepted forms mean what the README says.
+// right JSON pointer and a message that says why; the accepted forms mean what
+// docs/reference/spec.md says.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// The spec keys of the models beyond the paper's (README "Beyond constant air"): accepted forms,
+// The spec keys of the models beyond the paper's (docs/reference/models.md): accepted forms,
 // defaults, sweeps, and bad parameters rejected with the JSON pointer.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// The case pipeline for every model other than the paper's (README "Beyond constant air"): the
+// The case pipeline for every model other than the paper's (docs/reference/models.md): the
 // adaptive integrator for the simple strategies, the direct method for the optimal program.
 
 #include <algorithm>

@@ -67,7 +67,8 @@ struct CoastColumn {
   }
 };
 
-// The assumptions every output of the paper's model states (README "Assumptions").
+// The assumptions every output of the paper's model states (docs/reference/outputs.md,
+// "Assumptions").
 std::vector<std::string> model_assumptions() {
   const PaperDefaults defaults;
   return {

@@ -21,7 +21,7 @@ namespace apogee::cli {
 
 void add_spec_options(CLI::App& app, SpecOptions& o) {
   app.add_option("spec", o.path,
-                 "Rocket spec (JSON, README \"The rocket spec\"); - reads it from standard input; "
+                 "Rocket spec (JSON, docs/reference/spec.md); - reads it from standard input; "
                  "default: the embedded paper case (Lee 2012, section 3.3, mass ratios 4, 6, 8)");
   app.add_option("--set", o.sets,
                  "Override a spec leaf: PATH=VALUE, PATH=FROM:TO:STEP or PATH=A,B,C "

@@ -230,7 +230,7 @@ std::function<int()> setup_compare(CLI::App& app) {
           "apogees to 1e-6 (or 3 times their error estimate), the loads to 10 % and the rest to "
           "1 %: the decisions of the flat optima in real air, and the times of flat peaks, move "
           "with any change of the integrator's steps; a change of the rocket moves the apogees "
-          "(README, compare).\n",
+          "(docs/reference/compare.md).\n",
           strategy_id(Strategy::kConstantQ)) +
       app.get_footer());
   return [o] { return run_compare(*o); };

@@ -1,4 +1,4 @@
-// apogee dispersion: how sure the apogee is (README "Dispersion and sizing"): Monte Carlo over
+// apogee dispersion: how sure the apogee is (docs/reference/dispersion.md): Monte Carlo over
 // distributions of spec leaves, each strategy's burn fixed at its nominal optimum.
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 // apogee simulate: the time series of one burn and its coast, the same columns for every
-// strategy and model (README "Using it").
+// strategy and model (docs/reference/outputs.md, "simulate").
 
 #include <cstdio>
 #include <optional>

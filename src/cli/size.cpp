@@ -1,4 +1,4 @@
-// apogee size: how big the rocket must be (README "Dispersion and sizing"): the value of one
+// apogee size: how big the rocket must be (docs/reference/dispersion.md): the value of one
 // spec leaf at which each strategy's optimal apogee reaches a target.
 
 #include <algorithm>

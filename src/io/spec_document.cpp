@@ -75,7 +75,7 @@ void check_section(const Reader& r, const std::string& key, const ordered_json& 
   }
 }
 
-// The "dispersion" section (README "Dispersion and sizing"): numeric leaves by dotted path, each
+// The "dispersion" section (docs/reference/dispersion.md): numeric leaves by dotted path, each
 // with a distribution in --vary's form. @throw SpecError naming the member at fault.
 void check_dispersion_section(const Reader& r, const ordered_json& value) {
   if (!value.is_object()) {

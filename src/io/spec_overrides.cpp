@@ -1,4 +1,4 @@
-// --unset PATH and --set PATH=VALUE (README "The rocket spec"): each parsed, its path checked
+// --unset PATH and --set PATH=VALUE (docs/reference/spec.md): each parsed, its path checked
 // against the schema, and applied to the document before it is validated.
 
 #include <sstream>

@@ -93,7 +93,7 @@ Shape read_shape(const Reader& r);
 
 // ---- the rules between keys and between values (spec_rules.cpp) ----
 
-//! The rules between the keys present (README "The rocket spec"), in the order they are
+//! The rules between the keys present (docs/reference/spec.md), in the order they are
 //! checked. @throw SpecError for the first rule broken.
 void check_cross_rules(const Reader& r, const Shape& shape);
 //! The rules between the values of the leaves, for every case of the sweep.

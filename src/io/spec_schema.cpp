@@ -30,11 +30,11 @@ double int_default(int SolverSettings::*member) {
 
 constexpr const char* kAtmosphereModels[] = {"constant", "exponential", "us1976"};
 constexpr const char* kGravityModels[] = {"constant", "inverse_square"};
-// How the optimal program is found (README "The optimal program"): the necessary conditions,
+// How the optimal program is found (docs/reference/optimal.md): the necessary conditions,
 // the direct method, or both (the direct one as a check).
 constexpr const char* kOptimalMethods[] = {"indirect", "direct", "both"};
 
-// Schema order = sweep order (README "The rocket spec", whose table says what each leaf means).
+// Schema order = sweep order (docs/reference/spec.md, whose table says what each leaf means).
 constexpr LeafDef kLeaves[] = {
     {"vehicle", "dry_mass_kg", &In::dry_mass_kg, Rule::kPositive},
     {"vehicle", "mass_ratio", &In::mass_ratio, Rule::kGreaterThanOne},
@@ -90,7 +90,7 @@ constexpr LeafDef kLeaves[] = {
      [](const Shape& s) { return !s.paper || s.thrust_curve; }},
     {"solver", "atol_m", &In::atol_m, Rule::kOdeAtol, [] { return ModelSpec{}.atol; },
      [](const Shape& s) { return !s.paper || s.thrust_curve; }},
-    // Model names (README "Beyond constant air"); the first choice is the default.
+    // Model names (docs/reference/models.md); the first choice is the default.
     {.section = "atmosphere",
      .key = "model",
      .type = Type::kModelName,
@@ -106,8 +106,11 @@ constexpr LeafDef kLeaves[] = {
      .type = Type::kModelName,
      .text = TextLeaf::kOptimalMethod,
      .choices = kOptimalMethods},
-    // A motor file (README "Real motors").
-    {.section = "engine", .key = "thrust_curve", .type = Type::kFile, .text = TextLeaf::kThrustCurve},
+    // A motor file (docs/reference/motors.md).
+    {.section = "engine",
+     .key = "thrust_curve",
+     .type = Type::kFile,
+     .text = TextLeaf::kThrustCurve},
 };
 
 // Every member of CaseInputs is the value of exactly one numeric leaf, and the numbers come first.

@@ -1,5 +1,5 @@
 #pragma once
-// The spec's schema (README "The rocket spec"): one table, one row per leaf, with the leaf's
+// The spec's schema (docs/reference/spec.md): one table, one row per leaf, with the leaf's
 // path, type, rule, default and the shapes it is defaulted in, and for a number the CaseInputs
 // member its value goes to; the sections and top-level keys around them. Read by the checks of
 // the document's structure, --set/--unset, the leaves' reader and the rules between leaves,
@@ -26,7 +26,7 @@ enum class TextLeaf { kNone, kAtmosphereModel, kGravityModel, kOptimalMethod, kT
 enum class Type {
   kNumber,     //!< a number, a list or a range (swept)
   kModelName,  //!< one of `choices`, the first the default
-  kFile,       //!< a path, relative to the spec file's folder (README "Real motors")
+  kFile,       //!< a path, relative to the spec file's folder (docs/reference/motors.md)
 };
 
 //! The rule every value of a numeric leaf must satisfy.

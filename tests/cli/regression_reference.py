@@ -5,9 +5,10 @@ test_regression.sh proves that today's output is reproduced; this proves that to
 right, each number against something that does not share its error: a run at much tighter
 integrator tolerances, an independent integrator written here (stdlib only), the paper model's own
 closed-form / implicit / semi-analytic solvers through a different code path, published numbers
-(COPS 3.0, docs/theory/goddard.md, README.md) and inequalities every optimum must satisfy. Each check
-prints what it compared, the difference and the tolerance; every tolerance is justified where it
-is set. Usage: regression_reference.py APOGEE SOURCE_ROOT (run from anywhere).
+(COPS 3.0, docs/theory/goddard.md, docs/reference/models.md) and inequalities every optimum
+must satisfy. Each check prints what it compared, the difference and the tolerance; every
+tolerance is justified where it is set. Usage: regression_reference.py APOGEE SOURCE_ROOT (run
+from anywhere).
 """
 import copy
 import json
@@ -331,9 +332,9 @@ us = pinned("us1976")
 tight_check("us1976")
 optimum_beats("us1976", "case 0", us[0])
 program_propellant("us1976", us[0])
-# README.md, "The paper's vehicle in real air" (printed to the metre: rounding 0.5 m).
+# docs/reference/models.md, "The paper's vehicle in real air" (printed to the metre: 0.5 m).
 for s, v in (("constant_q", 159499), ("constant_mdot", 189137), ("optimal", 208374)):
-    check(f"us1976 {s}.apogee_m vs README's table", us[0][s]["apogee_m"], v, 0.5)
+    check(f"us1976 {s}.apogee_m vs docs/reference/models.md", us[0][s]["apogee_m"], v, 0.5)
 
 print("== exponential: H = 7200 m, r = 4, 6")
 exp_cases = pinned("exponential")

@@ -101,7 +101,8 @@ if [[ $(id -u) -ne 0 ]]; then
   check unreadable_file "$work/unreadable.json: cannot be read: permission denied" \
     "$work/unreadable.json"
 fi
-# Each reason a file cannot be read is reported as it is, the file named (README "Hardening").
+# Each reason a file cannot be read is reported as it is, the file named (docs/dev/testing.md,
+# "Hardening").
 check endless_file "/dev/zero: larger than 16 MiB (16777216 bytes), the limit for a spec file" \
   /dev/zero
 truncate -s 17M "$work/too-large.json"

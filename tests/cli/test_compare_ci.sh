@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# apogee compare as CI uses it (README "Using it", compare): the README's claims, measured.
+# apogee compare as CI uses it (docs/reference/compare.md): the page's claims, measured.
 #  1. Every config in configs/: two runs at solver.xtol_rel 1e-9 and 1e-3 match at --rtol 1e-6
 #     in the paper's model; in the other models the apogees match at 1e-6 and the decisions and
-#     what follows from them move by at most the README's bound (2e-2, a flat peak's time).
+#     what follows from them move by at most the documented bound (2e-2, a flat peak's time).
 #  2. The CI recipe, on a sweep of each model (paper, U.S. 1976, exponential, motor): it passes
 #     on noise (the search stopped at xtol_rel 1e-3; the integrator's tolerance moved by 1e-6 of
 #     itself, which reshuffles its steps as another build's round-off does) and catches a 0.1 %
@@ -20,7 +20,7 @@ WORK=$(mktemp -d "${TMPDIR:-/tmp}/apogee-compare-ci.XXXXXX") || exit 1
 trap 'rm -rf "$WORK"' EXIT
 cd "$ROOT" || exit 1
 
-# The CI recipe of the README, word for word after the two files.
+# The CI recipe of docs/reference/compare.md, word for word after the two files.
 RECIPE=(--rtol 1e-2 --tol apogee_m=1e-6 --tol loads=1e-1)
 
 failures=0
@@ -65,7 +65,7 @@ for spec in configs/*.json; do
       fi
       awk -v bound=2e-2 '$NF == "-" || $NF == "inf" || $NF + 0 > bound { print; bad = 1 } END { exit bad }' \
         "$WORK/out.txt" >"$WORK/beyond.txt" ||
-        fail "$name: differences beyond the README's bound 2e-2: $(head -3 "$WORK/beyond.txt")"
+        fail "$name: differences beyond the documented bound 2e-2: $(head -3 "$WORK/beyond.txt")"
       ;;
   esac
   run_compare "$WORK/$name.9.json" "$WORK/$name.3.json" "${RECIPE[@]}"

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Dispersion and sizing from the command line (README "Dispersion and sizing"): the same bytes
+# Dispersion and sizing from the command line (docs/reference/dispersion.md): the same bytes
 # for any --threads, shards whose samples concatenate to the whole run's, failed samples counted
 # (exit 4), bad distributions and unreachable targets (exit 2 and 3, with their messages).
 #   bash test_dispersion.sh /path/to/apogee /path/to/source_root

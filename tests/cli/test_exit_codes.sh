@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Exit codes (README "Exit codes"): 0 ok, 1 compare differences, 2 bad usage, a bad spec or a bad input file,
-# 3 physics or numerics failure, 4 some cases of an optimize sweep failed (each written in its
-# place, marked failed). Errors go to stderr, never to stdout.
+# Exit codes (docs/reference/errors.md): 0 ok, 1 compare differences, 2 bad usage, a bad spec or a
+# bad input file, 3 physics or numerics failure, 4 some cases of an optimize sweep failed (each
+# written in its place, marked failed). Errors go to stderr, never to stdout.
 #
 #   bash test_exit_codes.sh /path/to/apogee /path/to/source_root
 set -u

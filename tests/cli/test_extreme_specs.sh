@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Valid but extreme specs (README "Hardening"): each computes a right answer or fails its case
-# with a clear message and exit 4; none prints a negative or non-finite result, none blames
+# Valid but extreme specs (docs/dev/testing.md, "Hardening"): each computes a right answer or fails
+# its case with a clear message and exit 4; none prints a negative or non-finite result, none blames
 # options the user never gave.
 # Usage: bash test_extreme_specs.sh /path/to/apogee /path/to/source_root
 # Exit 0: pass; non-zero: fail; 77: skipped.

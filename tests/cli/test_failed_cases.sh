@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# A sweep survives a failing case (README "Sweeps"): every case is computed, a case whose physics
-# fails is written in its place with "status": "failed" and its error (JSON, JSON Lines, CSV),
-# the run ends with exit 4 and a summary on stderr, and -o still writes the whole file
+# A sweep survives a failing case (docs/reference/sweeps.md): every case is computed, a case whose
+# physics fails is written in its place with "status": "failed" and its error (JSON, JSON Lines,
+# CSV), the run ends with exit 4 and a summary on stderr, and -o still writes the whole file
 # atomically; --fail-fast restores stop-at-first-failure (exit 3, nothing written). And
 # `optimize --strategy LIST` computes and writes only the strategies asked for.
 # Usage: bash test_failed_cases.sh /path/to/apogee /path/to/source_root

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Where a spec and compare's inputs come from (README "The rocket spec", "Hardening"):
+# Where a spec and compare's inputs come from (docs/reference/spec.md, docs/dev/testing.md
+# "Hardening"):
 # - a NUL byte anywhere is refused (the JSON lexer would stop there and ignore the rest), for
 #   specs and for compare's inputs, naming the file and the byte offset;
 # - the size limits (16 MiB for a spec, 64 MiB for a compare input) end /dev/zero quickly, while

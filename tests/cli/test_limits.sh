@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Flight limits from the command line (README "Flight limits"): a sweep over a limit, the
+# Flight limits from the command line (docs/reference/limits.md): a sweep over a limit, the
 # infeasible CSV row, the loads in every strategy, the max-q structure in simulate (the paper's
 # model and U.S. 1976 air).
 #   bash test_limits.sh /path/to/apogee /path/to/source_root

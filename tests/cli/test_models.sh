@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The models beyond the paper's (README "Beyond constant air") through the CLI: optimize, curve
+# The models beyond the paper's (docs/reference/models.md) through the CLI: optimize, curve
 # and simulate run on configs/us1976.json and an exponential atmosphere in every format, say
 # "not applicable" for the paper's solvers, and a flight beyond 1000 km fails its case (exit 3).
 #

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Motors from the command line (README "Real motors"): the corpus of bad motor files
+# Motors from the command line (docs/reference/motors.md): the corpus of bad motor files
 # (tests/bad_motors: NAME.eng or NAME.csv beside NAME.expect, a fragment naming the file, the
 # line and the rule), the spec rules around engine.thrust_curve, engine.isp_s and
 # engine.molar_mass_kg_kmol, where a relative path is looked for, the thrust_curve strategy in

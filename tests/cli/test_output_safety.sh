@@ -165,7 +165,7 @@ fi
 no_temp_files "final"
 
 # 8. Interrupted by a signal while the temporary file is being written: no temporary file is left,
-#    the previous file is untouched, the exit status is 128 + N (README "Hardening").
+#    the previous file is untouched, the exit status is 128 + N (docs/dev/testing.md, "Hardening").
 set -m  # job control: without it a background job of a script ignores SIGINT
 big=(optimize --set vehicle.mass_ratio=2:10:0.0005 --max-cases 100000 --threads 1 --quiet)
 for sig in INT TERM HUP; do

@@ -3,9 +3,10 @@
 # proves that they are reproduced): re-optimisation at 1000 x tighter integrator tolerances, an
 # independent RK4 flight of the pinned programs (exponential air), the general path against the
 # paper model's closed-form / implicit / semi-analytic solvers (exponential air of scale height
-# 1e18 m), COPS 3.0's published Goddard optimum, docs/theory/goddard.md's and README.md's numbers, and
-# the inequalities an optimum must satisfy. Each check and its tolerance (justified in the
-# comments) is in tests/cli/regression_reference.py; it prints what it compared.
+# 1e18 m), COPS 3.0's published Goddard optimum, docs/theory/goddard.md's and
+# docs/reference/models.md's numbers, and the inequalities an optimum must satisfy. Each check
+# and its tolerance (justified in the comments) is in tests/cli/regression_reference.py; it prints
+# what it compared.
 # Usage: bash test_regression_reference.sh /path/to/apogee /path/to/source_root
 # Exit 0: pass; non-zero: fail; 77: skipped (no python3, no binary, no regression cases).
 set -u

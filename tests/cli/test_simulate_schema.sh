@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# One time-series schema (README "Using it", simulate): for every strategy on the paper's model
-# and on U.S. 1976 air, `apogee simulate` prints the same common columns, in the same order, in
-# CSV and in JSON; model-specific solutions only as extra columns after them. The derived
+# One time-series schema (docs/reference/outputs.md, "simulate"): for every strategy on the paper's
+# model and on U.S. 1976 air, `apogee simulate` prints the same common columns, in the same order,
+# in CSV and in JSON; model-specific solutions only as extra columns after them. The derived
 # columns are checked against the physics independently of the code that fills them:
 #   drag_N = K v^2 and dynamic_pressure_Pa = rho v^2 / 2 with K and rho from `derived`, and
 #   mach = v / sqrt(1.4 R T) (paper model: constant air at 300 K, R 287.05 J/(kg K));

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Sweeps (README "Sweeps"): shards concatenate to the unsharded run byte for byte, the output
-# does not depend on the thread count, the GNU parallel recipe works, --max-cases refuses
+# Sweeps (docs/reference/sweeps.md): shards concatenate to the unsharded run byte for byte, the
+# output does not depend on the thread count, the GNU parallel recipe works, --max-cases refuses
 # oversized sweeps with their count.
 #   bash test_sweeps.sh /path/to/apogee /path/to/source_root
 set -u
@@ -42,7 +42,7 @@ check "csv: a header and the same number of rows for each of the 66 cases" test 
 if command -v parallel >/dev/null; then
   (cd "$work" && parallel -j2 "$apogee" optimize "${sweep[@]}" --format csv --threads 1 --shard {}/4 -o part-{}.csv ::: 1 2 3 4)
   cat "$work"/part-{1..4}.csv >"$work/parallel.csv"
-  check "GNU parallel recipe (README) equals the whole run" cmp -s "$work/whole.csv" "$work/parallel.csv"
+  check "GNU parallel recipe (sweeps.md) equals the whole run" cmp -s "$work/whole.csv" "$work/parallel.csv"
 else
   echo "note: GNU parallel not installed (scripts/setup installs it); recipe not run"
 fi

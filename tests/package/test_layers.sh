@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The layers of the library (README "Layout") are enforced by the build: each layer compiles
-# against an include tree ($BUILD/layers/LAYER) that holds its own headers and those of the
+# The layers of the library (docs/dev/architecture.md) are enforced by the build: each layer
+# compiles against an include tree ($BUILD/layers/LAYER) that holds its own headers and those of the
 # layers below only. For each layer, a header of every layer below (and its own) compiles, and a
 # header of the layer above does not. Usage: bash test_layers.sh BUILD_DIR SOURCE_ROOT CXX.
 set -u

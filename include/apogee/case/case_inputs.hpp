@@ -11,7 +11,7 @@
 
 namespace apogee {
 
-//! The value of each numeric leaf of one case (README "The rocket spec"); empty when the spec
+//! The value of each numeric leaf of one case (docs/reference/spec.md); empty when the spec
 //! neither gives nor defaults it. Members are named by their keys, with the section's name in
 //! front where two sections share a key (the air's, the motor's, the exhaust's gas constant).
 //! The spec reader (io/spec.hpp) fills them after validation: the derivation trusts the

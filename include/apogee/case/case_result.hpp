@@ -182,8 +182,9 @@ struct CaseResult {
   std::size_t failed() const;
 };
 
-//! A time series of one flight, the same columns for every strategy and model (README
-//! "simulate"). Extras are model-specific solutions beside the common ones (NaN: no value).
+//! A time series of one flight, the same columns for every strategy and model
+//! (docs/reference/outputs.md, "simulate"). Extras are model-specific solutions beside the common
+//! ones (NaN: no value).
 struct TimeSeries {
   std::vector<std::string> phase;
   std::vector<double> t_s, mass_kg, mass_flow_kg_s, thrust_N, v_m_s, h_m;

@@ -22,7 +22,7 @@ namespace apogee {
 //! a dispersion's sample.
 using CaseParameters = std::vector<std::pair<std::string, double>>;
 
-//! Models beyond the paper's (README "Beyond constant air"); the defaults are the paper's.
+//! Models beyond the paper's (docs/reference/models.md); the defaults are the paper's.
 enum class AtmosphereModel { kConstant, kExponential, kUs1976 };
 enum class GravityModel { kConstant, kInverseSquare };
 
@@ -53,7 +53,7 @@ struct ModelSpec {
 };
 
 //! The spec's defaults of the paper model's leaves that no solver or model struct holds
-//! (README "The rocket spec"); the others are SolverSettings' and ModelSpec's.
+//! (docs/reference/spec.md); the others are SolverSettings' and ModelSpec's.
 struct PaperDefaults {
   double gamma = 1.4;                                      //!< engine.gamma, with the chamber state
   double jet_gas_constant_J_kgK = units::kAirGasConstant;  //!< engine.gas_constant_J_kgK

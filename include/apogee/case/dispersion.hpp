@@ -1,5 +1,5 @@
 #pragma once
-// How sure the apogee is (README "Dispersion and sizing", docs/theory/dispersion.md): a Monte Carlo
+// How sure the apogee is (docs/reference/dispersion.md, docs/theory/dispersion.md): a Monte Carlo
 // over distributions of spec leaves, each strategy's burn fixed at its nominal optimum, and the
 // burn that maximises a percentile of the apogee instead of its nominal value.
 

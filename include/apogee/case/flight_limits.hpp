@@ -1,7 +1,7 @@
 #pragma once
-// Flight loads and limits (README "Flight limits", docs/theory/limits.md): the peak thrust, sensed
-// axial acceleration, dynamic pressure and Mach number of a flight, the spec's limits on them,
-// and the optimum of a one-parameter family of burns among those within the limits.
+// Flight loads and limits (docs/reference/limits.md, docs/theory/limits.md): the peak thrust,
+// sensed axial acceleration, dynamic pressure and Mach number of a flight, the spec's limits on
+// them, and the optimum of a one-parameter family of burns among those within the limits.
 
 #include <cmath>
 #include <functional>

@@ -1,5 +1,5 @@
 #pragma once
-// The optimum burn of a case under any flight model (README "Beyond constant air"): constant
+// The optimum burn of a case under any flight model (docs/reference/models.md): constant
 // mass flow (search over the flow) and constant q as a throttle law (search over q), each by
 // NLopt's bounded search on the apogee of the adaptive integrator. The paper's closed-form,
 // approximate and implicit solvers and the Eq. 19 roots do not apply to these models. The

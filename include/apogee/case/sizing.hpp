@@ -1,5 +1,5 @@
 #pragma once
-// How big the rocket must be (README "Dispersion and sizing", docs/theory/dispersion.md): the value
+// How big the rocket must be (docs/reference/dispersion.md, docs/theory/dispersion.md): the value
 // of one spec leaf at which a strategy's apogee reaches a target.
 
 #include <functional>

@@ -4,7 +4,7 @@
 
 namespace apogee {
 
-//! Process exit codes (README "Exit codes"). The library throws; only the CLI maps to these.
+//! Process exit codes (docs/reference/errors.md). The library throws; only the CLI maps to these.
 enum ExitCode : int {
   kExitSuccess = 0,
   kExitDifferences = 1,  //!< `compare` found differences

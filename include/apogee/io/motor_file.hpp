@@ -1,5 +1,5 @@
 #pragma once
-// Motor files (README "Real motors"): a RASP .eng file, the format of the public motor
+// Motor files (docs/reference/motors.md): a RASP .eng file, the format of the public motor
 // collections read by OpenRocket and RocketPy, or a two-column CSV, read into a thrust curve
 // and, for .eng, the motor's masses. Every rule broken is a SpecError naming the file and the
 // line (exit 2).

@@ -1,5 +1,5 @@
 #pragma once
-// The rocket spec: a JSON document (README "The rocket spec"), validated against a schema,
+// The rocket spec: a JSON document (docs/reference/spec.md), validated against a schema,
 // standing for the cartesian product of the values of its swept leaves.
 
 #include <cstddef>
@@ -24,8 +24,8 @@ struct Case {
 };
 
 //! A validated spec. Cases are numbered 0..case_count()-1 in a stable order: the cartesian
-//! product of the swept leaves taken in schema order (the order of README's schema table), the
-//! first swept leaf varying slowest, each leaf's values in the order written.
+//! product of the swept leaves taken in schema order (the order of docs/reference/spec.md's table),
+//! the first swept leaf varying slowest, each leaf's values in the order written.
 class Spec {
  public:
   //! Reads and validates a spec file; "-" reads standard input, named kStandardInputName
@@ -50,8 +50,8 @@ class Spec {
   //! The case with number `index` (0-based). Cheap: no case list is stored.
   Case at(std::size_t index) const;
   //! The one case of an unswept spec with the numeric leaves in `values` replaced (a sample of
-  //! a dispersion, README "Dispersion"), each value checked against its leaf's rule and the
-  //! rules between values; `origin` names where the values came from in messages.
+  //! a dispersion, docs/reference/dispersion.md), each value checked against its leaf's rule and
+  //! the rules between values; `origin` names where the values came from in messages.
   //! @throw UsageError when the spec sweeps or a path is no numeric leaf of it (an unknown one
   //! named with the closest the schema knows); SpecError
   //! naming `origin`, the pointer, the value and the rule it breaks.
@@ -68,7 +68,7 @@ class Spec {
   //! exhaust): the output's meta.notes, and one line each on stderr from the CLI.
   const std::vector<std::string>& notes() const { return notes_; }
   //! The "dispersion" section: leaves by dotted path and their distributions (validated), in
-  //! the order written (README "Dispersion and sizing").
+  //! the order written (docs/reference/dispersion.md).
   const std::vector<std::pair<std::string, std::string>>& dispersion() const { return dispersion_; }
   //! True when the spec gives a motor (engine.thrust_curve): the thrust_curve strategy applies.
   bool has_motor() const { return models_.thrust_curve != nullptr; }
@@ -123,7 +123,7 @@ std::vector<double> expand_range(double from, double to, double step);
 
 //! The default of a numeric leaf given by its dotted path ("solver.intervals"), read from the
 //! struct it belongs to (SolverSettings, ModelSpec, PaperDefaults); empty when the leaf has
-//! none. Some defaults apply only with their model (README "The rocket spec").
+//! none. Some defaults apply only with their model (docs/reference/spec.md).
 std::optional<double> spec_default(const std::string& path);
 //! Deepest nesting a spec may have.
 inline constexpr int kMaxSpecDepth = 16;

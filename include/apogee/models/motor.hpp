@@ -1,5 +1,5 @@
 #pragma once
-// A solid motor given by its thrust curve (README "Real motors"; docs/theory/motors.md): thrust
+// A solid motor given by its thrust curve (docs/reference/motors.md; docs/theory/motors.md): thrust
 // linear between the rows of the curve and zero after the last one, the mass flow proportional to
 // the thrust (a constant effective exhaust velocity c = total impulse / propellant mass, the
 // convention of OpenRocket and RocketPy), and the curve stretched in time by a time scale s:

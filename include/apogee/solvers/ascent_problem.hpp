@@ -61,7 +61,7 @@ struct DirectProblem {
   double m_r = 0;                       //!< burnout (dry) mass (kg)
   double h_o = 0;                       //!< launch altitude (m)
   std::optional<double> max_mass_flow;  //!< bound on mdot (kg/s); empty: unbounded (impulses)
-  //! Path constraints on the burn (README "Flight limits"): 1/2 rho v^2 (needs
+  //! Path constraints on the burn (docs/reference/limits.md): 1/2 rho v^2 (needs
   //! dynamics.density) and the sensed acceleration (mdot c - D) / m, at every RK4 node.
   std::optional<double> max_dynamic_pressure_Pa, max_acceleration_m_s2;
 };

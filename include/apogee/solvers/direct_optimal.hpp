@@ -71,11 +71,11 @@ struct DirectResult {
   bool converged() const { return nlopt_code > 0; }
 };
 
-//! What holds each segment of a direct program, in the indirect structures' names (README "The
-//! true optimum"): "impulse" (an unbounded problem's segment shorter than 1e-3 of the burn that
-//! burns more than 1e-3 of the propellant), "full_thrust" (the flow on its bound), then the path
-//! constraint the segment's peak holds to kActiveLimit, "max_acceleration" before "max_q" (a
-//! segment entering or leaving a boundary arc touches q_max at its end node; on the acceleration
+//! What holds each segment of a direct program, in the indirect structures' names
+//! (docs/reference/optimal.md): "impulse" (an unbounded problem's segment shorter than 1e-3 of the
+//! burn that burns more than 1e-3 of the propellant), "full_thrust" (the flow on its bound), then
+//! the path constraint the segment's peak holds to kActiveLimit, "max_acceleration" before "max_q"
+//! (a segment entering or leaving a boundary arc touches q_max at its end node; on the acceleration
 //! limit the peak is the segment's own), "coast" (no flow), else "arc" (the flow inside its bounds
 //! and no limit active: the singular arc's discretisation); "" for a segment the optimiser shrank
 //! to nothing (under 1e-6 of the burn and of the propellant). `flight` is the program's

@@ -1,6 +1,6 @@
 #pragma once
 // The flight of a given mass-flow schedule (the optimal program of a nominal case flown open
-// loop on another rocket, README "Dispersion and sizing"): an impulse at t = 0, then mdot(t)
+// loop on another rocket, docs/reference/dispersion.md): an impulse at t = 0, then mdot(t)
 // linear between the schedule's rows, thrust mdot c(h), integrated by Boost.Odeint's controlled
 // Dormand-Prince 5(4) row interval by row interval (no step straddles a kink), then the coast of
 // adaptive_flight.hpp. The burn ends where the propellant does: earlier than the schedule when
