@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# CTest labels (README "Tests"): `ctest -L unit` is the fast loop (GoogleTest, under a second
+# CTest labels (docs/dev/testing.md): `ctest -L unit` is the fast loop (GoogleTest, under a second
 # each); `slow` the GoogleTest cases that take seconds (optimal programs in real air, direct-
 # method convergence); `cli` the command-line tests; `regression` the pinned cases and their
 # independent references; `package` the install + find_package consumer build.
