@@ -65,14 +65,29 @@ def anchors(path, cache={}):
 
 
 def prose_lines(path):
-    """(line number, text) outside fenced blocks, inline code kept (paths are cited in it)."""
-    in_fence = False
+    """(first line number, text) of each paragraph outside fenced blocks, its lines joined by
+    blanks (a link may break across lines), inline code kept (paths are cited in it)."""
+    in_fence, start, lines = False, 0, []
     for n, line in enumerate(open(path, encoding="utf-8"), 1):
-        if FENCE.match(line):
-            in_fence = not in_fence
+        line = line.rstrip("\n")
+        if FENCE.match(line) or in_fence or not line.strip():
+            if lines:
+                yield start, " ".join(lines)
+            lines = []
+            if FENCE.match(line):
+                in_fence = not in_fence
             continue
-        if not in_fence:
-            yield n, line.rstrip("\n")
+        if REF_LINK.match(line) or line.lstrip().startswith(("|", "#")):
+            if lines:
+                yield start, " ".join(lines)
+            yield n, line
+            lines = []
+            continue
+        if not lines:
+            start = n
+        lines.append(line.strip())
+    if lines:
+        yield start, " ".join(lines)
 
 
 def check_link(root, path, target):
