@@ -1,4 +1,4 @@
-// Google Benchmark programs for apogee (README "Performance").
+// Google Benchmark programs for apogee (docs/dev/performance.md).
 //   scripts/bench            # builds with -DAPOGEE_BUILD_BENCH=ON and runs everything
 #include <benchmark/benchmark.h>
 
@@ -48,7 +48,7 @@ BENCHMARK(BM_OptimizeCaseUs1976)->Arg(4)->Arg(6)->Arg(8)->Unit(benchmark::kMilli
 
 // The Cd(Mach) table of tests/regression/cd_mach_nozzle (with a nozzle, launched at 1500 m,
 // r = 4), all three strategies: the optimal program across the table's kinks (a jump and a Mach
-// hold, docs/goddard.md "Cd(Mach) tables") and the direct method beside it as its check.
+// hold, docs/theory/goddard.md "Cd(Mach) tables") and the direct method beside it as its check.
 void BM_OptimizeCaseCdMach(benchmark::State& state) {
   const apogee::CaseSpec spec =
       apogee::Spec::from_file(APOGEE_SOURCE_DIR "/tests/regression/cd_mach_nozzle/spec.json", {})
@@ -185,7 +185,7 @@ BENCHMARK(BM_Sweep)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-// A dispersion (README "Dispersion and sizing"): configs/paper_tolerances.json (the paper's
+// A dispersion (docs/reference/dispersion.md): configs/paper_tolerances.json (the paper's
 // rocket at r = 6, a normal Cd and a uniform dry mass), 10,000 samples of each strategy (arg 0:
 // constant q and constant flow, 1: the optimal program's schedule open loop), on arg 1 threads;
 // items are sample flights.

@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# CTest labels (docs: testing): `ctest -L unit` is the fast loop (GoogleTest, under a second
+# CTest labels (docs/dev/testing.md): `ctest -L unit` is the fast loop (GoogleTest, under a second
 # each); `slow` the GoogleTest cases that take seconds (optimal programs in real air, direct-
 # method convergence), marked where they are written: a test or a test suite whose name ends in
 # "Slow"; `cli` the command-line tests; `regression` the pinned cases and their independent

@@ -13,7 +13,7 @@ STRATEGY_NAMES = {
     "thrust_curve_best_time_scale": "thrust curve, best time scale",
 }
 
-# Unit suffixes of the spec's and the outputs' keys, the longest first (README "The rocket spec").
+# Unit suffixes of the spec's and the outputs' keys, the longest first (docs/reference/spec.md).
 UNIT_SUFFIXES = [
     ("_J_kgK", "J/(kg K)"), ("_kg_m3", "kg/m³"), ("_m_s2", "m/s²"), ("_kg_s", "kg/s"),
     ("_kg_m", "kg/m"), ("_m_s", "m/s"), ("_percent", "%"), ("_atm", "atm"), ("_Pa", "Pa"),

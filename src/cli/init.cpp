@@ -1,5 +1,5 @@
 // apogee init: a first spec in one command, a rocket on a motor file or a liquid concept,
-// checked by the spec reader before it is written (README "Quick start").
+// checked by the spec reader before it is written (docs/reference/cli.md, "init").
 
 #include <filesystem>
 #include <optional>

@@ -105,7 +105,8 @@ else
   check unreadable_file "/proc/sys/vm/compact_memory: cannot be read: permission denied" \
     /proc/sys/vm/compact_memory
 fi
-# Each reason a file cannot be read is reported as it is, the file named (README "Hardening").
+# Each reason a file cannot be read is reported as it is, the file named (docs/dev/testing.md,
+# "Hardening").
 check endless_file "/dev/zero: larger than 16 MiB (16777216 bytes), the limit for a spec file" \
   /dev/zero
 truncate -s 17M "$work/too-large.json"

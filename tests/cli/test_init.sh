@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# apogee init (README "Quick start"): the starting specs run as they are, from anywhere; the
+# apogee init (docs/reference/cli.md, "init"): the starting specs run as they are, from anywhere; the
 # motor rocket's guesses follow its .eng header; bad requests are usage or input errors.
 #   bash test_init.sh /path/to/apogee /path/to/source_root
 set -u

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Messages users read (README "Exit codes"): short however long the input, unusual values noted
+# Messages users read (docs/reference/errors.md): short however long the input, unusual values noted
 # with what they may mean, a range that would overflow kept in range, text keys settable.
 #   bash test_messages.sh /path/to/apogee /path/to/source_root
 set -u

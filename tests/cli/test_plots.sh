@@ -4,7 +4,7 @@
 # read from standard input, dispersion from the summary and from the samples, curve, simulate
 # --summary, size) and the pictures hold their panels' axis labels, legend entries and titles
 # (checked in the SVG's text, tests/cli/svg_texts.py), with every line inside its panel; every
-# field the pictures read is one `apogee fields` lists; the README's scripts/plot command lines
+# field the pictures read is one `apogee fields` lists; the scripts/plot command lines of docs/reference/figures.md
 # run; bad input is exit 2 naming the file, never a traceback or a partial picture.
 # scripts/plot_figures.py draws every README figure through the same code. Needs Debian's
 # python3-matplotlib: without it the test FAILS (scripts/test installs it), it does not skip.
@@ -246,15 +246,15 @@ print("; ".join(out) or "ok")
 PY
 ) && [ "$msg" = ok ]; then ok "every line lies inside its panel"; else bad "clipped: $msg"; fi
 
-# The README's scripts/plot command lines (section "Figures") run as written.
-readme=$(awk '/Two pictures of its own, and the commands that made them/ {f = 1} f && /^```sh/ {g = 1; next} g && /^```/ {exit} g' "$root/README.md")
+# The scripts/plot command lines of docs/reference/figures.md run as written.
+readme=$(awk '/Two pictures of its own, and the commands that made them/ {f = 1} f && /^```sh/ {g = 1; next} g && /^```/ {exit} g' "$root/docs/reference/figures.md")
 mkdir -p readme/docs/figures
 if [ -z "$readme" ]; then
-  bad "README: no scripts/plot command lines found"
+  bad "docs/reference/figures.md: no scripts/plot command lines found"
 elif (cd readme && cp -r "$root/configs" . && apogee() { "$apogee" "$@"; } &&
       eval "${readme//scripts\/plot/\"\$plot\"}") >readme.log 2>&1 &&
      [ -s readme/docs/figures/plot_simulate_m1670.png ] && [ -s readme/docs/figures/plot_optimize_sweep.png ]; then
-  ok "the README's scripts/plot command lines draw its two pictures"
+  ok "the scripts/plot command lines of docs/reference/figures.md draw its two pictures"
 else
   bad "README's command lines: $(cat readme.log)"
 fi

@@ -74,7 +74,7 @@ struct StrategyOptimum {
 using OptimalSolution = std::variant<GoddardResult, GoddardMaxQ, GeneralIndirectOptimum,
                                      GeneralShootingOptimum, GeneralDirectOptimum>;
 
-//! The optimal program over all burns (the Goddard problem, docs/goddard.md).
+//! The optimal program over all burns (the Goddard problem, docs/theory/goddard.md).
 struct OptimalProgram {
   explicit OptimalProgram(OptimalSolution s) : solution(std::move(s)) {}
   OptimalSolution solution;  //!< the method that gives the result
@@ -182,8 +182,9 @@ struct CaseResult {
   std::size_t failed() const;
 };
 
-//! A time series of one flight, the same columns for every strategy and model (README
-//! "simulate"). Extras are model-specific solutions beside the common ones (NaN: no value).
+//! A time series of one flight, the same columns for every strategy and model
+//! (docs/reference/outputs.md, "simulate"). Extras are model-specific solutions beside the common
+//! ones (NaN: no value).
 struct TimeSeries {
   std::vector<std::string> phase;
   std::vector<double> t_s, mass_kg, mass_flow_kg_s, thrust_N, v_m_s, h_m;

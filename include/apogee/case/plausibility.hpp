@@ -1,7 +1,7 @@
 #pragma once
 // Values a valid spec may hold but a sounding rocket hardly has: each gets a note that says why
-// it is unusual and what it may mean (a unit slip), and the run goes on (README "The rocket
-// spec": notes).
+// it is unusual and what it may mean (a unit slip), and the run goes on (docs/reference/spec.md,
+// notes).
 
 #include <string>
 #include <vector>

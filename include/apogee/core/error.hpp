@@ -7,14 +7,14 @@
 namespace apogee {
 
 //! Most characters of user text (a file name, a key, a value) a message quotes; longer text is
-//! cut with "...". Messages stay short however long the input (README "Exit codes").
+//! cut with "...". Messages stay short however long the input (docs/reference/errors.md).
 inline constexpr std::size_t kMaxQuotedChars = 200;
 
 //! `text` as a message quotes it: at most `max_chars` characters, cut with "..." at a UTF-8
 //! character boundary.
 std::string quoted_text(std::string_view text, std::size_t max_chars = kMaxQuotedChars);
 
-//! Process exit codes (README "Exit codes"). The library throws; only the CLI maps to these.
+//! Process exit codes (docs/reference/errors.md). The library throws; only the CLI maps to these.
 enum ExitCode : int {
   kExitSuccess = 0,
   kExitDifferences = 1,  //!< `compare` found differences

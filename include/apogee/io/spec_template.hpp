@@ -1,5 +1,5 @@
 #pragma once
-// Starting specs (`apogee init`, README "Quick start"): a small rocket on a motor file, or a
+// Starting specs (`apogee init`, docs/reference/cli.md): a small rocket on a motor file, or a
 // liquid concept given by its Isp, each a valid spec that runs as it is, what was guessed said
 // in its description.
 

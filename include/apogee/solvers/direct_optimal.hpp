@@ -1,5 +1,5 @@
 #pragma once
-// A direct method for the Goddard problem with general dynamics (docs/goddard.md, "Direct
+// A direct method for the Goddard problem with general dynamics (docs/theory/goddard.md, "Direct
 // method"): the mass-flow program is transcribed on N segments (piecewise constant mass flow,
 // free segment durations), the flight (the one equation of motion, equation_of_motion.hpp) is
 // integrated by fixed-step RK4 (Boost.Odeint's runge_kutta4), and the apogee is
@@ -71,11 +71,11 @@ struct DirectResult {
   bool converged() const { return nlopt_code > 0; }
 };
 
-//! What holds each segment of a direct program, in the indirect structures' names (README "The
-//! true optimum"): "impulse" (an unbounded problem's segment shorter than 1e-3 of the burn that
-//! burns more than 1e-3 of the propellant), "full_thrust" (the flow on its bound), then the path
-//! constraint the segment's peak holds to kActiveLimit, "max_acceleration" before "max_q" (a
-//! segment entering or leaving a boundary arc touches q_max at its end node; on the acceleration
+//! What holds each segment of a direct program, in the indirect structures' names
+//! (docs/reference/optimal.md): "impulse" (an unbounded problem's segment shorter than 1e-3 of the
+//! burn that burns more than 1e-3 of the propellant), "full_thrust" (the flow on its bound), then
+//! the path constraint the segment's peak holds to kActiveLimit, "max_acceleration" before "max_q"
+//! (a segment entering or leaving a boundary arc touches q_max at its end node; on the acceleration
 //! limit the peak is the segment's own), "coast" (no flow), else "arc" (the flow inside its bounds
 //! and no limit active: the singular arc's discretisation); "" for a segment the optimiser shrank
 //! to nothing (under 1e-6 of the burn and of the propellant). `flight` is the program's
