@@ -180,7 +180,9 @@ Shape read_shape(const Reader& r) {
   s.gravity_section = r.present("gravity");
   s.inverse_square = s.gravity_model == "inverse_square";
   const ordered_json* cd = r.find(leaf(&In::drag_coefficient));
-  s.cd_table = cd != nullptr && cd->is_object() && (cd->contains("mach") || cd->contains("cd"));
+  s.cd_file = cd != nullptr && cd->is_string();
+  s.cd_table = s.cd_file ||
+               (cd != nullptr && cd->is_object() && (cd->contains("mach") || cd->contains("cd")));
   s.thrust_curve = r.present(leaf(TextLeaf::kThrustCurve));
   s.isp = r.present(&In::isp_s);
   s.direct_jet = r.present(&In::jet_velocity_m_s) || s.isp || s.thrust_curve;

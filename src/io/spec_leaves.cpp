@@ -1,6 +1,6 @@
 // The leaves read: each numeric leaf's values checked against its rule or its default, the Cd
-// table, the motor file (a .eng file's masses become leaves), the notes on what was assumed, and
-// the resolved document (every leaf with its values, defaults included).
+// table (inline or a file's), the motor file (a .eng file's masses become leaves), the notes on
+// what was assumed, and the resolved document (every leaf with its values, defaults included).
 
 #include <filesystem>
 #include <memory>
@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "apogee/core/error.hpp"
+#include "apogee/io/drag_file.hpp"
 #include "apogee/io/input_file.hpp"
 #include "apogee/io/motor_file.hpp"
 #include "apogee/models/drag.hpp"
@@ -29,16 +30,44 @@ ordered_json& member_at(ordered_json& doc, const LeafDef& d) {
   return *d.section ? doc[d.section][d.key] : doc[d.key];
 }
 
-// The path of engine.thrust_curve as opened: relative to the spec file's folder when the file
-// gives it, to the current directory when a --set, standard input or the embedded spec does.
-std::string motor_path(const Reader& r) {
-  const LeafDef& d = leaf(TextLeaf::kThrustCurve);
-  std::string path = r.find(d)->get<std::string>();
+// The path a file leaf gives (`given`) as opened: relative to the spec file's folder when the
+// file gives it, to the current directory when a --set, standard input or the embedded spec does.
+std::string file_path(const Reader& r, const LeafDef& d, const std::string& given) {
   const bool from_file = r.source_of(d.pointer()) == r.source && r.source != kStandardInputName &&
                          r.source != kEmbeddedSpecName;
-  if (!from_file || std::filesystem::path(path).is_absolute())
-    return path;
-  return (std::filesystem::path(r.source).parent_path() / path).lexically_normal().string();
+  if (!from_file || std::filesystem::path(given).is_absolute())
+    return given;
+  return (std::filesystem::path(r.source).parent_path() / given).lexically_normal().string();
+}
+
+// The text of the file at `path`, which the value `given` at `pointer` names; `kind` says what it
+// is ("motor file"). @throw SpecError naming the pointer and the file when it cannot be read.
+std::string leaf_file_text(const Reader& r, const std::string& pointer, const ordered_json& given,
+                           const std::string& path, const char* kind, std::size_t max_bytes) {
+  try {
+    return read_input_file(path, fmt::format("a {}", kind).c_str(), max_bytes);
+  } catch (const SpecError& e) {
+    throw SpecError(r.source_of(pointer), pointer, show(given),
+                    fmt::format("the {} {}: {}", kind, e.source(), e.rule()));
+  }
+}
+
+// vehicle.drag_coefficient as the path of a Cd(Mach) file.
+void read_cd_file(const Reader& r, ModelSpec& models) {
+  const LeafDef& d = leaf(&CaseInputs::drag_coefficient);
+  const ordered_json& given = *r.find(d);
+  const std::string& name = given.get_ref<const std::string&>();
+  if (name.empty()) {
+    throw SpecError(r.source_of(d.pointer()), d.pointer(), show(given),
+                    "expected a number, a Cd table or the path of a Cd(Mach) file (a non-empty "
+                    "string)");
+  }
+  const std::string path = file_path(r, d, name);
+  DragFile f = parse_drag_file(
+      leaf_file_text(r, d.pointer(), given, path, "Cd(Mach) file", kMaxDragFileBytes),
+      quoted_text(path));
+  models.cd_mach = std::move(f.mach);
+  models.cd_table = std::move(f.cd);
 }
 
 }  // namespace
@@ -47,6 +76,10 @@ void read_cd_table(const Reader& r, ModelSpec& models) {
   const LeafDef& d = leaf(&CaseInputs::drag_coefficient);
   const std::string pointer = d.pointer();
   const ordered_json& t = *r.find(d);
+  if (t.is_string()) {
+    read_cd_file(r, models);
+    return;
+  }
   const std::string src = r.source_of(pointer);
   check_object_keys(t, {"mach", "cd"}, "in a Cd table", src, pointer);
   for (const char* k : {"mach", "cd"}) {
@@ -76,17 +109,12 @@ void read_cd_table(const Reader& r, ModelSpec& models) {
 
 void read_motor(const Reader& r, ModelSpec& models, std::vector<Spec::Leaf>& leaves) {
   const LeafDef& d = leaf(TextLeaf::kThrustCurve);
-  const std::string at = d.pointer();
-  const std::string path = motor_path(r);
-  std::string text;
-  try {
-    text = read_input_file(path, "a motor file", kMaxMotorFileBytes);
-  } catch (const SpecError& e) {
-    throw SpecError(r.source_of(at), at, show(*r.find(d)),
-                    fmt::format("the motor file {}: {}", e.source(), e.rule()));
-  }
+  const ordered_json& given = *r.find(d);
+  const std::string path = file_path(r, d, given.get<std::string>());
   const std::string shown = quoted_text(path);
-  MotorFile m = parse_motor_file(text, *motor_file_format(path), shown);
+  MotorFile m = parse_motor_file(
+      leaf_file_text(r, d.pointer(), given, path, "motor file", kMaxMotorFileBytes),
+      *motor_file_format(path), shown);
   models.thrust_curve = std::make_shared<const ThrustCurve>(std::move(m.curve));
   models.motor_name = m.name;
   models.motor_file = shown;
@@ -151,7 +179,10 @@ ordered_json resolved_document(const std::vector<Spec::Leaf>& leaves, const Read
   if (shape.optimal_method_given || !shape.paper) {
     member_at(resolved, leaf(TextLeaf::kOptimalMethod)) = shape.optimal_method;
   }
-  if (shape.cd_table) {
+  if (shape.cd_file) {  // the file named as given, as the motor's
+    member_at(resolved, leaf(&CaseInputs::drag_coefficient)) =
+        *r.find(leaf(&CaseInputs::drag_coefficient));
+  } else if (shape.cd_table) {
     member_at(resolved, leaf(&CaseInputs::drag_coefficient)) = {{"mach", models.cd_mach},
                                                                 {"cd", models.cd_table}};
   }

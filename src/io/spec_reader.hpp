@@ -60,6 +60,7 @@ struct Shape {
   bool gravity_section = false;  //!< a "gravity" section (instead of "gravity_m_s2")
   bool inverse_square = false;
   bool cd_table = false;  //!< vehicle.drag_coefficient is a Cd(Mach) table
+  bool cd_file = false;   //!< ... given as the path of a Cd(Mach) file (io/drag_file.hpp)
   //! No chamber state: engine.jet_velocity_m_s, engine.isp_s or engine.thrust_curve given
   bool direct_jet = false;
   bool isp = false;              //!< engine.isp_s given
@@ -118,7 +119,8 @@ void check_object_keys(const ordered_json& object, const std::vector<std::string
 //! A numeric leaf given in the spec (its values checked against its rule), or defaulted, or
 //! absent.
 std::optional<Spec::Leaf> read_leaf(const Reader& r, const Shape& shape, const LeafDef& d);
-//! vehicle.drag_coefficient as a Cd(Mach) table, into models.cd_mach and models.cd_table.
+//! vehicle.drag_coefficient as a Cd(Mach) table, inline or the file it names, into
+//! models.cd_mach and models.cd_table.
 void read_cd_table(const Reader& r, ModelSpec& models);
 //! Reads the motor file of engine.thrust_curve into `models`; a .eng file's masses become the
 //! leaves engine.propellant_mass_kg and engine.motor_mass_kg, their source the file.
