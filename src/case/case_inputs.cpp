@@ -25,7 +25,7 @@ void derive_vehicle(const CaseInputs& in, CaseSpec& s) {
   if (const auto& curve = s.models.thrust_curve) {
     // The rocket without its motor, plus the motor: loaded at launch, empty at burnout.
     s.motor = Motor{s.models.motor_name, *curve, in.motor_propellant_mass_kg.value(),
-                    in.motor_mass_kg.value()};
+                    in.motor_mass_kg.value(), s.models.motor_file};
     s.launch_mass_kg = s.dry_mass_kg + s.motor->total_mass_kg;
     s.dry_mass_kg += s.motor->empty_mass_kg();
   } else if (in.mass_ratio) {

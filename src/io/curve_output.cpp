@@ -105,14 +105,15 @@ CurveTable::CurveTable(const Spec& spec)
     : swept_(spec.swept_paths().size()), table_(curve_headings(spec)) {
   for (std::size_t c = 0; c < swept_ + 1; ++c)
     table_.set_numeric(c, true);
+  table_.set_numeric(swept_, !spec.sweeps_motors());  // the motor's file: text
   for (std::size_t c = swept_ + 2; c < swept_ + 5; ++c)
     table_.set_numeric(c, true);
 }
 
 std::vector<std::string> CurveTable::prefix(const Case& c, Strategy strategy) const {
   std::vector<std::string> cells = {std::to_string(c.index)};
-  for (const auto& [path, value] : c.parameters)
-    cells.push_back(fmt::format("{:g}", value));
+  for (std::string& p : parameter_cells(c))
+    cells.push_back(std::move(p));
   cells.emplace_back(info(strategy).title);
   return cells;
 }

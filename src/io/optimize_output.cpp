@@ -385,9 +385,16 @@ const Field<Row> kFields[] = {
      }},
     {.csv = "structure", .json = "structure", .doc = "the optimal program's phases, in order",
      .get = [](const Row& r) { return r.optimal ? Cell::of_text(r.structure) : Cell::absent(); }},
-    {.csv = "motor", .json = "motor", .doc = "the motor's name (engine.thrust_curve)",
+    {.csv = "motor", .json = "motor",
+     .doc = "the motor's name (engine.thrust_curve), in both of its rows",
      .get = [](const Row& r) {
-       return r.motor && !r.best ? Cell::of_text(r.motor->motor.name) : Cell::absent();
+       return r.motor ? Cell::of_text(r.motor->motor.name) : Cell::absent();
+     }},
+    {.csv = "motor_file", .json = "motor_file",
+     .doc = "the motor's file as read (engine.thrust_curve, relative to the spec's folder when "
+            "the spec gives it), in both of its rows",
+     .get = [](const Row& r) {
+       return r.motor ? Cell::of_text(r.motor->motor.file) : Cell::absent();
      }},
     {.csv = "liftoff_time_s", .json = "liftoff_time_s", .unit = "s",
      .doc = "when the motor's thrust first exceeds the weight",

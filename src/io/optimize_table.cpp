@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "apogee/io/optimize_output.hpp"
+#include "apogee/io/output_meta.hpp"
 
 namespace apogee {
 namespace {
@@ -79,14 +80,15 @@ OptimizeTable::OptimizeTable(const Spec& spec)
   const std::size_t first = swept_.size() + 3;  // case, swept, strategy, decision
   for (std::size_t c = 0; c <= swept_.size(); ++c)
     table_.set_numeric(c, true);
+  table_.set_numeric(swept_.size(), !spec.sweeps_motors());  // the motor's file: text
   for (std::size_t c = 0; c + 2 < std::size(kColumns); ++c)
     table_.set_numeric(first + c, true);
 }
 
 void OptimizeTable::add_row(const Case& c, const OptimizeRow& row) {
   std::vector<std::string> cells = {std::to_string(c.index)};
-  for (const auto& [path, value] : c.parameters)
-    cells.push_back(fmt::format("{:g}", value));
+  for (std::string& p : parameter_cells(c))
+    cells.push_back(std::move(p));
   cells.push_back(strategy_text(row));
   cells.push_back(decision_text(row));
   for (const TableColumn& col : kColumns) {

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "apogee/case/case_solver.hpp"
 #include "apogee/io/csv.hpp"
 #include "apogee/io/json_writer.hpp"
@@ -81,8 +83,13 @@ ordered_json meta_json(const Spec& spec, const std::string& schema) {
   meta["resolved_spec"] = spec.resolved();
   if (!spec.notes().empty())
     meta["notes"] = spec.notes();
-  if (!d.models.empty())
+  if (!d.models.empty()) {
     meta["models"] = models_json(d.models);
+    if (spec.sweeps_motors())  // the first case's motor is not every case's
+      meta["models"]["thrust"] =
+          "the motor of each case (engine.thrust_curve is swept): see its "
+          "derived.models.thrust";
+  }
   meta["bookkeeping"] = bookkeeping_fields(schema);
   return meta;
 }
@@ -116,7 +123,18 @@ ordered_json parameters_json(const Case& c) {
   ordered_json p = ordered_json::object();
   for (const auto& [path, value] : c.parameters)
     p[path] = value;
+  for (const auto& [path, text] : c.text_parameters)
+    p[path] = text;
   return p;
+}
+
+std::vector<std::string> parameter_cells(const Case& c) {
+  std::vector<std::string> cells;
+  for (const auto& [path, value] : c.parameters)
+    cells.push_back(fmt::format("{:g}", value));
+  for (const auto& [path, text] : c.text_parameters)
+    cells.push_back(text);
+  return cells;
 }
 
 std::string swept_csv_names(const Spec& spec) {
@@ -133,6 +151,10 @@ std::string csv_case_prefix(const Case& c) {
   for (const auto& [path, value] : c.parameters) {
     prefix += ',';
     append_number(prefix, value);
+  }
+  for (const auto& [path, text] : c.text_parameters) {
+    prefix += ',';
+    append_csv_field(prefix, text);
   }
   return prefix;
 }

@@ -88,7 +88,7 @@ Spec Spec::build(ordered_json doc, const std::string& source,
     }
   }
   if (shape.thrust_curve)
-    spec_reader::read_motor(r, spec.models_, spec.leaves_);
+    spec.motors_ = spec_reader::read_motors(r, spec.models_, spec.leaves_);
   spec.models_.atmosphere = shape.us1976        ? AtmosphereModel::kUs1976
                             : shape.exponential ? AtmosphereModel::kExponential
                                                 : AtmosphereModel::kConstant;
@@ -109,7 +109,7 @@ Spec Spec::build(ordered_json doc, const std::string& source,
 }
 
 std::size_t Spec::case_count() const {
-  std::size_t n = 1;
+  std::size_t n = sweeps_motors() ? motors_.size() : 1;
   for (std::size_t i : swept_) {
     const std::size_t k = leaves_[i].values.size();
     if (n > std::numeric_limits<std::size_t>::max() / k) {
@@ -124,7 +124,15 @@ std::vector<std::string> Spec::swept_paths() const {
   std::vector<std::string> paths;
   for (std::size_t i : swept_)
     paths.push_back(leaves_[i].path);
+  if (sweeps_motors())
+    paths.push_back(spec_reader::leaf(spec_reader::TextLeaf::kThrustCurve).path());
   return paths;
+}
+
+void Spec::MotorChoice::put_into(ModelSpec& models) const {
+  models.thrust_curve = curve;
+  models.motor_name = name;
+  models.motor_file = file;
 }
 
 void Spec::check_cases() const {
@@ -134,13 +142,22 @@ void Spec::check_cases() const {
 // ---- one case ---------------------------------------------------------------------------------
 namespace {
 
-// The inputs of the case of the leaves at their picks.
+// The inputs of the case of the leaves at their picks; with `motor`, the case flies that motor of
+// the list (its curve, a .eng header's masses).
 CaseSpec case_spec_of(const std::vector<Spec::Leaf>& leaves, const std::vector<std::size_t>& pick,
-                      const ModelSpec& models) {
+                      const ModelSpec& models, const Spec::MotorChoice* motor = nullptr) {
   CaseInputs inputs;
   for (std::size_t i = 0; i < leaves.size(); ++i)
     inputs.*leaves[i].input = leaves[i].values[pick[i]];
-  return case_spec_from(inputs, models);
+  if (motor == nullptr)
+    return case_spec_from(inputs, models);
+  ModelSpec flown = models;
+  motor->put_into(flown);
+  if (motor->propellant_mass_kg) {
+    inputs.motor_propellant_mass_kg = motor->propellant_mass_kg;
+    inputs.motor_mass_kg = motor->motor_mass_kg;
+  }
+  return case_spec_from(inputs, flown);
 }
 
 }  // namespace
@@ -151,6 +168,11 @@ Case Spec::at(std::size_t index) const {
   // Mixed-radix decoding, the last swept leaf varying fastest.
   std::vector<std::size_t> pick(leaves_.size(), 0);
   std::size_t rest = index;
+  const MotorChoice* motor = nullptr;
+  if (sweeps_motors()) {  // the last swept leaf
+    motor = &motors_[rest % motors_.size()];
+    rest /= motors_.size();
+  }
   for (auto it = swept_.rbegin(); it != swept_.rend(); ++it) {  // NOLINT(modernize-loop-convert)
     const std::size_t k = leaves_[*it].values.size();
     pick[*it] = rest % k;
@@ -159,7 +181,10 @@ Case Spec::at(std::size_t index) const {
   for (std::size_t i : swept_) {
     c.parameters.emplace_back(leaves_[i].path, leaves_[i].values[pick[i]]);
   }
-  c.spec = case_spec_of(leaves_, pick, models_);
+  if (motor != nullptr)
+    c.text_parameters.emplace_back(spec_reader::leaf(spec_reader::TextLeaf::kThrustCurve).path(),
+                                   motor->given);
+  c.spec = case_spec_of(leaves_, pick, models_, motor);
   return c;
 }
 
@@ -172,8 +197,8 @@ std::optional<double> Spec::value(const std::string& path) const {
 }
 
 Case Spec::sample(const CaseParameters& values, const std::string& origin) const {
-  if (!swept_.empty()) {
-    const std::string& path = leaves_[swept_.front()].path;
+  if (const auto swept = swept_paths(); !swept.empty()) {
+    const std::string& path = swept.front();
     throw UsageError(
         fmt::format("{}: needs one case, and the spec sweeps {} (pick one with --set {}=VALUE)",
                     origin, path, path));

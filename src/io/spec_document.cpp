@@ -127,23 +127,48 @@ std::string model_name(const Reader& r, TextLeaf leaf_name) {
   return name;
 }
 
-// engine.thrust_curve: a string naming a .eng or .csv file; its format ("eng" or "csv").
-std::string motor_format(const Reader& r) {
-  const LeafDef& d = leaf(TextLeaf::kThrustCurve);
-  const std::string at = d.pointer();
-  const ordered_json& v = *r.find(d);
+// One path of engine.thrust_curve (at `at`): a string naming a .eng or .csv file; its format
+// ("eng" or "csv").
+std::string motor_format_of(const Reader& r, const ordered_json& v, const std::string& at) {
+  const std::string src = r.source_of(leaf(TextLeaf::kThrustCurve).pointer());
   if (!v.is_string() || v.get<std::string>().empty()) {
-    throw SpecError(r.source_of(at), at, show(v),
-                    fmt::format("expected the path of a motor file (a non-empty string), got {}",
-                                type_name(v)));
+    throw SpecError(
+        src, at, show(v),
+        fmt::format("expected the path of a motor file (a non-empty string{}), got {}",
+                    at == leaf(TextLeaf::kThrustCurve).pointer() ? " or a list of them" : "",
+                    type_name(v)));
   }
   auto format = motor_file_format(v.get<std::string>());
   if (!format) {
-    throw SpecError(r.source_of(at), at, show(v),
+    throw SpecError(src, at, show(v),
                     "a motor file is a RASP .eng file or a .csv of time_s,thrust_N (named by its "
                     "extension)");
   }
   return *format;
+}
+
+// engine.thrust_curve: a path, or a non-empty list of paths (a catalogue, swept); their format,
+// one for the whole list.
+std::string motor_format(const Reader& r) {
+  const LeafDef& d = leaf(TextLeaf::kThrustCurve);
+  const ordered_json& v = *r.find(d);
+  if (!v.is_array())
+    return motor_format_of(r, v, d.pointer());
+  if (v.empty())
+    throw SpecError(r.source_of(d.pointer()), d.pointer(), "[]",
+                    "a list of motors must not be empty");
+  std::string format;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const std::string at = fmt::format("{}/{}", d.pointer(), i);
+    const std::string f = motor_format_of(r, v[i], at);
+    if (i > 0 && f != format) {
+      throw SpecError(r.source_of(d.pointer()), at, show(v[i]),
+                      "a list of motors is all .eng files or all .csv files (the masses come "
+                      "from the .eng headers or from the spec)");
+    }
+    format = f;
+  }
+  return format;
 }
 
 }  // namespace

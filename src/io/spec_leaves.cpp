@@ -107,22 +107,32 @@ void read_cd_table(const Reader& r, ModelSpec& models) {
   }
 }
 
-void read_motor(const Reader& r, ModelSpec& models, std::vector<Spec::Leaf>& leaves) {
+std::vector<Spec::MotorChoice> read_motors(const Reader& r, ModelSpec& models,
+                                           std::vector<Spec::Leaf>& leaves) {
   const LeafDef& d = leaf(TextLeaf::kThrustCurve);
-  const ordered_json& given = *r.find(d);
-  const std::string path = file_path(r, d, given.get<std::string>());
-  const std::string shown = quoted_text(path);
-  MotorFile m = parse_motor_file(
-      leaf_file_text(r, d.pointer(), given, path, "motor file", kMaxMotorFileBytes),
-      *motor_file_format(path), shown);
-  models.thrust_curve = std::make_shared<const ThrustCurve>(std::move(m.curve));
-  models.motor_name = m.name;
-  models.motor_file = shown;
-  if (m.is_eng()) {
-    leaves.push_back(
-        leaf_of(leaf(&CaseInputs::motor_propellant_mass_kg), shown, {*m.propellant_mass_kg}));
-    leaves.push_back(leaf_of(leaf(&CaseInputs::motor_mass_kg), shown, {*m.total_mass_kg}));
+  const ordered_json& v = *r.find(d);
+  std::vector<Spec::MotorChoice> motors;
+  for (std::size_t i = 0; i < (v.is_array() ? v.size() : 1); ++i) {
+    const ordered_json& given = v.is_array() ? v[i] : v;
+    const std::string pointer = v.is_array() ? fmt::format("{}/{}", d.pointer(), i) : d.pointer();
+    const std::string path = file_path(r, d, given.get<std::string>());
+    const std::string shown = quoted_text(path);
+    MotorFile m =
+        parse_motor_file(leaf_file_text(r, pointer, given, path, "motor file", kMaxMotorFileBytes),
+                         *motor_file_format(path), shown);
+    motors.push_back({given.get<std::string>(),
+                      std::make_shared<const ThrustCurve>(std::move(m.curve)), m.name, shown,
+                      m.propellant_mass_kg, m.total_mass_kg});
   }
+  motors.front().put_into(models);
+  if (motors.size() > 1)
+    return motors;
+  if (const Spec::MotorChoice& m = motors.front(); m.propellant_mass_kg) {
+    leaves.push_back(
+        leaf_of(leaf(&CaseInputs::motor_propellant_mass_kg), m.file, {*m.propellant_mass_kg}));
+    leaves.push_back(leaf_of(leaf(&CaseInputs::motor_mass_kg), m.file, {*m.motor_mass_kg}));
+  }
+  return {};
 }
 
 std::optional<Spec::Leaf> read_leaf(const Reader& r, const Shape& shape, const LeafDef& d) {

@@ -78,6 +78,20 @@ ordered_json override_value(const std::string& text, const std::string& source,
   }
 }
 
+// A --set value of a file leaf (engine.thrust_curve): "a.eng,b.eng" a list of paths, JSON (a
+// quoted path, a list), null, or else one path as written (a ':' in it is no range).
+ordered_json override_paths(const std::string& text, const std::string& source,
+                            const std::string& pointer) {
+  if (text == "null" || (!text.empty() && (text.front() == '[' || text.front() == '"')))
+    return override_value(text, source, pointer);
+  if (text.find(',') == std::string::npos)
+    return text;
+  ordered_json list = ordered_json::array();
+  for (const auto& p : split(text, ','))
+    list.push_back(p);
+  return list;
+}
+
 // One --set PATH=VALUE, split and its path checked against the schema.
 struct Assignment {
   std::string where;  // "--set PATH=VALUE", the source its errors name
@@ -174,7 +188,9 @@ std::vector<std::pair<std::string, std::string>> apply_overrides(
   std::vector<std::pair<std::string, std::string>> set_sources;
   for (const std::string& assignment : overrides) {
     const Assignment a = parse_assignment(assignment);
-    ordered_json value = override_value(a.value, a.where, a.pointer);
+    ordered_json value = a.path == leaf(TextLeaf::kThrustCurve).path()
+                             ? override_paths(a.value, a.where, a.pointer)
+                             : override_value(a.value, a.where, a.pointer);
     if (value.is_null()) {  // PATH=null removes the key, as --unset PATH does
       remove_key(doc, a);
       continue;

@@ -122,9 +122,12 @@ std::optional<Spec::Leaf> read_leaf(const Reader& r, const Shape& shape, const L
 //! vehicle.drag_coefficient as a Cd(Mach) table, inline or the file it names, into
 //! models.cd_mach and models.cd_table.
 void read_cd_table(const Reader& r, ModelSpec& models);
-//! Reads the motor file of engine.thrust_curve into `models`; a .eng file's masses become the
-//! leaves engine.propellant_mass_kg and engine.motor_mass_kg, their source the file.
-void read_motor(const Reader& r, ModelSpec& models, std::vector<Spec::Leaf>& leaves);
+//! Reads the motor files of engine.thrust_curve (a path or a list of paths) and puts the first
+//! motor into `models`. One motor: a .eng file's masses become the leaves
+//! engine.propellant_mass_kg and engine.motor_mass_kg, their source the file, and the list
+//! returned is empty; a list of motors (swept) is returned, each with its own masses.
+std::vector<Spec::MotorChoice> read_motors(const Reader& r, ModelSpec& models,
+                                           std::vector<Spec::Leaf>& leaves);
 //! The notes on what was assumed (Spec::notes).
 std::vector<std::string> reader_notes(const Reader& r, const Shape& shape);
 //! The resolved document: every leaf with its values, defaults included (Spec::resolved).

@@ -38,6 +38,9 @@ nlohmann::ordered_json case_head_json(const Case& c, const char* status);
 nlohmann::ordered_json derived_json(const CaseSpec& spec, const std::vector<std::string>& models);
 //! `parameters` of a case: its swept leaves by dotted path.
 nlohmann::ordered_json parameters_json(const Case& c);
+//! The swept values of a case as the plain-text tables show them: numbers "{:g}", texts as
+//! they are.
+std::vector<std::string> parameter_cells(const Case& c);
 //! ",P1,P2": the swept leaves as CSV columns after the case number.
 std::string swept_csv_names(const Spec& spec);
 //! "I,V1,V2": the case number and its swept values, the start of every CSV row.

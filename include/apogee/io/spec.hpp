@@ -3,6 +3,7 @@
 // standing for the cartesian product of the values of its swept leaves.
 
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -20,6 +21,9 @@ namespace apogee {
 struct Case {
   std::size_t index = 0;
   CaseParameters parameters;
+  //! The swept leaves that are no numbers, after `parameters` in sweep order: a list of motors
+  //! (engine.thrust_curve), the path as written.
+  std::vector<std::pair<std::string, std::string>> text_parameters;
   CaseSpec spec;
 };
 
@@ -72,6 +76,8 @@ class Spec {
   const std::vector<std::pair<std::string, std::string>>& dispersion() const { return dispersion_; }
   //! True when the spec gives a motor (engine.thrust_curve): the thrust_curve strategy applies.
   bool has_motor() const { return models_.thrust_curve != nullptr; }
+  //! True when engine.thrust_curve is a list of motors, swept (after the numeric leaves).
+  bool sweeps_motors() const { return motors_.size() > 1; }
 
   //! A numeric leaf present (given or defaulted) and its values.
   struct Leaf {
@@ -80,6 +86,18 @@ class Spec {
     std::string source;   //!< file name or the --set assignment that gave it
     std::vector<double> values;
     std::optional<double> CaseInputs::*input = nullptr;  //!< the member of a case's inputs
+  };
+
+  //! A motor of engine.thrust_curve, read from its file.
+  struct MotorChoice {
+    std::string given;  //!< the path as written (a swept case's parameter)
+    std::shared_ptr<const ThrustCurve> curve;
+    std::string name;  //!< the RASP designation or the CSV file's name
+    std::string file;  //!< the file read, as messages name it
+    //! A .eng header's (a CSV motor's are leaves of the spec); the inputs of its cases.
+    std::optional<double> propellant_mass_kg, motor_mass_kg;
+    //! Puts the motor's curve, name and file into `models`.
+    void put_into(ModelSpec& models) const;
   };
 
  private:
@@ -92,7 +110,8 @@ class Spec {
   std::string source_;
   std::vector<Leaf> leaves_;        // every numeric leaf present (given or defaulted)
   std::vector<std::size_t> swept_;  // indices into leaves_ of leaves with > 1 value
-  ModelSpec models_;                // model choices and tables (not swept)
+  ModelSpec models_;                // model choices and tables (not swept); the first motor
+  std::vector<MotorChoice> motors_;  // a list of motors (> 1), swept after the numeric leaves
   nlohmann::ordered_json resolved_;
   std::vector<std::string> notes_;
   std::vector<std::pair<std::string, std::string>> dispersion_;

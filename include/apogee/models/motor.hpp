@@ -51,6 +51,7 @@ struct Motor {
   ThrustCurve curve;
   double propellant_mass_kg = 0;  //!< > 0
   double total_mass_kg = 0;       //!< loaded motor, > propellant_mass_kg
+  std::string file;               //!< the file it was read from, as messages name it; or empty
   double empty_mass_kg() const { return total_mass_kg - propellant_mass_kg; }
   //! c = I / m_p (m/s).
   double exhaust_velocity_m_s() const { return curve.total_impulse_Ns() / propellant_mass_kg; }
