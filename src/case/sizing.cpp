@@ -11,6 +11,7 @@
 
 #include "apogee/core/error.hpp"
 #include "apogee/core/roots.hpp"
+#include "apogee/core/scalar_search.hpp"
 
 namespace apogee {
 
@@ -78,7 +79,9 @@ class Sizer {
                        failure_ ? failure_->message : "no second value within the bounds"};
   }
   //! From a and b on one side of the target, the next value towards it by factors of 2 until
-  //! the sign changes: the bracket, ordered. Throws ProbeFailure or PhysicsError (out of reach).
+  //! the sign changes: the bracket, ordered. Where the apogee turns back on the way (it moves
+  //! away from the target again: a peak or a valley around the closest probe), the bracket
+  //! beyond the turn (over_turn). Throws ProbeFailure or PhysicsError (out of reach).
   std::pair<Probe, Probe> bracket(Probe a, Probe b) {
     r_.apogee_grows = (b.f >= a.f) == (b.x > a.x);
     const bool up = (a.f < 0.0) == r_.apogee_grows;
@@ -88,12 +91,33 @@ class Sizer {
       const double next = up ? std::min(hi_, 2.0 * b.x) : std::max(lo_, 0.5 * b.x);
       if (next == b.x)
         throw PhysicsError(beyond_bounds(b));
+      const Probe c = probe(next);
+      if ((c.f < 0.0) == (b.f < 0.0) && std::abs(c.f) > std::abs(b.f))
+        return over_turn(a, b, c);
       a = b;
-      b = probe(next);
+      b = c;
     }
     if (b.x < a.x)
       std::swap(a, b);
     return {a, b};
+  }
+  //! The walk a, b, c turned back at b: the apogee's peak (the target above) or valley (below)
+  //! between a and c, searched by maximize_bounded; when it passes the target, the bracket
+  //! between it and a (the side the walk came from, where the apogee kept its trend), ordered.
+  //! @throw PhysicsError when even the peak (valley) does not reach (pass) the target.
+  std::pair<Probe, Probe> over_turn(const Probe& a, const Probe& b, const Probe& c) {
+    const double side = b.f < 0.0 ? 1.0 : -1.0;
+    const ScalarOptimum o = maximize_bounded([&](double x) { return side * excess(x); },
+                                             std::min(a.x, c.x), std::max(a.x, c.x), b.x);
+    const Probe e{o.x, side * o.f};
+    if ((e.f < 0.0) == (b.f < 0.0) && e.f != 0.0) {
+      throw PhysicsError(fmt::format(
+          "the target apogee {:.6g} m is {} with {} in [{:.6g}, {:.6g}]: {} apogee {} {:.6g} m "
+          "at {:.6g} and moves away from the target on both sides",
+          target_, e.f < 0.0 ? "out of reach" : "exceeded over the whole range", path_, lo_, hi_,
+          info(strategy_).title, e.f < 0.0 ? "peaks at" : "is lowest,", e.f + target_, e.x));
+    }
+    return e.x < a.x ? std::pair{e, a} : std::pair{a, e};
   }
   //! Why no value in [lo, hi] reaches the target, the last probe on a bound.
   std::string beyond_bounds(const Probe& last) const {

@@ -34,12 +34,16 @@ double strategy_apogee(const CaseSpec& c, Strategy strategy);
 
 //! The root of strategy_apogee(x) - target over x in [lo, hi]: from `nominal` and a second
 //! probe (2x, x/2), walking by factors of 2 towards the target until the sign changes, then
-//! TOMS 748. Only values whose flight succeeds bracket the root, and the apogee at the root is
-//! checked to be the target within kSizingTolerance. `case_at(x)` is the case with the leaf at
-//! x (Spec::sample); `path` names the leaf in messages.
+//! TOMS 748. Where the apogee turns back on the way (it rises and then falls, as with the dry
+//! mass of a light rocket, which drag slows more), its peak (or valley) between the probes
+//! around the turn is found by maximize_bounded, and the root is sought between it and the
+//! probes the walk came from. Only values whose flight succeeds bracket the root, and the
+//! apogee at the root is checked to be the target within kSizingTolerance. `case_at(x)` is the
+//! case with the leaf at x (Spec::sample); `path` names the leaf in messages.
 //! @return the value, or the error: the target out of reach in [lo, hi] (the apogee at the
-//! bound reached), exceeded over the whole of it, a value at which the strategy fails (or the
-//! value breaks its leaf's rule: case_at's SpecError), or an apogee that jumps over the target.
+//! bound reached, or the peak that falls short), exceeded over the whole of it, a value at which
+//! the strategy fails (or the value breaks its leaf's rule: case_at's SpecError), or an apogee
+//! that jumps over the target.
 //! @throw UsageError unless 0 < lo < hi, hi finite and the target > 0.
 SizingResult size_for_apogee(const std::function<CaseSpec(double)>& case_at, Strategy strategy,
                              const std::string& path, double nominal, double target_apogee_m,
