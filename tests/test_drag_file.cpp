@@ -35,7 +35,8 @@ constexpr const char* kHeaded =
 // parentheses (a zero-width space inside them), event comments after it, other columns.
 constexpr const char* kOpenRocket =
     "\xEF\xBB\xBF# Simulation 1\r\n"
-    "# Time (s),Altitude (m),Mach number (\xE2\x80\x8B),Drag coefficient (\xE2\x80\x8B),Thrust (N)\r\n"
+    "# Time (s),Altitude (m),Mach number (\xE2\x80\x8B),"
+    "Drag coefficient (\xE2\x80\x8B),Thrust (N)\r\n"
     "# Event IGNITION occurred at t=0 seconds\r\n"
     "0,0,0,0.42,10\r\n0.1,1,0.35,0.4,12\r\n0.2,4,0.8,0.45,NaN\r\n"
     "# Event BURNOUT occurred at t=0.25 seconds\r\n"
@@ -109,6 +110,10 @@ std::string spec_text(const Json& drag) {
 struct TempDir {
   fs::path path = fs::temp_directory_path() / ("apogee-drag-" + std::to_string(::getpid()));
   TempDir() { fs::create_directories(path / "aero"); }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  TempDir(TempDir&&) = delete;
+  TempDir& operator=(TempDir&&) = delete;
   ~TempDir() { fs::remove_all(path); }
   void write(const std::string& name, const std::string& text) const {
     std::ofstream(path / name, std::ios::binary) << text;
@@ -132,9 +137,9 @@ TEST(DragFile, InTheSpecItIsTheInlineTable) {
   for (double mach : {0.0, 0.5, 1.1, 2.0, 5.0})
     EXPECT_EQ(flight_model(a).drag->at(mach), flight_model(b).drag->at(mach)) << mach;
   // --set: relative to the current directory, so here an absolute path.
-  const Spec set = Spec::from_text(spec_text(0.5), (dir.path / "r.json").string(),
-                                   {"vehicle.drag_coefficient=" +
-                                    (dir.path / "aero/openrocket.csv").string()});
+  const Spec set =
+      Spec::from_text(spec_text(0.5), (dir.path / "r.json").string(),
+                      {"vehicle.drag_coefficient=" + (dir.path / "aero/openrocket.csv").string()});
   EXPECT_EQ(set.at(0).spec.models.cd_table, kCd);
 }
 

@@ -74,8 +74,12 @@ std::string column_name(std::string_view field) {
   return name;
 }
 
-bool names_mach(const std::string& name) { return name == "mach" || name == "mach number"; }
-bool names_cd(const std::string& name) { return name == "cd" || name == "drag coefficient"; }
+bool names_mach(const std::string& name) {
+  return name == "mach" || name == "mach number";
+}
+bool names_cd(const std::string& name) {
+  return name == "cd" || name == "drag coefficient";
+}
 
 // Where the rows' two numbers are: the header's line (0: none) and field count, the columns.
 struct Header {
@@ -104,10 +108,10 @@ Header columns_of(const std::vector<std::string>& names, std::size_t line,
       continue;
     auto& column = names_mach(name) ? mach : cd;
     if (column) {
-      throw SpecError(at_line(shown, line), "", "",
-                      fmt::format("two {} columns (fields {} and {})",
-                                  &column == &mach ? "Mach" : "drag coefficient", *column + 1,
-                                  i + 1));
+      throw SpecError(
+          at_line(shown, line), "", "",
+          fmt::format("two {} columns (fields {} and {})",
+                      &column == &mach ? "Mach" : "drag coefficient", *column + 1, i + 1));
     }
     column = i;
   }
@@ -141,7 +145,8 @@ Header header_of(const std::vector<CsvRow>& records, const Uncommented& u,
   const CsvRow& first = records.front();
   if (!parse_decimal(trimmed(first.fields.front())))
     return columns_of(first.fields, first.line, shown);
-  for (auto it = u.comments.rbegin(); it != u.comments.rend(); ++it) {  // NOLINT(modernize-loop-convert)
+  // NOLINTNEXTLINE(modernize-loop-convert)
+  for (auto it = u.comments.rbegin(); it != u.comments.rend(); ++it) {
     if (it->first > first.line)
       continue;
     const auto names = comma_fields(it->second);
@@ -168,12 +173,12 @@ DragFile rows_of(const std::vector<CsvRow>& records, const Header& h, const std:
     if (row.line == h.line)
       continue;
     if (row.fields.size() != h.fields) {
-      throw SpecError(
-          at_line(shown, row.line), "", "",
-          h.line != 0 ? fmt::format("expected {} fields, as the header (line {}) names, got {}",
-                                    h.fields, h.line, row.fields.size())
-                      : fmt::format("expected a row \"mach,cd\" (2 numbers), got {} field{}",
-                                    row.fields.size(), row.fields.size() == 1 ? "" : "s"));
+      throw SpecError(at_line(shown, row.line), "", "",
+                      h.line != 0
+                          ? fmt::format("expected {} fields, as the header (line {}) names, got {}",
+                                        h.fields, h.line, row.fields.size())
+                          : fmt::format("expected a row \"mach,cd\" (2 numbers), got {} field{}",
+                                        row.fields.size(), row.fields.size() == 1 ? "" : "s"));
     }
     t.mach.push_back(number_at(row, h.mach, shown, "Mach"));
     t.cd.push_back(number_at(row, h.cd, shown, "Cd"));
@@ -182,10 +187,9 @@ DragFile rows_of(const std::vector<CsvRow>& records, const Header& h, const std:
   std::size_t bad = 0;
   if (auto problem = mach_table_problem(t.mach, t.cd, &bad)) {
     const bool row = t.mach.size() >= 2;
-    throw SpecError(at_line(shown, row ? lines[bad] : std::max(h.line, records.front().line)), "",
-                    "",
-                    row ? fmt::format("{} (Mach {}, Cd {})", *problem, t.mach[bad], t.cd[bad])
-                        : *problem);
+    throw SpecError(
+        at_line(shown, row ? lines[bad] : std::max(h.line, records.front().line)), "", "",
+        row ? fmt::format("{} (Mach {}, Cd {})", *problem, t.mach[bad], t.cd[bad]) : *problem);
   }
   return t;
 }
@@ -197,8 +201,8 @@ DragFile parse_drag_file(const std::string& file_text, const std::string& shown)
   if (text.substr(0, kByteOrderMark.size()) == kByteOrderMark)
     text.remove_prefix(kByteOrderMark.size());
   if (const auto nul = text.find('\0'); nul != std::string_view::npos) {
-    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(nul),
-                                     '\n');
+    const auto line =
+        1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(nul), '\n');
     throw SpecError(at_line(shown, static_cast<std::size_t>(line)), "", "",
                     fmt::format("a NUL byte at byte offset {}: a Cd(Mach) file is text",
                                 nul + (file_text.size() - text.size())));

@@ -78,17 +78,16 @@ ordered_json override_value(const std::string& text, const std::string& source,
   }
 }
 
-// A --set value of a file leaf (engine.thrust_curve): "a.eng,b.eng" a list of paths, JSON (a
-// quoted path, a list), null, or else one path as written (a ':' in it is no range).
+// A --set value of engine.thrust_curve: "a.eng,b.eng" a list of paths, each read as a value of
+// its own (override_value: a path is a string); anything else as override_value reads it.
 ordered_json override_paths(const std::string& text, const std::string& source,
                             const std::string& pointer) {
-  if (text == "null" || (!text.empty() && (text.front() == '[' || text.front() == '"')))
+  if (text.empty() || text.front() == '[' || text.front() == '"' ||
+      text.find(',') == std::string::npos)
     return override_value(text, source, pointer);
-  if (text.find(',') == std::string::npos)
-    return text;
   ordered_json list = ordered_json::array();
   for (const auto& p : split(text, ','))
-    list.push_back(p);
+    list.push_back(override_value(p, source, fmt::format("{}/{}", pointer, list.size())));
   return list;
 }
 
