@@ -45,10 +45,11 @@ for c in cases:
 assert "optimal" in doc["meta"]["solver"]
 PY
 
-# optimize, CSV: the header (time_scale: the motor strategy's decision), a third row per case.
+# optimize, CSV: the header (time_scale: the motor strategy's decision; motor, motor_file: its
+# name and file), a third row per case.
 "$APOGEE" optimize --format csv -o "$WORK/opt.csv" || fail "optimize --format csv"
 header=$(head -1 "$WORK/opt.csv")
-[ "$header" = "case,vehicle.mass_ratio,strategy,status,q_m_s,mass_flow_kg_s,time_scale,method,structure,motor,liftoff_time_s,burnout_velocity_m_s,burn_time_s,burnout_altitude_m,coast_altitude_m,apogee_m,apogee_above_sea_level_m,apogee_time_s,apogee_error_estimate_m,apogee_extrapolated_m,apogee_gain_m,apogee_fraction_of_optimal,thrust_to_weight_at_launch,search_status,search_nlopt_code,search_evaluations,search_lower_bound,search_upper_bound,on_bound,max_thrust_N,max_acceleration_g,max_dynamic_pressure_Pa,max_mach,flyable,warning,limits_active,broken_limits,root_found,root_evaluations,root_burnout_velocity_m_s,root_mass_flow_kg_s,root_apogee_m,apogee_flown_at_root_m,error" ] \
+[ "$header" = "case,vehicle.mass_ratio,strategy,status,q_m_s,mass_flow_kg_s,time_scale,method,structure,motor,motor_file,liftoff_time_s,burnout_velocity_m_s,burn_time_s,burnout_altitude_m,coast_altitude_m,apogee_m,apogee_above_sea_level_m,apogee_time_s,apogee_error_estimate_m,apogee_extrapolated_m,apogee_gain_m,apogee_fraction_of_optimal,thrust_to_weight_at_launch,search_status,search_nlopt_code,search_evaluations,search_lower_bound,search_upper_bound,on_bound,max_thrust_N,max_acceleration_g,max_dynamic_pressure_Pa,max_mach,flyable,warning,limits_active,broken_limits,root_found,root_evaluations,root_burnout_velocity_m_s,root_mass_flow_kg_s,root_apogee_m,apogee_flown_at_root_m,error" ] \
   || fail "optimize CSV header changed: $header"
 [ "$(grep -c ',optimal,' "$WORK/opt.csv")" = 3 ] || fail "optimize CSV: expected 3 optimal rows"
 python3 -c 'import csv, sys; n = {len(r) for r in csv.reader(open(sys.argv[1]))}; assert len(n) == 1, n' \
