@@ -401,11 +401,17 @@ const Field<Row> kFields[] = {
      .get = [](const Row& r) { return r.optimal ? Cell::of_text(r.structure) : Cell::absent(); }},
     {.csv = "motor",
      .json = "motor",
-     .doc = "the motor's name (engine.thrust_curve)",
-     .get =
-         [](const Row& r) {
-           return r.motor && !r.best ? Cell::of_text(r.motor->motor.name) : Cell::absent();
-         }},
+     .doc = "the motor's name (engine.thrust_curve), in both of its rows",
+     .get = [](const Row& r) {
+       return r.motor ? Cell::of_text(r.motor->motor.name) : Cell::absent();
+     }},
+    {.csv = "motor_file",
+     .json = "motor_file",
+     .doc = "the motor's file as read (engine.thrust_curve, relative to the spec's folder when "
+            "the spec gives it), in both of its rows",
+     .get = [](const Row& r) {
+       return r.motor ? Cell::of_text(r.motor->motor.file) : Cell::absent();
+     }},
     {.csv = "liftoff_time_s",
      .json = "liftoff_time_s",
      .unit = "s",

@@ -78,6 +78,19 @@ ordered_json override_value(const std::string& text, const std::string& source,
   }
 }
 
+// A --set value of engine.thrust_curve: "a.eng,b.eng" a list of paths, each read as a value of
+// its own (override_value: a path is a string); anything else as override_value reads it.
+ordered_json override_paths(const std::string& text, const std::string& source,
+                            const std::string& pointer) {
+  if (text.empty() || text.front() == '[' || text.front() == '"' ||
+      text.find(',') == std::string::npos)
+    return override_value(text, source, pointer);
+  ordered_json list = ordered_json::array();
+  for (const auto& p : split(text, ','))
+    list.push_back(override_value(p, source, fmt::format("{}/{}", pointer, list.size())));
+  return list;
+}
+
 // One --set PATH=VALUE, split and its path checked against the schema (a leaf, or a top-level
 // text key: --set description=TEXT).
 struct Assignment {
@@ -175,9 +188,12 @@ std::vector<std::pair<std::string, std::string>> apply_overrides(
   std::vector<std::pair<std::string, std::string>> set_sources;
   for (const std::string& assignment : overrides) {
     const Assignment a = parse_assignment(assignment);
-    // A text key (description=...) takes the text as it is: "4,6" or "null" are its words.
+    // A text key (description=...) takes the text as it is: "4,6" or "null" are its words;
+    // engine.thrust_curve's "a.eng,b.eng" is a list of paths.
     ordered_json value = is_top_level_text(a.path) ? ordered_json(a.value)
-                                                   : override_value(a.value, a.where, a.pointer);
+                         : a.path == leaf(TextLeaf::kThrustCurve).path()
+                             ? override_paths(a.value, a.where, a.pointer)
+                             : override_value(a.value, a.where, a.pointer);
     if (value.is_null()) {  // PATH=null removes the key, as --unset PATH does
       remove_key(doc, a);
       continue;
