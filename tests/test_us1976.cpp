@@ -2,7 +2,9 @@
 // table's digits, in every layer and above 86 km; continuity at the layer boundaries.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "apogee/core/error.hpp"
 #include "apogee/models/us1976.hpp"
@@ -115,6 +117,28 @@ TEST(Us1976, MonotonicPressureAndDensity) {
     p = a.pressure_Pa;
     rho = a.density_kg_m3;
   }
+}
+
+TEST(Us1976, KinksAreTheLayersBasesAndTheTablesRows) {
+  // Seen from a 1500 m site: the six layer bases below 86 km (geometric), the twelve rows of
+  // Table 8 from 80 km, the rows of Table I from 86 km, ascending, shifted by the site. At each
+  // layer base the temperature's slope jumps by the standard's lapse rates (one-sided slopes
+  // at 1 m: at 11 km' from -6.5 K/km' to 0, in geometric metres times (r0 / (r0 + z))^2).
+  const UsStandardAtmosphere1976 site(1500.0);
+  const std::vector<double> k = site.kinks();
+  ASSERT_TRUE(std::is_sorted(k.begin(), k.end()));
+  const double r0 = us1976::kEarthRadius;
+  const double tropopause = r0 * 11000.0 / (r0 - 11000.0);
+  EXPECT_EQ(k.front(), tropopause - 1500.0);
+  EXPECT_EQ(k.back(), us1976::kMaxAltitude - 1500.0);
+  EXPECT_NE(std::find(k.begin(), k.end(), 80500.0 - 1500.0), k.end());
+  EXPECT_NE(std::find(k.begin(), k.end(), 91000.0 - 1500.0), k.end());
+  auto slope = [&](double z, double dz) {
+    return (us1976_air(z + dz).temperature_K - us1976_air(z).temperature_K) / dz;
+  };
+  const double x = r0 / (r0 + tropopause);
+  EXPECT_NEAR(slope(tropopause, -1.0), -0.0065 * x * x, 1e-8);
+  EXPECT_NEAR(slope(tropopause, 1.0), 0.0, 1e-12);
 }
 
 TEST(Us1976, LaunchAltitudeShiftsAndRangeIsEnforced) {

@@ -65,6 +65,9 @@ DerivedColumns derived_columns(const FlightModel& model, bool on_pad, double mas
 }
 
 void fill_derived_columns(const FlightModel& model, TimeSeries& s) {
+  const LoadKinks kinks = load_kinks(model);
+  s.kinks.mach = kinks.mach;
+  s.kinks.altitude_m = kinks.altitude_m;
   const std::size_t n = s.size();
   s.a_m_s2.resize(n);
   s.mach.resize(n);

@@ -278,13 +278,16 @@ void parallel_for(std::size_t n, int threads, F&& f) {
     std::rethrow_exception(error);
 }
 
-// The optimal program's schedule flown on a case, with its loads.
+// The optimal program's schedule flown on a case, with its loads (the schedule's rows, samples
+// of the flight, are kinks of the thrust: its flow is linear between them).
 FamilyFlight fly_on(const CaseSpec& c, const MassFlowSchedule& schedule) {
   const FlightModel model = flight_model(c);
   std::vector<FlightSample> samples;
   FamilyFlight f;
   f.trajectory = fly_schedule(model, schedule, adaptive_settings(c), &samples);
-  f.loads = loads_of(series_of(model, samples));
+  TimeSeries series = series_of(model, samples);
+  series.kinks.time_s = schedule.t_s;
+  f.loads = loads_of(series);
   return f;
 }
 

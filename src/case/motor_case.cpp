@@ -14,6 +14,16 @@ namespace apogee {
 
 namespace {
 
+// The series of the motor's flight at time scale s: the curve's rows (samples of the flight, at
+// the same times s t_i) are kinks of the thrust and the acceleration.
+TimeSeries motor_series(const FlightModel& model, const Motor& motor, double s,
+                        const std::vector<FlightSample>& samples) {
+  TimeSeries series = series_of(model, samples);
+  for (double t : motor.curve.times())
+    series.kinks.time_s.push_back(s * t);
+  return series;
+}
+
 // The motor at time scale s, with its loads.
 FamilyFlight fly_scaled(const FlightModel& model, const Motor& motor, double s,
                         const AdaptiveSettings& settings, double* liftoff_time_s = nullptr) {
@@ -21,7 +31,7 @@ FamilyFlight fly_scaled(const FlightModel& model, const Motor& motor, double s,
   const MotorFlight m = fly_motor(model, motor, s, settings, &samples);
   if (liftoff_time_s)
     *liftoff_time_s = m.liftoff_time_s;
-  return {m.trajectory, loads_of(series_of(model, samples))};
+  return {m.trajectory, loads_of(motor_series(model, motor, s, samples))};
 }
 
 const Motor& motor_of(const CaseSpec& spec) {
@@ -88,7 +98,7 @@ Simulation simulate_motor(const CaseSpec& spec, std::optional<double> time_scale
   sim.summaries.emplace_back(
       "adaptive",
       fly_motor(model, motor, *sim.time_scale, adaptive_settings(spec), &samples).trajectory);
-  sim.series = series_of(model, samples);
+  sim.series = motor_series(model, motor, *sim.time_scale, samples);
   sim.models = model.description();
   return sim;
 }

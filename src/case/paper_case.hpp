@@ -75,7 +75,7 @@ void optimal_series(const OptimalProgram& o, const FlightModel& model, const Cas
 //! loads fall from burnout on, so its samples only need to exist).
 inline constexpr int kLoadsCoastPoints = 2;
 //! Samples per burn phase of the semi-analytic optimal program for its loads: the peaks of the
-//! singular arc are at its ends or smooth between (the parabola through 21 samples leaves
+//! singular arc are at its ends or smooth between (the cubics through 21 samples leave
 //! ~1e-6 relative), where simulate prints 101.
 inline constexpr int kLoadsPointsPerPhase = 21;
 

@@ -229,6 +229,19 @@ AirState UsStandardAtmosphere1976::at(double h_m) const {
   return us1976_air(z);
 }
 
+std::vector<double> UsStandardAtmosphere1976::kinks() const {
+  std::vector<double> z;
+  for (std::size_t i = 1; i + 1 < kBaseH.size(); ++i)  // the layers' bases, geometric (Eq. 18)
+    z.push_back(kEarthRadius * kBaseH[i] / (kEarthRadius - kBaseH[i]));
+  for (std::size_t k = 0; k + 1 < kMolarRatio.size(); ++k)  // Table 8: 80 to 85.5 km
+    z.push_back(80000.0 + 500.0 * static_cast<double>(k));
+  for (const UpperRow& row : kUpper)  // Table I: 86 to 1000 km
+    z.push_back(row.z_km * 1000.0);
+  for (double& h : z)
+    h -= launch_altitude_m_;
+  return z;
+}
+
 std::string UsStandardAtmosphere1976::description() const {
   return fmt::format("U.S. Standard Atmosphere 1976, launch site at {} m geometric altitude",
                      launch_altitude_m_);

@@ -195,6 +195,9 @@ struct TimeSeries {
     std::vector<double> values;
   };
   std::vector<Extra> extras;
+  //! Where the loads may have kinks besides the phases (loads_of): the model's, set by
+  //! fill_derived_columns, and the rows of a tabulated thrust or flow, set by its flight.
+  LoadKinks kinks;
   std::size_t size() const { return t_s.size(); }
   //! Room for n rows in the state columns.
   void reserve(std::size_t n);

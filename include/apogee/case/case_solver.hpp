@@ -87,7 +87,7 @@ CaseResult solve_case(const CaseSpec& spec, const SearchBounds& bounds = {},
                       const StrategySet& selection = StrategySet::all(), bool fail_fast = false);
 
 //! Fills a series' derived columns (acceleration, Mach, dynamic pressure, drag) from its state
-//! columns through the flight model.
+//! columns through the flight model, and its kinks' Mach numbers and altitudes (load_kinks).
 void fill_derived_columns(const FlightModel& model, TimeSeries& series);
 //! The derived columns at one state (fill_derived_columns row by row): the sensed acceleration
 //! (g on the pad), the Mach number (NaN without a speed of sound), 1/2 rho v^2 and the drag.

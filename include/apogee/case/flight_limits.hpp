@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "apogee/case/case_spec.hpp"
+#include "apogee/models/flight_model.hpp"
 #include "apogee/paper/optimum.hpp"
 
 namespace apogee {
@@ -32,33 +33,51 @@ struct FlightLoads {
   double shortest_phase_s = std::nan("");
 };
 
+//! Where the loads of a flight may have a kink (a jump of their slope) that no phase boundary
+//! marks, each list ascending: the rows of a tabulated thrust or mass flow (times, s), the kinks
+//! of a Cd(Mach) table (Mach numbers) and of the atmosphere (altitudes above the launch site,
+//! m). A thrust curve's rows make kinks in the thrust and the acceleration; a Cd(Mach) kink in
+//! the drag and the acceleration; the atmosphere's in the dynamic pressure, the drag and the
+//! Mach number.
+struct LoadKinks {
+  std::vector<double> time_s, mach, altitude_m;
+};
+//! The kinks of the model's Cd(Mach) and atmosphere (no times).
+LoadKinks load_kinks(const FlightModel& model);
+
 //! Peaks of the series' columns (thrust_N, a_m_s2, dynamic_pressure_Pa, mach; the derived ones
-//! filled in). Each peak is the largest sample, refined by the parabola through it and its two
-//! neighbours when all three are in the same phase at distinct times (a repeated time marks a
-//! step of the thrust), by no more than their spread (the accepted steps of the integrators are
-//! short in the burn: the parabola's error is of the order of the step cubed). A row with impulse
-//! propellant (the extra column impulse_propellant_kg > 0) marks an impulse.
+//! filled in). Each peak is the largest sample, refined only where the load is smooth across it
+//! and its neighbours: the same phase, increasing times (a repeated time marks a step of the
+//! thrust), and none of the series' kinks strictly between the first and the last (in time, in
+//! Mach number, in altitude). Refined by the lower of the two cubics through it, its neighbours
+//! and one sample more on either side where those are in the piece too (an error of the order
+//! of the step to the fourth power), else by the parabola through the three (the step cubed),
+//! by no more than the samples' spread. A kink's peak is its sample (the rows of a thrust curve
+//! are samples), never a polynomial across it: the peak does not pass what the flight reaches
+//! but by the refinement's error, and a peak at a kink between two samples is the larger
+//! sample, below it. A row with impulse propellant (the extra column impulse_propellant_kg > 0)
+//! marks an impulse.
 FlightLoads loads_of(const TimeSeries& series);
 
-//! loads_of's peak of one column over samples of one phase, taken as they come (no series kept):
-//! the same largest sample and the same parabola through its neighbours.
+//! loads_of's peak of one column over samples of one phase of a flight without kinks (the
+//! paper's model: constant air and Cd), taken as they come (no series kept): the same largest
+//! sample and the same parabola through its neighbours.
 class PeakTracker {
  public:
   void add(double t, double y) {  // inline, plain members: the loads add four peaks a node
     if (std::isfinite(y) && (!found_ || y > best_.y)) {
-      before_ = last_;
-      has_before_ = has_last_;
+      before_[0] = last_[0];
+      before_[1] = last_[1];
+      before_count_ = last_count_;
       best_ = {t, y};
       found_ = true;
-      has_after_ = false;
-      awaiting_after_ = true;
-    } else if (awaiting_after_) {
-      after_ = {t, y};
-      has_after_ = true;
-      awaiting_after_ = false;
+      after_count_ = 0;
+    } else if (found_ && after_count_ < 2) {
+      after_[after_count_++] = {t, y};
     }
-    last_ = {t, y};
-    has_last_ = true;
+    last_[0] = last_[1];
+    last_[1] = {t, y};
+    last_count_ = last_count_ < 2 ? last_count_ + 1 : 2;
   }
   Peak peak() const;
 
@@ -66,9 +85,10 @@ class PeakTracker {
   struct Sample {
     double t, y;
   };
-  Sample last_{0, 0}, before_{0, 0}, best_{0, 0}, after_{0, 0};
-  bool has_last_ = false, has_before_ = false, has_after_ = false;
-  bool found_ = false, awaiting_after_ = false;
+  // The last two samples, the two before the best (the nearer second), the two after it.
+  Sample last_[2] = {}, before_[2] = {}, best_{0, 0}, after_[2] = {};
+  int last_count_ = 0, before_count_ = 0, after_count_ = 0;
+  bool found_ = false;
 };
 
 //! The spec's limits on the loads (engine.max_thrust_to_weight, vehicle.max_acceleration_g,
@@ -85,7 +105,7 @@ bool has_path_limits(const CaseSpec& spec);
 //! kLimitSlack (relative). An impulse breaks a thrust or acceleration limit.
 std::vector<std::string> broken_limits(const FlightLoads& loads, const FlightLimits& limits);
 //! How far (relative) a program may pass a limit before broken_limits lists it: the direct
-//! method's path constraints hold at its RK4 nodes, and its peaks between them (the parabola)
+//! method's path constraints hold at its RK4 nodes, and its peaks between them (the refinement)
 //! pass the limit by ~1e-6.
 inline constexpr double kLimitSlack = 1e-5;
 

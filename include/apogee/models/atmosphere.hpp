@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace apogee {
 
@@ -29,6 +30,10 @@ class Atmosphere {
   //! Range of altitudes above the launch site where the model is defined (m).
   virtual double min_altitude_m() const { return -1e300; }
   virtual double max_altitude_m() const { return 1e300; }
+  //! The altitudes above the launch site (m, ascending) where the air's state has a kink (its
+  //! slope in altitude jumps: a layer's base, a table's row) or a step; none for a smooth model.
+  //! Loads (dynamic pressure, drag, Mach number) have kinks there too.
+  virtual std::vector<double> kinks() const { return {}; }
 };
 
 //! The paper's atmosphere: the same air at every altitude (section 1 and 3.3).

@@ -3,6 +3,7 @@
 // Printing Office, Washington D.C., 1976), from -5 km to 1000 km geometric altitude.
 
 #include <string>
+#include <vector>
 
 #include "apogee/models/atmosphere.hpp"
 
@@ -55,6 +56,9 @@ class UsStandardAtmosphere1976 final : public Atmosphere {
   std::string description() const override;
   double min_altitude_m() const override { return us1976::kMinAltitude - launch_altitude_m_; }
   double max_altitude_m() const override { return us1976::kMaxAltitude - launch_altitude_m_; }
+  //! The layers' bases (7 below 86 km), the rows of Table 8 (80-86 km) and of Table I above
+  //! 86 km (M linear between them), as altitudes above the launch site.
+  std::vector<double> kinks() const override;
   double launch_altitude_m() const { return launch_altitude_m_; }
 
  private:
