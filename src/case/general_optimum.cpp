@@ -263,6 +263,8 @@ AscentDynamics flight_dynamics(const FlightModel& model) {
     };
   }
   d.kink_mach = model.drag->kinks();
+  if (d.kink_mach.size() > kMaxHeldKinks)
+    d.kink_mach.clear();  // a fine table: the smooth curve it samples (general_optimum.hpp)
   if (!d.kink_mach.empty()) {
     d.speed_of_sound = [m, h_lo, h_hi](double h) {
       return m->atmosphere->at(std::clamp(h, h_lo, h_hi)).speed_of_sound_m_s;

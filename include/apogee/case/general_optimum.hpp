@@ -6,6 +6,7 @@
 // optimal program (the Goddard problem) is found from the necessary conditions
 // (indirect_optimal.hpp) or by the direct method of direct_optimal.hpp, on the model's dynamics.
 
+#include <cstddef>
 #include <functional>
 #include <optional>
 
@@ -82,9 +83,19 @@ IndirectSettings indirect_settings(const CaseSpec& spec);
 //! the checks of the conditions and the error estimate. @throw PhysicsError as solve_indirect.
 GeneralIndirectOptimum optimize_general_indirect(const FlightModel& model, const CaseSpec& spec);
 
+//! The most Cd(Mach) kinks the optimal program is solved across (held on or jumped across, each
+//! a phase of the indirect method and an event of its every arc; docs/goddard.md, "Cd(Mach)
+//! tables"). A table with more (a fine table of a smooth curve: 100000 rows of a curve held 98083
+//! kinks of ~1e-5 in slope and took more than five minutes a case, failing its conditions all the
+//! same) is taken by the indirect method as the smooth curve it samples, its partials by
+//! differences across the rows; the direct method, run beside it for every table with kinks,
+//! checks it and gives the result where it flies higher.
+inline constexpr std::size_t kMaxHeldKinks = 32;
+
 //! The model's dynamics for the direct method: D(h, v) = K(h, v) v |v| with
 //! K = Cd(|v| / a(h)) rho(h) S / 2, g(h), c(h) = thrust at the ambient pressure p_a(h); the
-//! altitude is clamped to the atmosphere's range (as the adaptive integrator's trial stages).
+//! altitude is clamped to the atmosphere's range (as the adaptive integrator's trial stages);
+//! the Cd(Mach) table's kinks when it has at most kMaxHeldKinks.
 AscentDynamics flight_dynamics(const FlightModel& model);
 
 //! The direct method's settings for general models (optimize_general_direct; the output's
