@@ -241,6 +241,43 @@ TEST(MotorFile, ReadsBothPublicCurves) {
   EXPECT_EQ(c.curve.total_impulse_Ns(), m.curve.total_impulse_Ns());
 }
 
+TEST(MotorFile, AByteOrderMarkIsSkippedANulByteAndANonUtf8NameAreNamed) {
+  // An Excel export starts with the UTF-8 byte-order mark EF BB BF: the same motor as without
+  // it, in both formats (the .eng's name without the mark). A NUL byte is no text: refused with
+  // its line and its byte offset in the file (the mark counted). A name the outputs would print
+  // that is not UTF-8 (a Latin-1 "é" is the single byte E9) is refused with the line.
+  const std::string text = file_text(kMotors + "Cesaroni_M1670.eng");
+  const MotorFile plain = parse_motor_file(text, "eng", "m.eng");
+  const MotorFile marked = parse_motor_file("\xEF\xBB\xBF" + text, "eng", "m.eng");
+  EXPECT_EQ(marked.name, "M1670-BS");
+  EXPECT_EQ(marked.curve.thrusts(), plain.curve.thrusts());
+  const std::string csv = "time_s,thrust_N\n0,0\n0.1,100\n1,100\n";
+  EXPECT_EQ(parse_motor_file("\xEF\xBB\xBF" + csv, "csv", "m.csv").curve.times(),
+            parse_motor_file(csv, "csv", "m.csv").curve.times());
+  auto refusal = [](const std::string& t, const char* format, const char* shown) {
+    try {
+      parse_motor_file(t, format, shown);
+    } catch (const SpecError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(refusal("\xEF\xBB\xBFtime_s,thrust_N\n0,0\n0.1,1" + std::string(1, '\0') + "0\n", "csv",
+                    "m.csv"),
+            "m.csv:3: a NUL byte at byte offset 28: a motor file is text");
+  EXPECT_EQ(refusal("M1670-Caf\xE9 75 757 0 3.101 5.231 CTI\n0 0\n1 10\n", "eng", "m.eng"),
+            "m.eng:1: the motor's name (the header's first field) is not UTF-8 text (byte 0xE9 "
+            "after \"M1670-Caf\"): save the file as UTF-8");
+  EXPECT_EQ(refusal(csv, "csv", "dir/m\xE9.csv"),
+            "dir/m\xE9.csv: the file's name (a CSV motor's name) is not UTF-8 text (byte 0xE9 after "
+            "\"m\"): save the file as UTF-8");
+  // A name in UTF-8 ("é" is C3 A9) and a Latin-1 comment line (never printed) are fine.
+  EXPECT_EQ(parse_motor_file("; by J\xFCrgen\nCaf\xC3\xA9 75 757 0 3.101 5.231 CTI\n0 0\n1 10\n",
+                             "eng", "m.eng")
+                .name,
+            "Caf\xC3\xA9");
+}
+
 // ---- the flight ----------------------------------------------------------------------------
 
 TEST(MotorFlight, AgreesWithAnIndependentIntegrationInConstantAndStandardAir) {

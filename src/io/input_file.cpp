@@ -24,6 +24,42 @@ std::string quoted_text(std::string_view text) {
   return fmt::format("{}...", text.substr(0, cut));
 }
 
+std::optional<std::size_t> invalid_utf8_offset(std::string_view text) {
+  const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const unsigned char b = byte(i);
+    // The sequence's length and the range of its second byte (RFC 3629, section 4).
+    std::size_t n = 1;
+    unsigned char lo = 0x80, hi = 0xBF;
+    if (b < 0x80) {
+      ++i;
+      continue;
+    }
+    if (b >= 0xC2 && b <= 0xDF) {
+      n = 2;
+    } else if (b >= 0xE0 && b <= 0xEF) {
+      n = 3;
+      lo = b == 0xE0 ? 0xA0 : 0x80;
+      hi = b == 0xED ? 0x9F : 0xBF;
+    } else if (b >= 0xF0 && b <= 0xF4) {
+      n = 4;
+      lo = b == 0xF0 ? 0x90 : 0x80;
+      hi = b == 0xF4 ? 0x8F : 0xBF;
+    } else {
+      return i;
+    }
+    if (i + n > text.size() || byte(i + 1) < lo || byte(i + 1) > hi)
+      return i;
+    for (std::size_t k = 2; k < n; ++k) {
+      if ((byte(i + k) & 0xC0U) != 0x80U)
+        return i;
+    }
+    i += n;
+  }
+  return std::nullopt;
+}
+
 namespace {
 
 // The system's reason, as a message continues it: "input/output error".

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <string_view>
 #include <vector>
 
 #include <fmt/format.h>
@@ -129,6 +130,18 @@ ThrustCurve curve_of(const Rows& rows, const std::string& shown, std::size_t hea
   return {rows.t, rows.thrust};
 }
 
+// The motor's name, which the outputs print (JSON strings are UTF-8): refused where it is not
+// UTF-8 text, with the byte and the valid text before it.
+void check_name_is_utf8(const std::string& name, const std::string& where, const char* what) {
+  if (const auto bad = invalid_utf8_offset(name)) {
+    throw SpecError(
+        where, "", "",
+        fmt::format("{} is not UTF-8 text (byte 0x{:02X} after \"{}\"): save the file as UTF-8",
+                    what, static_cast<unsigned char>(name[*bad]),
+                    quoted_text(std::string_view(name).substr(0, *bad))));
+  }
+}
+
 // The RASP header: name diameter_mm length_mm delays propellant_kg total_kg maker.
 MotorFile read_eng(const std::vector<Line>& lines, const std::string& shown) {
   if (lines.empty()) {
@@ -143,6 +156,7 @@ MotorFile read_eng(const std::vector<Line>& lines, const std::string& shown) {
                                 "propellant_kg total_kg maker), got {}",
                                 h.size()));
   }
+  check_name_is_utf8(h[0], where, "the motor's name (the header's first field)");
   MotorFile m{h[0], h[6],
               curve_of(read_rows(lines, 1, ' ', shown, "time_s thrust_N"), shown, head.number),
               number_at(h[4], where, "propellant mass"), number_at(h[5], where, "total mass")};
@@ -170,15 +184,31 @@ MotorFile read_csv(const std::vector<Line>& lines, const std::string& shown,
     throw SpecError(at_line(shown, lines.empty() ? 1 : lines.front().number), "", "",
                     "a thrust curve CSV starts with the header \"time_s,thrust_N\"");
   }
+  check_name_is_utf8(file_name, shown, "the file's name (a CSV motor's name)");
   return {file_name, "",
           curve_of(read_rows(lines, 1, ',', shown, "time_s,thrust_N"), shown, lines.front().number),
           std::nullopt, std::nullopt};
 }
 
+// The UTF-8 byte-order mark that Excel and some editors write first: no content.
+constexpr std::string_view kByteOrderMark = "\xEF\xBB\xBF";
+
 }  // namespace
 
-MotorFile parse_motor_file(const std::string& text, const std::string& format_name,
+MotorFile parse_motor_file(const std::string& file_text, const std::string& format_name,
                            const std::string& shown) {
+  const std::size_t skip =
+      std::string_view(file_text).substr(0, kByteOrderMark.size()) == kByteOrderMark
+          ? kByteOrderMark.size()
+          : 0;
+  const std::string text = file_text.substr(skip);
+  // A NUL byte is no text (a binary file, a truncated download): named where it is, not taken
+  // as the end of a field.
+  if (const auto nul = text.find('\0'); nul != std::string::npos) {
+    const auto line = 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(nul), '\n'));
+    throw SpecError(at_line(shown, line), "", "",
+                    fmt::format("a NUL byte at byte offset {}: a motor file is text", skip + nul));
+  }
   if (format_name == "eng")
     return read_eng(content_lines(text, ';'), shown);
   const auto slash = shown.find_last_of('/');

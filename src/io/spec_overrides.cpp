@@ -72,6 +72,10 @@ ordered_json override_value(const std::string& text, const std::string& source,
   try {
     return ordered_json::parse(text);
   } catch (const ordered_json::parse_error&) {
+    if (const auto bad = invalid_utf8_offset(text))  // the outputs' JSON is UTF-8
+      throw SpecError(source, pointer, "",
+                      fmt::format("a text value must be UTF-8 (byte 0x{:02X} at offset {})",
+                                  static_cast<unsigned char>(text[*bad]), *bad));
     return ordered_json(text);
   } catch (const ordered_json::out_of_range&) {
     throw SpecError(source, pointer, fmt::format("\"{}\"", text), "must be a finite number");

@@ -57,11 +57,31 @@ for expect in "$ROOT"/tests/bad_motors/*.expect; do
 done
 [ $count -ge 15 ] || fail "the bad-motor corpus has $count entries, expected at least 15"
 
+# A UTF-8 byte-order mark (an Excel export) before a .eng or a CSV: the same motor as without
+# (the plain CSV of the same file name in another directory: a CSV motor's name is its file's).
+{ printf '\xef\xbb\xbf'; cat "$M1670"; } >"$WORK/bom.eng"
+printf '\xef\xbb\xbftime_s,thrust_N\n0,0\n0.1,1000\n2,1000\n2.1,0\n' >"$WORK/bom.csv"
+mkdir -p "$WORK/plain"
+printf 'time_s,thrust_N\n0,0\n0.1,1000\n2,1000\n2.1,0\n' >"$WORK/plain/bom.csv"
+n=0
+for m in "$M1670" "$WORK/bom.eng" "$WORK/bom.csv" "$WORK/plain/bom.csv"; do
+  masses=""
+  [[ $m == *.csv ]] && masses=', "propellant_mass_kg": 1, "motor_mass_kg": 2'
+  spec "$WORK/bom.json" "{ \"thrust_curve\": \"$m\" $masses }"
+  n=$((n + 1))
+  "$APOGEE" optimize "$WORK/bom.json" --strategy thrust-curve --format csv 2>"$WORK/err" |
+    cut -d, -f3- >"$WORK/bom$n.out" || fail "the motor $m: $(cat "$WORK/err")"
+done
+cmp -s "$WORK/bom1.out" "$WORK/bom2.out" && cmp -s "$WORK/bom3.out" "$WORK/bom4.out" &&
+  [ -s "$WORK/bom2.out" ] && ok "a byte-order mark is skipped" || fail "a byte-order mark changes the motor"
+
 # ---- spec rules ----------------------------------------------------------------------------
 spec "$WORK/s.json" "{ \"thrust_curve\": \"no_such.eng\" }"
 refused "missing motor file" "/engine/thrust_curve: value \"no_such.eng\": the motor file" \
   optimize "$WORK/s.json"
 grep -qF "no such file" "$WORK/err" || fail "missing motor file: no reason given"
+refused "a --set path not UTF-8" "/engine/thrust_curve: a text value must be UTF-8 (byte 0xFF at offset 1)" \
+  optimize "$WORK/s.json" --set engine.thrust_curve=$'y\xff.eng'
 spec "$WORK/s.json" "{ \"thrust_curve\": \"motor.txt\" }"
 refused "motor file extension" "a motor file is a RASP .eng file or a .csv" optimize "$WORK/s.json"
 spec "$WORK/s.json" "{ \"thrust_curve\": 3 }"

@@ -1,5 +1,6 @@
 #pragma once
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -17,6 +18,10 @@ inline constexpr const char* kStandardInputName = "(standard input)";
 //! `text` as a message quotes it: at most kMaxQuotedChars characters, cut with "..." (at a
 //! UTF-8 character boundary).
 std::string quoted_text(std::string_view text);
+
+//! The byte offset in `text` of the first byte that is not well-formed UTF-8 (RFC 3629: no
+//! overlong forms, no surrogates, nothing above U+10FFFF), or nothing when all of it is.
+std::optional<std::size_t> invalid_utf8_offset(std::string_view text);
 
 //! The whole content of the input file `path`, read as bytes in chunks (FIFOs, process
 //! substitution and /dev/stdin work), at most `max_bytes`. `kind` names what it should be in

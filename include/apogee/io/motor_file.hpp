@@ -9,7 +9,9 @@
 // then one "time_s thrust_N" row per line. One motor per file.
 // CSV: the header line "time_s,thrust_N", then one "time,thrust" row per line; the masses come
 // from the spec (engine.propellant_mass_kg and engine.motor_mass_kg). Blank lines are skipped,
-// and in a CSV lines starting with '#'.
+// and in a CSV lines starting with '#'. Both: a UTF-8 byte-order mark at the start is skipped
+// (an Excel export), a NUL byte is refused with its line and byte offset, and the motor's name
+// (the .eng header's first field, a CSV's file name), which the outputs print, must be UTF-8.
 
 #include <cstddef>
 #include <optional>
