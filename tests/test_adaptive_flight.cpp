@@ -4,7 +4,9 @@
 // (src/case/general_optimum.cpp).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include <fmt/format.h>
 
@@ -91,15 +93,21 @@ TEST(AdaptiveFlight, RefusesWhatCannotFly) {
   // Lift-off flow m_o g / v_j = 4.09 kg/s: below it the rocket cannot rise.
   EXPECT_THROW(fly_adaptive(f, BurnProgram::kConstantFlow, 3.0, {}), PhysicsError);
   EXPECT_THROW(fly_adaptive(f, BurnProgram::kConstantFlow, -1.0, {}), PhysicsError);
-  // A rocket that would climb beyond the 1000 km top of the U.S. Standard Atmosphere 1976.
+  // A rocket that climbs beyond the 1000 km top of the U.S. Standard Atmosphere 1976 flies on
+  // (a vacuum above it; it was refused): without drag and under constant g its coast is
+  // v_r^2 / (2 g) exactly (5249 km), to 1e-9 of the apogee by the integrator.
   const Spec high = Spec::from_text(R"({
     "vehicle": { "dry_mass_kg": 100, "mass_ratio": 30, "diameter_m": 0.1, "drag_coefficient": 0 },
     "engine": { "jet_velocity_m_s": 3000 },
     "atmosphere": { "model": "us1976" }
   })",
                                     "high.json");
-  EXPECT_THROW(fly_adaptive(flight_model(high.at(0).spec), BurnProgram::kConstantFlow, 500.0, {}),
-               PhysicsError);
+  const FlightModel hf = flight_model(high.at(0).spec);
+  const Trajectory t = fly_adaptive(hf, BurnProgram::kConstantFlow, 500.0, {});
+  const double g = hf.gravity->at(0.0);
+  EXPECT_GT(t.apogee_m, 1e6);
+  EXPECT_NEAR(t.coast_altitude_m, t.burnout_velocity_m_s * t.burnout_velocity_m_s / (2 * g),
+              1e-9 * t.apogee_m);
 }
 
 TEST(AdaptiveFlight, SamplesCoverBurnAndCoast) {
@@ -158,6 +166,67 @@ TEST(GeneralOptimum, Us1976WithInverseSquareGravity) {
   ASSERT_EQ(spec.case_count(), 3u);
   for (std::size_t i = 0; i < 3; ++i) {
     expect_good_optimum(spec.at(i).spec, paper_case(4.0 + 2.0 * static_cast<double>(i)));
+  }
+}
+
+}  // namespace
+}  // namespace apogee
+
+namespace apogee {
+namespace {
+
+TEST(AdaptiveFlight, AboveTheStandardsTopTheFlightCoastsOnInVacuum) {
+  // An Isp 230 s rocket of 50 kg dry, 0.2 m, Cd 0.4, U.S. 1976 air and inverse-square gravity
+  // (mu = g_s R^2) at mass ratio 8 passes the standard's 1000 km top (it failed every strategy:
+  // "reaches ... above the 1000 km top"): every strategy flies, and constant flow and the
+  // optimal program go above 1000 km. Above the top the air is a vacuum, so the coast keeps its
+  // energy v^2/2 - mu/r (r = R + h) from the first sample above the top to the apogee, within
+  // the integrator's tolerance (rtol 1e-10 a step: measured 4e-13 of mu / r over 5 to 8 steps),
+  // and the apogee is the closed form's r_a = mu / (mu / r_1 - v_1^2 / 2) from that sample
+  // (measured within 3e-6 m; the tolerance 1e-4 m is 1e-10 of the apogee).
+  const Spec spec = Spec::from_text(
+      R"({"vehicle": {"dry_mass_kg": 50, "mass_ratio": 8, "diameter_m": 0.2,
+          "drag_coefficient": 0.4}, "engine": {"isp_s": 230},
+          "atmosphere": {"model": "us1976"}, "gravity": {"model": "inverse_square"}})",
+      "above the top");
+  const CaseSpec& c = spec.at(0).spec;
+  const CaseResult r = solve_case(
+      c, {},
+      StrategySet::of({Strategy::kConstantQ, Strategy::kConstantMdot, Strategy::kOptimal}));
+  ASSERT_TRUE(r.constant_q() && r.constant_mdot() && r.optimal());
+  EXPECT_GT(r.constant_mdot()->trajectory.apogee_m, 1e6);
+  EXPECT_GT(r.optimal()->trajectory.apogee_m, 1e6);
+  const double R = 6371000.0, mu = 9.80665 * R * R, top = 1e6;
+  const auto solver = make_case_solver(c);
+  for (Strategy s : {Strategy::kConstantMdot, Strategy::kOptimal}) {
+    const Simulation sim = solver->simulate(s, std::nullopt, 0);
+    const TimeSeries& ts = sim.series;
+    std::size_t first = ts.size();
+    for (std::size_t i = 0; i < ts.size(); ++i) {
+      if (ts.h_m[i] > top) {
+        first = i;
+        break;
+      }
+    }
+    ASSERT_LT(first, ts.size());
+    EXPECT_EQ(ts.phase[first], "coast");
+    auto energy = [&](std::size_t i) {
+      return 0.5 * ts.v_m_s[i] * ts.v_m_s[i] - mu / (R + ts.h_m[i]);
+    };
+    const double e1 = energy(first);
+    double worst = 0.0;
+    for (std::size_t i = first; i < ts.size(); ++i) {
+      worst = std::max(worst, std::abs(energy(i) - e1));
+      EXPECT_EQ(ts.dynamic_pressure_Pa[i], 0.0);
+    }
+    const double r_a = mu / (mu / (R + ts.h_m[first]) - 0.5 * ts.v_m_s[first] * ts.v_m_s[first]);
+    std::printf("%s: %zu samples above the top, energy drift %.3g of mu/r, apogee %.6f m, closed "
+                "form %.6f m\n",
+                strategy_id(s), ts.size() - first, worst / (mu / (R + top)),
+                sim.summaries.front().second.apogee_m, r_a - R);
+    EXPECT_LT(worst, 1e-10 * mu / (R + top)) << strategy_id(s);
+    EXPECT_NEAR(sim.summaries.front().second.apogee_m, r_a - R, 1e-4) << strategy_id(s);
+    EXPECT_NEAR(ts.h_m.back(), r_a - R, 1e-4) << strategy_id(s);
   }
 }
 

@@ -119,6 +119,24 @@ TEST(Us1976, MonotonicPressureAndDensity) {
   }
 }
 
+TEST(Us1976, AboveTheTopIsAVacuumAtTheTopsTemperature) {
+  // Above 1000 km geometric (here 1001.5 km and 1e9 m from a 1500 m site): no pressure, no
+  // density; the temperature and speed of sound those of the top, so the Mach number stays
+  // finite. At the top itself, the standard (Table I: 7.5138e-9 Pa).
+  const UsStandardAtmosphere1976 site(1500.0);
+  const AirState top = us1976_air(us1976::kMaxAltitude);
+  EXPECT_EQ(site.at(site.top_m()).pressure_Pa, top.pressure_Pa);
+  EXPECT_NEAR(top.pressure_Pa, 7.5138e-9, 1e-13);
+  for (double h : {1e6, 1e9}) {
+    const AirState a = site.at(h);
+    EXPECT_EQ(a.pressure_Pa, 0.0) << h;
+    EXPECT_EQ(a.density_kg_m3, 0.0) << h;
+    EXPECT_EQ(a.temperature_K, top.temperature_K) << h;
+    EXPECT_EQ(a.speed_of_sound_m_s, top.speed_of_sound_m_s) << h;
+  }
+  EXPECT_GE(site.max_altitude_m(), 1e300);  // the model has no top: flights go on up
+}
+
 TEST(Us1976, KinksAreTheLayersBasesAndTheTablesRows) {
   // Seen from a 1500 m site: the six layer bases below 86 km (geometric), the twelve rows of
   // Table 8 from 80 km, the rows of Table I from 86 km, ascending, shifted by the site. At each
@@ -144,8 +162,10 @@ TEST(Us1976, KinksAreTheLayersBasesAndTheTablesRows) {
 TEST(Us1976, LaunchAltitudeShiftsAndRangeIsEnforced) {
   const UsStandardAtmosphere1976 site(1500.0);
   EXPECT_EQ(site.at(3500.0).pressure_Pa, us1976_air(5000.0).pressure_Pa);
-  EXPECT_THROW(site.at(1e6), PhysicsError);  // 1001.5 km geometric
+  EXPECT_EQ(site.top_m(), 1e6 - 1500.0);
+  EXPECT_THROW(site.at(-6501.0), PhysicsError);  // below -5 km geometric
   EXPECT_THROW(us1976_air(-5001.0), PhysicsError);
+  EXPECT_THROW(us1976_air(1000001.0), PhysicsError);
   EXPECT_THROW(UsStandardAtmosphere1976(2e6), std::invalid_argument);
   EXPECT_THROW(UsStandardAtmosphere1976(-6000.0), std::invalid_argument);
 }

@@ -220,13 +220,16 @@ UsStandardAtmosphere1976::UsStandardAtmosphere1976(double launch_altitude_m)
 
 AirState UsStandardAtmosphere1976::at(double h_m) const {
   const double z = launch_altitude_m_ + h_m;
-  if (!(z <= kMaxAltitude)) {
-    throw PhysicsError(fmt::format(
-        "the trajectory reaches {} m above the launch site ({} m geometric), above the 1000 km "
-        "top of the U.S. Standard Atmosphere 1976",
-        h_m, z));
+  if (z > kMaxAltitude) {
+    // Above the standard's top: a vacuum (no pressure, no density), the temperature and speed
+    // of sound held at the top's so that a Mach number stays defined (it multiplies no air).
+    static const AirState top = us1976_air(kMaxAltitude);
+    AirState vacuum = top;
+    vacuum.pressure_Pa = 0.0;
+    vacuum.density_kg_m3 = 0.0;
+    return vacuum;
   }
-  return us1976_air(z);
+  return us1976_air(z);  // throws below -5 km
 }
 
 std::vector<double> UsStandardAtmosphere1976::kinks() const {

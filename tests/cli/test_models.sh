@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The models beyond the paper's (README "Beyond constant air") through the CLI: optimize, curve
 # and simulate run on configs/us1976.json and an exponential atmosphere in every format, say
-# "not applicable" for the paper's solvers, and a flight beyond 1000 km fails its case (exit 3).
+# "not applicable" for the paper's solvers, and a flight beyond the standard's 1000 km top flies
+# on in vacuum.
 #
 #   bash test_models.sh /path/to/apogee /path/to/source_root
 set -u
@@ -44,8 +45,10 @@ run simulate-series 0 'v_m_s,h_m,a_m_s2,mach,dynamic_pressure_Pa,drag_N,phase' s
   --set vehicle.mass_ratio=4
 run simulate-json 0 '"dynamic_pressure_Pa"' simulate "$spec" --format json --q 1200 \
   --set vehicle.mass_ratio=4
-run above-1000-km 3 '1000 km' optimize --fail-fast "$spec" --set vehicle.mass_ratio=40 \
+run above-1000-km 0 '"status": "ok"' optimize --fail-fast "$spec" --set vehicle.mass_ratio=40 \
   --set vehicle.drag_coefficient=0.01
+grep -q '"apogee_m": [1-9][0-9]\{6\}' "$work/out" && echo "ok: above-1000-km apogee" ||
+  { echo "FAIL: above-1000-km: no apogee above 1000 km"; failed=$((failed + 1)); }
 run bad-model 2 'did you mean "us1976"?' optimize "$spec" --set atmosphere.model=us1977
 
 # Output identical for any thread count, as for the paper's model.

@@ -45,19 +45,26 @@ double geopotential_altitude(double z_m);
 AirState us1976_air(double z_m);
 
 //! The standard as an Atmosphere seen from a launch site at geometric altitude
-//! `launch_altitude_m`: at(h) is the standard at z = launch_altitude_m + h.
+//! `launch_altitude_m`: at(h) is the standard at z = launch_altitude_m + h, and above the
+//! standard's 1000 km top a vacuum (pressure and density 0; the temperature and the speed of
+//! sound the top's, so that the Mach number stays defined): the density there is 3.6e-15
+//! kg/m^3 and falls on, a drag of 1e-12 g on a sounding rocket, while a flight goes on up
+//! (large sounding rockets reach 1500 km) under its gravity model.
 class UsStandardAtmosphere1976 final : public Atmosphere {
  public:
   //! @throw std::invalid_argument unless -5 km <= launch_altitude_m < 1000 km.
   explicit UsStandardAtmosphere1976(double launch_altitude_m = 0.0);
-  //! @throw PhysicsError when launch altitude + h leaves [-5 km, 1000 km].
+  //! @throw PhysicsError when launch altitude + h is below -5 km.
   AirState at(double h_m) const override;
   bool is_constant() const override { return false; }
   std::string description() const override;
   double min_altitude_m() const override { return us1976::kMinAltitude - launch_altitude_m_; }
-  double max_altitude_m() const override { return us1976::kMaxAltitude - launch_altitude_m_; }
-  //! The layers' bases (7 below 86 km), the rows of Table 8 (80-86 km) and of Table I above
-  //! 86 km (M linear between them), as altitudes above the launch site.
+  //! Where the standard ends and the vacuum begins, above the launch site (m); the model itself
+  //! has no top (max_altitude_m is Atmosphere's).
+  double top_m() const { return us1976::kMaxAltitude - launch_altitude_m_; }
+  //! The layers' bases (6 below 86 km), the rows of Table 8 (80-86 km) and of Table I above
+  //! 86 km (M linear between them; the last, 1000 km, the step to the vacuum), as altitudes
+  //! above the launch site.
   std::vector<double> kinks() const override;
   double launch_altitude_m() const { return launch_altitude_m_; }
 
