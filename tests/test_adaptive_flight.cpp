@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -227,6 +229,46 @@ TEST(AdaptiveFlight, AboveTheStandardsTopTheFlightCoastsOnInVacuum) {
     EXPECT_LT(worst, 1e-10 * mu / (R + top)) << strategy_id(s);
     EXPECT_NEAR(sim.summaries.front().second.apogee_m, r_a - R, 1e-4) << strategy_id(s);
     EXPECT_NEAR(ts.h_m.back(), r_a - R, 1e-4) << strategy_id(s);
+  }
+}
+
+}  // namespace
+}  // namespace apogee
+
+namespace apogee {
+namespace {
+
+// The message of the strategy's failure on configs/us1976.json at r = 4 with `sets`.
+std::string failure_of(const std::vector<std::string>& sets, Strategy which) {
+  std::vector<std::string> all = {"vehicle.mass_ratio=4"};
+  all.insert(all.end(), sets.begin(), sets.end());
+  const Spec s = Spec::from_file(std::string(APOGEE_SOURCE_DIR) + "/configs/us1976.json", all);
+  try {
+    const CaseResult r = solve_case(s.at(0).spec, {}, StrategySet::of({which}));
+    const StrategyOutcome* o = r[which];
+    if (o && o->status() == StrategyStatus::kFailed)
+      return o->error();
+  } catch (const PhysicsError& e) {
+    return e.what();
+  }
+  return "no failure";
+}
+
+TEST(GeneralOptimum, FailuresNameTheirCause) {
+  // Without drag, constant q (T = m g + K q^2) holds the thrust at the weight: the cause is the
+  // missing drag, not "a thrust at lift-off equal to the weight". A nozzle designed for 1e-12
+  // atm gives a negative thrust at the launch pressure: said so, in every strategy, not as
+  // search bounds "[-4.4e7, -8.9e11]" or a Goddard problem's negative v_j.
+  const std::string no_drag = failure_of({"vehicle.drag_coefficient=0"}, Strategy::kConstantQ);
+  EXPECT_NE(no_drag.find("constant q needs drag"), std::string::npos) << no_drag;
+  EXPECT_EQ(no_drag.find("equal to the weight"), std::string::npos) << no_drag;
+  for (Strategy which : {Strategy::kConstantQ, Strategy::kConstantMdot, Strategy::kOptimal}) {
+    const std::string nozzle = failure_of({"engine.exit_pressure_atm=1e-12"}, which);
+    EXPECT_NE(nozzle.find("the thrust per unit mass flow at the launch pressure 101325 Pa is "
+                          "-32020008682"),
+              std::string::npos)
+        << nozzle;
+    EXPECT_NE(nozzle.find("raise engine.exit_pressure_atm"), std::string::npos) << nozzle;
   }
 }
 

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "apogee/core/error.hpp"
+#include "apogee/core/message_text.hpp"
 #include "apogee/core/roots.hpp"
 #include "paper_case.hpp"
 
@@ -149,8 +150,9 @@ void check_model(const PaperModel& m) {
   if (!(std::isfinite(m.m_o) && std::isfinite(m.m_r) && std::isfinite(m.v_j) &&
         std::isfinite(m.K) && std::isfinite(m.g) && m.m_o > m.m_r && m.v_j > 0.0)) {
     throw PhysicsError(fmt::format(
-        "the derived model is not finite (m_o = {} kg, m_r = {} kg, v_j = {} m/s, K = {} kg/m)",
-        m.m_o, m.m_r, m.v_j, m.K));
+        "the derived model is not finite (m_o = {}, m_r = {}, v_j = {}, K = {})",
+        quantity_text(m.m_o, "kg"), quantity_text(m.m_r, "kg"), quantity_text(m.v_j, "m/s"),
+        quantity_text(m.K, "kg/m")));
   }
 }
 

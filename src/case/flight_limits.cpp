@@ -7,6 +7,7 @@
 
 #include "apogee/case/case_solver.hpp"
 #include "apogee/core/error.hpp"
+#include "apogee/core/message_text.hpp"
 #include "apogee/core/roots.hpp"
 #include "apogee/core/units.hpp"
 
@@ -345,9 +346,9 @@ LimitedOptimum limited_optimum(const std::function<FamilyFlight(double)>& fly, d
     }
     if (next == feasible_end) {
       r.infeasible = fmt::format(
-          "no {} burn keeps within {} (the mildest in the search bounds, {:.6g}, gives {:.6g} "
-          "times the limit)",
-          family, next_key, feasible_end, 1.0 + e_next);
+          "no {} burn keeps within {} (the mildest in the search bounds, {:.6g}, gives {} times "
+          "the limit)",
+          family, next_key, feasible_end, value_text(1.0 + e_next));
       r.active = next_key;
       return r;
     }

@@ -9,6 +9,7 @@
 
 #include "apogee/case/flight_limits.hpp"
 #include "apogee/core/error.hpp"
+#include "apogee/core/message_text.hpp"
 #include "apogee/models/liftoff.hpp"
 
 namespace apogee {
@@ -68,6 +69,27 @@ ScalarOptimum maximize_flight_apogee(const std::function<double(double)>& apogee
   return best;
 }
 
+namespace {
+
+// Constant q throttles to T = m g + K q^2: its excess thrust over the weight is the drag it is
+// named after. Where that excess is nothing at lift-off, or lost below the weight's round-off
+// (no air, no Cd at Mach 0, a near-vacuum), no q of the search climbs, and the flights fail as
+// "thrust at lift-off equal to the weight" or "falls back": the cause is the missing drag.
+void throw_if_no_drag_to_climb(const FlightModel& model, double q, double q_hi) {
+  const AirState air = model.atmosphere->at(0.0);
+  const double K = model.drag_constant(air, 0.0), weight = model.m_o * model.gravity->at(0.0);
+  if (K * q_hi * q_hi > 1e-9 * weight)
+    return;
+  throw PhysicsError(fmt::format(
+      "constant q needs drag: its thrust m g + K q^2 exceeds the weight by the drag constant at "
+      "lift-off, K = Cd(0) rho S / 2 = {:.3g} kg/m (Cd(0) {:.3g}, air {:.3g} kg/m^3), only {:.3g} "
+      "N at q = {:.6g} m/s ({:.3g} N at the search's largest q) against a weight of {:.6g} N, so "
+      "no q climbs; without drag the best burn is an impulse (the optimal program)",
+      K, model.drag->at(0.0), air.density_kg_m3, K * q * q, q, K * q_hi * q_hi, weight));
+}
+
+}  // namespace
+
 GeneralStrategyOptimum optimize_general(const FlightModel& model, BurnProgram program,
                                         const CaseSpec& spec, const SearchBounds& bounds) {
   const bool cq = program == BurnProgram::kConstantQ;
@@ -81,7 +103,7 @@ GeneralStrategyOptimum optimize_general(const FlightModel& model, BurnProgram pr
   }
   if (!(lo > 0.0 && hi > lo && std::isfinite(hi))) {
     throw PhysicsError(fmt::format("{} bounds must satisfy 0 < low < high, got [{}, {}]",
-                                   cq ? "q" : "mass flow", lo, hi));
+                                   cq ? "q" : "mass flow", value_text(lo), value_text(hi)));
   }
   const AdaptiveSettings settings = adaptive_settings(spec);
   // The start: the paper's optimum for the model frozen at launch, when it can be computed.
@@ -99,7 +121,13 @@ GeneralStrategyOptimum optimize_general(const FlightModel& model, BurnProgram pr
   r.search = maximize_flight_apogee(
       [&](double x) { return fly_adaptive(model, program, x, settings).apogee_m; }, lo, hi,
       std::clamp(x0, lo, hi), spec.solver.search);
-  r.trajectory = fly_adaptive(model, program, r.search.x, settings);
+  try {
+    r.trajectory = fly_adaptive(model, program, r.search.x, settings);
+  } catch (const PhysicsError& e) {
+    if (cq)
+      throw_if_no_drag_to_climb(model, r.search.x, hi);
+    throw;
+  }
   r.apogee_error_estimate_m =
       r.trajectory.apogee_m - fly_adaptive(model, program, r.search.x, refined(settings)).apogee_m;
   return r;
@@ -284,8 +312,9 @@ DirectProblem general_direct_problem(const FlightModel& model, const CaseSpec& s
   p.m_o = model.m_o;
   p.m_r = model.m_r;
   p.h_o = 0.0;
+  const double c_launch = model.launch_exhaust_velocity();  // > 0, or the reason it is not
   if (const auto t_max = spec.max_thrust_N()) {
-    p.max_mass_flow = *t_max / model.exhaust_velocity(0.0);
+    p.max_mass_flow = *t_max / c_launch;
   }
   const FlightLimits limits = flight_limits(spec);
   p.max_dynamic_pressure_Pa = limits.dynamic_pressure_Pa;

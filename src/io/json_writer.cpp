@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <string>
 
 #include <fmt/compile.h>
 #include <fmt/format.h>
@@ -11,9 +12,23 @@
 
 namespace apogee {
 
+namespace {
+
+// A result that is not a finite number, with where it is in the document (a JSON pointer,
+// filled in as the exception leaves each level of write()).
+struct NonFiniteResult : PhysicsError {
+  explicit NonFiniteResult(double x)
+      : PhysicsError(fmt::format("a result is {}", std::isnan(x) ? "not a number" : "infinite")),
+        value(x) {}
+  double value;
+  std::string pointer;
+};
+
+}  // namespace
+
 void append_number(std::string& out, double x) {
   if (!std::isfinite(x)) {
-    throw PhysicsError(fmt::format("a result is not a finite number ({})", x));
+    throw NonFiniteResult(x);
   }
   // Shortest round-trip digits (Dragonbox); the compiled format skips parsing "{}" per number.
   char digits[32];  // the longest shortest form, -2.2250738585072014e-308, has 24 characters
@@ -54,7 +69,12 @@ void write(const nlohmann::ordered_json& v, int indent, int level, std::string& 
         out += pad;
         out += nlohmann::ordered_json(key).dump();
         out += colon;
-        write(value, indent, level + 1, out);
+        try {
+          write(value, indent, level + 1, out);
+        } catch (NonFiniteResult& e) {
+          e.pointer.insert(0, "/" + key);
+          throw;
+        }
       }
       out += newline;
       out += close_pad;
@@ -71,6 +91,7 @@ void write(const nlohmann::ordered_json& v, int indent, int level, std::string& 
                                     [](const auto& e) { return e.is_number() || e.is_null(); });
       out += "[";
       bool first = true;
+      std::size_t index = 0;
       for (const auto& e : v) {
         if (!first) {
           out += flat ? (indent < 0 ? "," : ", ") : ",";
@@ -80,7 +101,13 @@ void write(const nlohmann::ordered_json& v, int indent, int level, std::string& 
           out += newline;
           out += pad;
         }
-        write(e, indent, level + 1, out);
+        try {
+          write(e, indent, level + 1, out);
+        } catch (NonFiniteResult& x) {
+          x.pointer.insert(0, "/" + std::to_string(index));
+          throw;
+        }
+        ++index;
       }
       if (!flat) {
         out += newline;
@@ -102,7 +129,13 @@ void write(const nlohmann::ordered_json& v, int indent, int level, std::string& 
 
 std::string to_json_text(const nlohmann::ordered_json& value, int indent) {
   std::string out;
-  write(value, indent, 0, out);
+  try {
+    write(value, indent, 0, out);
+  } catch (const NonFiniteResult& e) {
+    throw PhysicsError(fmt::format("the result {} is {} (a computation overflowed or failed "
+                                   "without an error of its own)",
+                                   e.pointer, std::isnan(e.value) ? "not a number" : "infinite"));
+  }
   return out;
 }
 

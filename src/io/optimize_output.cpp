@@ -138,8 +138,9 @@ Cell error_estimate(const Row& r) {
   return Cell::absent();
 }
 
+// No fraction of an optimal apogee of 0 m (a rocket that cannot climb: 0 / 0), nor of none.
 Cell fraction_of_optimal(const Row& r) {
-  if (!r.trajectory || std::isnan(r.optimal_apogee_m))
+  if (!r.trajectory || !(r.optimal_apogee_m > 0.0))
     return Cell::absent();
   return Cell::of(r.trajectory->apogee_m / r.optimal_apogee_m);
 }

@@ -34,9 +34,13 @@ AirState ExponentialAtmosphere::at(double h_m) const {
 }
 
 std::string ExponentialAtmosphere::description() const {
-  return fmt::format(
-      "exponential air: density {} kg/m^3 at launch, scale height {} m, isothermal at {} K",
-      launch_.density_kg_m3, scale_height_m_, launch_.temperature_K);
+  // Air given by its density alone has no temperature (nor a speed of sound): none is said.
+  return fmt::format("exponential air: density {} kg/m^3 at launch, scale height {} m, {}",
+                     launch_.density_kg_m3, scale_height_m_,
+                     std::isfinite(launch_.temperature_K)
+                         ? fmt::format("isothermal at {} K", launch_.temperature_K)
+                         : std::string("isothermal (the air is given by its density: no "
+                                       "temperature, no speed of sound, no Mach number)"));
 }
 
 }  // namespace apogee

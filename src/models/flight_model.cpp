@@ -3,6 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
+#include "apogee/core/error.hpp"
+#include "apogee/core/message_text.hpp"
+
 namespace apogee {
 
 double FlightModel::drag_constant(const AirState& air, double v_m_s) const {
@@ -27,9 +32,29 @@ LocalConditions local_conditions(const FlightModel& f, const AscentState& x) {
   return {c, K, K * v * std::abs(v), f.gravity->at(x[kAltitude])};
 }
 
+double FlightModel::launch_exhaust_velocity() const {
+  const double c = exhaust_velocity(0.0);
+  if (c > 0.0 && std::isfinite(c))
+    return c;
+  // A nozzle's c(p_a) = v_e + (p_e - p_a) / (rho_e v_e) is lowest at the launch pressure.
+  const double p_a = atmosphere->at(0.0).pressure_Pa;
+  if (!std::isfinite(p_a)) {
+    throw PhysicsError(fmt::format(
+        "the thrust needs the air's pressure at launch, and the launch air has none (it is given "
+        "by its density): give the atmosphere's temperature ({})",
+        thrust->description()));
+  }
+  throw PhysicsError(fmt::format(
+      "the thrust per unit mass flow at the launch pressure {} Pa is {}, not > 0: {}; a design "
+      "exit pressure this far below the launch pressure makes the exit so large that the air "
+      "pushes on it harder than the jet (flow separation is not modelled): raise "
+      "engine.exit_pressure_atm",
+      p_a, quantity_text(c, "m/s"), thrust->description()));
+}
+
 PaperModel FlightModel::at_launch() const {
   const AirState air = atmosphere->at(0.0);
-  return {m_o, m_r, exhaust_velocity(0.0), drag_constant(air, 0.0), gravity->at(0.0)};
+  return {m_o, m_r, launch_exhaust_velocity(), drag_constant(air, 0.0), gravity->at(0.0)};
 }
 
 std::vector<std::string> FlightModel::description() const {

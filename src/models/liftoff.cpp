@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "apogee/core/message_text.hpp"
+
 namespace apogee {
 
 void check_liftoff(double thrust_N, double weight_N, std::string_view burn) {
@@ -11,8 +13,8 @@ void check_liftoff(double thrust_N, double weight_N, std::string_view burn) {
                     burn, weight_N));
   }
   if (!(thrust_N > weight_N)) {
-    throw LiftoffError(fmt::format("{} gives thrust {} N at lift-off, not above the weight {} N",
-                                   burn, thrust_N, weight_N));
+    throw LiftoffError(fmt::format("{} gives thrust {} at lift-off, not above the weight {}", burn,
+                                   quantity_text(thrust_N, "N"), quantity_text(weight_N, "N")));
   }
 }
 
@@ -20,7 +22,8 @@ void check_flow_liftoff(const PaperModel& model, double mass_flow) {
   const double thrust = mass_flow * model.v_j;
   const double weight = model.m_o * model.g;
   if (!(thrust > weight))
-    check_liftoff(thrust, weight, fmt::format("constant mass flow {} kg/s", mass_flow));
+    check_liftoff(thrust, weight,
+                  fmt::format("constant mass flow {}", quantity_text(mass_flow, "kg/s")));
 }
 
 double liftoff_mass_flow(const PaperModel& model) {

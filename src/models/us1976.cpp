@@ -177,6 +177,11 @@ double geopotential_altitude(double z_m) {
 }
 
 AirState us1976_air(double z_m) {
+  if (std::isnan(z_m)) {
+    throw PhysicsError(
+        "the air was asked for at an altitude that is not a number: the flight's state left the "
+        "range of doubles");
+  }
   if (!(z_m >= kMinAltitude && z_m <= kMaxAltitude)) {
     throw PhysicsError(fmt::format(
         "geometric altitude {} m is outside the U.S. Standard Atmosphere 1976 (-5 km to 1000 km)",

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "apogee/core/error.hpp"
+#include "apogee/core/message_text.hpp"
 #include "apogee/core/quadrature.hpp"
 #include "apogee/core/roots.hpp"
 #include "apogee/models/liftoff.hpp"
@@ -27,8 +28,8 @@ ApproximateConstantFlowBurn::ApproximateConstantFlowBurn(const PaperModel& model
   if (!(phi_o * thrust > weight)) {
     throw PhysicsError(fmt::format(
         "the approximate solution needs phi_o mdot v_j > m_o g (Eq. 11a real at launch); "
-        "mass flow {} kg/s gives phi_o = {}",
-        mass_flow, phi_o));
+        "mass flow {} gives phi_o = {}",
+        quantity_text(mass_flow, "kg/s"), value_text(phi_o)));
   }
 }
 

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "apogee/core/error.hpp"
+#include "apogee/core/message_text.hpp"
 
 namespace apogee {
 
@@ -22,7 +23,8 @@ ConstantQBurn::ConstantQBurn(const PaperModel& model, double q)
         "undefined");
   }
   if (!(q > 0.0) || !std::isfinite(q)) {
-    throw PhysicsError(fmt::format("constant q needs 0 < q < inf, got q = {} m/s", q));
+    throw PhysicsError(
+        fmt::format("constant q needs 0 < q < inf, got q = {}", quantity_text(q, "m/s")));
   }
   const double g = model.g;
   // Eq. 7, as log1p of the relative change so that tiny propellant loads keep their digits.

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "apogee/core/error.hpp"
+#include "apogee/core/message_text.hpp"
 #include "apogee/core/roots.hpp"
 #include "apogee/core/scalar_search.hpp"
 #include "apogee/models/ascent_steppers.hpp"
@@ -35,8 +36,8 @@ double goddard_surface_velocity(const PaperModel& model, double m) {
   const ScalarRoot root = find_root_bracketed(f, 0.0, hi);
   if (!root.found) {
     throw PhysicsError(fmt::format(
-        "the speed on the singular surface m g = K v^2 (1 + v/v_j) at mass {} kg was not found: {}",
-        m, root.message));
+        "the speed on the singular surface m g = K v^2 (1 + v/v_j) at mass {} was not found: {}",
+        quantity_text(m, "kg"), root.message));
   }
   double v = root.x;
   for (int i = 0; i < 2; ++i) {  // Newton polish to round-off: dS/dv = -K v (2 + 3 v/c)
@@ -162,7 +163,8 @@ void validate(const PaperModel& model, std::optional<double> max_thrust) {
     throw PhysicsError(fmt::format(
         "Goddard problem needs m_o > m_r > 0, v_j > 0, K >= 0, g > 0 (m_o {}, m_r {}, v_j {}, K "
         "{}, g {})",
-        model.m_o, model.m_r, model.v_j, model.K, model.g));
+        value_text(model.m_o), value_text(model.m_r), value_text(model.v_j), value_text(model.K),
+        value_text(model.g)));
   }
   if (max_thrust) {
     check_liftoff(*max_thrust, model.m_o * model.g, "the maximum thrust");
@@ -261,8 +263,8 @@ GoddardResult solve_goddard(const PaperModel& model, std::optional<double> max_t
   r.arc_thrust_end = goddard_arc_thrust(model, v_r);
   if (max_thrust && r.arc_thrust_start > *max_thrust * (1.0 + 1e-9)) {
     // Cannot happen: the full-thrust flight crosses the surface only where T_max >= T_s.
-    throw PhysicsError(fmt::format("Goddard: singular-arc thrust {} N exceeds T_max {} N",
-                                   r.arc_thrust_start, *max_thrust));
+    throw PhysicsError(fmt::format("Goddard: singular-arc thrust {} exceeds T_max {} N",
+                                   quantity_text(r.arc_thrust_start, "N"), *max_thrust));
   }
   r.burnout = {arc.time_at_velocity(v_r), v_r, arc.altitude_at_velocity(v_r)};
   r.trajectory = with_coast(model, r.burnout);

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "apogee/core/error.hpp"
+#include "apogee/core/message_text.hpp"
 #include "apogee/models/liftoff.hpp"
 #include "apogee/paper/coast.hpp"
 #include "apogee/paper/constant_q.hpp"
@@ -170,12 +171,13 @@ void check_bounds(double lo, double hi, const char* what, bool given) {
     return;
   if (given) {
     throw UsageError(
-        fmt::format("{} bounds must satisfy 0 < low < high, got [{}, {}]", what, lo, hi));
+        fmt::format("{} bounds must satisfy 0 < low < high, got [{}, {}]", what, value_text(lo),
+                    value_text(hi)));
   }
   throw PhysicsError(fmt::format(
-      "the default {} bounds [{:.6g}, {:.6g}] {} of this case are no interval (0 < low < high, "
+      "the default {} bounds [{}, {}] {} of this case are no interval (0 < low < high, "
       "finite): the model is too extreme for a search; give the bounds on the command line",
-      what, lo, hi, std::string_view(what) == "q" ? "m/s" : "kg/s"));
+      what, value_text(lo), value_text(hi), std::string_view(what) == "q" ? "m/s" : "kg/s"));
 }
 
 }  // namespace
@@ -323,8 +325,8 @@ ConstantFlowOptimum optimize_constant_flow(const PaperModel& model, const Solver
   const double liftoff = liftoff_mass_flow(model);
   if (!(out.mass_flow_lo > liftoff)) {
     throw UsageError(fmt::format(
-        "the lower mass-flow bound {} kg/s must exceed the lift-off flow m_o g / v_j = {} kg/s",
-        out.mass_flow_lo, liftoff));
+        "the lower mass-flow bound {} kg/s must exceed the lift-off flow m_o g / v_j = {}",
+        out.mass_flow_lo, quantity_text(liftoff, "kg/s")));
   }
   const int N = s.intervals;
   const double x0 = model.K > 0.0 ? constant_flow_search_start(model, s) : out.mass_flow_hi;

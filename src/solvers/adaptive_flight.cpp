@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "apogee/core/error.hpp"
+#include "apogee/core/message_text.hpp"
 #include "apogee/core/roots.hpp"
 #include "apogee/models/ascent_steppers.hpp"
 
@@ -88,6 +89,16 @@ AscentState Flight::burn(double mass_flow_0, double& t_r) const {
       break;
     }
     if (xc[kVelocity] < 0.0) {
+      if (program == BurnProgram::kConstantQ) {
+        // T = m g + K q^2 with D = K v^2 never falls below the weight and the drag: only a
+        // drag too small for the sum to exceed the weight's round-off lets the rocket sink.
+        const double K = local_conditions(f, xc).drag_constant_kg_m;
+        throw PhysicsError(fmt::format(
+            "the rocket sinks during the burn at constant q at t = {} s: its thrust m g + K q^2 "
+            "exceeds the weight by K q^2 = {:.3g} N (K = {:.3g} kg/m), too little drag for the "
+            "throttle law to climb; without drag the best burn is an impulse",
+            stepper.current_time(), K * parameter * parameter, K));
+      }
       throw PhysicsError(fmt::format(
           "the rocket falls back during the burn at t = {} s (mass {} kg): thrust below weight",
           stepper.current_time(), xc[kMass]));
@@ -130,7 +141,15 @@ Trajectory coast_adaptive(const FlightModel& f, const AdaptiveSettings& s,
   stepper.initialize(burnout, t_r, 1e-4 * std::max(burnout[kVelocity] / g0, 1e-3));
   AscentState apogee = burnout;
   double t_a = t_r;
-  for (int steps = 1; burnout[kVelocity] > 0.0; ++steps) {
+  // A coast whose longest step the clock cannot resolve at t_r (a burn that barely climbs, v_r
+  // of 1e-20 m/s): no step is possible, and the coast is the vacuum's, v_r^2 / (2 g) in v_r / g
+  // (drag and the change of g over it below round-off).
+  if (burnout[kVelocity] > 0.0 && !(t_r + coast_max_step(burnout[kVelocity], g0) > t_r)) {
+    t_a = t_r + burnout[kVelocity] / g0;
+    apogee[kAltitude] += 0.5 * burnout[kVelocity] * burnout[kVelocity] / g0;
+    apogee[kVelocity] = 0.0;
+  }
+  for (int steps = 1; burnout[kVelocity] > 0.0 && apogee[kVelocity] > 0.0; ++steps) {
     stepper.do_step(rhs);
     const AscentState& xc = stepper.current_state();
     check_flight_state(f, s, xc, stepper.current_time(), steps, "coast");
@@ -170,7 +189,8 @@ double program_mass_flow(const FlightModel& model, BurnProgram program, double p
 Trajectory fly_adaptive(const FlightModel& f, BurnProgram program, double parameter,
                         const AdaptiveSettings& s, std::vector<FlightSample>* samples) {
   if (!(parameter > 0.0 && std::isfinite(parameter))) {
-    throw PhysicsError(fmt::format("the burn parameter must be > 0 and finite, got {}", parameter));
+    throw PhysicsError(
+        fmt::format("the burn parameter must be > 0 and finite, got {}", value_text(parameter)));
   }
   const AscentState x0(0.0, 0.0, f.m_o);
   const LocalConditions c0 = local_conditions(f, x0);

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "apogee/core/error.hpp"
+#include "apogee/core/message_text.hpp"
 #include "apogee/models/liftoff.hpp"
 
 namespace apogee {
@@ -57,7 +58,8 @@ DirectProblem cops_goddard_problem() {
 void check_problem(const DirectProblem& p) {
   if (!(p.m_o > p.m_r && p.m_r > 0.0 && std::isfinite(p.m_o) && std::isfinite(p.h_o))) {
     throw PhysicsError(
-        fmt::format("direct Goddard problem needs m_o > m_r > 0 (m_o {}, m_r {})", p.m_o, p.m_r));
+        fmt::format("direct Goddard problem needs m_o > m_r > 0 (m_o {}, m_r {})",
+                    value_text(p.m_o), value_text(p.m_r)));
   }
   if (!p.dynamics.drag || !p.dynamics.gravity || !p.dynamics.exhaust_velocity) {
     throw std::invalid_argument("direct Goddard problem: every dynamics function must be set");
@@ -70,6 +72,11 @@ void check_problem(const DirectProblem& p) {
 }
 
 LocalConditions local_conditions(const AscentDynamics& d, const AscentState& x) {
+  if (!x.allFinite()) {
+    throw PhysicsError(
+        "the direct method's flight became non-finite: its fixed RK4 steps cannot follow these "
+        "dynamics (a drag or a thrust beyond what a step of the segment can integrate)");
+  }
   const double h = x[kAltitude];
   return {d.exhaust_velocity(h), std::nan(""), d.drag(h, x[kVelocity]), d.gravity(h)};
 }

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "apogee/core/error.hpp"
+#include "apogee/core/message_text.hpp"
 #include "apogee/core/roots.hpp"
 #include "apogee/models/ascent_steppers.hpp"
 #include "apogee/models/liftoff.hpp"
@@ -86,7 +87,8 @@ double motor_max_time_scale(const Motor& motor, double m_o_kg, double g_m_s2) {
 MotorFlight fly_motor(const FlightModel& f, const Motor& motor, double time_scale,
                       const AdaptiveSettings& s, std::vector<FlightSample>* samples) {
   if (!(time_scale > 0.0 && std::isfinite(time_scale))) {
-    throw PhysicsError(fmt::format("the time scale must be > 0 and finite, got {}", time_scale));
+    throw PhysicsError(
+        fmt::format("the time scale must be > 0 and finite, got {}", value_text(time_scale)));
   }
   const ScaledMotor m{motor, time_scale, f.m_o};
   const double c = motor.exhaust_velocity_m_s();

@@ -77,15 +77,16 @@ done
 
 # simulate and curve write a failed case in its place too (exit 4 at the end), before the
 # header is known when the first case fails (the CSV's columns then come from the next case).
-"$APOGEE" simulate "$ROOT/configs/us1976.json" --set vehicle.mass_ratio=30,4 --format csv \
-  -o "$WORK/sf.csv" 2>"$WORK/sf.err"
+# (The first case: constant q without drag, which cannot climb.)
+"$APOGEE" simulate "$ROOT/configs/us1976.json" --set vehicle.mass_ratio=4 \
+  --set vehicle.drag_coefficient=0,0.9 --format csv -o "$WORK/sf.csv" 2>"$WORK/sf.err"
 rc=$?
 [ "$rc" = 4 ] || fail "simulate with a failing first case: exit $rc, expected 4"
 python3 - "$WORK/sf.csv" <<'PY' || fail "simulate with a failing first case: rows"
 import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 failed = [r for r in rows if r["case"] == "0"]
-assert len(failed) == 1 and failed[0]["status"] == "failed" and "1000 km" in failed[0]["error"], failed
+assert len(failed) == 1 and failed[0]["status"] == "failed" and "constant q needs drag" in failed[0]["error"], failed
 ok = [r for r in rows if r["case"] == "1"]
 assert len(ok) > 10 and all(r["status"] == "ok" for r in ok), len(ok)
 assert float(ok[-1]["h_m"]) > 1e5, ok[-1]

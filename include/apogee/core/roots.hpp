@@ -27,6 +27,7 @@
 #include <boost/math/tools/roots.hpp>
 
 #include "apogee/core/error.hpp"
+#include "apogee/core/message_text.hpp"
 
 namespace apogee {
 
@@ -46,10 +47,14 @@ struct RootBracket {
 //! Why [lo, hi] with f(lo) = f_lo, f(hi) = f_hi is no bracket of a root, or nothing if it is.
 //! A zero at an end counts as a bracket.
 inline std::optional<std::string> bracket_problem(double lo, double hi, double f_lo, double f_hi) {
+  if (!(std::isfinite(lo) && std::isfinite(hi))) {
+    return fmt::format("the bracket [{}, {}] is not finite", value_text(lo), value_text(hi));
+  }
   if (!(std::isfinite(f_lo) && std::isfinite(f_hi))) {
     return fmt::format(
-        "the function is not finite at an end of the bracket [{}, {}] (f = {} and {})", lo, hi,
-        f_lo, f_hi);
+        "the function is not finite at an end of the bracket [{}, {}] (f is {} at {} and {} "
+        "at {})",
+        lo, hi, value_text(f_lo), lo, value_text(f_hi), hi);
   }
   if (f_lo != 0.0 && f_hi != 0.0 && (f_lo > 0.0) == (f_hi > 0.0)) {
     return fmt::format("no sign change in [{}, {}] (f = {} and {})", lo, hi, f_lo, f_hi);
@@ -73,7 +78,29 @@ RootBracket solve_bracketed(F&& f, double lo, double hi, double f_lo, double f_h
   std::uintmax_t iterations = kRootMaxIterations;
   const auto [a, b] = boost::math::tools::toms748_solve(
       f, lo, hi, f_lo, f_hi, boost::math::tools::eps_tolerance<double>(kRootBits), iterations);
-  return {a, b, static_cast<int>(iterations)};
+  if (std::isfinite(a) && std::isfinite(b))
+    return {a, b, static_cast<int>(iterations)};
+  // TOMS 748's interpolation multiplies and divides values of f: for values near the range of
+  // doubles (1e302 at an end of a bracket 1e151 wide) they overflow, and its bracket comes back
+  // not a number. Bisection only compares signs: it cannot overflow (about 60 steps more).
+  double x0 = lo, x1 = hi;
+  const bool rising = f_lo < 0.0;
+  int evaluations = static_cast<int>(iterations);
+  boost::math::tools::eps_tolerance<double> close_enough(kRootBits);
+  while (!close_enough(x0, x1) && evaluations < 4 * static_cast<int>(kRootMaxIterations)) {
+    const double mid = x0 + 0.5 * (x1 - x0);
+    if (!(mid > x0 && mid < x1))
+      break;
+    const double f_mid = f(mid);
+    ++evaluations;
+    if (f_mid == 0.0)
+      return {mid, mid, evaluations};
+    if (!std::isfinite(f_mid))
+      throw PhysicsError(fmt::format("the function is {} at {} inside the bracket [{}, {}]",
+                                     value_text(f_mid), mid, lo, hi));
+    ((f_mid < 0.0) == rising ? x0 : x1) = mid;
+  }
+  return {x0, x1, evaluations};
 }
 
 //! As above, evaluating f at both ends first (they count in `evaluations`).

@@ -30,6 +30,10 @@ struct FlightModel {
   double drag_constant(const AirState& air, double v_m_s) const;
   //! Effective exhaust velocity at altitude h (m/s).
   double exhaust_velocity(double h_m) const;
+  //! exhaust_velocity(0): where a nozzle's thrust is lowest (the air thins above).
+  //! @throw PhysicsError, saying why, unless it is > 0 and finite (a nozzle over-expanded past
+  //! the launch pressure, or air without a pressure).
+  double launch_exhaust_velocity() const;
   //! The paper's model frozen at the launch conditions (K at Mach 0, g and c at h = 0): the
   //! starting point of the searches and the paper model when every part is constant.
   PaperModel at_launch() const;

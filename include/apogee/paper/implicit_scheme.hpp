@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "apogee/core/error.hpp"
+#include "apogee/core/message_text.hpp"
 #include "apogee/models/paper_model.hpp"
 
 namespace apogee {
@@ -61,9 +62,10 @@ inline void check_implicit_step(double C, double v_next, double t_next, double m
                                 double mdot_next, double thrust_N) {
   if (!std::isfinite(C)) {
     throw PhysicsError(fmt::format(
-        "the implicit scheme overflows at t = {} s (mass {} kg, mass flow {} kg/s, thrust {} "
-        "N): the burn is beyond the range of doubles",
-        t_next, m_next, mdot_next, thrust_N));
+        "the implicit scheme overflows at t = {} s (mass {}, mass flow {}, thrust {}): the burn "
+        "is beyond the range of doubles",
+        t_next, quantity_text(m_next, "kg"), quantity_text(mdot_next, "kg/s"),
+        quantity_text(thrust_N, "N")));
   }
   if (!(v_next >= 0.0)) {
     throw PhysicsError(fmt::format(
