@@ -585,3 +585,103 @@ TEST(FlightLimits, TheFallbackStartsFromTheFailedIndirectProgram) {
 
 }  // namespace
 }  // namespace apogee
+
+namespace apogee {
+namespace {
+
+// The optimal program of `spec` and its flight's series (simulate).
+struct OptimalRun {
+  OptimalProgram program;
+  TimeSeries series;
+};
+OptimalRun optimal_run(const CaseSpec& c) {
+  const CaseResult r = solve_case(c, {}, StrategySet::of({Strategy::kOptimal}));
+  return {*r.optimal(), make_case_solver(c)->simulate(Strategy::kOptimal, {}, 20).series};
+}
+
+// The same optimal program to the bit: method, structure, flight and series.
+void expect_same_program(const OptimalRun& a, const OptimalRun& b, const std::string& what) {
+  EXPECT_STREQ(method_id(a.program.solution), method_id(b.program.solution)) << what;
+  EXPECT_EQ(a.program.trajectory.apogee_m, b.program.trajectory.apogee_m) << what;
+  EXPECT_EQ(a.program.trajectory.burn_time_s, b.program.trajectory.burn_time_s) << what;
+  EXPECT_EQ(a.program.trajectory.burnout_velocity_m_s, b.program.trajectory.burnout_velocity_m_s)
+      << what;
+  EXPECT_EQ(a.program.apogee_error_estimate_m.value_or(-1),
+            b.program.apogee_error_estimate_m.value_or(-1))
+      << what;
+  EXPECT_EQ(a.program.fallback_reason.value_or(""), b.program.fallback_reason.value_or(""))
+      << what;
+  EXPECT_EQ(a.series.h_m, b.series.h_m) << what;
+  EXPECT_EQ(a.series.thrust_N, b.series.thrust_N) << what;
+  EXPECT_TRUE(b.program.broken_limits.empty()) << what;
+}
+
+Spec us1976(const std::vector<std::string>& sets) {
+  return Spec::from_file(std::string(APOGEE_SOURCE_DIR) + "/configs/us1976.json", sets);
+}
+
+TEST(FlightLimits, AHugeAccelerationLimitLeavesTheUnconstrainedProgram) {
+  // The unconstrained optimum of the paper's case at r = 4 and of configs/us1976.json at r = 4 is
+  // an impulse. Within 1e300 g (or 1e100 g) the indirect solve failed on a non-finite state and
+  // the direct method answered 40589.153 m against 40589.326 m (its error estimate -4.8e-6 m hid
+  // the gap). Such a limit is beyond the solvers' resolution (above g / rtol): the program is
+  // the unconstrained one, to the bit, and breaks no limit. A limit of 1e6 g binds: its boost
+  // costs 2.8 mm in the paper's case, and the limited program flies lower.
+  for (const char* limit : {"1e300", "1e100"}) {
+    const std::string set = std::string("vehicle.max_acceleration_g=") + limit;
+    expect_same_program(optimal_run(paper(4)), optimal_run(paper(4, {set})),
+                        std::string("paper ") + limit);
+    expect_same_program(optimal_run(us1976({"vehicle.mass_ratio=4"}).at(0).spec),
+                        optimal_run(us1976({"vehicle.mass_ratio=4", set}).at(0).spec),
+                        std::string("us1976 ") + limit);
+  }
+  const OptimalProgram free = *solve_case(paper(4)).optimal();
+  const OptimalProgram bound = *solve_case(paper(4, {"vehicle.max_acceleration_g=1e6"})).optimal();
+  EXPECT_STREQ(method_id(bound.solution), "indirect");
+  EXPECT_LT(bound.trajectory.apogee_m, free.trajectory.apogee_m);
+  EXPECT_GT(bound.trajectory.apogee_m, free.trajectory.apogee_m - 0.01);
+}
+
+TEST(FlightLimits, LimitsJustAboveTheUnconstrainedPeaksLeaveTheUnconstrainedProgram) {
+  // Limits 2e-5 above the unconstrained program's peaks (above kLimitSlack: kept with margin)
+  // cannot bind: the answer is that program to the bit. The paper's case at r = 6 within 5
+  // launch weights (semi-analytic, 5.87 g at burnout: the limited indirect solve gave
+  // 57654.54363063 m for 57654.54363076 m), and configs/us1976.json at r = 4 within 3 weights
+  // (indirect) with an acceleration limit, a max-q limit and both. A limit 1e-3 below a peak
+  // binds: the program changes and keeps it.
+  auto above = [](const Peak& p, double factor, const char* key, double scale) {
+    return fmt::format("{}={:.17g}", key, p.value * factor * scale);
+  };
+  const double g0 = units::kStandardGravity;
+  const CaseSpec bounded = paper(6, {"engine.max_thrust_to_weight=5"});
+  const OptimalRun free = optimal_run(bounded);
+  ASSERT_STREQ(method_id(free.program.solution), "semi_analytic");
+  const std::string a_set =
+      above(free.program.loads.acceleration_m_s2, 1 + 2e-5, "vehicle.max_acceleration_g", 1 / g0);
+  expect_same_program(free, optimal_run(paper(6, {"engine.max_thrust_to_weight=5", a_set})),
+                      "paper " + a_set);
+  const std::vector<std::string> us = {"vehicle.mass_ratio=4", "engine.max_thrust_to_weight=3"};
+  const OptimalRun us_free = optimal_run(us1976(us).at(0).spec);
+  ASSERT_STREQ(method_id(us_free.program.solution), "indirect");
+  const std::string ua =
+      above(us_free.program.loads.acceleration_m_s2, 1 + 2e-5, "vehicle.max_acceleration_g", 1 / g0);
+  const std::string uq = above(us_free.program.loads.dynamic_pressure_Pa, 1 + 2e-5,
+                               "vehicle.max_dynamic_pressure_Pa", 1.0);
+  for (const std::vector<std::string>& more :
+       {std::vector<std::string>{ua}, std::vector<std::string>{uq},
+        std::vector<std::string>{ua, uq}}) {
+    std::vector<std::string> sets = us;
+    sets.insert(sets.end(), more.begin(), more.end());
+    expect_same_program(us_free, optimal_run(us1976(sets).at(0).spec), sets.back());
+  }
+  std::vector<std::string> tight = us;
+  tight.push_back(above(us_free.program.loads.acceleration_m_s2, 1 - 1e-3,
+                        "vehicle.max_acceleration_g", 1 / g0));
+  const OptimalProgram bound = *solve_case(us1976(tight).at(0).spec).optimal();
+  EXPECT_FALSE(bound.solved_without_path_limits);
+  EXPECT_LT(bound.trajectory.apogee_m, us_free.program.trajectory.apogee_m);
+  EXPECT_TRUE(bound.broken_limits.empty());
+}
+
+}  // namespace
+}  // namespace apogee

@@ -232,14 +232,18 @@ LoadKinks load_kinks(const FlightModel& model) {
 FlightLimits flight_limits(const CaseSpec& spec) {
   FlightLimits l;
   l.thrust_N = spec.max_thrust_N();
-  if (spec.max_acceleration_g)
-    l.acceleration_m_s2 = *spec.max_acceleration_g * units::kStandardGravity;
+  if (spec.max_acceleration_g) {
+    const double a_max = *spec.max_acceleration_g * units::kStandardGravity;
+    if (!(a_max * spec.models.rtol > spec.gravity_m_s2))  // else beyond the solvers' resolution
+      l.acceleration_m_s2 = a_max;
+  }
   l.dynamic_pressure_Pa = spec.max_dynamic_pressure_Pa;
   return l;
 }
 
 bool has_path_limits(const CaseSpec& spec) {
-  return spec.max_acceleration_g || spec.max_dynamic_pressure_Pa;
+  const FlightLimits l = flight_limits(spec);
+  return l.acceleration_m_s2 || l.dynamic_pressure_Pa;
 }
 
 namespace {

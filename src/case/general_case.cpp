@@ -13,6 +13,7 @@
 #include "apogee/models/liftoff.hpp"
 #include "apogee/solvers/adaptive_flight.hpp"
 #include "paper_case.hpp"
+#include "slack_limits.hpp"
 
 namespace apogee {
 namespace {
@@ -175,6 +176,16 @@ StrategyOutcome GeneralCaseSolver::optimal(const SearchBounds& /*bounds: none*/)
 }
 
 OptimalProgram GeneralCaseSolver::optimal_program() const {
+  // Path limits the unconstrained program keeps with margin do not bind (slack_limits.hpp).
+  if (std::optional<OptimalProgram> free = optimal_within_slack_limits(
+          spec_, [this](const CaseSpec& s) { return numerical_optimal_program(model_, s); },
+          [this](const OptimalProgram& p, const CaseSpec& s) {
+            Simulation sim;
+            optimal_series(p, model_, s, sim);
+            fill_derived_columns(model_, sim.series);
+            return loads_of(sim.series);
+          }))
+    return std::move(*free);
   return numerical_optimal_program(model_, spec_);
 }
 
@@ -307,10 +318,12 @@ void push_samples(const std::vector<Sample>& samples, TimeSeries& out,
 
 void optimal_series(const OptimalProgram& o, const FlightModel& model, const CaseSpec& spec,
                     Simulation& sim) {
+  // The problem the program was solved as (the limits that do not bind left out).
+  const CaseSpec solved = o.solved_without_path_limits ? without_path_limits(spec) : spec;
   TimeSeries::Extra impulse{"impulse_propellant_kg", {}};
   sim.summaries.emplace_back(method_id(o.solution), o.trajectory);
-  const DirectProblem problem = general_direct_problem(model, spec);
-  IndirectSettings settings = indirect_settings(spec);
+  const DirectProblem problem = general_direct_problem(model, solved);
+  IndirectSettings settings = indirect_settings(solved);
   settings.check = false;
   std::vector<IndirectSample> indirect_samples;  // the accepted steps, events included
   std::vector<GoddardSample> direct_samples;     // RK4 steps (the coast integrated in v)

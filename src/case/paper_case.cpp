@@ -2,6 +2,7 @@
 // closed forms, the implicit scheme, the Eq. 19 roots and the semi-analytic Goddard optimum.
 
 #include "paper_case.hpp"
+#include "slack_limits.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -181,6 +182,18 @@ StrategyOutcome PaperCaseSolver::optimal(const SearchBounds& /*bounds: none*/) c
 // The semi-analytic optimum is the indirect solution in closed form; solver.optimal_method
 // "direct" replaces it by the direct method, "both" adds the direct method as a check.
 OptimalProgram PaperCaseSolver::optimal_program() const {
+  // Path limits the unconstrained program keeps with margin do not bind (slack_limits.hpp).
+  if (std::optional<OptimalProgram> free = optimal_within_slack_limits(
+          spec_, [](const CaseSpec& s) { return PaperCaseSolver(s).optimal_program(); },
+          [](const OptimalProgram& p, const CaseSpec& s) {
+            TimeSeries series =
+                PaperCaseSolver(s)
+                    .optimal_simulation(p, kLoadsCoastPoints, loads_points_per_phase(p))
+                    .series;
+            fill_derived_columns(flight_model(s), series);
+            return loads_of(series);
+          }))
+    return std::move(*free);
   const OptimalMethod method = spec_.models.optimal_method;
   auto closed_form = [&](OptimalSolution solution, const Trajectory& trajectory) {
     OptimalProgram o{std::move(solution)};
@@ -190,7 +203,8 @@ OptimalProgram PaperCaseSolver::optimal_program() const {
       o.direct_check = optimize_general_direct(flight_model(spec_), spec_);
     return o;
   };
-  if (spec_.max_dynamic_pressure_Pa && !spec_.max_acceleration_g && !spec_.max_thrust_to_weight &&
+  if (spec_.max_dynamic_pressure_Pa && !flight_limits(spec_).acceleration_m_s2 &&
+      !spec_.max_thrust_to_weight &&
       method != OptimalMethod::kDirect) {
     // Max-q alone in constant air: the constrained structure in closed form.
     if (auto q =

@@ -93,6 +93,9 @@ struct OptimalProgram {
   std::vector<std::string> broken_limits;
   //! The limits its flight reaches (reached_limits): those it flies on.
   std::vector<std::string> active_limits;
+  //! True when the spec's path limits do not bind: this is the unconstrained program, solved
+  //! without them, which keeps them with margin (src/case/slack_limits.hpp).
+  bool solved_without_path_limits = false;
 
   //! The solution when `solution` holds a T, else nullptr.
   template <class T>

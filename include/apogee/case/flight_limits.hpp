@@ -92,7 +92,12 @@ class PeakTracker {
 };
 
 //! The spec's limits on the loads (engine.max_thrust_to_weight, vehicle.max_acceleration_g,
-//! vehicle.max_dynamic_pressure_Pa) in SI units; empty members: no limit.
+//! vehicle.max_dynamic_pressure_Pa) in SI units; empty members: no limit. An acceleration limit
+//! above g / solver.rtol (1e10 launch weights at the default rtol 1e-10) is none: a program it
+//! binds is an impulse (or a boost as violent), and the boost at that acceleration that would
+//! replace it, Delta v / a_max, lasts less than rtol of the flight's time scale Delta v / g and
+//! costs less than rtol of its apogee: below what the solvers resolve, and beyond what they
+//! integrate (1e300 g overflowed the acceleration arc).
 struct FlightLimits {
   std::optional<double> thrust_N, acceleration_m_s2, dynamic_pressure_Pa;
   bool any() const { return thrust_N || acceleration_m_s2 || dynamic_pressure_Pa; }
