@@ -624,11 +624,14 @@ TEST(FlightLimits, AHugeAccelerationLimitLeavesTheUnconstrainedProgram) {
   // The unconstrained optimum of the paper's case at r = 4 and of configs/us1976.json at r = 4 is
   // an impulse. Within 1e300 g (or 1e100 g) the indirect solve failed on a non-finite state and
   // the direct method answered 40589.153 m against 40589.326 m (its error estimate -4.8e-6 m hid
-  // the gap). Such a limit is beyond the solvers' resolution (above g / rtol): the program is
-  // the unconstrained one, to the bit, and breaks no limit. A limit of 1e6 g binds: its boost
-  // costs 2.8 mm in the paper's case, and the limited program flies lower.
-  for (const char* limit : {"1e300", "1e100"}) {
-    const std::string set = std::string("vehicle.max_acceleration_g=") + limit;
+  // the gap); within 1e300 launch weights of thrust the U.S. 1976 boost overflowed likewise
+  // (208374.363 m for 208374.434 m). Such a limit is beyond the solvers' resolution (above
+  // 1 / rtol weights): the program is the unconstrained one, to the bit, and breaks no limit. A
+  // limit of 1e6 g binds: its boost costs 2.8 mm in the paper's case, and the limited program
+  // flies lower.
+  for (const char* set : {"vehicle.max_acceleration_g=1e300", "vehicle.max_acceleration_g=1e100",
+                          "engine.max_thrust_to_weight=1e300"}) {
+    const char* limit = set;
     expect_same_program(optimal_run(paper(4)), optimal_run(paper(4, {set})),
                         std::string("paper ") + limit);
     expect_same_program(optimal_run(us1976({"vehicle.mass_ratio=4"}).at(0).spec),

@@ -204,7 +204,7 @@ OptimalProgram PaperCaseSolver::optimal_program() const {
     return o;
   };
   if (spec_.max_dynamic_pressure_Pa && !flight_limits(spec_).acceleration_m_s2 &&
-      !spec_.max_thrust_to_weight &&
+      !spec_.max_thrust_N() &&
       method != OptimalMethod::kDirect) {
     // Max-q alone in constant air: the constrained structure in closed form.
     if (auto q =

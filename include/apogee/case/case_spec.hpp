@@ -84,9 +84,12 @@ struct CaseSpec {
   //! Limits on the flight (vehicle.max_acceleration_g in g0, vehicle.max_dynamic_pressure_Pa):
   //! every strategy's optimum keeps within them (flight_limits.hpp); empty: none.
   std::optional<double> max_acceleration_g, max_dynamic_pressure_Pa;
-  //! The thrust bound in newtons, max_thrust_to_weight m_o g; empty when unbounded.
+  //! The thrust bound in newtons, max_thrust_to_weight m_o g; empty when unbounded, and when
+  //! above 1 / solver.rtol launch weights: such a bound binds only an impulse, whose boost at it
+  //! lasts under rtol of the flight's time scale (none the solvers resolve: 1e300 weights
+  //! overflowed the boost), as an acceleration limit that high (flight_limits).
   std::optional<double> max_thrust_N() const {
-    if (max_thrust_to_weight) {
+    if (max_thrust_to_weight && !(*max_thrust_to_weight * models.rtol > 1.0)) {
       return *max_thrust_to_weight * launch_mass_kg * gravity_m_s2;
     }
     return std::nullopt;
