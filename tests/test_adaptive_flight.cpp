@@ -193,8 +193,7 @@ TEST(AdaptiveFlight, AboveTheStandardsTopTheFlightCoastsOnInVacuum) {
       "above the top");
   const CaseSpec& c = spec.at(0).spec;
   const CaseResult r = solve_case(
-      c, {},
-      StrategySet::of({Strategy::kConstantQ, Strategy::kConstantMdot, Strategy::kOptimal}));
+      c, {}, StrategySet::of({Strategy::kConstantQ, Strategy::kConstantMdot, Strategy::kOptimal}));
   ASSERT_TRUE(r.constant_q() && r.constant_mdot() && r.optimal());
   EXPECT_GT(r.constant_mdot()->trajectory.apogee_m, 1e6);
   EXPECT_GT(r.optimal()->trajectory.apogee_m, 1e6);
@@ -222,10 +221,11 @@ TEST(AdaptiveFlight, AboveTheStandardsTopTheFlightCoastsOnInVacuum) {
       EXPECT_EQ(ts.dynamic_pressure_Pa[i], 0.0);
     }
     const double r_a = mu / (mu / (R + ts.h_m[first]) - 0.5 * ts.v_m_s[first] * ts.v_m_s[first]);
-    std::printf("%s: %zu samples above the top, energy drift %.3g of mu/r, apogee %.6f m, closed "
-                "form %.6f m\n",
-                strategy_id(s), ts.size() - first, worst / (mu / (R + top)),
-                sim.summaries.front().second.apogee_m, r_a - R);
+    std::printf(
+        "%s: %zu samples above the top, energy drift %.3g of mu/r, apogee %.6f m, closed "
+        "form %.6f m\n",
+        strategy_id(s), ts.size() - first, worst / (mu / (R + top)),
+        sim.summaries.front().second.apogee_m, r_a - R);
     EXPECT_LT(worst, 1e-10 * mu / (R + top)) << strategy_id(s);
     EXPECT_NEAR(sim.summaries.front().second.apogee_m, r_a - R, 1e-4) << strategy_id(s);
     EXPECT_NEAR(ts.h_m.back(), r_a - R, 1e-4) << strategy_id(s);

@@ -609,8 +609,7 @@ void expect_same_program(const OptimalRun& a, const OptimalRun& b, const std::st
   EXPECT_EQ(a.program.apogee_error_estimate_m.value_or(-1),
             b.program.apogee_error_estimate_m.value_or(-1))
       << what;
-  EXPECT_EQ(a.program.fallback_reason.value_or(""), b.program.fallback_reason.value_or(""))
-      << what;
+  EXPECT_EQ(a.program.fallback_reason.value_or(""), b.program.fallback_reason.value_or("")) << what;
   EXPECT_EQ(a.series.h_m, b.series.h_m) << what;
   EXPECT_EQ(a.series.thrust_N, b.series.thrust_N) << what;
   EXPECT_TRUE(b.program.broken_limits.empty()) << what;
@@ -666,8 +665,8 @@ TEST(FlightLimits, LimitsJustAboveTheUnconstrainedPeaksLeaveTheUnconstrainedProg
   const std::vector<std::string> us = {"vehicle.mass_ratio=4", "engine.max_thrust_to_weight=3"};
   const OptimalRun us_free = optimal_run(us1976(us).at(0).spec);
   ASSERT_STREQ(method_id(us_free.program.solution), "indirect");
-  const std::string ua =
-      above(us_free.program.loads.acceleration_m_s2, 1 + 2e-5, "vehicle.max_acceleration_g", 1 / g0);
+  const std::string ua = above(us_free.program.loads.acceleration_m_s2, 1 + 2e-5,
+                               "vehicle.max_acceleration_g", 1 / g0);
   const std::string uq = above(us_free.program.loads.dynamic_pressure_Pa, 1 + 2e-5,
                                "vehicle.max_dynamic_pressure_Pa", 1.0);
   for (const std::vector<std::string>& more :

@@ -127,8 +127,8 @@ DensePeaks dense_peaks(const FlightModel& f, const Law& law, const std::vector<d
   const LoadKinks kinks = load_kinks(f);
   auto look = [&](double t, const AscentState& y, bool burning) {
     const Propulsion u = burning ? law(t, y, local_conditions(f, y)) : coasting();
-    const DerivedColumns d = derived_columns(f, false, y[kMass], u.thrust_N, y[kVelocity],
-                                             y[kAltitude]);
+    const DerivedColumns d =
+        derived_columns(f, false, y[kMass], u.thrust_N, y[kVelocity], y[kAltitude]);
     auto keep = [t](double value, double& peak, double& at) {
       if (std::isfinite(value) && value > peak) {
         peak = value;
@@ -171,8 +171,9 @@ DensePeaks dense_peaks(const FlightModel& f, const Law& law, const std::vector<d
   auto step = [&](double t, double dt, bool burning) {
     const AscentState next = rk4(t, x, dt, burning);
     crossings(kinks.mach, mach, t, x, next, dt, burning);
-    crossings(kinks.altitude_m, [](const AscentState& y) { return y[kAltitude]; }, t, x, next, dt,
-              burning);
+    crossings(
+        kinks.altitude_m, [](const AscentState& y) { return y[kAltitude]; }, t, x, next, dt,
+        burning);
     x = next;
   };
   for (std::size_t i = 1; i < breaks.size(); ++i) {
@@ -204,17 +205,17 @@ void expect_within(const FlightLoads& l, const DensePeaks& d, double above, doub
     Peak peak;
     double dense, dense_t;
   };
-  for (const Load& k : {Load{"thrust", l.thrust_N, d.thrust, d.thrust_t},
-                        Load{"acceleration", l.acceleration_m_s2, d.acceleration, d.acceleration_t},
-                        Load{"dynamic pressure", l.dynamic_pressure_Pa, d.dynamic_pressure,
-                             d.dynamic_pressure_t},
-                        Load{"mach", l.mach, d.mach, d.mach_t}}) {
+  for (const Load& k :
+       {Load{"thrust", l.thrust_N, d.thrust, d.thrust_t},
+        Load{"acceleration", l.acceleration_m_s2, d.acceleration, d.acceleration_t},
+        Load{"dynamic pressure", l.dynamic_pressure_Pa, d.dynamic_pressure, d.dynamic_pressure_t},
+        Load{"mach", l.mach, d.mach, d.mach_t}}) {
     const char* name = k.name;
     const double load = k.peak.value, dense = k.dense;
     if (std::isnan(load) && dense == 0.0)
       continue;  // no speed of sound: no Mach number
-    std::printf("%s %s: loads %.10g at %.6g s, dense %.10g at %.6g s (%+.2e)\n", what.c_str(),
-                name, load, k.peak.time_s, dense, k.dense_t, load / dense - 1);
+    std::printf("%s %s: loads %.10g at %.6g s, dense %.10g at %.6g s (%+.2e)\n", what.c_str(), name,
+                load, k.peak.time_s, dense, k.dense_t, load / dense - 1);
     EXPECT_LE(load, dense * (1 + above)) << what << " " << name;
     EXPECT_GE(load, dense * (1 - below)) << what << " " << name;
   }
@@ -275,14 +276,14 @@ TEST(LoadPeaks, AFlatTopCurveBreaksNoThrustBoundJustAboveIt) {
   std::ofstream(curve) << "time_s,thrust_N\n0,0\n0.1,1000\n2,1000\n2.1,0\n";
   auto solve = [&](double bound_N) {
     const double m_o = 20.0 + 3.0, w = m_o * units::kStandardGravity;
-    const Spec s = Spec::from_text(
-        fmt::format(R"({{"vehicle": {{"dry_mass_kg": 20, "diameter_m": 0.1,
+    const Spec s =
+        Spec::from_text(fmt::format(R"({{"vehicle": {{"dry_mass_kg": 20, "diameter_m": 0.1,
                      "drag_coefficient": 0.5}}, "engine": {{"thrust_curve": "{}",
                      "propellant_mass_kg": 1, "motor_mass_kg": 3,
                      "max_thrust_to_weight": {:.17g}}},
                      "atmosphere": {{"density_kg_m3": 1.225}}}})",
-                    curve, bound_N / w),
-        "flat-top test");
+                                    curve, bound_N / w),
+                        "flat-top test");
     return *solve_case(s.at(0).spec).thrust_curve();
   };
   const MotorResult within = solve(1000.3);
@@ -304,11 +305,13 @@ TEST(LoadPeaks, ProgramsAcrossCdMachKinksWithinADenseSampling) {
   // steps are seconds long, 2.5e-3).
   for (const std::string& file :
        {kSource + "/tests/regression/cd_mach_nozzle/spec.json", kSource + "/configs/us1976.json",
-        kSource + "/configs/goddard_cops.json", kSource + "/tests/regression/exponential/spec.json"}) {
+        kSource + "/configs/goddard_cops.json",
+        kSource + "/tests/regression/exponential/spec.json"}) {
     const Spec spec = Spec::from_file(file);
     const CaseSpec& c = spec.at(0).spec;
     const FlightModel f = flight_model(c);
-    const CaseResult r = solve_case(c, {}, StrategySet::of({Strategy::kConstantQ, Strategy::kConstantMdot}));
+    const CaseResult r =
+        solve_case(c, {}, StrategySet::of({Strategy::kConstantQ, Strategy::kConstantMdot}));
     for (bool cq : {true, false}) {
       const StrategyOptimum& o = cq ? *r.constant_q() : *r.constant_mdot();
       const double x = o.decision;

@@ -27,11 +27,11 @@ TEST(MessageText, NonFiniteNumbersAreWords) {
 
 TEST(MessageText, ABracketWithoutFiniteEndsSaysWhich) {
   const std::string p = *bracket_problem(1.0, 2.0, -kNaN, 3.0);
-  EXPECT_EQ(p, "the function is not finite at an end of the bracket [1, 2] (f is not a number at "
-               "1 and 3 at 2)");
+  EXPECT_EQ(p,
+            "the function is not finite at an end of the bracket [1, 2] (f is not a number at "
+            "1 and 3 at 2)");
   EXPECT_EQ(p.find("nan"), std::string::npos);
-  EXPECT_EQ(*bracket_problem(kNaN, 2.0, 1.0, -1.0),
-            "the bracket [not a number, 2] is not finite");
+  EXPECT_EQ(*bracket_problem(kNaN, 2.0, 1.0, -1.0), "the bracket [not a number, 2] is not finite");
 }
 
 TEST(Roots, ValuesNearTheRangeOfDoublesAreSolvedByBisection) {

@@ -268,9 +268,10 @@ TEST(MotorFile, AByteOrderMarkIsSkippedANulByteAndANonUtf8NameAreNamed) {
   EXPECT_EQ(refusal("M1670-Caf\xE9 75 757 0 3.101 5.231 CTI\n0 0\n1 10\n", "eng", "m.eng"),
             "m.eng:1: the motor's name (the header's first field) is not UTF-8 text (byte 0xE9 "
             "after \"M1670-Caf\"): save the file as UTF-8");
-  EXPECT_EQ(refusal(csv, "csv", "dir/m\xE9.csv"),
-            "dir/m\xE9.csv: the file's name (a CSV motor's name) is not UTF-8 text (byte 0xE9 after "
-            "\"m\"): save the file as UTF-8");
+  EXPECT_EQ(
+      refusal(csv, "csv", "dir/m\xE9.csv"),
+      "dir/m\xE9.csv: the file's name (a CSV motor's name) is not UTF-8 text (byte 0xE9 after "
+      "\"m\"): save the file as UTF-8");
   // A name in UTF-8 ("é" is C3 A9) and a Latin-1 comment line (never printed) are fine.
   EXPECT_EQ(parse_motor_file("; by J\xFCrgen\nCaf\xC3\xA9 75 757 0 3.101 5.231 CTI\n0 0\n1 10\n",
                              "eng", "m.eng")

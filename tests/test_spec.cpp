@@ -750,9 +750,9 @@ TEST(InputFile, InvalidUtf8IsFoundAtItsFirstByte) {
   EXPECT_EQ(invalid_utf8_offset("M1670 Caf\xC3\xA9 \xE2\x82\xAC \xF0\x9F\x9A\x80 \xF4\x8F\xBF\xBF"),
             std::nullopt);
   const std::pair<const char*, std::size_t> bad[] = {
-      {"ab\x80", 2},         {"a\xC0\x80", 1},     {"\xE0\x80\x80", 0}, {"x\xED\xA0\x80", 1},
-      {"\xF4\x90\x80\x80", 0}, {"Caf\xC3", 3},        {"Caf\xE9 ok", 3},  {"\xE2\x82x", 0},
-      {"\xFF", 0}};
+      {"ab\x80", 2},        {"a\xC0\x80", 1},        {"\xE0\x80\x80", 0},
+      {"x\xED\xA0\x80", 1}, {"\xF4\x90\x80\x80", 0}, {"Caf\xC3", 3},
+      {"Caf\xE9 ok", 3},    {"\xE2\x82x", 0},        {"\xFF", 0}};
   for (const auto& [text, at] : bad)
     EXPECT_EQ(invalid_utf8_offset(text), std::optional<std::size_t>(at)) << text;
 }

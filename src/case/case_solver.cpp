@@ -149,10 +149,10 @@ void throw_not_one_parameter(Strategy strategy) {
 void check_model(const PaperModel& m) {
   if (!(std::isfinite(m.m_o) && std::isfinite(m.m_r) && std::isfinite(m.v_j) &&
         std::isfinite(m.K) && std::isfinite(m.g) && m.m_o > m.m_r && m.v_j > 0.0)) {
-    throw PhysicsError(fmt::format(
-        "the derived model is not finite (m_o = {}, m_r = {}, v_j = {}, K = {})",
-        quantity_text(m.m_o, "kg"), quantity_text(m.m_r, "kg"), quantity_text(m.v_j, "m/s"),
-        quantity_text(m.K, "kg/m")));
+    throw PhysicsError(
+        fmt::format("the derived model is not finite (m_o = {}, m_r = {}, v_j = {}, K = {})",
+                    quantity_text(m.m_o, "kg"), quantity_text(m.m_r, "kg"),
+                    quantity_text(m.v_j, "m/s"), quantity_text(m.K, "kg/m")));
   }
 }
 

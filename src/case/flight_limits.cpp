@@ -139,8 +139,7 @@ bool one_smooth_piece(const TimeSeries& s, std::size_t a, std::size_t b) {
       return false;
   }
   const LoadKinks& kinks = s.kinks;
-  return !kink_between(kinks.time_s, s.t_s, a, b) &&
-         !kink_between(kinks.altitude_m, s.h_m, a, b) &&
+  return !kink_between(kinks.time_s, s.t_s, a, b) && !kink_between(kinks.altitude_m, s.h_m, a, b) &&
          (s.mach.size() != s.size() || !kink_between(kinks.mach, s.mach, a, b));
 }
 
@@ -194,13 +193,13 @@ Peak PeakTracker::peak() const {
   if (!found_)
     return {};
   const LoadSample around[5] = {{before_[0].t, before_[0].y},
-                            {before_[1].t, before_[1].y},
-                            {best_.t, best_.y},
-                            {after_[0].t, after_[0].y},
-                            {after_[1].t, after_[1].y}};
+                                {before_[1].t, before_[1].y},
+                                {best_.t, best_.y},
+                                {after_[0].t, after_[0].y},
+                                {after_[1].t, after_[1].y}};
   // One phase: usable where present at increasing times.
-  const bool inner = before_count_ >= 1 && after_count_ >= 1 && before_[1].t < best_.t &&
-                     best_.t < after_[0].t;
+  const bool inner =
+      before_count_ >= 1 && after_count_ >= 1 && before_[1].t < best_.t && best_.t < after_[0].t;
   const bool usable[5] = {inner && before_count_ == 2 && before_[0].t < before_[1].t, inner, true,
                           inner, inner && after_count_ == 2 && after_[0].t < after_[1].t};
   return refined_peak(around, usable);

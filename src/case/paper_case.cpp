@@ -204,8 +204,7 @@ OptimalProgram PaperCaseSolver::optimal_program() const {
     return o;
   };
   if (spec_.max_dynamic_pressure_Pa && !flight_limits(spec_).acceleration_m_s2 &&
-      !spec_.max_thrust_N() &&
-      method != OptimalMethod::kDirect) {
+      !spec_.max_thrust_N() && method != OptimalMethod::kDirect) {
     // Max-q alone in constant air: the constrained structure in closed form.
     if (auto q =
             solve_goddard_max_q(model_, spec_.air_density_kg_m3, *spec_.max_dynamic_pressure_Pa))

@@ -132,9 +132,10 @@ std::string to_json_text(const nlohmann::ordered_json& value, int indent) {
   try {
     write(value, indent, 0, out);
   } catch (const NonFiniteResult& e) {
-    throw PhysicsError(fmt::format("the result {} is {} (a computation overflowed or failed "
-                                   "without an error of its own)",
-                                   e.pointer, std::isnan(e.value) ? "not a number" : "infinite"));
+    throw PhysicsError(
+        fmt::format("the result {} is {} (a computation overflowed or failed "
+                    "without an error of its own)",
+                    e.pointer, std::isnan(e.value) ? "not a number" : "infinite"));
   }
   return out;
 }

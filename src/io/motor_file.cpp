@@ -205,7 +205,8 @@ MotorFile parse_motor_file(const std::string& file_text, const std::string& form
   // A NUL byte is no text (a binary file, a truncated download): named where it is, not taken
   // as the end of a field.
   if (const auto nul = text.find('\0'); nul != std::string::npos) {
-    const auto line = 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(nul), '\n'));
+    const auto line = 1 + static_cast<std::size_t>(std::count(
+                              text.begin(), text.begin() + static_cast<std::ptrdiff_t>(nul), '\n'));
     throw SpecError(at_line(shown, line), "", "",
                     fmt::format("a NUL byte at byte offset {}: a motor file is text", skip + nul));
   }

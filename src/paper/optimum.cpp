@@ -170,9 +170,8 @@ void check_bounds(double lo, double hi, const char* what, bool given) {
   if (lo > 0.0 && hi > lo && std::isfinite(hi))
     return;
   if (given) {
-    throw UsageError(
-        fmt::format("{} bounds must satisfy 0 < low < high, got [{}, {}]", what, value_text(lo),
-                    value_text(hi)));
+    throw UsageError(fmt::format("{} bounds must satisfy 0 < low < high, got [{}, {}]", what,
+                                 value_text(lo), value_text(hi)));
   }
   throw PhysicsError(fmt::format(
       "the default {} bounds [{}, {}] {} of this case are no interval (0 < low < high, "

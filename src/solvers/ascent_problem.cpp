@@ -57,9 +57,8 @@ DirectProblem cops_goddard_problem() {
 
 void check_problem(const DirectProblem& p) {
   if (!(p.m_o > p.m_r && p.m_r > 0.0 && std::isfinite(p.m_o) && std::isfinite(p.h_o))) {
-    throw PhysicsError(
-        fmt::format("direct Goddard problem needs m_o > m_r > 0 (m_o {}, m_r {})",
-                    value_text(p.m_o), value_text(p.m_r)));
+    throw PhysicsError(fmt::format("direct Goddard problem needs m_o > m_r > 0 (m_o {}, m_r {})",
+                                   value_text(p.m_o), value_text(p.m_r)));
   }
   if (!p.dynamics.drag || !p.dynamics.gravity || !p.dynamics.exhaust_velocity) {
     throw std::invalid_argument("direct Goddard problem: every dynamics function must be set");

@@ -74,10 +74,10 @@ Augmented across_impulse(const Context& ctx, const Augmented& y, const AscentSta
 // The first condition that fails, in words, or nothing.
 std::string first_failure(const OptimalityChecks& c, bool has_arc, double tol) {
   // A check that is not a number would pass every comparison below.
-  for (double x : {c.max_surface_residual, c.max_mach_hold_residual, c.min_legendre_clebsch,
-                   c.max_arc_switching, c.min_boost_switching, c.max_coast_switching,
-                   c.max_hamiltonian, c.max_dynamic_pressure_excess, c.max_boundary_residual,
-                   c.apogee_costate})
+  for (double x :
+       {c.max_surface_residual, c.max_mach_hold_residual, c.min_legendre_clebsch,
+        c.max_arc_switching, c.min_boost_switching, c.max_coast_switching, c.max_hamiltonian,
+        c.max_dynamic_pressure_excess, c.max_boundary_residual, c.apogee_costate})
     if (std::isnan(x))
       return "a check of the conditions is not a number (the costates left the range of doubles)";
   if (c.max_surface_residual > tol)
