@@ -30,7 +30,7 @@ struct FieldValue {
 struct OutputRecord {
   enum class Kind { kMeta, kCase, kStrategy };
   Kind kind = Kind::kCase;
-  std::string label;  //!< the case ("0", "1", ...), the strategy ("constant_q") or "meta"
+  std::string label;  //!< the case ("0", "1", ...), the strategy (its JSON name) or "meta"
   std::vector<std::pair<std::string, FieldValue>> fields;  //!< in file order
 };
 
