@@ -1,4 +1,4 @@
-// A catalogue of motors is a sweep (README "Real motors"): engine.thrust_curve as a list of
+// A catalogue of motors is a sweep (docs/reference/motors.md): engine.thrust_curve as a list of
 // paths, in the spec or by --set a.eng,b.eng, swept after the numeric leaves; each case is the
 // case of that motor alone (its curve, name, file and a .eng header's masses), its path the
 // case's parameter; the list's rules (one format, not empty, each file's errors named by its

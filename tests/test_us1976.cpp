@@ -2,7 +2,9 @@
 // table's digits, in every layer and above 86 km; continuity at the layer boundaries.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "apogee/core/error.hpp"
 #include "apogee/models/us1976.hpp"
@@ -117,11 +119,53 @@ TEST(Us1976, MonotonicPressureAndDensity) {
   }
 }
 
+TEST(Us1976, AboveTheTopIsAVacuumAtTheTopsTemperature) {
+  // Above 1000 km geometric (here 1001.5 km and 1e9 m from a 1500 m site): no pressure, no
+  // density; the temperature and speed of sound those of the top, so the Mach number stays
+  // finite. At the top itself, the standard (Table I: 7.5138e-9 Pa).
+  const UsStandardAtmosphere1976 site(1500.0);
+  const AirState top = us1976_air(us1976::kMaxAltitude);
+  EXPECT_EQ(site.at(site.top_m()).pressure_Pa, top.pressure_Pa);
+  EXPECT_NEAR(top.pressure_Pa, 7.5138e-9, 1e-13);
+  for (double h : {1e6, 1e9}) {
+    const AirState a = site.at(h);
+    EXPECT_EQ(a.pressure_Pa, 0.0) << h;
+    EXPECT_EQ(a.density_kg_m3, 0.0) << h;
+    EXPECT_EQ(a.temperature_K, top.temperature_K) << h;
+    EXPECT_EQ(a.speed_of_sound_m_s, top.speed_of_sound_m_s) << h;
+  }
+  EXPECT_GE(site.max_altitude_m(), 1e300);  // the model has no top: flights go on up
+}
+
+TEST(Us1976, KinksAreTheLayersBasesAndTheTablesRows) {
+  // Seen from a 1500 m site: the six layer bases below 86 km (geometric), the twelve rows of
+  // Table 8 from 80 km, the rows of Table I from 86 km, ascending, shifted by the site. At each
+  // layer base the temperature's slope jumps by the standard's lapse rates (one-sided slopes
+  // at 1 m: at 11 km' from -6.5 K/km' to 0, in geometric metres times (r0 / (r0 + z))^2).
+  const UsStandardAtmosphere1976 site(1500.0);
+  const std::vector<double> k = site.kinks();
+  ASSERT_TRUE(std::is_sorted(k.begin(), k.end()));
+  const double r0 = us1976::kEarthRadius;
+  const double tropopause = r0 * 11000.0 / (r0 - 11000.0);
+  EXPECT_EQ(k.front(), tropopause - 1500.0);
+  EXPECT_EQ(k.back(), us1976::kMaxAltitude - 1500.0);
+  EXPECT_NE(std::find(k.begin(), k.end(), 80500.0 - 1500.0), k.end());
+  EXPECT_NE(std::find(k.begin(), k.end(), 91000.0 - 1500.0), k.end());
+  auto slope = [&](double z, double dz) {
+    return (us1976_air(z + dz).temperature_K - us1976_air(z).temperature_K) / dz;
+  };
+  const double x = r0 / (r0 + tropopause);
+  EXPECT_NEAR(slope(tropopause, -1.0), -0.0065 * x * x, 1e-8);
+  EXPECT_NEAR(slope(tropopause, 1.0), 0.0, 1e-12);
+}
+
 TEST(Us1976, LaunchAltitudeShiftsAndRangeIsEnforced) {
   const UsStandardAtmosphere1976 site(1500.0);
   EXPECT_EQ(site.at(3500.0).pressure_Pa, us1976_air(5000.0).pressure_Pa);
-  EXPECT_THROW(site.at(1e6), PhysicsError);  // 1001.5 km geometric
+  EXPECT_EQ(site.top_m(), 1e6 - 1500.0);
+  EXPECT_THROW(site.at(-6501.0), PhysicsError);  // below -5 km geometric
   EXPECT_THROW(us1976_air(-5001.0), PhysicsError);
+  EXPECT_THROW(us1976_air(1000001.0), PhysicsError);
   EXPECT_THROW(UsStandardAtmosphere1976(2e6), std::invalid_argument);
   EXPECT_THROW(UsStandardAtmosphere1976(-6000.0), std::invalid_argument);
 }

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "apogee/core/error.hpp"
+#include "apogee/core/message_text.hpp"
 #include "apogee/core/roots.hpp"
 #include "paper_case.hpp"
 
@@ -81,6 +82,9 @@ DerivedColumns derived_columns(const FlightModel& model, bool on_pad, double mas
 }
 
 void fill_derived_columns(const FlightModel& model, TimeSeries& s) {
+  const LoadKinks kinks = load_kinks(model);
+  s.kinks.mach = kinks.mach;
+  s.kinks.altitude_m = kinks.altitude_m;
   const std::size_t n = s.size();
   s.a_m_s2.resize(n);
   s.mach.resize(n);
@@ -161,9 +165,10 @@ void throw_not_one_parameter(Strategy strategy) {
 void check_model(const PaperModel& m) {
   if (!(std::isfinite(m.m_o) && std::isfinite(m.m_r) && std::isfinite(m.v_j) &&
         std::isfinite(m.K) && std::isfinite(m.g) && m.m_o > m.m_r && m.v_j > 0.0)) {
-    throw PhysicsError(fmt::format(
-        "the derived model is not finite (m_o = {} kg, m_r = {} kg, v_j = {} m/s, K = {} kg/m)",
-        m.m_o, m.m_r, m.v_j, m.K));
+    throw PhysicsError(
+        fmt::format("the derived model is not finite (m_o = {}, m_r = {}, v_j = {}, K = {})",
+                    quantity_text(m.m_o, "kg"), quantity_text(m.m_r, "kg"),
+                    quantity_text(m.v_j, "m/s"), quantity_text(m.K, "kg/m")));
   }
 }
 

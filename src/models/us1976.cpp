@@ -177,6 +177,11 @@ double geopotential_altitude(double z_m) {
 }
 
 AirState us1976_air(double z_m) {
+  if (std::isnan(z_m)) {
+    throw PhysicsError(
+        "the air was asked for at an altitude that is not a number: the flight's state left the "
+        "range of doubles");
+  }
   if (!(z_m >= kMinAltitude && z_m <= kMaxAltitude)) {
     throw PhysicsError(fmt::format(
         "geometric altitude {} m is outside the U.S. Standard Atmosphere 1976 (-5 km to 1000 km)",
@@ -220,13 +225,29 @@ UsStandardAtmosphere1976::UsStandardAtmosphere1976(double launch_altitude_m)
 
 AirState UsStandardAtmosphere1976::at(double h_m) const {
   const double z = launch_altitude_m_ + h_m;
-  if (!(z <= kMaxAltitude)) {
-    throw PhysicsError(fmt::format(
-        "the trajectory reaches {} m above the launch site ({} m geometric), above the 1000 km "
-        "top of the U.S. Standard Atmosphere 1976",
-        h_m, z));
+  if (z > kMaxAltitude) {
+    // Above the standard's top: a vacuum (no pressure, no density), the temperature and speed
+    // of sound held at the top's so that a Mach number stays defined (it multiplies no air).
+    static const AirState top = us1976_air(kMaxAltitude);
+    AirState vacuum = top;
+    vacuum.pressure_Pa = 0.0;
+    vacuum.density_kg_m3 = 0.0;
+    return vacuum;
   }
-  return us1976_air(z);
+  return us1976_air(z);  // throws below -5 km
+}
+
+std::vector<double> UsStandardAtmosphere1976::kinks() const {
+  std::vector<double> z;
+  for (std::size_t i = 1; i + 1 < kBaseH.size(); ++i)  // the layers' bases, geometric (Eq. 18)
+    z.push_back(kEarthRadius * kBaseH[i] / (kEarthRadius - kBaseH[i]));
+  for (std::size_t k = 0; k + 1 < kMolarRatio.size(); ++k)  // Table 8: 80 to 85.5 km
+    z.push_back(80000.0 + 500.0 * static_cast<double>(k));
+  for (const UpperRow& row : kUpper)  // Table I: 86 to 1000 km
+    z.push_back(row.z_km * 1000.0);
+  for (double& h : z)
+    h -= launch_altitude_m_;
+  return z;
 }
 
 std::string UsStandardAtmosphere1976::description() const {

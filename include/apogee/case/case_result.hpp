@@ -93,6 +93,9 @@ struct OptimalProgram {
   std::vector<std::string> broken_limits;
   //! The limits its flight reaches (reached_limits): those it flies on.
   std::vector<std::string> active_limits;
+  //! True when the spec's path limits do not bind: this is the unconstrained program, solved
+  //! without them, which keeps them with margin (src/case/slack_limits.hpp).
+  bool solved_without_path_limits = false;
 
   //! The solution when `solution` holds a T, else nullptr.
   template <class T>
@@ -196,6 +199,9 @@ struct TimeSeries {
     std::vector<double> values;
   };
   std::vector<Extra> extras;
+  //! Where the loads may have kinks besides the phases (loads_of): the model's, set by
+  //! fill_derived_columns, and the rows of a tabulated thrust or flow, set by its flight.
+  LoadKinks kinks;
   std::size_t size() const { return t_s.size(); }
   //! Room for n rows in the state columns.
   void reserve(std::size_t n);

@@ -1,5 +1,6 @@
 #pragma once
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -13,6 +14,10 @@ inline constexpr std::size_t kMaxSpecFileBytes = std::size_t{16} << 20;
 inline constexpr std::size_t kMaxOutputFileBytes = std::size_t{64} << 20;
 //! How standard input is named in messages and in the output's meta.spec (a SPEC of "-").
 inline constexpr const char* kStandardInputName = "(standard input)";
+
+//! The byte offset in `text` of the first byte that is not well-formed UTF-8 (RFC 3629: no
+//! overlong forms, no surrogates, nothing above U+10FFFF), or nothing when all of it is.
+std::optional<std::size_t> invalid_utf8_offset(std::string_view text);
 
 //! The whole content of the input file `path`, read as bytes in chunks (FIFOs, process
 //! substitution and /dev/stdin work), at most `max_bytes`. `kind` names what it should be in
