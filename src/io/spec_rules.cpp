@@ -52,10 +52,6 @@ struct CrossRule {
   std::vector<Field> blame = {};                // keys whose --set is blamed; empty: the fields
 };
 
-bool always(const Shape& /*shape*/) {
-  return true;
-}
-
 const char* const kUs1976DefinesTheAir =
     "the U.S. Standard Atmosphere 1976 defines the air at every altitude; remove it or choose "
     "another atmosphere \"model\"";

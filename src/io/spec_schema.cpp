@@ -21,9 +21,6 @@ namespace {
 
 using In = CaseInputs;
 
-bool always(const Shape& /*shape*/) {
-  return true;
-}
 double int_default(int SolverSettings::*member) {
   return SolverSettings{}.*member;
 }

@@ -26,23 +26,8 @@ spec() { # FILE ENGINE [VEHICLE_EXTRA]
 JSON
 }
 
-# refused NAME FRAGMENT ARGS...: `apogee ARGS` exits 2, prints nothing on stdout and FRAGMENT
-# on stderr.
-refused() {
-  local name=$1 fragment=$2
-  shift 2
-  "$APOGEE" "$@" >"$WORK/out" 2>"$WORK/err" </dev/null
-  local rc=$?
-  if [ $rc -ne 2 ]; then
-    fail "$name: exit $rc, expected 2 ($(head -c 300 "$WORK/err"))"
-  elif [ -s "$WORK/out" ]; then
-    fail "$name: stdout not empty"
-  elif ! grep -qF -- "$fragment" "$WORK/err"; then
-    fail "$name: stderr lacks [$fragment]: $(head -c 400 "$WORK/err")"
-  else
-    ok "$name"
-  fi
-}
+# refused NAME FRAGMENT ARGS...: exit 2, nothing on stdout, FRAGMENT on stderr.
+source "$ROOT/tests/cli/lib_refused.sh"
 
 # ---- the corpus of bad motor files -------------------------------------------------------
 count=0
