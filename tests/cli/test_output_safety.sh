@@ -293,7 +293,10 @@ no_temp_files "symlinks and modes"
 # A sanitized binary (scripts/test --sanitize, --tsan) reserves terabytes of address space for
 # its shadow memory and cannot start under ulimit -v: the check needs the plain build.
 sanitized=0
+# g++ links the sanitizers' runtimes as shared libraries, clang (scripts/sanitizer-build) into
+# the binary: either is found.
 ldd "$apogee" 2>/dev/null | grep -qE 'lib(a|t|ub)san' && sanitized=1
+grep -qaE '__(a|t)san_init' "$apogee" && sanitized=1
 ((sanitized)) && echo "note: $apogee is sanitized; the memory checks are not run"
 if ((sanitized == 0)); then
   (ulimit -v 150000 && timeout 120 "$apogee" simulate --coast-points 500 \
