@@ -64,10 +64,10 @@ BENCHMARK(BM_OptimizeCaseCdMach)->Unit(benchmark::kMillisecond);
 void BM_StrategyUs1976(benchmark::State& state) {
   const apogee::CaseSpec spec =
       us1976_case(6, state.range(1) ? "engine.max_thrust_to_weight=3" : nullptr);
-  const apogee::StrategySet only = apogee::StrategySet::of(
-      {state.range(0) == 0   ? apogee::Strategy::kConstantQ
-       : state.range(0) == 1 ? apogee::Strategy::kConstantMdot
-                             : apogee::Strategy::kOptimal});
+  const apogee::StrategySet only =
+      apogee::StrategySet::of({state.range(0) == 0   ? apogee::Strategy::kConstantQ
+                               : state.range(0) == 1 ? apogee::Strategy::kConstantMdot
+                                                     : apogee::Strategy::kOptimal});
   for (auto _ : state) {
     benchmark::DoNotOptimize(apogee::solve_case(spec, {}, only));
   }
@@ -197,10 +197,9 @@ void BM_Dispersion(benchmark::State& state) {
     settings.vary.push_back({path, apogee::parse_distribution(dist)});
   settings.samples = 10000;
   settings.threads = static_cast<int>(state.range(1));
-  settings.selection = state.range(0)
-                           ? apogee::StrategySet::of({apogee::Strategy::kOptimal})
-                           : apogee::StrategySet::of({apogee::Strategy::kConstantQ,
-                                                      apogee::Strategy::kConstantMdot});
+  settings.selection = state.range(0) ? apogee::StrategySet::of({apogee::Strategy::kOptimal})
+                                      : apogee::StrategySet::of({apogee::Strategy::kConstantQ,
+                                                                 apogee::Strategy::kConstantMdot});
   const apogee::SampleCase sample = [&spec](const apogee::CaseParameters& v) {
     return spec.sample(v, "bench").spec;
   };

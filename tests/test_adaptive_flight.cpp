@@ -130,7 +130,8 @@ TEST(AdaptiveFlight, SamplesCoverBurnAndCoast) {
 // optimize on exponential and on us1976 + inverse-square specs: finite apogee, interior optimum,
 // higher than with the paper's constant sea-level air.
 void expect_good_optimum(const CaseSpec& c, const CaseSpec& paper) {
-  const CaseResult g = solve_case(c, {}, StrategySet::of({Strategy::kConstantQ, Strategy::kConstantMdot}));
+  const CaseResult g =
+      solve_case(c, {}, StrategySet::of({Strategy::kConstantQ, Strategy::kConstantMdot}));
   const ConstantQOptimum pq = optimize_constant_q(paper.paper_model(), paper.solver);
   const ConstantFlowOptimum pf = optimize_constant_flow(paper.paper_model(), paper.solver);
   for (const StrategyOptimum* o : {g.constant_q(), g.constant_mdot()}) {

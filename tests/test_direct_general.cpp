@@ -81,13 +81,15 @@ TEST(DirectGeneralSlow, IndirectOptimumAgreesWithTheDirectMethodInUs1976) {
             .at(0)
             .spec;
     const CaseResult r = solve_case(c);
-    ASSERT_TRUE(r.optimal() && r.optimal()->as<GeneralIndirectOptimum>() && r.optimal()->direct()) << bound;
+    ASSERT_TRUE(r.optimal() && r.optimal()->as<GeneralIndirectOptimum>() && r.optimal()->direct())
+        << bound;
     EXPECT_STREQ(method_id(r.optimal()->solution), "indirect");
     EXPECT_TRUE(r.optimal()->as<GeneralIndirectOptimum>()->result.checks.satisfied);
     const double h = r.optimal()->trajectory.apogee_m;
     const double gap = h - r.optimal()->direct()->result.flight.apogee_m;
-    const double errors = 3 * (std::abs(r.optimal()->as<GeneralIndirectOptimum>()->apogee_error_estimate_m) +
-                               std::abs(r.optimal()->direct()->apogee_error_estimate_m));
+    const double errors =
+        3 * (std::abs(r.optimal()->as<GeneralIndirectOptimum>()->apogee_error_estimate_m) +
+             std::abs(r.optimal()->direct()->apogee_error_estimate_m));
     EXPECT_GT(gap, -errors) << bound;
     EXPECT_LT(gap, 5e-6 * h) << bound;
   }

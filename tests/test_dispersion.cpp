@@ -184,10 +184,9 @@ TEST(Dispersion, DrawsFollowTheirDistributions) {
 }
 
 TEST(Dispersion, BadDistributionsAreRefusedWithTheRule) {
-  for (const char* bad :
-       {"normal:0.9", "normal:0.9:0", "normal:0.9:-1", "uniform:2:1", "triangular:1:3:2",
-        "lognormal:1:2", "normal:a:1", "normal:nan:1", "uniform:1:2:3", "normal:0x1:1",
-        "normal:1:inf", "normal: 1:1"}) {
+  for (const char* bad : {"normal:0.9", "normal:0.9:0", "normal:0.9:-1", "uniform:2:1",
+                          "triangular:1:3:2", "lognormal:1:2", "normal:a:1", "normal:nan:1",
+                          "uniform:1:2:3", "normal:0x1:1", "normal:1:inf", "normal: 1:1"}) {
     EXPECT_THROW(parse_distribution(bad), UsageError) << bad;
   }
   EXPECT_THROW(parse_variation("normal:0.9:0.1"), UsageError);
@@ -213,12 +212,12 @@ TEST(Dispersion, WidthsInPercentAndTheNominalCenterDrawTheAbsoluteFormsSamples) 
   for (const std::string& text :
        {std::string("normal:0.55:10%"), std::string("triangular:0.5:10%"),
         std::string("uniform:200:5%"), std::string("normal:nominal:2.5%")}) {
-    const Variation relative = parse_variation("x=" + text, [](const std::string&) {
-      return std::optional<double>(0.9);
-    });
+    const Variation relative =
+        parse_variation("x=" + text, [](const std::string&) { return std::optional<double>(0.9); });
     const Variation absolute = parse_variation("x=" + to_string(relative.distribution));
     for (std::size_t i = 0; i < 50; ++i)
-      EXPECT_EQ(sample_values({relative}, 7, i)[0].second, sample_values({absolute}, 7, i)[0].second)
+      EXPECT_EQ(sample_values({relative}, 7, i)[0].second,
+                sample_values({absolute}, 7, i)[0].second)
           << text;
   }
   // A percentage is a width only; `nominal` needs the spec's value; 0 % is no spread.
@@ -344,8 +343,8 @@ TEST(Sizing, ATargetExceededOverTheWholeRangeHasNoValue) {
                                              6.0, 40000.0, 1.001, 6.0);
   ASSERT_TRUE(inside.ok() && on_hi.ok()) << inside.error << on_hi.error;
   EXPECT_NEAR(on_hi.value, inside.value, 1e-9 * inside.value);  // probed inwards from the bound
-  const SizingResult above = size_for_apogee(ratio_at, Strategy::kConstantQ,
-                                             "vehicle.mass_ratio", 6.0, 40000.0, 5.0, 10.0);
+  const SizingResult above = size_for_apogee(ratio_at, Strategy::kConstantQ, "vehicle.mass_ratio",
+                                             6.0, 40000.0, 5.0, 10.0);
   EXPECT_FALSE(above.ok());
   EXPECT_NE(above.error.find("exceeded over the whole range"), std::string::npos) << above.error;
 }
@@ -360,8 +359,8 @@ TEST(Sizing, ValuesWhereTheStrategyFailsNeverBracketTheRoot) {
       throw PhysicsError("a stand-in failure above r = 7");
     return spec.sample({{"vehicle.mass_ratio", r}}, "test").spec;
   };
-  const SizingResult s = size_for_apogee(ratio_at, Strategy::kConstantQ, "vehicle.mass_ratio",
-                                         6.0, 40000.0, 1.001, 1000);
+  const SizingResult s = size_for_apogee(ratio_at, Strategy::kConstantQ, "vehicle.mass_ratio", 6.0,
+                                         40000.0, 1.001, 1000);
   ASSERT_TRUE(s.ok()) << s.error;
   auto h = [&](double r) { return strategy_apogee(ratio_at(r), Strategy::kConstantQ) - 40000.0; };
   double lo = 2, hi = 7;
@@ -369,8 +368,8 @@ TEST(Sizing, ValuesWhereTheStrategyFailsNeverBracketTheRoot) {
     (h(0.5 * (lo + hi)) < 0 ? lo : hi) = 0.5 * (lo + hi);
   EXPECT_NEAR(s.value, lo, 1e-6 * lo);
   // A target only the failing values could reach: the strategy fails, naming where.
-  const SizingResult beyond = size_for_apogee(ratio_at, Strategy::kConstantQ,
-                                              "vehicle.mass_ratio", 6.0, 70000.0, 1.001, 1000);
+  const SizingResult beyond = size_for_apogee(ratio_at, Strategy::kConstantQ, "vehicle.mass_ratio",
+                                              6.0, 70000.0, 1.001, 1000);
   EXPECT_FALSE(beyond.ok());
   EXPECT_NE(beyond.error.find("stand-in failure"), std::string::npos) << beyond.error;
 }
@@ -383,8 +382,8 @@ TEST(Sizing, AnApogeeThatJumpsAcrossTheTargetHasNoRoot) {
   auto jumping = [&](double r) {
     return spec.sample({{"vehicle.mass_ratio", r < 4.0 ? r : r + 2.0}}, "test").spec;
   };
-  const SizingResult s = size_for_apogee(jumping, Strategy::kConstantQ, "vehicle.mass_ratio",
-                                         3.0, 40000.0, 1.001, 1000);
+  const SizingResult s = size_for_apogee(jumping, Strategy::kConstantQ, "vehicle.mass_ratio", 3.0,
+                                         40000.0, 1.001, 1000);
   EXPECT_FALSE(s.ok());
   EXPECT_NE(s.error.find("jumps"), std::string::npos) << s.error;
 }

@@ -163,7 +163,8 @@ TEST(FlightLimits, EveryLimitInStandardAir) {
       const Spec s = Spec::from_file(
           std::string(APOGEE_SOURCE_DIR) + "/configs/us1976.json",
           {"vehicle.mass_ratio=4", fmt::format("{}={:.17g}", l.key, limit * l.scale)});
-      const CaseResult r = solve_case(s.at(0).spec, {}, StrategySet::of({cq ? Strategy::kConstantQ : Strategy::kConstantMdot}));
+      const CaseResult r = solve_case(
+          s.at(0).spec, {}, StrategySet::of({cq ? Strategy::kConstantQ : Strategy::kConstantMdot}));
       const StrategyOptimum& g = cq ? *r.constant_q() : *r.constant_mdot();
       ASSERT_TRUE(g.limited) << l.key;
       EXPECT_EQ(g.limited->active, l.key) << l.key << " cq " << cq;
@@ -179,7 +180,8 @@ TEST(FlightLimits, NoBurnWithinTheLimitIsInfeasibleWithTheReason) {
   // (whose thrust falls with the mass) still flies within it.
   const Spec s = Spec::from_file(std::string(APOGEE_SOURCE_DIR) + "/configs/us1976.json",
                                  {"vehicle.mass_ratio=4", "vehicle.max_acceleration_g=3"});
-  const CaseResult r = solve_case(s.at(0).spec, {}, StrategySet::of({Strategy::kConstantQ, Strategy::kConstantMdot}));
+  const CaseResult r = solve_case(s.at(0).spec, {},
+                                  StrategySet::of({Strategy::kConstantQ, Strategy::kConstantMdot}));
   ASSERT_TRUE(r.constant_mdot()->limited);
   EXPECT_NE(r.constant_mdot()->limited->infeasible.find(
                 "no constant-flow burn keeps within vehicle.max_acceleration_g"),
@@ -242,8 +244,8 @@ TEST(FlightLimits, ImpulseLikeBurnsByPeakAccelerationAndByPhaseLength) {
   ASSERT_TRUE(impulse_like(l));
   EXPECT_NE(impulse_like(l)->find("0.0009 s (under 0.001 s)"), std::string::npos)
       << *impulse_like(l);
-  const CaseResult direct =
-      solve_case(paper(4, {"solver.optimal_method=direct"}), {}, StrategySet::of({Strategy::kOptimal}));
+  const CaseResult direct = solve_case(paper(4, {"solver.optimal_method=direct"}), {},
+                                       StrategySet::of({Strategy::kOptimal}));
   ASSERT_STREQ(method_id(direct.optimal()->solution), "direct");
   EXPECT_FALSE(direct.optimal()->loads.impulse);
   ASSERT_TRUE(impulse_like(direct.optimal()->loads));
@@ -264,7 +266,8 @@ TEST(FlightLimits, AThrustBoundEqualToTheAccelerationLimitAtLaunch) {
   const auto tie = optimal("4"), looser = optimal("4.001");
   ASSERT_TRUE(tie.as<GeneralIndirectOptimum>() && looser.as<GeneralIndirectOptimum>());
   EXPECT_EQ(tie.as<GeneralIndirectOptimum>()->result.structure, "max_acceleration_arc_coast");
-  EXPECT_EQ(tie.as<GeneralIndirectOptimum>()->result.structure, looser.as<GeneralIndirectOptimum>()->result.structure);
+  EXPECT_EQ(tie.as<GeneralIndirectOptimum>()->result.structure,
+            looser.as<GeneralIndirectOptimum>()->result.structure);
   EXPECT_NEAR(tie.trajectory.apogee_m, looser.trajectory.apogee_m,
               1e-9 * looser.trajectory.apogee_m);
   EXPECT_LE(tie.loads.acceleration_m_s2.value, 4 * units::kStandardGravity * (1 + 1e-6));
@@ -353,8 +356,9 @@ TEST(FlightLimits, OptimalProgramUnderMaxQAgainstTheConstrainedStructureSlow) {
   }
   EXPECT_LT(previous_gap, 2.5);  // measured: 15.9 m (N = 12), 2.55 m (24), 1.91 m (48)
   // The limit costs apogee against the unconstrained (semi-analytic) optimum.
-  EXPECT_LT(apogee,
-            solve_case(paper(6), {}, StrategySet::of({Strategy::kOptimal})).optimal()->trajectory.apogee_m);
+  EXPECT_LT(apogee, solve_case(paper(6), {}, StrategySet::of({Strategy::kOptimal}))
+                        .optimal()
+                        ->trajectory.apogee_m);
 }
 
 }  // namespace

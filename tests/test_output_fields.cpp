@@ -107,10 +107,10 @@ CaseResult solved(const std::string& config, const std::vector<std::string>& set
 
 TEST(OutputFields, EveryJsonLeafOfEveryStrategyComesFromOneField) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
-      {"", {"vehicle.mass_ratio=4"}},                                 // closed forms
+      {"", {"vehicle.mass_ratio=4"}},                                           // closed forms
       {"", {"vehicle.mass_ratio=4", "vehicle.max_dynamic_pressure_Pa=50000"}},  // max-q
-      {"", {"vehicle.mass_ratio=4", "vehicle.drag_coefficient=0"}},  // a failed strategy
-      {"configs/us1976.json", {"vehicle.mass_ratio=4"}},             // indirect
+      {"", {"vehicle.mass_ratio=4", "vehicle.drag_coefficient=0"}},             // a failed strategy
+      {"configs/us1976.json", {"vehicle.mass_ratio=4"}},                        // indirect
       {"configs/us1976.json", {"vehicle.mass_ratio=4", "solver.optimal_method=both"}},
       {"configs/motor_m1670.json", {"vehicle.max_acceleration_g=10"}},  // a limited motor
   };

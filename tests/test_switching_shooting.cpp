@@ -170,7 +170,8 @@ TEST(Shooting, AMachHoldUnderABoundOrALimitSlow) {
   for (const char* limit : {"vehicle.max_acceleration_g=10", "engine.max_thrust_to_weight=5"}) {
     const CaseSpec c = cd_mach_nozzle({limit});
     const OptimalProgram o = *solve_case(c, {}, StrategySet::of({Strategy::kOptimal})).optimal();
-    ASSERT_STREQ(method_id(o.solution), "shooting") << limit << ": " << o.fallback_reason.value_or("");
+    ASSERT_STREQ(method_id(o.solution), "shooting")
+        << limit << ": " << o.fallback_reason.value_or("");
     const ShootingResult& r = o.as<GeneralShootingOptimum>()->result;
     std::printf("%s: %s %.3f m (direct %.3f m), %d iterations, %d flights, stationarity %.2g\n",
                 limit, r.program.structure.c_str(), o.trajectory.apogee_m,
@@ -213,15 +214,18 @@ TEST(Shooting, JumpsAcrossKinksFromTheFailedIndirectProgramSlow) {
   // and no switch moved either way flies higher. Within 150 kPa it cannot fly above the
   // optimum without the limit (a looser problem).
   const double free_apogee =
-      solve_case(cd_mach_nozzle({}), {}, StrategySet::of({Strategy::kOptimal})).optimal()->trajectory.apogee_m;
+      solve_case(cd_mach_nozzle({}), {}, StrategySet::of({Strategy::kOptimal}))
+          .optimal()
+          ->trajectory.apogee_m;
   for (const char* set : {"vehicle.max_dynamic_pressure_Pa=150000", "vehicle.diameter_m=0.5"}) {
     const CaseSpec c = cd_mach_nozzle({set});
     const OptimalProgram o = *solve_case(c, {}, StrategySet::of({Strategy::kOptimal})).optimal();
-    ASSERT_STREQ(method_id(o.solution), "shooting") << set << ": " << o.fallback_reason.value_or("");
+    ASSERT_STREQ(method_id(o.solution), "shooting")
+        << set << ": " << o.fallback_reason.value_or("");
     const ShootingResult& r = o.as<GeneralShootingOptimum>()->result;
     std::printf("%s: %s %.3f m from the %s program (direct %.3f m)\n", set,
-                r.program.structure.c_str(), o.trajectory.apogee_m, o.as<GeneralShootingOptimum>()->start.c_str(),
-                o.direct()->result.flight.apogee_m);
+                r.program.structure.c_str(), o.trajectory.apogee_m,
+                o.as<GeneralShootingOptimum>()->start.c_str(), o.direct()->result.flight.apogee_m);
     EXPECT_EQ(o.as<GeneralShootingOptimum>()->start, "indirect") << set;
     EXPECT_NE(r.program.structure.find("arc_impulse_arc"), std::string::npos) << set;
     EXPECT_GT(o.trajectory.apogee_m, o.direct()->result.flight.apogee_m) << set;

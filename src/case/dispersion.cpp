@@ -56,15 +56,16 @@ std::vector<Parameter> parameters_of(const std::string& text, const std::string&
     std::optional<double> x = parse_decimal(field);
     if (field == "nominal" && !percent) {
       if (!nominal)
-        throw UsageError(fmt::format("distribution '{:.100}': 'nominal' needs the leaf's value in "
-                                     "the spec (give one)",
-                                     all));
+        throw UsageError(
+            fmt::format("distribution '{:.100}': 'nominal' needs the leaf's value in "
+                        "the spec (give one)",
+                        all));
       x = nominal;
     }
     if (!x) {
-      throw UsageError(fmt::format(
-          "distribution '{:.100}': '{:.40}' is no finite number (nor nominal, nor P%)", all,
-          text.substr(start, colon - start)));
+      throw UsageError(
+          fmt::format("distribution '{:.100}': '{:.40}' is no finite number (nor nominal, nor P%)",
+                      all, text.substr(start, colon - start)));
     }
     out.push_back({*x, percent});
     start = colon + 1;
@@ -73,7 +74,9 @@ std::vector<Parameter> parameters_of(const std::string& text, const std::string&
 }
 
 // |center| P / 100: a width given as a percentage of the center.
-double percent_of(double center, double p) { return std::abs(center * p) / 100.0; }
+double percent_of(double center, double p) {
+  return std::abs(center * p) / 100.0;
+}
 
 }  // namespace
 
@@ -91,9 +94,10 @@ Distribution parse_distribution(const std::string& text, const std::optional<dou
   };
   auto no_percent = [&](std::size_t i) {
     if (p[i].percent)
-      throw UsageError(fmt::format("distribution '{:.100}': only the width may be a percentage "
-                                   "(of the center before it)",
-                                   text));
+      throw UsageError(
+          fmt::format("distribution '{:.100}': only the width may be a percentage "
+                      "(of the center before it)",
+                      text));
   };
   // The symmetric forms with a width in percent of their center: C:P%.
   const bool relative = p.size() == 2 && p[1].percent;
@@ -390,9 +394,10 @@ StrategyDispersion nominal_burn(const CaseSpec& nominal, const StrategyOutcome& 
       d.schedule_nominal_apogee_m = fly_on(nominal, *d.schedule).trajectory.apogee_m;
     } catch (const PhysicsError& e) {
       d.schedule.reset();
-      d.nominal_error = fmt::format("has no schedule to fly: its program's schedule fails on the "
-                                    "nominal case: {}",
-                                    e.what());
+      d.nominal_error = fmt::format(
+          "has no schedule to fly: its program's schedule fails on the "
+          "nominal case: {}",
+          e.what());
     }
   }
   return d;
@@ -468,10 +473,10 @@ RobustBurn robust_burn(const CaseSpec& nominal_case, const SampleCase& sample_ca
                        const DispersionResult& result, const StrategyDispersion& strategy, double p,
                        int threads) {
   if (!robust_applies(strategy.strategy)) {
-    throw UsageError(fmt::format(
-        "--robust applies to {} (a motor's burn is given; the optimal program is no "
-        "one-parameter burn)",
-        cli_names(robust_strategies())));
+    throw UsageError(
+        fmt::format("--robust applies to {} (a motor's burn is given; the optimal program is no "
+                    "one-parameter burn)",
+                    cli_names(robust_strategies())));
   }
   // The samples' cases, built once for every decision the search tries.
   std::vector<CaseOrError> cases(result.values.size());

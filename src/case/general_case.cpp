@@ -65,7 +65,8 @@ std::vector<std::string> general_model_assumptions(const FlightModel& model, con
         "changes)");
   }
   if (!m.cd_mach.empty())
-    a.emplace_back("Cd(Mach): linear in Mach between the table's rows, held at the end values outside");
+    a.emplace_back(
+        "Cd(Mach): linear in Mach between the table's rows, held at the end values outside");
   a.insert(
       a.end(),
       {
@@ -281,8 +282,8 @@ OptimalProgram program_of(NumericalRuns runs, double dry_mass_kg) {
     return o;
   };
   if (runs.indirect || runs.shooting) {
-    OptimalProgram o = runs.indirect ? from(std::move(*runs.indirect))
-                                     : from(std::move(*runs.shooting));
+    OptimalProgram o =
+        runs.indirect ? from(std::move(*runs.indirect)) : from(std::move(*runs.shooting));
     o.direct_check = std::move(runs.direct);
     return o;
   }
@@ -302,7 +303,8 @@ OptimalProgram numerical_optimal_program(const FlightModel& model, const CaseSpe
   if (runs.indirect && kinked)
     check_across_kinks(runs);
   if (!runs.indirect && method != OptimalMethod::kDirect)
-    runs.shooting = shooting_result(model, spec, *runs.direct, runs.failed ? &*runs.failed : nullptr);
+    runs.shooting =
+        shooting_result(model, spec, *runs.direct, runs.failed ? &*runs.failed : nullptr);
   return program_of(std::move(runs), model.m_r);
 }
 
@@ -310,8 +312,7 @@ namespace {
 
 // The rows of a sampled program: its phases' samples and the impulse's propellant.
 template <class Sample>
-void push_samples(const std::vector<Sample>& samples, TimeSeries& out,
-                  TimeSeries::Extra& impulse) {
+void push_samples(const std::vector<Sample>& samples, TimeSeries& out, TimeSeries::Extra& impulse) {
   for (const Sample& s : samples) {
     out.push(to_string(s.phase), s.t, s.m, s.mass_flow, s.thrust, s.v, s.h);
     impulse.values.push_back(s.impulse_mass);
@@ -465,7 +466,8 @@ SolverDescription GeneralCaseSolver::describe() const {
       {"events", "TOMS 748 (Boost.Math) on the dense-output interpolant"},
       {"root_finder", kNotApplicable},
       {"implicit_scheme", kNotApplicable},
-      {strategy_id(Strategy::kOptimal), optimal_method_text(spec_.models.optimal_method, kIndirectMethodText)},
+      {strategy_id(Strategy::kOptimal),
+       optimal_method_text(spec_.models.optimal_method, kIndirectMethodText)},
   };
   d.assumptions = general_model_assumptions(model_, spec_);
   d.models = model_.description();

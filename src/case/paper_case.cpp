@@ -173,8 +173,7 @@ StrategyOutcome PaperCaseSolver::constant_mdot(const SearchBounds& bounds) const
 
 StrategyOutcome PaperCaseSolver::optimal(const SearchBounds& /*bounds: none*/) const {
   OptimalProgram o = optimal_program();
-  TimeSeries series =
-      optimal_simulation(o, kLoadsCoastPoints, loads_points_per_phase(o)).series;
+  TimeSeries series = optimal_simulation(o, kLoadsCoastPoints, loads_points_per_phase(o)).series;
   fill_derived_columns(flight_model(spec_), series);
   attach_optimal_loads(o, series, spec_);
   return {Strategy::kOptimal, std::move(o)};

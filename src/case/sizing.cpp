@@ -42,8 +42,13 @@ class Sizer {
  public:
   Sizer(const std::function<CaseSpec(double)>& case_at, Strategy strategy, std::string path,
         double target, double lo, double hi, SizingResult& r)
-      : case_at_(case_at), strategy_(strategy), path_(std::move(path)), target_(target),
-        lo_(lo), hi_(hi), r_(r) {}
+      : case_at_(case_at),
+        strategy_(strategy),
+        path_(std::move(path)),
+        target_(target),
+        lo_(lo),
+        hi_(hi),
+        r_(r) {}
 
   //! The apogee's excess over the target at x. @throw ProbeFailure where the strategy fails.
   double excess(double x) {
@@ -124,8 +129,8 @@ class Sizer {
     return fmt::format(
         "the target apogee {:.6g} m is {} with {} in [{:.6g}, {:.6g}]: {} apogee is {:.6g} m at "
         "{:.6g} (widen --bounds)",
-        target_, last.f < 0.0 ? "out of reach" : "exceeded over the whole range", path_, lo_,
-        hi_, info(strategy_).title, last.f + target_, last.x);
+        target_, last.f < 0.0 ? "out of reach" : "exceeded over the whole range", path_, lo_, hi_,
+        info(strategy_).title, last.f + target_, last.x);
   }
 
  private:
@@ -146,8 +151,8 @@ SizingResult size_for_apogee(const std::function<CaseSpec(double)>& case_at, Str
                              double hi) {
   if (!(lo > 0.0 && lo < hi && std::isfinite(hi) && target > 0.0 && std::isfinite(target))) {
     throw UsageError(fmt::format(
-        "sizing needs 0 < LO < HI, HI finite and a target > 0, got [{:.6g}, {:.6g}], {:.6g} m",
-        lo, hi, target));
+        "sizing needs 0 < LO < HI, HI finite and a target > 0, got [{:.6g}, {:.6g}], {:.6g} m", lo,
+        hi, target));
   }
   SizingResult r;
   r.strategy = strategy;
@@ -164,8 +169,8 @@ SizingResult size_for_apogee(const std::function<CaseSpec(double)>& case_at, Str
           path, target, a.x, a.f + target, b.x, b.f + target, r.apogee_m, r.value);
     }
   } catch (const ProbeFailure& f) {
-    r.error = fmt::format("at {} = {:.9g} {} fails: {}", path, f.x, info(strategy).title,
-                          f.message);
+    r.error =
+        fmt::format("at {} = {:.9g} {} fails: {}", path, f.x, info(strategy).title, f.message);
   } catch (const PhysicsError& e) {
     r.error = e.what();
   }

@@ -10,12 +10,11 @@ namespace apogee {
 
 const std::array<StrategyInfo, kStrategyCount> kStrategies = {{
     {Strategy::kConstantQ, "constant_q", "constant-q", "constant q",
-     "a throttled burn at constant q = sqrt((T - m g) / K), closed form Eqs. 5-9",
-     DecisionKind::kQ, "q_m_s", "m/s", "m_s", false, nullptr, &CaseSolver::constant_q},
+     "a throttled burn at constant q = sqrt((T - m g) / K), closed form Eqs. 5-9", DecisionKind::kQ,
+     "q_m_s", "m/s", "m_s", false, nullptr, &CaseSolver::constant_q},
     {Strategy::kConstantMdot, "constant_mdot", "constant-mdot", "constant mass flow",
-     "a constant mass flow (a solid motor's burn), implicit scheme Eq. 17",
-     DecisionKind::kMassFlow, "mass_flow_kg_s", "kg/s", "kg_s", false, nullptr,
-     &CaseSolver::constant_mdot},
+     "a constant mass flow (a solid motor's burn), implicit scheme Eq. 17", DecisionKind::kMassFlow,
+     "mass_flow_kg_s", "kg/s", "kg_s", false, nullptr, &CaseSolver::constant_mdot},
     {Strategy::kOptimal, "optimal", "optimal", "optimal program",
      "the optimal thrust program over all burns (the Goddard problem)", DecisionKind::kNone,
      nullptr, nullptr, nullptr, false, nullptr, &CaseSolver::optimal},
@@ -25,9 +24,13 @@ const std::array<StrategyInfo, kStrategyCount> kStrategies = {{
      &CaseSolver::thrust_curve},
 }};
 
-const StrategyInfo& info(Strategy s) { return kStrategies.at(static_cast<std::size_t>(s)); }
+const StrategyInfo& info(Strategy s) {
+  return kStrategies.at(static_cast<std::size_t>(s));
+}
 
-const char* strategy_id(Strategy s) { return info(s).json_name; }
+const char* strategy_id(Strategy s) {
+  return info(s).json_name;
+}
 
 std::optional<Strategy> strategy_named(std::string_view name) {
   std::string key(name);

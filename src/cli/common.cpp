@@ -4,12 +4,12 @@
 
 #include <algorithm>
 #include <cctype>
-#include <map>
 #include <cmath>
 #include <filesystem>
-#include <system_error>
 #include <limits>
+#include <map>
 #include <sstream>
+#include <system_error>
 
 #include <fmt/format.h>
 
@@ -149,7 +149,8 @@ void add_strategies_option(CLI::App& app, std::vector<Strategy>& strategies,
              std::size_t start = 0;
              for (std::size_t end = 0; end != std::string::npos; start = end + 1) {
                end = list.find(',', start);
-               std::string element = list.substr(start, end == std::string::npos ? end : end - start);
+               std::string element =
+                   list.substr(start, end == std::string::npos ? end : end - start);
                if (const std::string problem = name(element); !problem.empty())
                  throw CLI::ValidationError("--strategy", problem);
                const auto s = static_cast<Strategy>(std::stoi(element));
@@ -201,8 +202,8 @@ std::string FailureLog::summary(std::size_t cases) const {
       "{} of {} cases failed{} (first: {}: {:.300}); each failure is in the output in its "
       "place with \"status\": \"failed\"",
       cases_.size(), cases,
-      count_ > cases_.size() ? fmt::format(", {} failures in all", count_) : std::string(),
-      where, first_->message);
+      count_ > cases_.size() ? fmt::format(", {} failures in all", count_) : std::string(), where,
+      first_->message);
 }
 
 namespace {
@@ -246,9 +247,8 @@ CLI::Validator positive_number() {
   return CLI::Validator(
       [](const std::string& text) {
         const auto x = parse_decimal(text);
-        return x && *x > 0.0
-                   ? std::string()
-                   : fmt::format("\"{}\" is not a finite number > 0", quoted_text(text));
+        return x && *x > 0.0 ? std::string()
+                             : fmt::format("\"{}\" is not a finite number > 0", quoted_text(text));
       },
       "POSITIVE");
 }
@@ -274,11 +274,12 @@ void check_distinct_outputs(const std::string& a, const char* a_name, const std:
   std::error_code error;
   const auto path_a = std::filesystem::weakly_canonical(std::filesystem::absolute(a, error), error);
   const auto path_b = std::filesystem::weakly_canonical(std::filesystem::absolute(b, error), error);
-  if (path_a == path_b || (std::filesystem::exists(a, error) &&
-                           std::filesystem::equivalent(a, b, error)))
-    throw UsageError(fmt::format("{} and {} name the same file ({:.200}): one would overwrite "
-                                 "the other",
-                                 a_name, b_name, a));
+  if (path_a == path_b ||
+      (std::filesystem::exists(a, error) && std::filesystem::equivalent(a, b, error)))
+    throw UsageError(
+        fmt::format("{} and {} name the same file ({:.200}): one would overwrite "
+                    "the other",
+                    a_name, b_name, a));
 }
 
 void add_fail_fast_option(CLI::App& app, bool& fail_fast) {

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <optional>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -83,13 +83,14 @@ std::vector<std::pair<std::string, double>> parse_tolerances(const std::vector<s
     const std::string shown = quoted_text(item);
     const auto eq = item.find('=');
     if (eq == std::string::npos || item.find('=', eq + 1) != std::string::npos) {
-      throw UsageError(fmt::format("--tol {}: expected KEY=R, one '=' (e.g. apogee_m=1e-6)", shown));
+      throw UsageError(
+          fmt::format("--tol {}: expected KEY=R, one '=' (e.g. apogee_m=1e-6)", shown));
     }
     const std::string key = item.substr(0, eq);
     if (!valid_key_pattern(key)) {
-      throw UsageError(fmt::format(
-          "--tol {}: KEY must be dotted names, none empty (e.g. loads or {}.apogee_m)", shown,
-          strategy_id(Strategy::kConstantQ)));
+      throw UsageError(
+          fmt::format("--tol {}: KEY must be dotted names, none empty (e.g. loads or {}.apogee_m)",
+                      shown, strategy_id(Strategy::kConstantQ)));
     }
     const auto r = non_negative_number(item.substr(eq + 1));
     if (!r)
@@ -137,11 +138,10 @@ int run_compare(const CompareCliOptions& o) {
   const OutputRecords expected = parse_output(expected_text, input_name(o.expected));
   const OutputRecords actual = parse_output(actual_text, input_name(o.actual));
   const CompareResult result = compare_outputs(expected, actual, options);
-  const std::string tolerance =
-      fmt::format("rtol {}, atol {}{}", options.rtol, options.atol,
-                  options.use_error_estimates
-                      ? fmt::format(", error estimates x{}", kErrorEstimateFactor)
-                      : "");
+  const std::string tolerance = fmt::format(
+      "rtol {}, atol {}{}", options.rtol, options.atol,
+      options.use_error_estimates ? fmt::format(", error estimates x{}", kErrorEstimateFactor)
+                                  : "");
   const std::string records = records_text(expected, result.cases_compared);
   if (result.match()) {
     fmt::print(stderr, "apogee compare: {} fields in {} match ({})\n", result.fields_compared,

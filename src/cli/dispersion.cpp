@@ -59,8 +59,8 @@ std::vector<Variation> variations(const Spec& spec, const std::vector<std::strin
     if (std::find(given.begin(), given.end(), v.path) != given.end())
       throw UsageError(fmt::format("--vary {:.100}: the leaf is given twice", v.path));
     given.push_back(v.path);
-    const auto same = std::find_if(out.begin(), out.end(),
-                                   [&](const Variation& w) { return w.path == v.path; });
+    const auto same =
+        std::find_if(out.begin(), out.end(), [&](const Variation& w) { return w.path == v.path; });
     if (same != out.end())
       *same = std::move(v);
     else
@@ -113,8 +113,7 @@ int exit_code(const DispersionResult& r) {
       code = kExitCasesFailed;
     } else if (d.failed) {
       std::fprintf(stderr, "apogee: %s: %zu of %zu samples failed (first: %.300s)\n",
-                   info(d.strategy).cli_name, d.failed, d.flights.size(),
-                   d.first_failure.c_str());
+                   info(d.strategy).cli_name, d.failed, d.flights.size(), d.first_failure.c_str());
       code = kExitCasesFailed;
     }
   }
@@ -187,11 +186,11 @@ std::function<int()> setup_dispersion(CLI::App& app) {
                              "--threads or --shard",
                              o->seed))
       ->type_name("S");
-  add_strategies_option(app, o->strategies, all_strategies(),
-                        fmt::format("Strategies ({}: its nominal mass-flow schedule flown open "
-                                    "loop; {}: the motor as it is), those that apply",
-                                    info(Strategy::kOptimal).cli_name,
-                                    info(Strategy::kThrustCurve).cli_name));
+  add_strategies_option(
+      app, o->strategies, all_strategies(),
+      fmt::format("Strategies ({}: its nominal mass-flow schedule flown open "
+                  "loop; {}: the motor as it is), those that apply",
+                  info(Strategy::kOptimal).cli_name, info(Strategy::kThrustCurve).cli_name));
   app.add_option("--robust", o->robust,
                  "Also find each simple strategy's decision that maximises this percentile of "
                  "the apogee over the same samples (e.g. 10), and its cost in nominal apogee")

@@ -36,8 +36,8 @@ int run_init(const InitOptions& o) {
   if (!o.motor.empty() && o.isp_s)
     throw UsageError("give --motor FILE or --isp S, not both");
   if (!o.force && !o.output.empty() && std::filesystem::exists(o.output)) {
-    throw UsageError(fmt::format("{}: exists; choose another name or give --force",
-                                 quoted_text(o.output)));
+    throw UsageError(
+        fmt::format("{}: exists; choose another name or give --force", quoted_text(o.output)));
   }
   const nlohmann::ordered_json doc =
       o.motor.empty() ? liquid_concept_spec(o.isp_s.value_or(kDefaultIsp_s))

@@ -163,7 +163,8 @@ std::string case_text(const CaseRequest& q, const Case& c, const CaseOutcome& r)
   if (q.format == Format::kCsv)
     return r.result ? optimum_csv_rows(c, *r.result)
                     : failed_case_csv_rows(c, q.selection, r.error);
-  const nlohmann::ordered_json j = r.result ? optimum_json(c, *r.result) : failed_case_json(c, r.error);
+  const nlohmann::ordered_json j =
+      r.result ? optimum_json(c, *r.result) : failed_case_json(c, r.error);
   if (q.format == Format::kJsonl)
     return to_json_text(j, -1) + "\n";
   return (c.index == 0 ? "\n    " : ",\n    ") + indented(to_json_text(j), 4);
@@ -183,7 +184,8 @@ void note_impulse_like(std::size_t programs, std::size_t cases) {
 // The plain-text table of the whole run (it needs every row for its widths): the cases are
 // solved on the workers, kept, and laid out in case order.
 void write_table(OutputSink& out, const CaseRequest& q, const Shard& shard,
-                 const SweepSettings& settings, const std::function<CaseOutcome(const Case&)>& one) {
+                 const SweepSettings& settings,
+                 const std::function<CaseOutcome(const Case&)>& one) {
   std::vector<std::pair<Case, CaseOutcome>> done(shard.last - shard.first);
   run_sweep(
       shard, settings,

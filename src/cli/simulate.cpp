@@ -37,8 +37,8 @@ struct SimulateOptions {
 
 int run_simulate(const SimulateOptions& o) {
   if (o.q && o.strategy != Strategy::kConstantQ) {
-    throw UsageError(fmt::format("--q applies to --strategy {} only",
-                                 info(Strategy::kConstantQ).cli_name));
+    throw UsageError(
+        fmt::format("--q applies to --strategy {} only", info(Strategy::kConstantQ).cli_name));
   }
   if (o.mass_flow && o.strategy != Strategy::kConstantMdot) {
     throw UsageError(fmt::format("--mass-flow applies to --strategy {} only",

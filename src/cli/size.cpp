@@ -9,8 +9,8 @@
 #include "apogee/case/sizing.hpp"
 #include "apogee/core/error.hpp"
 #include "apogee/io/atomic_file.hpp"
-#include "apogee/io/size_output.hpp"
 #include "apogee/io/json_writer.hpp"
+#include "apogee/io/size_output.hpp"
 #include "common.hpp"
 #include "subcommands.hpp"
 

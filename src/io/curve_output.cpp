@@ -27,25 +27,43 @@ Cell decision(const CurveRow& r) {
 }
 
 const Field<CurveRow> kCurveFields[] = {
-    {.csv = "phi_percent", .json = "phi_percent", .unit = "%",
+    {.csv = "phi_percent",
+     .json = "phi_percent",
+     .unit = "%",
      .doc = "offset from the optimum: (q - q_opt) / q_opt (Eq. 30) or (v_r - v_r,opt) / v_r,opt "
             "(Eq. 31)",
      .get = [](const CurveRow& r) { return Cell::of(r.point->phi_percent); }},
-    {.csv = "q_m_s", .json = "q_m_s", .unit = "m/s", .doc = "q at phi (constant q)",
+    {.csv = "q_m_s",
+     .json = "q_m_s",
+     .unit = "m/s",
+     .doc = "q at phi (constant q)",
      .get = decision<DecisionKind::kQ>},
-    {.csv = "mass_flow_kg_s", .json = "mass_flow_kg_s", .unit = "kg/s",
-     .doc = "the mass flow at phi (constant flow)", .get = decision<DecisionKind::kMassFlow>},
-    {.csv = "burnout_velocity_m_s", .json = "burnout_velocity_m_s", .unit = "m/s",
-     .doc = "velocity at burnout", .get = point<&CurvePoint::burnout_velocity_m_s>},
-    {.csv = "apogee_m", .json = "apogee_m", .unit = "m", .doc = "apogee above the launch site",
+    {.csv = "mass_flow_kg_s",
+     .json = "mass_flow_kg_s",
+     .unit = "kg/s",
+     .doc = "the mass flow at phi (constant flow)",
+     .get = decision<DecisionKind::kMassFlow>},
+    {.csv = "burnout_velocity_m_s",
+     .json = "burnout_velocity_m_s",
+     .unit = "m/s",
+     .doc = "velocity at burnout",
+     .get = point<&CurvePoint::burnout_velocity_m_s>},
+    {.csv = "apogee_m",
+     .json = "apogee_m",
+     .unit = "m",
+     .doc = "apogee above the launch site",
      .get = point<&CurvePoint::apogee_m>},
-    {.csv = "approximate_apogee_m", .json = "approximate_apogee_m", .unit = "m",
+    {.csv = "approximate_apogee_m",
+     .json = "approximate_apogee_m",
+     .unit = "m",
      .doc = "constant flow in the paper's model: the approximate model's apogee at the same phi "
             "about its own optimum",
-     .get = [](const CurveRow& r) {
-       return r.strategy == Strategy::kConstantMdot ? point<&CurvePoint::approximate_apogee_m>(r)
-                                                    : Cell::absent();
-     }},
+     .get =
+         [](const CurveRow& r) {
+           return r.strategy == Strategy::kConstantMdot
+                      ? point<&CurvePoint::approximate_apogee_m>(r)
+                      : Cell::absent();
+         }},
 };
 
 std::string prefix(const Case& c, Strategy strategy) {
@@ -54,7 +72,9 @@ std::string prefix(const Case& c, Strategy strategy) {
 
 }  // namespace
 
-std::span<const Field<CurveRow>> curve_fields() { return kCurveFields; }
+std::span<const Field<CurveRow>> curve_fields() {
+  return kCurveFields;
+}
 
 std::string curve_csv_header(const Spec& spec) {
   return "case" + swept_csv_names(spec) + ",strategy" + fields_csv_header(curve_fields()) +
@@ -124,9 +144,9 @@ void CurveTable::add(const Case& c, Strategy strategy, const Curve& curve) {
     std::vector<std::string> cells = prefix(c, strategy);
     cells.push_back(cell_text(Cell::of(p.phi_percent), 1, 1));
     const Cell d = point<&CurvePoint::decision>(row);
-    cells.push_back(cell_text(d, 1, 4) +
-                    (d.kind == Cell::Kind::kNumber ? std::string(" ") + info(strategy).decision_unit
-                                                   : std::string()));
+    cells.push_back(cell_text(d, 1, 4) + (d.kind == Cell::Kind::kNumber
+                                              ? std::string(" ") + info(strategy).decision_unit
+                                              : std::string()));
     cells.push_back(cell_text(point<&CurvePoint::burnout_velocity_m_s>(row), 1, 1));
     cells.push_back(cell_text(point<&CurvePoint::apogee_m>(row), 1, 0));
     table_.add(std::move(cells));
@@ -140,6 +160,8 @@ void CurveTable::add_failed(const Case& c, Strategy strategy, const std::string&
   table_.add(std::move(cells));
 }
 
-std::string CurveTable::text() const { return table_.text(); }
+std::string CurveTable::text() const {
+  return table_.text();
+}
 
 }  // namespace apogee

@@ -16,7 +16,9 @@ using nlohmann::ordered_json;
 
 namespace {
 
-bool failed(const StrategyDispersion& d) { return !d.nominal_error.empty(); }
+bool failed(const StrategyDispersion& d) {
+  return !d.nominal_error.empty();
+}
 
 // ---- a strategy --------------------------------------------------------------------------
 
@@ -36,46 +38,68 @@ ordered_json decision_json(const StrategyDispersion& d) {
 
 // The error last: the CSV writes it after the quantity's statistics.
 const StrategyFields kStrategyFields[] = {
-    {.csv = "strategy", .json = "strategy", .doc = "the strategy",
+    {.csv = "strategy",
+     .json = "strategy",
+     .doc = "the strategy",
      .get = [](const StrategyDispersion& d) { return Cell::of_text(strategy_id(d.strategy)); }},
-    {.csv = "status", .json = "status",
+    {.csv = "status",
+     .json = "status",
      .doc = "ok, or failed: no nominal burn to fly (error says why)",
      .get = [](const StrategyDispersion& d) { return Cell::of_text(failed(d) ? "failed" : "ok"); }},
-    {.csv = "decision", .json = nullptr, .unit = "the strategy's",
+    {.csv = "decision",
+     .json = nullptr,
+     .unit = "the strategy's",
      .doc = "CSV only: the nominal burn's q (m/s), mass flow (kg/s) or time scale (JSON: under "
             "its own key)",
-     .get = [](const StrategyDispersion& d) {
-       return failed(d) || d.schedule ? Cell::absent() : Cell::of(d.decision);
-     }},
-    {.csv = nullptr, .json = "decision",
+     .get =
+         [](const StrategyDispersion& d) {
+           return failed(d) || d.schedule ? Cell::absent() : Cell::of(d.decision);
+         }},
+    {.csv = nullptr,
+     .json = "decision",
      .doc = "JSON only: the nominal burn by its own key (q_m_s, mass_flow_kg_s, time_scale), or "
             "the optimal program's schedule flown open loop",
-     .block = decision_json, .flags = kMergeBlock},
-    {.csv = "nominal_apogee_m", .json = "nominal_apogee_m", .unit = "m",
+     .block = decision_json,
+     .flags = kMergeBlock},
+    {.csv = "nominal_apogee_m",
+     .json = "nominal_apogee_m",
+     .unit = "m",
      .doc = "the nominal case's optimum (the motor as it is)",
-     .get = [](const StrategyDispersion& d) {
-       return failed(d) ? Cell::absent() : Cell::of(d.nominal_apogee_m);
-     }},
-    {.csv = nullptr, .json = "samples", .doc = "JSON only: samples flown (count in CSV)",
-     .get = [](const StrategyDispersion& d) {
-       return failed(d) ? Cell::absent()
-                        : Cell::of_count(static_cast<long long>(d.flights.size()));
-     }},
-    {.csv = "failed", .json = "failed", .doc = "samples whose flight failed",
-     .get = [](const StrategyDispersion& d) {
-       return failed(d) ? Cell::absent() : Cell::of_count(static_cast<long long>(d.failed));
-     }},
-    {.csv = nullptr, .json = "first_failure",
+     .get =
+         [](const StrategyDispersion& d) {
+           return failed(d) ? Cell::absent() : Cell::of(d.nominal_apogee_m);
+         }},
+    {.csv = nullptr,
+     .json = "samples",
+     .doc = "JSON only: samples flown (count in CSV)",
+     .get =
+         [](const StrategyDispersion& d) {
+           return failed(d) ? Cell::absent()
+                            : Cell::of_count(static_cast<long long>(d.flights.size()));
+         }},
+    {.csv = "failed",
+     .json = "failed",
+     .doc = "samples whose flight failed",
+     .get =
+         [](const StrategyDispersion& d) {
+           return failed(d) ? Cell::absent() : Cell::of_count(static_cast<long long>(d.failed));
+         }},
+    {.csv = nullptr,
+     .json = "first_failure",
      .doc = "JSON only: the first failed sample and why (stderr says it too)",
-     .get = [](const StrategyDispersion& d) {
-       if (failed(d))
-         return Cell::absent();
-       return d.first_failure.empty() ? Cell::null() : Cell::of_text(d.first_failure);
-     }},
-    {.csv = "error", .json = "error", .doc = "why the strategy has no nominal burn",
-     .get = [](const StrategyDispersion& d) {
-       return failed(d) ? Cell::of_text(d.nominal_error) : Cell::absent();
-     }},
+     .get =
+         [](const StrategyDispersion& d) {
+           if (failed(d))
+             return Cell::absent();
+           return d.first_failure.empty() ? Cell::null() : Cell::of_text(d.first_failure);
+         }},
+    {.csv = "error",
+     .json = "error",
+     .doc = "why the strategy has no nominal burn",
+     .get =
+         [](const StrategyDispersion& d) {
+           return failed(d) ? Cell::of_text(d.nominal_error) : Cell::absent();
+         }},
 };
 
 // ---- the statistics of a quantity ------------------------------------------------------------
@@ -88,13 +112,21 @@ Cell percentile_cell(const Statistics& s) {
 }
 
 const StatisticsFields kStatisticsFields[] = {
-    {.csv = "count", .json = "count", .doc = "samples that flew",
+    {.csv = "count",
+     .json = "count",
+     .doc = "samples that flew",
      .get = [](const Statistics& s) { return Cell::of_count(static_cast<long long>(s.count)); }},
-    {.csv = "mean", .json = "mean", .doc = "mean", .get = [](const Statistics& s) {
-       return Cell::of(s.mean); }},
-    {.csv = "sd", .json = "sd", .doc = "standard deviation (n - 1)",
+    {.csv = "mean",
+     .json = "mean",
+     .doc = "mean",
+     .get = [](const Statistics& s) { return Cell::of(s.mean); }},
+    {.csv = "sd",
+     .json = "sd",
+     .doc = "standard deviation (n - 1)",
      .get = [](const Statistics& s) { return Cell::of(s.sd); }},
-    {.csv = "sem", .json = "sem", .doc = "standard error of the mean",
+    {.csv = "sem",
+     .json = "sem",
+     .doc = "standard error of the mean",
      .get = [](const Statistics& s) { return Cell::of(s.sem); }},
     {.csv = "p1", .json = "p1", .doc = "1st percentile (type 7)", .get = percentile_cell<0>},
     {.csv = "p5", .json = "p5", .doc = "5th percentile", .get = percentile_cell<1>},
@@ -119,21 +151,34 @@ constexpr Quantity kQuantities[] = {
 // ---- a sample's flight -----------------------------------------------------------------------
 
 const Field<SampleFlight> kSampleFields[] = {
-    {.csv = "apogee_m", .json = "apogee_m", .unit = "m", .doc = "the sample's apogee",
+    {.csv = "apogee_m",
+     .json = "apogee_m",
+     .unit = "m",
+     .doc = "the sample's apogee",
      .get = [](const SampleFlight& f) { return f.ok ? Cell::of(f.apogee_m) : Cell::absent(); }},
-    {.csv = "max_dynamic_pressure_Pa", .json = "max_dynamic_pressure_Pa", .unit = "Pa",
+    {.csv = "max_dynamic_pressure_Pa",
+     .json = "max_dynamic_pressure_Pa",
+     .unit = "Pa",
      .doc = "its peak dynamic pressure",
-     .get = [](const SampleFlight& f) {
-       return f.ok ? Cell::nullable(f.loads.dynamic_pressure_Pa.value) : Cell::absent();
-     }},
-    {.csv = "max_acceleration_m_s2", .json = "max_acceleration_m_s2", .unit = "m/s^2",
+     .get =
+         [](const SampleFlight& f) {
+           return f.ok ? Cell::nullable(f.loads.dynamic_pressure_Pa.value) : Cell::absent();
+         }},
+    {.csv = "max_acceleration_m_s2",
+     .json = "max_acceleration_m_s2",
+     .unit = "m/s^2",
      .doc = "its peak sensed acceleration",
-     .get = [](const SampleFlight& f) {
-       return f.ok ? Cell::nullable(f.loads.acceleration_m_s2.value) : Cell::absent();
-     }},
-    {.csv = nullptr, .json = "status", .doc = "JSON only: failed (the CSV's error says so)",
+     .get =
+         [](const SampleFlight& f) {
+           return f.ok ? Cell::nullable(f.loads.acceleration_m_s2.value) : Cell::absent();
+         }},
+    {.csv = nullptr,
+     .json = "status",
+     .doc = "JSON only: failed (the CSV's error says so)",
      .get = [](const SampleFlight& f) { return f.ok ? Cell::absent() : Cell::of_text("failed"); }},
-    {.csv = "error", .json = "error", .doc = "why the sample's flight failed",
+    {.csv = "error",
+     .json = "error",
+     .doc = "why the sample's flight failed",
      .get = [](const SampleFlight& f) { return f.ok ? Cell::absent() : Cell::of_text(f.error); }},
 };
 
@@ -149,9 +194,15 @@ ordered_json robust_json(const StrategyDispersion& d, const RobustBurn& robust) 
 
 }  // namespace
 
-std::span<const Field<StrategyDispersion>> dispersion_strategy_fields() { return kStrategyFields; }
-std::span<const Field<Statistics>> dispersion_statistics_fields() { return kStatisticsFields; }
-std::span<const Field<SampleFlight>> dispersion_sample_fields() { return kSampleFields; }
+std::span<const Field<StrategyDispersion>> dispersion_strategy_fields() {
+  return kStrategyFields;
+}
+std::span<const Field<Statistics>> dispersion_statistics_fields() {
+  return kStatisticsFields;
+}
+std::span<const Field<SampleFlight>> dispersion_sample_fields() {
+  return kSampleFields;
+}
 
 ordered_json dispersion_json(const Spec& spec, const DispersionRun& run,
                              const DispersionResult& r) {
@@ -174,8 +225,8 @@ ordered_json dispersion_json(const Spec& spec, const DispersionRun& run,
     if (!failed(d)) {
       for (const Quantity& q : kQuantities) {
         const auto& stats = d.*q.stats;
-        j[q.name] = stats ? fields_json(std::span(kStatisticsFields), *stats, "")
-                          : ordered_json(nullptr);
+        j[q.name] =
+            stats ? fields_json(std::span(kStatisticsFields), *stats, "") : ordered_json(nullptr);
       }
     }
     for (const auto& [strategy, robust] : run.robust) {
@@ -192,8 +243,8 @@ std::string dispersion_csv(const DispersionResult& r) {
   const auto strategy = std::span(kStrategyFields).first(std::size(kStrategyFields) - 1);
   const auto error = std::span(kStrategyFields).last(1);
   const auto stats = std::span(kStatisticsFields);
-  std::string out = fields_csv_header(strategy).substr(1) + ",quantity" +
-                    fields_csv_header(stats) + fields_csv_header(error) + "\n";
+  std::string out = fields_csv_header(strategy).substr(1) + ",quantity" + fields_csv_header(stats) +
+                    fields_csv_header(error) + "\n";
   for (const StrategyDispersion& d : r.strategies) {
     std::string head;
     append_fields_csv(head, strategy, d);
@@ -239,10 +290,9 @@ std::string dispersion_table(const DispersionResult& r) {
                    : fmt::format("{:.4g} {}", d.decision, s.decision_unit ? s.decision_unit : "");
     const auto& a = d.apogee;
     auto stat = [&](double x) { return a ? cell_text(Cell::of(x), 1, 0) : std::string("-"); };
-    t.add({s.title, decision, cell_text(Cell::of(d.nominal_apogee_m), 1, 0),
-           stat(a ? a->mean : 0), stat(a ? a->sd : 0), stat(a ? a->percentiles[1] : 0),
-           stat(a ? a->percentiles[3] : 0), stat(a ? a->percentiles[5] : 0),
-           fmt::format("{} of {}", d.failed, d.flights.size()),
+    t.add({s.title, decision, cell_text(Cell::of(d.nominal_apogee_m), 1, 0), stat(a ? a->mean : 0),
+           stat(a ? a->sd : 0), stat(a ? a->percentiles[1] : 0), stat(a ? a->percentiles[3] : 0),
+           stat(a ? a->percentiles[5] : 0), fmt::format("{} of {}", d.failed, d.flights.size()),
            d.first_failure.empty() ? "-" : d.first_failure.substr(0, 100)});
   }
   return t.text();

@@ -113,7 +113,9 @@ void TextTable::add(std::vector<std::string> cells) {
   rows_.push_back(std::move(cells));
 }
 
-void TextTable::set_numeric(std::size_t column, bool numeric) { numeric_.at(column) = numeric; }
+void TextTable::set_numeric(std::size_t column, bool numeric) {
+  numeric_.at(column) = numeric;
+}
 
 std::string TextTable::text() const {
   std::vector<std::size_t> width(headings_.size());

@@ -157,9 +157,11 @@ MotorFile read_eng(const std::vector<Line>& lines, const std::string& shown) {
                                 h.size()));
   }
   check_name_is_utf8(h[0], where, "the motor's name (the header's first field)");
-  MotorFile m{h[0], h[6],
+  MotorFile m{h[0],
+              h[6],
               curve_of(read_rows(lines, 1, ' ', shown, "time_s thrust_N"), shown, head.number),
-              number_at(h[4], where, "propellant mass"), number_at(h[5], where, "total mass"),
+              number_at(h[4], where, "propellant mass"),
+              number_at(h[5], where, "total mass"),
               number_at(h[1], where, "diameter") / 1000.0};
   for (std::size_t k : {1, 2}) {
     if (!(number_at(h[k], where, k == 1 ? "diameter" : "length") > 0.0))
@@ -186,9 +188,12 @@ MotorFile read_csv(const std::vector<Line>& lines, const std::string& shown,
                     "a thrust curve CSV starts with the header \"time_s,thrust_N\"");
   }
   check_name_is_utf8(file_name, shown, "the file's name (a CSV motor's name)");
-  return {file_name, "",
+  return {file_name,
+          "",
           curve_of(read_rows(lines, 1, ',', shown, "time_s,thrust_N"), shown, lines.front().number),
-          std::nullopt, std::nullopt, std::nullopt};
+          std::nullopt,
+          std::nullopt,
+          std::nullopt};
 }
 
 // The UTF-8 byte-order mark that Excel and some editors write first: no content.

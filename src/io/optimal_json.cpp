@@ -188,13 +188,12 @@ std::string structure_of(const OptimalProgram& o) {
 
 ordered_json method_json(const OptimalProgram& o) {
   const double m_r = o.dry_mass_kg;
-  return std::visit(
-      Overloaded{[&](const GoddardResult& g) { return semi_analytic_json(g, m_r); },
-                 [&](const GoddardMaxQ& q) { return max_q_json(q, m_r); },
-                 [](const GeneralIndirectOptimum& i) { return indirect_json(i); },
-                 [](const GeneralShootingOptimum& s) { return shooting_json(s); },
-                 [](const GeneralDirectOptimum& d) { return direct_json(d); }},
-      o.solution);
+  return std::visit(Overloaded{[&](const GoddardResult& g) { return semi_analytic_json(g, m_r); },
+                               [&](const GoddardMaxQ& q) { return max_q_json(q, m_r); },
+                               [](const GeneralIndirectOptimum& i) { return indirect_json(i); },
+                               [](const GeneralShootingOptimum& s) { return shooting_json(s); },
+                               [](const GeneralDirectOptimum& d) { return direct_json(d); }},
+                    o.solution);
 }
 
 ordered_json direct_check_json(const OptimalProgram& o) {
@@ -210,17 +209,15 @@ ordered_json direct_check_json(const OptimalProgram& o) {
 
 long long method_evaluations(const OptimalProgram& o) {
   return std::visit(
-      Overloaded{[](const GoddardResult&) { return 0LL; },
-                 [](const GoddardMaxQ&) { return 0LL; },
-                 [](const GeneralIndirectOptimum& i) {
-                   return static_cast<long long>(i.result.rhs_evaluations);
-                 },
-                 [](const GeneralShootingOptimum& s) {
-                   return static_cast<long long>(s.result.flights);
-                 },
-                 [](const GeneralDirectOptimum& d) {
-                   return static_cast<long long>(d.result.evaluations);
-                 }},
+      Overloaded{
+          [](const GoddardResult&) { return 0LL; }, [](const GoddardMaxQ&) { return 0LL; },
+          [](const GeneralIndirectOptimum& i) {
+            return static_cast<long long>(i.result.rhs_evaluations);
+          },
+          [](const GeneralShootingOptimum& s) { return static_cast<long long>(s.result.flights); },
+          [](const GeneralDirectOptimum& d) {
+            return static_cast<long long>(d.result.evaluations);
+          }},
       o.solution);
 }
 

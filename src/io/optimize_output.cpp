@@ -243,7 +243,9 @@ ordered_json with(ordered_json a, const ordered_json& b) {
   return a;
 }
 
-ordered_json not_applicable() { return {{"applicable", false}, {"message", kNotApplicable}}; }
+ordered_json not_applicable() {
+  return {{"applicable", false}, {"message", kNotApplicable}};
+}
 
 ordered_json root_json(const ScalarRoot& root) {
   ordered_json j = {{"found", root.found}, {"evaluations", root.evaluations}};
@@ -403,16 +405,18 @@ const Field<Row> kFields[] = {
     {.csv = "motor",
      .json = "motor",
      .doc = "the motor's name (engine.thrust_curve), in both of its rows",
-     .get = [](const Row& r) {
-       return r.motor ? Cell::of_text(r.motor->motor.name) : Cell::absent();
-     }},
+     .get =
+         [](const Row& r) {
+           return r.motor ? Cell::of_text(r.motor->motor.name) : Cell::absent();
+         }},
     {.csv = "motor_file",
      .json = "motor_file",
      .doc = "the motor's file as read (engine.thrust_curve, relative to the spec's folder when "
             "the spec gives it), in both of its rows",
-     .get = [](const Row& r) {
-       return r.motor ? Cell::of_text(r.motor->motor.file) : Cell::absent();
-     }},
+     .get =
+         [](const Row& r) {
+           return r.motor ? Cell::of_text(r.motor->motor.file) : Cell::absent();
+         }},
     {.csv = "liftoff_time_s",
      .json = "liftoff_time_s",
      .unit = "s",
@@ -783,7 +787,9 @@ const Field<Row> kFields[] = {
      .get = [](const Row& r) { return r.error.empty() ? Cell::absent() : Cell::of_text(r.error); }},
 };
 
-std::span<const Field<Row>> fields() { return kFields; }
+std::span<const Field<Row>> fields() {
+  return kFields;
+}
 
 const char* unit_suffix(Strategy s) {
   const char* u = info(s).unit_suffix;
@@ -800,7 +806,9 @@ ordered_json best_time_scale_json(const Row& r) {
 
 }  // namespace
 
-std::span<const Field<Row>> optimize_fields() { return fields(); }
+std::span<const Field<Row>> optimize_fields() {
+  return fields();
+}
 
 namespace {
 
@@ -839,7 +847,8 @@ std::size_t fail_non_finite(CaseResult& r, bool json_blocks) {
       return;
     for (const Row& row : rows_of(*outcome, h_opt, r.launch_altitude_m)) {
       if (const char* field = non_finite_field(row, json_blocks)) {
-        outcome->value = fmt::format("the result is not a finite number: {} of {}", field, row.name);
+        outcome->value =
+            fmt::format("the result is not a finite number: {} of {}", field, row.name);
         ++turned;
         return;
       }
@@ -861,10 +870,9 @@ std::vector<std::string> optimize_bookkeeping() {
   // paper's checks' gaps at round-off.
   for (const char* path :
        {"evaluations", "nlopt_code", "optimizer", "newton.iterations", "newton.flights",
-        "newton.status", "surface_residual_max", "mach_hold_residual_max",
-        "legendre_clebsch_min", "arc_switching_max", "full_thrust_switching_min",
-        "coast_switching_max", "hamiltonian_max", "apogee_costate",
-        "stationarity_root.relative_gap_q", "stationarity_root.apogee_gap_m"}) {
+        "newton.status", "surface_residual_max", "mach_hold_residual_max", "legendre_clebsch_min",
+        "arc_switching_max", "full_thrust_switching_min", "coast_switching_max", "hamiltonian_max",
+        "apogee_costate", "stationarity_root.relative_gap_q", "stationarity_root.apogee_gap_m"}) {
     if (std::find(out.begin(), out.end(), path) == out.end())
       out.emplace_back(path);
   }

@@ -44,7 +44,8 @@ std::string decision_text(const OptimizeRow& r) {
   if (r.optimal)
     return method_id(r.optimal->solution);
   const StrategyInfo& s = info(r.strategy);
-  const Field<OptimizeRow>* f = field_named(optimize_fields(), s.decision_key ? s.decision_key : "");
+  const Field<OptimizeRow>* f =
+      field_named(optimize_fields(), s.decision_key ? s.decision_key : "");
   if (!f)
     return "-";
   const Cell c = f->get(r);
@@ -117,6 +118,8 @@ void OptimizeTable::add_failed(const Case& c, const StrategySet& selection,
   }
 }
 
-std::string OptimizeTable::text() const { return table_.text(); }
+std::string OptimizeTable::text() const {
+  return table_.text();
+}
 
 }  // namespace apogee

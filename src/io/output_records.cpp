@@ -166,7 +166,9 @@ void flatten(const ordered_json& v, const std::string& path, Fields& fields,
 
 //! The arrays of records in a JSON document: "cases" (optimize, simulate, curve) and
 //! "strategies" (dispersion, size).
-bool is_record_array(const std::string& key) { return key == "cases" || key == "strategies"; }
+bool is_record_array(const std::string& key) {
+  return key == "cases" || key == "strategies";
+}
 
 //! The record of everything but the records in a JSON document (or the first JSON Lines line):
 //! `meta.*` and any other top-level key under its own name.
@@ -339,8 +341,7 @@ OutputRecords parse_json_family(std::string_view text, const std::string& source
     if (lines.size() > 1) {
       bool first_is_object = false;
       try {
-        first_is_object =
-            parse_json(lines.front().text, source, lines.front().number).is_object();
+        first_is_object = parse_json(lines.front().text, source, lines.front().number).is_object();
       } catch (const ordered_json::parse_error&) {
       }
       if (first_is_object) {

@@ -26,28 +26,58 @@ Cell state(const SeriesPoint& p) {
 }
 
 const Field<SeriesPoint> kSeriesFields[] = {
-    {.csv = "t_s", .json = "t_s", .unit = "s", .doc = "time from ignition",
+    {.csv = "t_s",
+     .json = "t_s",
+     .unit = "s",
+     .doc = "time from ignition",
      .get = state<&TimeSeries::t_s>},
-    {.csv = "mass_kg", .json = "mass_kg", .unit = "kg", .doc = "mass",
+    {.csv = "mass_kg",
+     .json = "mass_kg",
+     .unit = "kg",
+     .doc = "mass",
      .get = state<&TimeSeries::mass_kg>},
-    {.csv = "mass_flow_kg_s", .json = "mass_flow_kg_s", .unit = "kg/s", .doc = "mass flow",
+    {.csv = "mass_flow_kg_s",
+     .json = "mass_flow_kg_s",
+     .unit = "kg/s",
+     .doc = "mass flow",
      .get = state<&TimeSeries::mass_flow_kg_s>},
-    {.csv = "thrust_N", .json = "thrust_N", .unit = "N", .doc = "thrust",
+    {.csv = "thrust_N",
+     .json = "thrust_N",
+     .unit = "N",
+     .doc = "thrust",
      .get = state<&TimeSeries::thrust_N>},
-    {.csv = "v_m_s", .json = "v_m_s", .unit = "m/s", .doc = "velocity",
+    {.csv = "v_m_s",
+     .json = "v_m_s",
+     .unit = "m/s",
+     .doc = "velocity",
      .get = state<&TimeSeries::v_m_s>},
-    {.csv = "h_m", .json = "h_m", .unit = "m", .doc = "altitude above the launch site",
+    {.csv = "h_m",
+     .json = "h_m",
+     .unit = "m",
+     .doc = "altitude above the launch site",
      .get = state<&TimeSeries::h_m>},
-    {.csv = "a_m_s2", .json = "a_m_s2", .unit = "m/s^2",
+    {.csv = "a_m_s2",
+     .json = "a_m_s2",
+     .unit = "m/s^2",
      .doc = "sensed axial acceleration (T - D) / m (g on the pad)",
      .get = state<&TimeSeries::a_m_s2>},
-    {.csv = "mach", .json = "mach", .doc = "Mach number (empty: no speed of sound)",
+    {.csv = "mach",
+     .json = "mach",
+     .doc = "Mach number (empty: no speed of sound)",
      .get = [](const SeriesPoint& p) { return Cell::nullable(p.series->mach[p.k]); }},
-    {.csv = "dynamic_pressure_Pa", .json = "dynamic_pressure_Pa", .unit = "Pa",
-     .doc = "dynamic pressure 1/2 rho v^2", .get = state<&TimeSeries::dynamic_pressure_Pa>},
-    {.csv = "drag_N", .json = "drag_N", .unit = "N", .doc = "drag force",
+    {.csv = "dynamic_pressure_Pa",
+     .json = "dynamic_pressure_Pa",
+     .unit = "Pa",
+     .doc = "dynamic pressure 1/2 rho v^2",
+     .get = state<&TimeSeries::dynamic_pressure_Pa>},
+    {.csv = "drag_N",
+     .json = "drag_N",
+     .unit = "N",
+     .doc = "drag force",
      .get = state<&TimeSeries::drag_N>},
-    {.csv = "phase", .json = "phase", .doc = "pad, burn (or the optimal program's phase), coast",
+    {.csv = "phase",
+     .json = "phase",
+     .doc = "pad, burn (or the optimal program's phase), coast",
      .get = [](const SeriesPoint& p) { return Cell::of_text(p.series->phase[p.k]); }},
 };
 
@@ -62,28 +92,53 @@ Cell flown(const SummaryRow& r) {
 }
 
 const Field<SummaryRow> kSummaryFields[] = {
-    {.csv = "solution", .json = nullptr,
+    {.csv = "solution",
+     .json = nullptr,
      .doc = "which solution (the series' own first); CSV only: JSON names it by its key in summary",
      .get = [](const SummaryRow& r) { return Cell::of_text(*r.solution); }},
-    {.csv = "q_m_s", .json = nullptr, .unit = "m/s", .doc = "the q flown; CSV only: JSON states it once, in the case",
+    {.csv = "q_m_s",
+     .json = nullptr,
+     .unit = "m/s",
+     .doc = "the q flown; CSV only: JSON states it once, in the case",
      .get = flown<&Simulation::q_m_s>},
-    {.csv = "mass_flow_kg_s", .json = nullptr, .unit = "kg/s",
+    {.csv = "mass_flow_kg_s",
+     .json = nullptr,
+     .unit = "kg/s",
      .doc = "the mass flow flown; CSV only: JSON states it once, in the case",
      .get = flown<&Simulation::mass_flow_kg_s>},
-    {.csv = "time_scale", .json = nullptr, .doc = "the motor's time scale; CSV only: JSON states it once, in the case",
+    {.csv = "time_scale",
+     .json = nullptr,
+     .doc = "the motor's time scale; CSV only: JSON states it once, in the case",
      .get = flown<&Simulation::time_scale>},
-    {.csv = "burnout_velocity_m_s", .json = "burnout_velocity_m_s", .unit = "m/s",
-     .doc = "velocity at burnout", .get = trajectory<&Trajectory::burnout_velocity_m_s>},
-    {.csv = "burn_time_s", .json = "burn_time_s", .unit = "s", .doc = "duration of the burn",
+    {.csv = "burnout_velocity_m_s",
+     .json = "burnout_velocity_m_s",
+     .unit = "m/s",
+     .doc = "velocity at burnout",
+     .get = trajectory<&Trajectory::burnout_velocity_m_s>},
+    {.csv = "burn_time_s",
+     .json = "burn_time_s",
+     .unit = "s",
+     .doc = "duration of the burn",
      .get = trajectory<&Trajectory::burn_time_s>},
-    {.csv = "burnout_altitude_m", .json = "burnout_altitude_m", .unit = "m",
+    {.csv = "burnout_altitude_m",
+     .json = "burnout_altitude_m",
+     .unit = "m",
      .doc = "altitude at burnout, above the launch site",
      .get = trajectory<&Trajectory::burnout_altitude_m>},
-    {.csv = "coast_altitude_m", .json = "coast_altitude_m", .unit = "m",
-     .doc = "altitude gained in the coast", .get = trajectory<&Trajectory::coast_altitude_m>},
-    {.csv = "apogee_m", .json = "apogee_m", .unit = "m", .doc = "apogee above the launch site",
+    {.csv = "coast_altitude_m",
+     .json = "coast_altitude_m",
+     .unit = "m",
+     .doc = "altitude gained in the coast",
+     .get = trajectory<&Trajectory::coast_altitude_m>},
+    {.csv = "apogee_m",
+     .json = "apogee_m",
+     .unit = "m",
+     .doc = "apogee above the launch site",
      .get = trajectory<&Trajectory::apogee_m>},
-    {.csv = "apogee_time_s", .json = "apogee_time_s", .unit = "s", .doc = "time of the apogee",
+    {.csv = "apogee_time_s",
+     .json = "apogee_time_s",
+     .unit = "s",
+     .doc = "time of the apogee",
      .get = [](const SummaryRow& r) { return Cell::of(r.trajectory->apogee_time_s()); }},
 };
 
@@ -95,8 +150,12 @@ std::string prefix(const Case& c, Strategy strategy) {
 
 }  // namespace
 
-std::span<const Field<SeriesPoint>> series_fields() { return kSeriesFields; }
-std::span<const Field<SummaryRow>> summary_fields() { return kSummaryFields; }
+std::span<const Field<SeriesPoint>> series_fields() {
+  return kSeriesFields;
+}
+std::span<const Field<SummaryRow>> summary_fields() {
+  return kSummaryFields;
+}
 
 void SimulateCsv::set_extras(const Simulation& first) {
   extras_.clear();
@@ -205,8 +264,8 @@ std::size_t peak_row(const std::vector<double>& y) {
 
 std::vector<Event> events_of(const TimeSeries& s) {
   std::vector<Event> out;
-  const auto first_flight = std::find_if(s.phase.begin(), s.phase.end(),
-                                         [](const std::string& p) { return p != "pad"; });
+  const auto first_flight =
+      std::find_if(s.phase.begin(), s.phase.end(), [](const std::string& p) { return p != "pad"; });
   if (first_flight != s.phase.begin() && first_flight != s.phase.end())
     out.push_back({"lift-off", static_cast<std::size_t>(first_flight - s.phase.begin())});
   const auto coast = std::find(s.phase.begin(), s.phase.end(), "coast");
@@ -215,7 +274,8 @@ std::vector<Event> events_of(const TimeSeries& s) {
   out.push_back({"max acceleration", peak_row(s.a_m_s2)});
   out.push_back({"max-q", peak_row(s.dynamic_pressure_Pa)});
   out.push_back({"apogee", peak_row(s.h_m)});
-  std::stable_sort(out.begin(), out.end(), [](const Event& a, const Event& b) { return a.k < b.k; });
+  std::stable_sort(out.begin(), out.end(),
+                   [](const Event& a, const Event& b) { return a.k < b.k; });
   return out;
 }
 
@@ -272,6 +332,8 @@ void SimulateTable::add_failed(const Case& c, Strategy strategy, const std::stri
   table_.add(std::move(cells));
 }
 
-std::string SimulateTable::text() const { return table_.text(); }
+std::string SimulateTable::text() const {
+  return table_.text();
+}
 
 }  // namespace apogee

@@ -233,8 +233,9 @@ Case Spec::sample(const CaseParameters& values, const std::string& origin) const
           numeric.push_back(d.path());
       }
       const std::string near = closest_name(path, numeric);
-      throw UsageError(fmt::format("{}: unknown numeric leaf \"{:.100}\"{}", origin, path,
-                                   near.empty() ? "" : fmt::format("; did you mean \"{}\"?", near)));
+      throw UsageError(
+          fmt::format("{}: unknown numeric leaf \"{:.100}\"{}", origin, path,
+                      near.empty() ? "" : fmt::format("; did you mean \"{}\"?", near)));
     }
     if (leaf == leaves.end()) {
       throw UsageError(fmt::format(

@@ -17,7 +17,9 @@ namespace apogee::spec_reader {
 struct Shape;  // spec_reader.hpp
 
 //! A rule or a default that holds in every shape.
-inline bool always(const Shape& /*shape*/) { return true; }
+inline bool always(const Shape& /*shape*/) {
+  return true;
+}
 
 //! A numeric leaf's name in the rules: the member of CaseInputs its value goes to.
 using Input = std::optional<double> CaseInputs::*;

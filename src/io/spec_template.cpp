@@ -20,8 +20,7 @@ ordered_json liquid_concept_spec(double isp_s, const LiquidConcept& g) {
   spec["description"] = fmt::format(
       "a liquid concept (apogee init): {} kg dry, mass ratio {}, {} m across, Cd {}, Isp {} s, "
       "thrust at most {} launch weights; edit vehicle.* and engine.* to your design",
-      g.dry_mass_kg, g.mass_ratio, g.diameter_m, g.drag_coefficient, isp_s,
-      g.max_thrust_to_weight);
+      g.dry_mass_kg, g.mass_ratio, g.diameter_m, g.drag_coefficient, isp_s, g.max_thrust_to_weight);
   spec["vehicle"] = {{"dry_mass_kg", g.dry_mass_kg},
                      {"mass_ratio", g.mass_ratio},
                      {"diameter_m", g.diameter_m},
@@ -40,9 +39,8 @@ ordered_json motor_rocket_spec(const std::string& motor_path, const std::string&
                     "apogee init needs a RASP .eng file (it gives the motor's diameter and "
                     "masses); for a CSV curve write the spec by hand (README \"Real motors\")");
   }
-  const MotorFile m =
-      parse_motor_file(read_input_file(motor_path, "a motor file", kMaxMotorFileBytes), "eng",
-                       shown);
+  const MotorFile m = parse_motor_file(
+      read_input_file(motor_path, "a motor file", kMaxMotorFileBytes), "eng", shown);
   // Whole millimetres: 1.35 x 75 mm is 101 mm, a 4-inch airframe.
   const double diameter_m = std::round(g.diameter_per_motor_diameter * *m.diameter_m * 1000) / 1000;
   const double dry_kg = std::round(g.dry_mass_per_motor_mass * *m.total_mass_kg * 1000) / 1000;

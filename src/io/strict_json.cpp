@@ -107,7 +107,8 @@ class KeyTracker {
     if (std::find(keys.begin(), keys.end(), pending_key_) != keys.end()) {
       const auto read = static_cast<std::size_t>(*reached_ - text_.data());
       const std::string_view before = text_.substr(0, std::min(read, text_.size()));
-      const auto line = 1 + static_cast<std::size_t>(std::count(before.begin(), before.end(), '\n'));
+      const auto line =
+          1 + static_cast<std::size_t>(std::count(before.begin(), before.end(), '\n'));
       throw DuplicateJsonKey(pointer(pending_key_), pending_key_, line);
     }
     keys.push_back(pending_key_);

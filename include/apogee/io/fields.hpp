@@ -85,12 +85,12 @@ enum FieldFlag : unsigned {
 //! One field of an output over rows of type Row.
 template <class Row>
 struct Field {
-  const char* csv = nullptr;   //!< the CSV column; nullptr: JSON only (`doc` says why)
-  const char* json = nullptr;  //!< the JSON path in the row's object ("loads.max_mach");
-                               //!< "{unit}" is the row's decision unit; nullptr: CSV only
-  const char* unit = "";       //!< SI unit for people ("m", "m/s", "kg/s", "Pa", "g", "")
-  const char* doc = "";        //!< what it is
-  Cell (*get)(const Row&) = nullptr;                   //!< the value (fields with a column)
+  const char* csv = nullptr;          //!< the CSV column; nullptr: JSON only (`doc` says why)
+  const char* json = nullptr;         //!< the JSON path in the row's object ("loads.max_mach");
+                                      //!< "{unit}" is the row's decision unit; nullptr: CSV only
+  const char* unit = "";              //!< SI unit for people ("m", "m/s", "kg/s", "Pa", "g", "")
+  const char* doc = "";               //!< what it is
+  Cell (*get)(const Row&) = nullptr;  //!< the value (fields with a column)
   nlohmann::ordered_json (*block)(const Row&) = nullptr;  //!< a JSON-only block; null: absent
   unsigned flags = 0;
 };

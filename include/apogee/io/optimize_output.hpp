@@ -25,15 +25,15 @@ struct OptimizeRow {
   Strategy strategy = Strategy::kConstantQ;
   const char* name = "";  //!< the CSV's strategy: the JSON name, or the motor's best row's
   StrategyStatus status = StrategyStatus::kOk;
-  std::string error;      //!< failed or infeasible: why
+  std::string error;  //!< failed or infeasible: why
   const StrategyOptimum* simple = nullptr;
   const OptimalProgram* optimal = nullptr;
   const MotorResult* motor = nullptr;
-  bool best = false;  //!< the motor at its best time scale
+  bool best = false;                       //!< the motor at its best time scale
   const Trajectory* trajectory = nullptr;  //!< what the row flies (none when failed)
   const FlightLoads* loads = nullptr;
   const std::vector<std::string>* broken = nullptr;
-  std::vector<std::string> active;  //!< the limits that bind its burn
+  std::vector<std::string> active;     //!< the limits that bind its burn
   std::optional<std::string> warning;  //!< why the burn is impulse-like
   std::string structure;               //!< the optimal program's
   double optimal_apogee_m = 0;         //!< of the case's optimal program; NaN: not computed

@@ -108,9 +108,9 @@ class Spec {
   void check_cases() const;
 
   std::string source_;
-  std::vector<Leaf> leaves_;        // every numeric leaf present (given or defaulted)
-  std::vector<std::size_t> swept_;  // indices into leaves_ of leaves with > 1 value
-  ModelSpec models_;                // model choices and tables (not swept); the first motor
+  std::vector<Leaf> leaves_;         // every numeric leaf present (given or defaulted)
+  std::vector<std::size_t> swept_;   // indices into leaves_ of leaves with > 1 value
+  ModelSpec models_;                 // model choices and tables (not swept); the first motor
   std::vector<MotorChoice> motors_;  // a list of motors (> 1), swept after the numeric leaves
   nlohmann::ordered_json resolved_;
   std::vector<std::string> notes_;
