@@ -129,6 +129,28 @@ void derive_gravity(const CaseInputs& in, CaseSpec& s) {
   }
 }
 
+// The launch, the wind and the rocket's stability (docs/theory/plane.md).
+void derive_launch(const CaseInputs& in, CaseSpec& s) {
+  LaunchSpec& l = s.launch;
+  l.elevation_deg = in.elevation_deg.value_or(l.elevation_deg);
+  l.rail_length_m = in.rail_length_m.value_or(l.rail_length_m);
+  if (!s.models.wind_altitude_m.empty())
+    l.wind = Wind(s.models.wind_altitude_m, s.models.wind_table_m_s);
+  else if (in.wind_speed_m_s)
+    l.wind = Wind(*in.wind_speed_m_s);
+  if (!in.normal_force_slope_per_rad)
+    return;
+  PitchStability p;
+  p.normal_force_slope_per_rad = *in.normal_force_slope_per_rad;
+  p.static_margin_cal = in.static_margin_cal.value();
+  p.pitch_damping_m2 = in.pitch_damping_m2.value();
+  p.pitch_inertia_kg_m2 = in.pitch_inertia_kg_m2.value();
+  p.propellant_gyration_m2 =
+      cylinder_gyration_m2(in.motor_diameter_m ? *in.motor_diameter_m : s.models.motor_diameter_m.value(),
+                           in.motor_length_m ? *in.motor_length_m : s.models.motor_length_m.value());
+  l.stability = p;
+}
+
 void derive_solver(const CaseInputs& in, SolverSettings& solver) {
   solver.intervals = static_cast<int>(in.intervals.value());
   solver.correction.phi_r = in.phi_r.value();
@@ -151,6 +173,7 @@ CaseSpec case_spec_from(const CaseInputs& inputs, const ModelSpec& models) {
   derive_engine(inputs, s);
   derive_gravity(inputs, s);
   derive_solver(inputs, s.solver);
+  derive_launch(inputs, s);
   return s;
 }
 

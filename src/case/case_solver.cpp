@@ -19,6 +19,9 @@
 namespace apogee {
 
 std::unique_ptr<CaseSolver> make_case_solver(const CaseSpec& spec) {
+  if (spec.launch.in_plane()) {
+    return std::make_unique<PlaneCaseSolver>(spec);
+  }
   if (spec.is_paper_model()) {
     return std::make_unique<PaperCaseSolver>(spec);
   }
@@ -119,9 +122,19 @@ FamilyFlight fly_family(const FlightModel& model, BurnProgram program, double x,
 
 void apply_limits(StrategyOptimum& s, const FlightModel& model, BurnProgram program,
                   const CaseSpec& spec) {
+  apply_limits(
+      s,
+      [&](double x, const AdaptiveSettings& settings) {
+        return fly_family(model, program, x, settings);
+      },
+      program, spec);
+}
+
+void apply_limits(StrategyOptimum& s, const FamilyFlyer& fly_at, BurnProgram program,
+                  const CaseSpec& spec) {
   const AdaptiveSettings settings = adaptive_settings(spec);
   const FlightLimits limits = flight_limits(spec);
-  auto fly = [&](double x) { return fly_family(model, program, x, settings); };
+  auto fly = [&](double x) { return fly_at(x, settings); };
   if (!limits.any()) {
     try {
       s.loads = fly(s.decision).loads;
@@ -141,7 +154,7 @@ void apply_limits(StrategyOptimum& s, const FlightModel& model, BurnProgram prog
   s.decision = s.limited->decision;
   s.trajectory = s.limited->flight.trajectory;
   s.apogee_error_estimate_m =
-      s.trajectory.apogee_m - fly_adaptive(model, program, s.decision, refined(settings)).apogee_m;
+      s.trajectory.apogee_m - fly_at(s.decision, refined(settings)).trajectory.apogee_m;
   s.apogee_extrapolated_m.reset();
 }
 

@@ -22,65 +22,6 @@ BurnProgram program_of(Strategy s) {
   return s == Strategy::kConstantQ ? BurnProgram::kConstantQ : BurnProgram::kConstantFlow;
 }
 
-StrategyOptimum from_general(const GeneralStrategyOptimum& g) {
-  StrategyOptimum s;
-  s.decision = g.search.x;
-  s.trajectory = g.trajectory;
-  s.apogee_error_estimate_m = g.apogee_error_estimate_m;
-  s.search = {g.search, g.lo, g.hi};
-  return s;
-}
-
-// The assumptions of a case's models (meta.assumptions): only of the models it uses.
-std::vector<std::string> general_model_assumptions(const FlightModel& model, const CaseSpec& spec) {
-  const ModelSpec& m = spec.models;
-  std::vector<std::string> a = {
-      "vertical ascent; m dv/dt = mdot c(p_a(h)) - K(h, v) v |v| - m g(h) with K = Cd(M) rho(h) "
-      "S / 2 (Eq. 1a with altitude-dependent air, gravity, exhaust velocity and Cd)",
-  };
-  for (const auto& line : model.description())
-    a.push_back(line);
-  switch (m.atmosphere) {
-    case AtmosphereModel::kExponential:
-      a.emplace_back(
-          "exponential atmosphere: density and pressure fall as exp(-h / H), isothermal at the "
-          "launch temperature");
-      break;
-    case AtmosphereModel::kUs1976:
-      a.emplace_back(
-          "U.S. Standard Atmosphere 1976: layer equations to 86 km, its Table I log-linearly "
-          "interpolated above; the launch altitude shifts h");
-      break;
-    case AtmosphereModel::kConstant:
-      a.emplace_back("air of constant density, pressure and temperature along the whole flight");
-      break;
-  }
-  if (m.gravity == GravityModel::kInverseSquare)
-    a.emplace_back("inverse-square gravity: g_s (R / (R + z_launch + h))^2");
-  if (m.exit_pressure_Pa) {
-    a.emplace_back(
-        "nozzle of design exit pressure: thrust per unit mass flow v_e + (p_e - p_a) / (rho_e "
-        "v_e), exit state isentropic from the chamber; for constant q as a throttle law the "
-        "chamber and exit states are held at their design values (only the throat area "
-        "changes)");
-  }
-  if (!m.cd_mach.empty())
-    a.emplace_back(
-        "Cd(Mach): linear in Mach between the table's rows, held at the end values outside");
-  a.insert(
-      a.end(),
-      {
-          "constant q as a throttle law: thrust = m g(h) + K(h, v) q^2, mass flow = thrust / c(h)",
-          "derived values (jet_velocity_m_s, drag_constant_kg_m, air_density_kg_m3) are at launch",
-          "trajectories from Boost.Odeint's controlled Dormand-Prince 5(4) with dense output, "
-          "tolerances solver.rtol and solver.atol_m; burnout (m = m_r) and apogee (v = 0) located "
-          "on the dense output by TOMS 748",
-          "apogee_error_estimate_m: the apogee minus that of a run at tolerances / 100",
-          "the paper's closed-form, approximate and implicit solvers and the Eq. 19 roots are not "
-          "applicable; the coast ends at apogee; the fall is not modelled",
-      });
-  return a;
-}
 
 // A tolerance as written in the docs: "1e-6", not fmt's "1e-06".
 std::string tolerance_text(double x) {
@@ -136,6 +77,66 @@ std::string direct_method_text(const DirectSettings& s) {
 }
 
 }  // namespace
+
+// The assumptions of a case's models (meta.assumptions): only of the models it uses.
+std::vector<std::string> general_model_assumptions(const FlightModel& model, const CaseSpec& spec) {
+  const ModelSpec& m = spec.models;
+  std::vector<std::string> a = {
+      "vertical ascent; m dv/dt = mdot c(p_a(h)) - K(h, v) v |v| - m g(h) with K = Cd(M) rho(h) "
+      "S / 2 (Eq. 1a with altitude-dependent air, gravity, exhaust velocity and Cd)",
+  };
+  for (const auto& line : model.description())
+    a.push_back(line);
+  switch (m.atmosphere) {
+    case AtmosphereModel::kExponential:
+      a.emplace_back(
+          "exponential atmosphere: density and pressure fall as exp(-h / H), isothermal at the "
+          "launch temperature");
+      break;
+    case AtmosphereModel::kUs1976:
+      a.emplace_back(
+          "U.S. Standard Atmosphere 1976: layer equations to 86 km, its Table I log-linearly "
+          "interpolated above; the launch altitude shifts h");
+      break;
+    case AtmosphereModel::kConstant:
+      a.emplace_back("air of constant density, pressure and temperature along the whole flight");
+      break;
+  }
+  if (m.gravity == GravityModel::kInverseSquare)
+    a.emplace_back("inverse-square gravity: g_s (R / (R + z_launch + h))^2");
+  if (m.exit_pressure_Pa) {
+    a.emplace_back(
+        "nozzle of design exit pressure: thrust per unit mass flow v_e + (p_e - p_a) / (rho_e "
+        "v_e), exit state isentropic from the chamber; for constant q as a throttle law the "
+        "chamber and exit states are held at their design values (only the throat area "
+        "changes)");
+  }
+  if (!m.cd_mach.empty())
+    a.emplace_back(
+        "Cd(Mach): linear in Mach between the table's rows, held at the end values outside");
+  a.insert(
+      a.end(),
+      {
+          "constant q as a throttle law: thrust = m g(h) + K(h, v) q^2, mass flow = thrust / c(h)",
+          "derived values (jet_velocity_m_s, drag_constant_kg_m, air_density_kg_m3) are at launch",
+          "trajectories from Boost.Odeint's controlled Dormand-Prince 5(4) with dense output, "
+          "tolerances solver.rtol and solver.atol_m; burnout (m = m_r) and apogee (v = 0) located "
+          "on the dense output by TOMS 748",
+          "apogee_error_estimate_m: the apogee minus that of a run at tolerances / 100",
+          "the paper's closed-form, approximate and implicit solvers and the Eq. 19 roots are not "
+          "applicable; the coast ends at apogee; the fall is not modelled",
+      });
+  return a;
+}
+
+StrategyOptimum from_general(const GeneralStrategyOptimum& g) {
+  StrategyOptimum s;
+  s.decision = g.search.x;
+  s.trajectory = g.trajectory;
+  s.apogee_error_estimate_m = g.apogee_error_estimate_m;
+  s.search = {g.search, g.lo, g.hi};
+  return s;
+}
 
 std::string optimal_method_text(OptimalMethod method, const std::string& exact) {
   std::string direct = direct_method_text(general_direct_settings());

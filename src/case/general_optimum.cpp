@@ -92,6 +92,15 @@ void throw_if_no_drag_to_climb(const FlightModel& model, double q, double q_hi) 
 
 GeneralStrategyOptimum optimize_general(const FlightModel& model, BurnProgram program,
                                         const CaseSpec& spec, const SearchBounds& bounds) {
+  return optimize_family(model, program, spec, bounds,
+                         [&](double x, const AdaptiveSettings& settings) {
+                           return fly_adaptive(model, program, x, settings);
+                         });
+}
+
+GeneralStrategyOptimum optimize_family(const FlightModel& model, BurnProgram program,
+                                       const CaseSpec& spec, const SearchBounds& bounds,
+                                       const FamilyTrajectory& fly) {
   const bool cq = program == BurnProgram::kConstantQ;
   auto [lo, hi] = cq ? general_q_bounds(model) : general_mass_flow_bounds(model);
   if (cq) {
@@ -119,17 +128,17 @@ GeneralStrategyOptimum optimize_general(const FlightModel& model, BurnProgram pr
   r.lo = lo;
   r.hi = hi;
   r.search = maximize_flight_apogee(
-      [&](double x) { return fly_adaptive(model, program, x, settings).apogee_m; }, lo, hi,
+      [&](double x) { return fly(x, settings).apogee_m; }, lo, hi,
       std::clamp(x0, lo, hi), spec.solver.search);
   try {
-    r.trajectory = fly_adaptive(model, program, r.search.x, settings);
+    r.trajectory = fly(r.search.x, settings);
   } catch (const PhysicsError& e) {
     if (cq)
       throw_if_no_drag_to_climb(model, r.search.x, hi);
     throw;
   }
   r.apogee_error_estimate_m =
-      r.trajectory.apogee_m - fly_adaptive(model, program, r.search.x, refined(settings)).apogee_m;
+      r.trajectory.apogee_m - fly(r.search.x, refined(settings)).apogee_m;
   return r;
 }
 

@@ -47,28 +47,45 @@ FamilyFlight fly_motor_case(const CaseSpec& spec, double time_scale) {
   return fly_scaled(flight_model(spec), motor_of(spec), time_scale, adaptive_settings(spec));
 }
 
+MotorFlyer vertical_motor_flyer(const CaseSpec& spec) {
+  return [model = flight_model(spec), &motor = motor_of(spec)](
+             double s, const AdaptiveSettings& settings, FlightLoads* loads) {
+    if (loads == nullptr)
+      return fly_motor(model, motor, s, settings);
+    std::vector<FlightSample> samples;
+    MotorFlight m = fly_motor(model, motor, s, settings, &samples);
+    *loads = loads_of(motor_series(model, motor, s, samples));
+    return m;
+  };
+}
+
 MotorResult optimize_motor(const CaseSpec& spec) {
+  return optimize_motor(spec, vertical_motor_flyer(spec));
+}
+
+MotorResult optimize_motor(const CaseSpec& spec, const MotorFlyer& fly) {
   MotorResult r(motor_of(spec));
   const FlightModel model = flight_model(spec);
   const AdaptiveSettings settings = adaptive_settings(spec);
   const FlightLimits limits = flight_limits(spec);
-  const FamilyFlight as_is = fly_scaled(model, r.motor, 1.0, settings, &r.as_is.liftoff_time_s);
-  r.as_is.trajectory = as_is.trajectory;
-  r.as_is_loads = as_is.loads;
-  r.as_is_broken_limits = broken_limits(as_is.loads, limits);
-  r.apogee_error_estimate_m = r.as_is.trajectory.apogee_m -
-                              fly_motor(model, r.motor, 1.0, refined(settings)).trajectory.apogee_m;
+  r.as_is = fly(1.0, settings, &r.as_is_loads);
+  r.as_is_broken_limits = broken_limits(r.as_is_loads, limits);
+  r.apogee_error_estimate_m =
+      r.as_is.trajectory.apogee_m - fly(1.0, refined(settings), nullptr).trajectory.apogee_m;
   const double s_max = motor_max_time_scale(r.motor, model.m_o, model.gravity->at(0.0));
   r.search.lo = kMotorTimeScaleLower;
   r.search.hi = std::min(kMotorTimeScaleUpper, s_max);
   r.search.result = maximize_flight_apogee(
-      [&](double s) { return fly_motor(model, r.motor, s, settings).trajectory.apogee_m; },
-      r.search.lo, r.search.hi, std::clamp(1.0, r.search.lo, r.search.hi), spec.solver.search);
+      [&](double s) { return fly(s, settings, nullptr).trajectory.apogee_m; }, r.search.lo,
+      r.search.hi, std::clamp(1.0, r.search.lo, r.search.hi), spec.solver.search);
   // Within the limits: the loads fall as the burn slows (s grows).
   // A scale at which the rocket does not fly (it stays on the pad, or falls back) has no loads.
   auto fly_or_not = [&](double s) {
+    FamilyFlight out;
     try {
-      return fly_scaled(model, r.motor, s, settings);
+      const MotorFlight m = fly(s, settings, &out.loads);
+      out.trajectory = m.trajectory;
+      return out;
     } catch (const LiftoffError&) {
     } catch (const FallBackError&) {
     }
@@ -85,7 +102,7 @@ MotorResult optimize_motor(const CaseSpec& spec) {
   r.best_loads = best.flight.loads;
   r.best_broken_limits = broken_limits(r.best_loads, limits);
   r.best_time_scale = best.decision;
-  r.best = fly_motor(model, r.motor, best.decision, settings);
+  r.best = fly(best.decision, settings, nullptr);
   return r;
 }
 

@@ -1,6 +1,8 @@
 #pragma once
 // The case solvers behind make_case_solver() (include/apogee/case/case_solver.hpp); internal.
 
+#include <functional>
+
 #include "apogee/case/case_solver.hpp"
 #include "apogee/models/flight_model.hpp"
 #include "apogee/models/paper_model.hpp"
@@ -56,6 +58,35 @@ class GeneralCaseSolver final : public CaseSolver {
   FlightModel model_;
 };
 
+//! The assumptions of a case's models (meta.assumptions): only of the models it uses.
+std::vector<std::string> general_model_assumptions(const FlightModel& model, const CaseSpec& spec);
+//! A strategy's optimum as optimize_general found it.
+StrategyOptimum from_general(const GeneralStrategyOptimum& g);
+
+//! A flight in the launch plane (docs/theory/plane.md): the motor, constant flow and constant q
+//! flown by fly_plane; the optimal program is not flown in the plane (it fails with the reason).
+class PlaneCaseSolver final : public CaseSolver {
+ public:
+  explicit PlaneCaseSolver(const CaseSpec& spec);
+  StrategyOutcome constant_q(const SearchBounds& bounds) const override;
+  StrategyOutcome constant_mdot(const SearchBounds& bounds) const override;
+  StrategyOutcome optimal(const SearchBounds& bounds) const override;
+  StrategyOutcome thrust_curve(const SearchBounds& bounds) const override;
+  Simulation simulate(Strategy strategy, std::optional<double> decision,
+                      int coast_points) const override;
+  FamilyFlight fly(Strategy strategy, double decision) const override;
+  Curve curve(Strategy strategy, const std::vector<double>& phis) const override;
+  SolverDescription describe() const override;
+  std::vector<std::string> models() const override;
+
+ private:
+  PlaneBurn burn_of(Strategy strategy, double decision) const;
+  FamilyFlight fly_burn(const PlaneBurn& burn, const AdaptiveSettings& settings,
+                        TimeSeries* series = nullptr) const;
+  StrategyOptimum family_optimum(Strategy strategy, const SearchBounds& bounds) const;
+  PlaneModel model_;
+};
+
 //! The optimal program of a flight model by the numerical methods: the indirect one (the
 //! necessary conditions, the arcs of the max-q and acceleration limits included) unless
 //! solver.optimal_method is "direct"; the direct method where the indirect solve fails or its
@@ -87,6 +118,13 @@ inline constexpr double kMotorTimeScaleUpper = 100.0;
 //! The motor of a case as it is and at its best time scale. @throw PhysicsError without a motor,
 //! LiftoffError when it cannot lift the rocket off as it is, PhysicsError as fly_motor.
 MotorResult optimize_motor(const CaseSpec& spec);
+//! A flight of the case's motor at time scale s and the settings, with its loads into `loads`
+//! when given: the vertical one (vertical_motor_flyer) or the plane's.
+using MotorFlyer =
+    std::function<MotorFlight(double s, const AdaptiveSettings& settings, FlightLoads* loads)>;
+MotorFlyer vertical_motor_flyer(const CaseSpec& spec);
+//! optimize_motor with the flights of `fly`.
+MotorResult optimize_motor(const CaseSpec& spec, const MotorFlyer& fly);
 //! The motor at time scale s on the case's flight model, with its loads. @throw as
 //! optimize_motor.
 FamilyFlight fly_motor_case(const CaseSpec& spec, double time_scale);

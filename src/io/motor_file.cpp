@@ -162,7 +162,8 @@ MotorFile read_eng(const std::vector<Line>& lines, const std::string& shown) {
               curve_of(read_rows(lines, 1, ' ', shown, "time_s thrust_N"), shown, head.number),
               number_at(h[4], where, "propellant mass"),
               number_at(h[5], where, "total mass"),
-              number_at(h[1], where, "diameter") / 1000.0};
+              number_at(h[1], where, "diameter") / 1000.0,
+              number_at(h[2], where, "length") / 1000.0};
   for (std::size_t k : {1, 2}) {
     if (!(number_at(h[k], where, k == 1 ? "diameter" : "length") > 0.0))
       throw SpecError(

@@ -94,6 +94,8 @@ Spec Spec::build(ordered_json doc, const std::string& source,
       continue;
     if (shape.cd_table && d.input == &CaseInputs::drag_coefficient) {
       spec_reader::read_cd_table(r, spec.models_);
+    } else if (shape.wind_table && d.input == &CaseInputs::wind_speed_m_s) {
+      spec_reader::read_wind_table(r, spec.models_);
     } else if (auto leaf = spec_reader::read_leaf(r, shape, d)) {
       if (leaf->values.size() > 1)
         spec.swept_.push_back(spec.leaves_.size());
@@ -149,6 +151,8 @@ void Spec::MotorChoice::put_into(ModelSpec& models) const {
   models.thrust_curve = curve;
   models.motor_name = name;
   models.motor_file = file;
+  models.motor_diameter_m = diameter_m;
+  models.motor_length_m = length_m;
 }
 
 void Spec::check_cases() const {

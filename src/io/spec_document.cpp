@@ -219,6 +219,12 @@ Shape read_shape(const Reader& r) {
   const bool has_exit_pressure =
       r.present(&In::exit_pressure_atm) || r.present(&In::exit_pressure_Pa);
   s.paper = !s.us1976 && !s.exponential && !s.inverse_square && !has_exit_pressure && !s.cd_table;
+  s.plane = r.present("launch") || r.present("wind");
+  const ordered_json* wind = r.find(leaf(&In::wind_speed_m_s));
+  s.wind_table = wind != nullptr && wind->is_object();
+  s.windy = wind != nullptr && !(wind->is_number() && wind->get<double>() == 0.0);
+  s.stability = r.present(&In::normal_force_slope_per_rad) || r.present(&In::static_margin_cal) ||
+                r.present(&In::pitch_damping_m2) || r.present(&In::pitch_inertia_kg_m2);
   return s;
 }
 

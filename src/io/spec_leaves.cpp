@@ -107,6 +107,33 @@ void read_cd_table(const Reader& r, ModelSpec& models) {
   }
 }
 
+void read_wind_table(const Reader& r, ModelSpec& models) {
+  const LeafDef& d = leaf(&CaseInputs::wind_speed_m_s);
+  const std::string pointer = d.pointer();
+  const ordered_json& t = *r.find(d);
+  const std::string src = r.source_of(pointer);
+  check_object_keys(t, {"altitude_m", "speed_m_s"}, "in a wind table", src, pointer);
+  for (const char* k : {"altitude_m", "speed_m_s"}) {
+    if (!t.contains(k) || !t[k].is_array()) {
+      throw SpecError(src, pointer + (t.contains(k) ? std::string("/") + k : ""),
+                      t.contains(k) ? show(t[k]) : show(t),
+                      fmt::format("a wind table is {{\"altitude_m\": [...], \"speed_m_s\": "
+                                  "[...]}}; \"{}\" must be a list of numbers",
+                                  k));
+    }
+    auto& out = std::string(k) == "altitude_m" ? models.wind_altitude_m : models.wind_table_m_s;
+    for (std::size_t i = 0; i < t[k].size(); ++i)
+      out.push_back(finite_number(t[k][i], src, fmt::format("{}/{}/{}", pointer, k, i)));
+  }
+  std::size_t bad = 0;
+  if (auto problem = wind_table_problem(models.wind_altitude_m, models.wind_table_m_s, &bad)) {
+    const bool row = models.wind_altitude_m.size() == models.wind_table_m_s.size() &&
+                     models.wind_altitude_m.size() >= 2;
+    throw SpecError(src, row ? fmt::format("{}/altitude_m/{}", pointer, bad) : pointer,
+                    row ? fmt::format("{}", models.wind_altitude_m[bad]) : "", *problem);
+  }
+}
+
 std::vector<Spec::MotorChoice> read_motors(const Reader& r, ModelSpec& models,
                                            std::vector<Spec::Leaf>& leaves) {
   const LeafDef& d = leaf(TextLeaf::kThrustCurve);
@@ -122,7 +149,7 @@ std::vector<Spec::MotorChoice> read_motors(const Reader& r, ModelSpec& models,
                          *motor_file_format(path), shown);
     motors.push_back({given.get<std::string>(),
                       std::make_shared<const ThrustCurve>(std::move(m.curve)), m.name, shown,
-                      m.propellant_mass_kg, m.total_mass_kg});
+                      m.propellant_mass_kg, m.total_mass_kg, m.diameter_m, m.length_m});
   }
   motors.front().put_into(models);
   if (motors.size() > 1)
@@ -199,6 +226,10 @@ ordered_json resolved_document(const std::vector<Spec::Leaf>& leaves, const Read
   } else if (shape.cd_table) {
     member_at(resolved, leaf(&CaseInputs::drag_coefficient)) = {{"mach", models.cd_mach},
                                                                 {"cd", models.cd_table}};
+  }
+  if (shape.wind_table) {
+    member_at(resolved, leaf(&CaseInputs::wind_speed_m_s)) = {
+        {"altitude_m", models.wind_altitude_m}, {"speed_m_s", models.wind_table_m_s}};
   }
   if (shape.thrust_curve) {
     const LeafDef& curve = leaf(TextLeaf::kThrustCurve);

@@ -70,6 +70,10 @@ struct Shape {
   bool has_density = false;      //!< atmosphere.density_kg_m3 given
   bool has_temperature = false;  //!< atmosphere.temperature_K given
   bool paper = false;            //!< every model the paper's
+  bool plane = false;       //!< a "launch" or "wind" section: the flight in the launch plane
+  bool wind_table = false;  //!< wind.speed_m_s is a table of rows by altitude
+  bool windy = false;       //!< wind.speed_m_s given, not the number 0
+  bool stability = false;   //!< any of the vehicle's stability keys given
 };
 
 // ---- --unset and --set (spec_overrides.cpp) ----
@@ -122,6 +126,9 @@ std::optional<Spec::Leaf> read_leaf(const Reader& r, const Shape& shape, const L
 //! vehicle.drag_coefficient as a Cd(Mach) table, inline or the file it names, into
 //! models.cd_mach and models.cd_table.
 void read_cd_table(const Reader& r, ModelSpec& models);
+//! wind.speed_m_s as a table {"altitude_m": [...], "speed_m_s": [...]} into models.wind_*.
+//! @throw SpecError naming the row at fault.
+void read_wind_table(const Reader& r, ModelSpec& models);
 //! Reads the motor files of engine.thrust_curve (a path or a list of paths) and puts the first
 //! motor into `models`. One motor: a .eng file's masses become the leaves
 //! engine.propellant_mass_kg and engine.motor_mass_kg, their source the file, and the list

@@ -200,6 +200,37 @@ const CrossRule kCrossRules[] = {
      {&In::air_pressure_atm, &In::air_pressure_Pa},
      "missing required key: the ideal expansion of the jet needs the ambient pressure "
      "(\"pressure_atm\" or \"pressure_Pa\")"},
+    {"the stability keys together",
+     [](const Shape& s) { return s.stability; },
+     Check::kRequire,
+     {&In::normal_force_slope_per_rad, &In::static_margin_cal, &In::pitch_damping_m2,
+      &In::pitch_inertia_kg_m2},
+     "missing required key: the rocket's stability is four keys of \"vehicle\", "
+     "\"normal_force_slope_per_rad\", \"static_margin_cal\", \"pitch_damping_m2\" and "
+     "\"pitch_inertia_kg_m2\" (docs/theory/plane.md)"},
+    {"wind needs the stability keys",
+     [](const Shape& s) { return s.windy && !s.stability; },
+     Check::kRequire,
+     {&In::normal_force_slope_per_rad, &In::static_margin_cal, &In::pitch_damping_m2,
+      &In::pitch_inertia_kg_m2},
+     "missing required key: a flight in wind needs the rocket's stability "
+     "(\"vehicle.normal_force_slope_per_rad\", \"static_margin_cal\", \"pitch_damping_m2\", "
+     "\"pitch_inertia_kg_m2\"): a point mass would drift downwind where a finned rocket turns "
+     "into the wind (docs/theory/plane.md)",
+     &In::wind_speed_m_s,
+     {&In::wind_speed_m_s}},
+    {"a .eng file gives the motor's size",
+     [](const Shape& s) { return s.eng_motor; },
+     Check::kForbid,
+     {&In::motor_diameter_m, &In::motor_length_m},
+     "the .eng file's header gives the motor's diameter and length; remove it"},
+    {"the pitch inertia needs the propellant's size",
+     [](const Shape& s) { return s.stability && !s.eng_motor; },
+     Check::kRequire,
+     {&In::motor_diameter_m, &In::motor_length_m},
+     "missing required key: the rocket's pitch inertia needs the propellant's size, a solid "
+     "cylinder: \"engine.motor_diameter_m\" and \"engine.motor_length_m\" (a .eng motor's "
+     "header gives them)"},
     {"the density needs the pressure",
      [](const Shape& s) { return !s.us1976 && !s.has_density; },
      Check::kExactlyOne,

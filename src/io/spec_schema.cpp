@@ -87,6 +87,18 @@ constexpr LeafDef kLeaves[] = {
      [](const Shape& s) { return !s.paper || s.thrust_curve; }},
     {"solver", "atol_m", &In::atol_m, Rule::kOdeAtol, [] { return ModelSpec{}.atol; },
      [](const Shape& s) { return !s.paper || s.thrust_curve; }},
+    // The flight from an inclined rail in wind (docs/theory/plane.md).
+    {"launch", "elevation_deg", &In::elevation_deg, Rule::kElevation,
+     [] { return LaunchSpec{}.elevation_deg; }, [](const Shape& s) { return s.plane; }},
+    {"launch", "rail_length_m", &In::rail_length_m, Rule::kNonNegative,
+     [] { return LaunchSpec{}.rail_length_m; }, [](const Shape& s) { return s.plane; }},
+    {"wind", "speed_m_s", &In::wind_speed_m_s, Rule::kFinite},
+    {"vehicle", "normal_force_slope_per_rad", &In::normal_force_slope_per_rad, Rule::kPositive},
+    {"vehicle", "static_margin_cal", &In::static_margin_cal, Rule::kPositive},
+    {"vehicle", "pitch_damping_m2", &In::pitch_damping_m2, Rule::kNonNegative},
+    {"vehicle", "pitch_inertia_kg_m2", &In::pitch_inertia_kg_m2, Rule::kPositive},
+    {"engine", "motor_diameter_m", &In::motor_diameter_m, Rule::kPositive},
+    {"engine", "motor_length_m", &In::motor_length_m, Rule::kPositive},
     // Model names (docs/reference/models.md); the first choice is the default.
     {.section = "atmosphere",
      .key = "model",
@@ -132,7 +144,9 @@ constexpr SectionDef kSections[] = {{"vehicle", true},
                                     {"engine", true},
                                     {"atmosphere", true},
                                     {"gravity", false},
-                                    {"solver", false}};
+                                    {"solver", false},
+                                    {"launch", false},
+                                    {"wind", false}};
 // Top-level keys that are no leaves and no sections.
 constexpr const char* kTopLevelText[] = {"description"};
 
@@ -156,6 +170,10 @@ const char* rule_text(Rule r) {
       return "must be in [1e-13, 1]";
     case Rule::kLaunchAltitude:
       return "must be in [-5000, 1000000) m, the range of the U.S. Standard Atmosphere 1976";
+    case Rule::kElevation:
+      return "must be in (0, 90] degrees from the horizontal";
+    case Rule::kFinite:
+      return "must be a finite number";
   }
   return "";
 }
@@ -223,6 +241,10 @@ bool satisfies(Rule r, double x) {
       return x >= 1e-13 && x <= 1.0;
     case Rule::kLaunchAltitude:
       return x >= us1976::kMinAltitude && x < us1976::kMaxAltitude;
+    case Rule::kElevation:
+      return x > 0.0 && x <= 90.0;
+    case Rule::kFinite:
+      return std::isfinite(x);
   }
   return false;
 }

@@ -45,6 +45,8 @@ enum class Rule {
   kOdeRtol,         //!< in [1e-13, 1e-3]
   kOdeAtol,         //!< in [1e-13, 1]
   kLaunchAltitude,  //!< in [-5000, 1e6)
+  kElevation,       //!< in (0, 90]
+  kFinite,          //!< any finite number
 };
 
 //! A row of the schema.

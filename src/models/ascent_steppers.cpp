@@ -19,4 +19,8 @@ AdjointControlledDopri5 make_adjoint_controlled(double atol, double rtol) {
   return boost::numeric::odeint::make_controlled(atol, rtol, AdjointDopri5());
 }
 
+PlaneControlledDopri5 make_plane_controlled(double atol, double rtol) {
+  return boost::numeric::odeint::make_controlled(atol, rtol, PlaneDopri5());
+}
+
 }  // namespace apogee

@@ -30,9 +30,9 @@ struct ScaledMotor {
   std::size_t rows() const { return motor.curve.times().size(); }
 };
 
-// Thrust minus weight on the pad at t.
-double excess(const ScaledMotor& m, double g, double t) {
-  return m.thrust(t) - m.mass(t) * g;
+// Thrust minus weight (and a force R held against it) on the pad at t.
+double excess(const ScaledMotor& m, double g, double t, double resistance_N = 0.0) {
+  return m.thrust(t) - m.mass(t) * g - resistance_N;
 }
 
 // Where the excess thrust is largest on the row interval [a, b]: at an end, or, where the thrust
@@ -51,9 +51,10 @@ double best_on_interval(const ScaledMotor& m, double g, double a, double b) {
 
 }  // namespace
 
-double motor_liftoff_time(const Motor& motor, double time_scale, double m_o_kg, double g_m_s2) {
+double motor_liftoff_time(const Motor& motor, double time_scale, double m_o_kg, double g_m_s2,
+                          double resistance_N) {
   const ScaledMotor m{motor, time_scale, m_o_kg};
-  auto f = [&](double t) { return excess(m, g_m_s2, t); };
+  auto f = [&](double t) { return excess(m, g_m_s2, t, resistance_N); };
   if (f(0.0) > 0.0)
     return 0.0;
   for (std::size_t i = 1; i < m.rows(); ++i) {

@@ -32,6 +32,11 @@ struct CaseInputs {
   std::optional<double> gravity_m_s2, surface_gravity_m_s2, planet_radius_m;
   // solver
   std::optional<double> intervals, phi_r, c_a, xtol_rel, rtol, atol_m;
+  // the launch, the wind, the stability of the rocket and the propellant's size
+  // (docs/theory/plane.md)
+  std::optional<double> elevation_deg, rail_length_m, wind_speed_m_s;
+  std::optional<double> normal_force_slope_per_rad, static_margin_cal, pitch_damping_m2;
+  std::optional<double> pitch_inertia_kg_m2, motor_diameter_m, motor_length_m;
 };
 
 //! The case of `inputs` flying `models` (the model choices, the Cd table and the motor's curve;

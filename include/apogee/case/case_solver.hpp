@@ -6,6 +6,7 @@
 // sees one result type per question and never asks which model a case uses.
 
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -56,7 +57,7 @@ class CaseSolver {
   virtual StrategyOutcome constant_mdot(const SearchBounds& bounds) const = 0;
   virtual StrategyOutcome optimal(const SearchBounds& bounds) const = 0;
   //! The motor as it is and at its best time scale (the same for every model).
-  StrategyOutcome thrust_curve(const SearchBounds& bounds) const;
+  virtual StrategyOutcome thrust_curve(const SearchBounds& bounds) const;
   //! The decision of constant q or constant mass flow (q, the mass flow) at the optimum that
   //! `optimize` reports for it, the spec's limits kept: what `simulate` flies when not given
   //! one. @throw PhysicsError with the strategy's failure, or why no burn of it keeps within
@@ -127,6 +128,11 @@ FamilyFlight fly_family(const FlightModel& model, BurnProgram program, double x,
 //! Fills s.loads and, when the spec has limits, s.limited, and moves s.decision and
 //! s.trajectory to the optimum within them (the search's lower bound is the mildest burn).
 void apply_limits(StrategyOptimum& s, const FlightModel& model, BurnProgram program,
+                  const CaseSpec& spec);
+//! A one-parameter burn at x flown at the settings, with its loads.
+using FamilyFlyer = std::function<FamilyFlight(double x, const AdaptiveSettings& settings)>;
+//! apply_limits with the flights of `fly` (the flight in the launch plane's).
+void apply_limits(StrategyOptimum& s, const FamilyFlyer& fly, BurnProgram program,
                   const CaseSpec& spec);
 
 //! Fills the optimal program's loads and broken limits from its series.

@@ -13,6 +13,7 @@
 #include "apogee/models/motor.hpp"
 #include "apogee/models/nozzle.hpp"
 #include "apogee/models/paper_model.hpp"
+#include "apogee/models/plane_model.hpp"
 #include "apogee/paper/optimum.hpp"
 #include "apogee/solvers/adaptive_flight.hpp"
 
@@ -50,6 +51,22 @@ struct ModelSpec {
   std::shared_ptr<const ThrustCurve> thrust_curve;
   std::string motor_name;  //!< the RASP designation or the CSV file's name
   std::string motor_file;  //!< the file read, as messages name it
+  //! The motor's size from a .eng header (a CSV motor's are leaves: engine.motor_diameter_m, ...)
+  std::optional<double> motor_diameter_m, motor_length_m;
+  //! A wind table (wind.altitude_m with wind.speed_m_s lists); empty: wind.speed_m_s a number.
+  std::vector<double> wind_altitude_m, wind_table_m_s;
+};
+
+//! The launch and the flight in the launch plane (docs/theory/plane.md): the defaults fly
+//! straight up in calm air, the vertical model of every other page.
+struct LaunchSpec {
+  double elevation_deg = 90.0;  //!< launch.elevation_deg, in (0, 90]
+  double rail_length_m = 0.0;   //!< launch.rail_length_m, >= 0
+  Wind wind;                    //!< wind.speed_m_s (a constant or with wind.altitude_m a table)
+  //! The four vehicle.* stability keys and the propellant's k^2; absent: the point mass.
+  std::optional<PitchStability> stability;
+  //! True when the flight is not straight up in calm air: the plane is flown.
+  bool in_plane() const { return elevation_deg != 90.0 || rail_length_m > 0.0 || !wind.calm(); }
 };
 
 //! The spec's defaults of the paper model's leaves that no solver or model struct holds
@@ -98,6 +115,7 @@ struct CaseSpec {
   //! hold their values at launch and drag_coefficient the Cd at Mach 0, each evaluated by the
   //! model class flight_model() flies (one derivation: FlightModel::at_launch() agrees).
   ModelSpec models;
+  LaunchSpec launch;
 
   //! True when every model is the paper's (constant air, gravity, jet velocity and Cd): the
   //! paper's solvers apply and the output is the paper model's.
@@ -115,5 +133,7 @@ struct CaseSpec {
 //! The models of a case, built from its spec. @throw std::invalid_argument on a bad parameter
 //! (the spec reader rejects those first, with the pointer).
 FlightModel flight_model(const CaseSpec& spec);
+//! The flight in the launch plane of a case (spec.launch.in_plane()).
+PlaneModel plane_model(const CaseSpec& spec);
 
 }  // namespace apogee

@@ -12,6 +12,7 @@
 #include "apogee/case/case_spec.hpp"
 #include "apogee/models/flight_model.hpp"
 #include "apogee/paper/optimum.hpp"
+#include "apogee/solvers/plane_flight.hpp"
 
 namespace apogee {
 
@@ -135,6 +136,7 @@ std::optional<std::string> impulse_like(const FlightLoads& loads);
 struct FamilyFlight {
   Trajectory trajectory;
   FlightLoads loads;
+  std::optional<PlaneFlight> plane;  //!< a flight in the launch plane: its own answers
 };
 
 //! The optimum of a family among the burns within the limits.

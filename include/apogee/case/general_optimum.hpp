@@ -139,4 +139,12 @@ std::pair<double, double> general_mass_flow_bounds(const FlightModel& model);
 GeneralStrategyOptimum optimize_general(const FlightModel& model, BurnProgram program,
                                         const CaseSpec& spec, const SearchBounds& bounds = {});
 
+//! The flight of a one-parameter burn at x and the integrator's settings.
+using FamilyTrajectory = std::function<Trajectory(double x, const AdaptiveSettings& settings)>;
+//! optimize_general with the flights of `fly` (the flight in the launch plane's): the bounds and
+//! the start of the search are the model's.
+GeneralStrategyOptimum optimize_family(const FlightModel& model, BurnProgram program,
+                                       const CaseSpec& spec, const SearchBounds& bounds,
+                                       const FamilyTrajectory& fly);
+
 }  // namespace apogee

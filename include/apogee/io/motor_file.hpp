@@ -30,7 +30,7 @@ struct MotorFile {
   std::string maker;  //!< the RASP maker; empty for a CSV
   ThrustCurve curve;
   std::optional<double> propellant_mass_kg, total_mass_kg;  //!< .eng only
-  std::optional<double> diameter_m;                         //!< .eng only (its header's mm)
+  std::optional<double> diameter_m, length_m;               //!< .eng only (its header's mm)
   bool is_eng() const { return propellant_mass_kg.has_value(); }
 };
 

@@ -96,7 +96,8 @@ class Spec {
     std::string file;  //!< the file read, as messages name it
     //! A .eng header's (a CSV motor's are leaves of the spec); the inputs of its cases.
     std::optional<double> propellant_mass_kg, motor_mass_kg;
-    //! Puts the motor's curve, name and file into `models`.
+    std::optional<double> diameter_m, length_m;  //!< a .eng header's
+    //! Puts the motor's curve, name, file and a .eng header's size into `models`.
     void put_into(ModelSpec& models) const;
   };
 

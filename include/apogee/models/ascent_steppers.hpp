@@ -6,6 +6,7 @@
 #include <boost/numeric/odeint/external/eigen/eigen.hpp>
 
 #include "apogee/models/equation_of_motion.hpp"
+#include "apogee/models/plane_model.hpp"
 
 namespace apogee {
 
@@ -44,5 +45,14 @@ using AdjointDopri5 =
 using AdjointControlledDopri5 =
     boost::numeric::odeint::result_of::make_controlled<AdjointDopri5>::type;
 AdjointControlledDopri5 make_adjoint_controlled(double atol, double rtol);
+
+//! Dormand-Prince 5(4) on the state of a flight in the launch plane (plane_model.hpp), and its
+//! controlled stepper at the tolerances atol and rtol.
+using PlaneDopri5 =
+    boost::numeric::odeint::runge_kutta_dopri5<PlaneState, double, PlaneState, double,
+                                               boost::numeric::odeint::vector_space_algebra>;
+using PlaneControlledDopri5 =
+    boost::numeric::odeint::result_of::make_controlled<PlaneDopri5>::type;
+PlaneControlledDopri5 make_plane_controlled(double atol, double rtol);
 
 }  // namespace apogee
