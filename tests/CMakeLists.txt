@@ -11,6 +11,10 @@ set(APOGEE_SLOW_FILTER "*Slow.*:*.*Slow")
 # Every tests/test_*.cpp is a unit-test source of one executable.
 file(GLOB APOGEE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(apogee_tests ${APOGEE_TEST_SOURCES})
+# Test support sources (tests/support/): helpers the tests share, such as the reference
+# integration of the flight in the pitch plane.
+target_sources(apogee_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support/plane_reference.cpp)
+target_include_directories(apogee_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 # Test files are compiled one by one (their helpers share names) where the libraries are unity
 # batches (CMAKE_UNITY_BUILD in the sanitizer builds).
 set_target_properties(apogee_tests PROPERTIES UNITY_BUILD OFF)
