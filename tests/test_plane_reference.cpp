@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <initializer_list>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -151,10 +152,10 @@ TEST(PlaneReference, StraightUpIsTheLibrarysVerticalConstantFlow) {
 
 // ---- The physics of the contract (docs/theory/plane.md) ---------------------------------------
 
-// Events in their order, every case.
+// Events in their order, every case (at 4 steps in 1, errors ~1e-9: the order does not need more).
 TEST(PlaneReference, EveryCaseFliesItsPhasesInOrder) {
   for (const PlaneReferenceCase& c : kPlaneReferenceCases) {
-    const PlaneReferenceResult r = fly(plane_reference_input(c));
+    const PlaneReferenceResult r = fly(plane_reference_input(c), 4.0 * kDefaultStep_s);
     SCOPED_TRACE(c.name);
     EXPECT_LT(r.liftoff_time_s, r.rail_exit_time_s);
     EXPECT_LT(r.rail_exit_time_s, r.burnout_time_s);
@@ -165,32 +166,45 @@ TEST(PlaneReference, EveryCaseFliesItsPhasesInOrder) {
   }
 }
 
+// Flights of `in` to the apogee, `set` applied with each value in turn: their `get`.
+template <class Set, class Get>
+std::vector<double> sweep(PlaneReferenceInput in, std::initializer_list<double> values, Set set,
+                          Get get) {
+  std::vector<double> out;
+  for (double v : values) {
+    set(in, v);
+    out.push_back(get(fly(in, kDefaultStep_s, false)));
+  }
+  return out;
+}
+
+// Each of `v` above the one before (rising) or below it.
+void expect_monotone(const std::vector<double>& v, bool rising) {
+  for (std::size_t i = 1; i < v.size(); ++i)
+    EXPECT_GT(rising ? v[i] - v[i - 1] : v[i - 1] - v[i], 0.0)
+        << fmt::format("{}", fmt::join(v, " "));
+}
+
 TEST(PlaneReference, ApogeeFallsAsTheElevationDrops) {
   for (bool point_mass : {false, true}) {
     PlaneReferenceInput in = input("m1670_e85_r3_calm");
     in.rocket.point_mass = point_mass;
-    std::vector<double> apogee;
-    for (double e : {90.0, 85.0, 80.0}) {
-      in.launch.elevation_deg = e;
-      apogee.push_back(fly(in, kDefaultStep_s, false).apogee_m);
-    }
-    SCOPED_TRACE(fmt::format("point mass {}: {}", point_mass, fmt::join(apogee, " ")));
-    EXPECT_GT(apogee[0], apogee[1]);
-    EXPECT_GT(apogee[1], apogee[2]);
+    const std::vector<double> apogee = sweep(
+        in, {90.0, 85.0, 80.0},
+        [](PlaneReferenceInput& i, double e) { i.launch.elevation_deg = e; },
+        [](const PlaneReferenceResult& r) { return r.apogee_m; });
+    expect_monotone(apogee, false);
   }
 }
 
 TEST(PlaneReference, LongerRailLeavesItFaster) {
-  PlaneReferenceInput in = input("m1670_e85_r3_calm");
-  double last_speed = 0.0, last_time = 0.0;
-  for (double rail : {1.0, 2.0, 3.0, 5.0}) {
-    in.launch.rail_length_m = rail;
-    const PlaneReferenceResult r = fly(in, kDefaultStep_s, false);
-    EXPECT_GT(r.rail_exit_velocity_m_s, last_speed) << rail;
-    EXPECT_GT(r.rail_exit_time_s, last_time) << rail;
-    last_speed = r.rail_exit_velocity_m_s;
-    last_time = r.rail_exit_time_s;
-  }
+  const auto rail = [](PlaneReferenceInput& i, double l) { i.launch.rail_length_m = l; };
+  const auto speed = sweep(input("m1670_e85_r3_calm"), {1.0, 2.0, 3.0, 5.0}, rail,
+                           [](const PlaneReferenceResult& r) { return r.rail_exit_velocity_m_s; });
+  const auto time = sweep(input("m1670_e85_r3_calm"), {1.0, 2.0, 3.0, 5.0}, rail,
+                          [](const PlaneReferenceResult& r) { return r.rail_exit_time_s; });
+  expect_monotone(speed, true);
+  expect_monotone(time, true);
 }
 
 // A wind blowing downrange (W > 0) turns the rocket into it, upwind (-x): the larger the static
@@ -200,15 +214,11 @@ TEST(PlaneReference, LargerMarginTurnsFurtherIntoTheWind) {
   for (double wind : {5.0, -5.0}) {
     PlaneReferenceInput in = input("m1670_e85_r3_calm");
     in.wind.speed_m_s = wind;
-    std::vector<double> downrange;
-    for (double margin : {1.0, 1.85, 3.0}) {
-      in.rocket.static_margin_cal = margin;
-      downrange.push_back(fly(in, kDefaultStep_s, false).downrange_at_apogee_m);
-    }
-    SCOPED_TRACE(fmt::format("wind {}: downrange {}", wind, fmt::join(downrange, " ")));
-    const double into = wind > 0.0 ? -1.0 : 1.0;  // the way the rocket turns
-    EXPECT_GT(into * (downrange[1] - downrange[0]), 0.0);
-    EXPECT_GT(into * (downrange[2] - downrange[1]), 0.0);
+    const std::vector<double> downrange = sweep(
+        in, {1.0, 1.85, 3.0},
+        [](PlaneReferenceInput& i, double margin) { i.rocket.static_margin_cal = margin; },
+        [](const PlaneReferenceResult& r) { return r.downrange_at_apogee_m; });
+    expect_monotone(downrange, wind < 0.0);  // the way the rocket turns
   }
   // And the wind moves the apogee into it from the calm air's.
   const double calm = fly(input("m1670_e85_r3_calm"), kDefaultStep_s, false).downrange_at_apogee_m;
@@ -240,7 +250,9 @@ std::vector<std::vector<double>> from_point_mass(Stiffen stiffen) {
 // margin), and CN_alpha, K_d grown by k or the inertia shrunk by k (both raise the damping ratio
 // as sqrt(k)). The differences in apogee and downrange shrink with k, though not to 0: the stiff
 // body follows the air at its centre of pressure, not at its centre of mass, an angle of attack
-// x_cp omega / |w| at the centre of mass that leaves ~1 m in apogee and ~10 m in downrange.
+// x_cp omega / |w| at the centre of mass that leaves 1 to 4 m in apogee and 9 to 14 m in
+// downrange at k = 1024. The damping force's -rho |w| S CN_alpha x_cp omega / 2 is what cancels
+// the pitch-rate force at K_d = CN_alpha x_cp^2: with its sign turned this test fails (checked).
 TEST(PlaneReference, StiffWellDampedRocketApproachesThePointMass) {
   const auto lift_at_the_cp = [](PlaneRocket& r) {
     const double x_cp = r.static_margin_cal * r.diameter_m;
@@ -270,8 +282,7 @@ TEST(PlaneReference, StiffWellDampedRocketApproachesThePointMass) {
 // CN_alpha x_cp^2): turning at omega with no moment (the stiff limit) leaves the normal force
 // rho |w| S omega (K_d - CN_alpha x_cp^2) / (2 x_cp), which opposes the gravity turn and grows
 // with the lift. So CN_alpha and K_d grown together by k turn the rocket less: the apogee rises
-// and the downrange falls, away from the point mass. A sign error in the damping force turns
-// this round.
+// and the downrange falls, away from the point mass.
 TEST(PlaneReference, PitchRateForceOfANoseAndFinsRocketResistsTheTurn) {
   const auto d = from_point_mass([](PlaneRocket& r, double k) {
     r.normal_force_slope_per_rad *= k;
