@@ -10,9 +10,12 @@
 // have tests of their own).
 //
 // Accuracy (tests/test_plane_reference.cpp): the global error is of order 4 in the step (the
-// errors shrink 16x per halving, measured); at kDefaultStep_s the step-halving estimate of the
-// error in apogee, downrange at apogee, rail exit speed and impact range is below 1e-8 relative
-// for the M1670 cases, a margin of 100 for a 1e-6 comparison.
+// differences of successive halvings from 8 ms shrink 13.6x to 15.9x where they stand above the
+// rounding, measured), and at kDefaultStep_s the Richardson estimate 16/15 (Q(h) - Q(h/2)) of
+// the error in apogee, downrange at apogee, rail exit speed and impact range is at most 1.2e-11
+// relative over the M1670 cases (the test requires 1e-8, a margin of 100 for a 1e-6
+// comparison); the rounding of the state's sums is ~2e-13. A flight to the impact takes 40-60 ms
+// (rigid body) or 13 ms (point mass).
 
 #include <array>
 #include <memory>
@@ -81,7 +84,7 @@ struct PlaneReferenceInput {
   std::shared_ptr<const Gravity> gravity;        //!< g(z), z above the site
 };
 
-//! The step at which the reference is accurate to 1e-8 relative (measured, see the top).
+//! The step of the accuracy stated at the top (s).
 inline constexpr double kDefaultStep_s = 2e-3;
 
 struct PlaneReferenceSettings {
@@ -105,8 +108,12 @@ struct PlaneReferenceResult {
   long steps = 0;  //!< RK4 steps taken (the events' trial steps not counted)
 };
 
-//! Flies `in`. @throw std::invalid_argument on a point mass in wind (plane.md section 1) or a
-//! malformed input; std::runtime_error when the rocket never lifts off or slides back on the rail.
+//! Flies `in`: lift-off at rest on the rail, the rail, free flight from theta = E, omega = 0 to
+//! the apogee and (to_impact) on to z = 0. @throw std::invalid_argument on a point mass in wind
+//! (plane.md section 1), on a point mass with no rail below 90 degrees (off the rail at rest its
+//! e = V / |V| turns across the rail at once: T = m g sin E there, so dV/dt = g cos E
+//! (sin E, -cos E)), or a malformed input; std::runtime_error when the rocket never lifts off or
+//! slides back on the rail.
 PlaneReferenceResult fly_plane_reference(const PlaneReferenceInput& in,
                                          const PlaneReferenceSettings& s = {});
 
