@@ -114,24 +114,27 @@ TEST(PlaneFlight, ALargerStaticMarginTurnsFasterIntoTheWind) {
   }
 }
 
-// In calm air the rigid body's angle of attack comes only from its pitch lagging the turning
-// velocity; the stiffer and better damped, the less it lags: it approaches the gravity turn.
-TEST(PlaneFlight, AStiffWellDampedRocketApproachesThePointMassInCalmAir) {
+// In calm air the rigid body lags the turning velocity only by its pitch dynamics; with its lift
+// at one point (K_d = CN_alpha x_cp^2, so the pitch-rate force does not resist the turn) the
+// stiffer it is, the less it lags: it approaches the gravity turn (short of it: the body follows
+// the air at its centre of pressure, not at its centre of mass; tests/test_plane_reference.cpp).
+TEST(PlaneFlight, AStiffRocketWithItsLiftAtOnePointApproachesThePointMassInCalmAir) {
   const std::vector<std::string> launch = {"launch.elevation_deg=80", "launch.rail_length_m=3"};
   const PlaneFlight point = fly_motor_plane(m1670_case(launch));
+  const double x_cp = 1.85 * 0.098;
   double last_gap = 1e300;
-  for (double k : {1.0, 10.0, 100.0}) {
+  for (double cn : {10.0, 160.0, 2560.0}) {
     const PlaneFlight f = fly_motor_plane(m1670_case(
-        with(launch, {fmt::format("vehicle.normal_force_slope_per_rad={}", 10 * k),
+        with(launch, {fmt::format("vehicle.normal_force_slope_per_rad={}", cn),
                       "vehicle.static_margin_cal=1.85",
-                      fmt::format("vehicle.pitch_damping_m2={}", 1.6 * k),
-                      "vehicle.pitch_inertia_kg_m2=8"})));
+                      fmt::format("vehicle.pitch_damping_m2={}", cn * x_cp * x_cp),
+                      "vehicle.pitch_inertia_kg_m2=7.5975"})));
     const double gap = std::abs(f.downrange_at_apogee_m - point.downrange_at_apogee_m) +
                        std::abs(f.trajectory.apogee_m - point.trajectory.apogee_m);
-    EXPECT_LT(gap, last_gap) << "stiffness x" << k;
+    EXPECT_LT(gap, last_gap) << "CN_alpha " << cn;
     last_gap = gap;
   }
-  EXPECT_LT(last_gap, 1e-2 * point.downrange_at_apogee_m);
+  EXPECT_LT(last_gap, 2e-2 * point.downrange_at_apogee_m);
 }
 
 }  // namespace

@@ -70,7 +70,7 @@ PlaneModel plane_model(const CaseSpec& spec) {
   PlaneModel p;
   p.flight = flight_model(spec);
   p.diameter_m = spec.diameter_m;
-  p.rail = {spec.launch.elevation_deg * M_PI / 180.0, spec.launch.rail_length_m};
+  p.rail = {spec.launch.elevation_deg, spec.launch.rail_length_m};
   p.wind = spec.launch.wind;
   p.stability = spec.launch.stability;
   return p;

@@ -26,12 +26,10 @@ TimeSeries motor_series(const FlightModel& model, const Motor& motor, double s,
 
 // The motor at time scale s, with its loads.
 FamilyFlight fly_scaled(const FlightModel& model, const Motor& motor, double s,
-                        const AdaptiveSettings& settings, double* liftoff_time_s = nullptr) {
+                        const AdaptiveSettings& settings) {
   std::vector<FlightSample> samples;
   const MotorFlight m = fly_motor(model, motor, s, settings, &samples);
-  if (liftoff_time_s)
-    *liftoff_time_s = m.liftoff_time_s;
-  return {m.trajectory, loads_of(motor_series(model, motor, s, samples))};
+  return {m.trajectory, loads_of(motor_series(model, motor, s, samples)), std::nullopt};
 }
 
 const Motor& motor_of(const CaseSpec& spec) {

@@ -238,10 +238,10 @@ FamilyFlight PaperCaseSolver::fly(Strategy strategy, double decision) const {
   switch (strategy) {
     case Strategy::kConstantQ:
       return {constant_q_trajectory(model_, decision),
-              implicit_loads(ConstantQBurn(model_, decision), flight_model(spec_))};
+              implicit_loads(ConstantQBurn(model_, decision), flight_model(spec_)), std::nullopt};
     case Strategy::kConstantMdot:
       return {constant_flow_implicit_trajectory(model_, decision, s.intervals),
-              implicit_loads(ConstantFlowProgram(model_, decision), flight_model(spec_))};
+              implicit_loads(ConstantFlowProgram(model_, decision), flight_model(spec_)), std::nullopt};
     case Strategy::kThrustCurve:
       return fly_motor_case(spec_, decision);
     case Strategy::kOptimal:

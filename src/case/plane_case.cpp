@@ -2,6 +2,8 @@
 // flow and constant q flown by fly_plane, their searches and limits as the vertical ones.
 
 #include <cmath>
+#include <limits>
+#include <string>
 
 #include <fmt/format.h>
 
@@ -13,6 +15,7 @@ namespace apogee {
 namespace {
 
 constexpr double kDegPerRad = 180.0 / M_PI;
+constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
 
 BurnProgram program_of(Strategy s) {
   return s == Strategy::kConstantQ ? BurnProgram::kConstantQ : BurnProgram::kConstantFlow;
@@ -38,10 +41,11 @@ TimeSeries plane_series(const PlaneModel& p, const PlaneBurn& burn,
     x.push_back(k.x[kDownrange]);
     vx.push_back(k.x[kVx]);
     vz.push_back(k.x[kVz]);
-    pitch.push_back((p.stability ? k.x[kPitch] : std::atan2(plane_axis(p, k.x)[1],
-                                                             plane_axis(p, k.x)[0])) *
-                    kDegPerRad);
-    alpha.push_back(k.air.alpha_rad * kDegPerRad);
+    // The fall follows no attitude (docs/theory/plane.md, section 5): no pitch, no angle.
+    const bool falling = std::string(k.phase) == "descent";
+    const Eigen::Vector2d e = plane_axis(p, k.x);
+    pitch.push_back(falling ? kNoValue : std::atan2(e[1], e[0]) * kDegPerRad);
+    alpha.push_back(falling ? kNoValue : k.air.alpha_rad * kDegPerRad);
   }
   s.extras = {{"x_m", x},
               {"vx_m_s", vx},

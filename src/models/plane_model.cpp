@@ -9,14 +9,19 @@
 
 namespace apogee {
 
+Eigen::Vector2d LaunchRail::direction() const {
+  if (elevation_deg == 90.0)
+    return {0.0, 1.0};
+  return {std::cos(elevation_rad()), std::sin(elevation_rad())};
+}
+
 double cylinder_gyration_m2(double diameter_m, double length_m) {
   return diameter_m * diameter_m / 16.0 + length_m * length_m / 12.0;
 }
 
 std::string PlaneModel::description() const {
-  const double elevation_deg = rail.elevation_rad * 180.0 / M_PI;
   const std::string launch = fmt::format("from a {} m rail at {} deg elevation, {}", rail.length_m,
-                                         elevation_deg, wind.description());
+                                         rail.elevation_deg, wind.description());
   if (!stability) {
     return "flight in the launch plane " + launch +
            ": a point mass whose thrust and drag lie along its velocity (a gravity turn; no "
@@ -38,7 +43,7 @@ Eigen::Vector2d plane_axis(const PlaneModel& p, const PlaneState& x) {
   const double speed = v.norm();
   if (speed > 0.0)
     return v / speed;
-  return {std::cos(p.rail.elevation_rad), std::sin(p.rail.elevation_rad)};
+  return p.rail.direction();
 }
 
 PlaneAir plane_air(const PlaneModel& p, const PlaneState& x) {
@@ -116,22 +121,33 @@ PlaneState plane_rate(const PlaneModel& p, const PlaneState& x, const PlaneAir& 
   return rate;
 }
 
+PlaneState fall_rate(const PlaneModel& /*p*/, const PlaneState& x, const PlaneAir& a) {
+  const double m = x[kPlaneMass];
+  const double k = a.speed_m_s > 0.0 ? a.drag_N / (m * a.speed_m_s) : 0.0;
+  PlaneState rate = PlaneState::Zero();
+  rate[kDownrange] = x[kVx];
+  rate[kHeight] = x[kVz];
+  rate[kVx] = -k * a.wx_m_s;
+  rate[kVz] = -k * a.wz_m_s - a.gravity_m_s2;
+  return rate;
+}
+
 double rail_force_N(const PlaneModel& p, const PlaneState& x, const PlaneAir& a, double thrust_N) {
-  return thrust_N - a.drag_N - x[kPlaneMass] * a.gravity_m_s2 * std::sin(p.rail.elevation_rad);
+  return thrust_N - a.drag_N - x[kPlaneMass] * a.gravity_m_s2 * p.rail.direction()[1];
 }
 
 PlaneState rail_rate(const PlaneModel& p, const PlaneState& x, const PlaneAir& a,
                      const Propulsion& thrust) {
-  const double E = p.rail.elevation_rad;
-  const double u = x[kVx] * std::cos(E) + x[kVz] * std::sin(E);
+  const Eigen::Vector2d e = p.rail.direction();
+  const double u = x[kVx] * e[0] + x[kVz] * e[1];
   double along = rail_force_N(p, x, a, thrust.thrust_N) / x[kPlaneMass];
   if (u <= 0.0 && along < 0.0)
     along = 0.0;  // the rail holds it: it does not slide back
   PlaneState rate = PlaneState::Zero();
   rate[kDownrange] = x[kVx];
   rate[kHeight] = x[kVz];
-  rate[kVx] = along * std::cos(E);
-  rate[kVz] = along * std::sin(E);
+  rate[kVx] = along * e[0];
+  rate[kVz] = along * e[1];
   rate[kPlaneMass] = -thrust.mass_flow_kg_s;
   return rate;
 }

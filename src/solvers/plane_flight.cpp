@@ -100,7 +100,16 @@ Propulsion PlaneRun::propulsion(double t, const PlaneState& x, const PlaneAir& a
 PlaneState PlaneRun::rate(Phase phase, double t, const PlaneState& x) const {
   const PlaneAir a = plane_air(p_, x);
   const Propulsion thrust = propulsion(t, x, a);
-  return phase == Phase::kRail ? rail_rate(p_, x, a, thrust) : plane_rate(p_, x, a, thrust);
+  switch (phase) {
+    case Phase::kRail:
+      return rail_rate(p_, x, a, thrust);
+    case Phase::kDescent:
+      return fall_rate(p_, x, a);
+    case Phase::kBurn:
+    case Phase::kCoast:
+      break;
+  }
+  return plane_rate(p_, x, a, thrust);
 }
 
 void PlaneRun::record(Phase phase, double t, const PlaneState& x) {
@@ -190,14 +199,15 @@ bool PlaneRun::burn_until(Phase phase, PlaneState& x, double& t, Event event) {
 PlaneState PlaneRun::liftoff(double& t) {
   const FlightModel& f = p_.flight;
   PlaneState x = PlaneState::Zero();
-  x[kPitch] = p_.rail.elevation_rad;
+  x[kPitch] = p_.rail.elevation_rad();
   x[kPlaneMass] = f.m_o;
   const PlaneAir a = plane_air(p_, x);
-  const double weight_along = f.m_o * a.gravity_m_s2 * std::sin(p_.rail.elevation_rad);
+  const double sin_e = p_.rail.direction()[1];
+  const double weight_along = f.m_o * a.gravity_m_s2 * sin_e;
   if (burn_.law == PlaneBurn::Law::kMotor) {
     const Motor& m = *burn_.motor;
     t = motor_liftoff_time(m, burn_.parameter, f.m_o,
-                           a.gravity_m_s2 * std::sin(p_.rail.elevation_rad), a.drag_N);
+                           a.gravity_m_s2 * sin_e, a.drag_N);
     for (std::size_t i = 0; i < m.curve.times().size() && motor_time(i) < t; ++i) {
       PlaneState pad = x;
       pad[kPlaneMass] = f.m_o - (m.propellant_mass_kg - m.propellant_left_kg(motor_time(i), burn_.parameter));
@@ -236,16 +246,15 @@ double PlaneRun::burn_left(const PlaneState& x) const {
 // Along the rail from lift-off to its end: true when the burn ended on the rail (the rocket then
 // coasts along it). @throw FallBackError when it stops on the rail.
 bool PlaneRun::rail(PlaneState& x, double& t) {
-  const double E = p_.rail.elevation_rad, L = p_.rail.length_m;
-  auto left = [&](const PlaneState& y) {
-    return L - (y[kDownrange] * std::cos(E) + y[kHeight] * std::sin(E));
-  };
+  const double L = p_.rail.length_m;
+  const Eigen::Vector2d e = p_.rail.direction();
+  auto left = [&](const PlaneState& y) { return L - (y[kDownrange] * e[0] + y[kHeight] * e[1]); };
   auto end_or_burnout = [&](const PlaneState& y) { return std::min(left(y), burn_left(y)); };
   if (burn_until(Phase::kRail, x, t, end_or_burnout) && left(x) < burn_left(x))
     return false;
   burn_out(x, t);
   auto end_or_rest = [&](const PlaneState& y) {
-    return std::min(left(y), y[kVx] * std::cos(E) + y[kVz] * std::sin(E));
+    return std::min(left(y), y[kVx] * e[0] + y[kVz] * e[1]);
   };
   advance(Phase::kRail, x, t, kNoEnd, end_or_rest, kNoEnd);
   if (left(x) > 1e-9 * L) {
@@ -296,7 +305,7 @@ PlaneFlight PlaneRun::fly() {
   const bool burnt_on_rail = p_.rail.length_m > 0.0 && rail(x, t);
   out_.rail_exit_time_s = t;
   out_.rail_exit_velocity_m_s = std::hypot(x[kVx], x[kVz]);
-  x[kPitch] = p_.rail.elevation_rad;
+  x[kPitch] = p_.rail.elevation_rad();
   x[kPitchRate] = 0.0;
   if (!burnt_on_rail)
     burn(x, t);
@@ -308,6 +317,12 @@ PlaneFlight PlaneRun::fly() {
 
 PlaneFlight fly_plane(const PlaneModel& p, const PlaneBurn& burn, const AdaptiveSettings& s,
                       std::vector<PlaneSample>* samples) {
+  if (!p.stability && p.rail.length_m == 0.0 && p.rail.elevation_deg != 90.0) {
+    throw PhysicsError(
+        "a point mass (no stability keys) leaves an inclined launcher only along a rail: at rest "
+        "off the pad its velocity, along which it thrusts, turns across the launcher at once; "
+        "give launch.rail_length_m > 0 or the stability keys (docs/theory/plane.md)");
+  }
   if (!(burn.parameter > 0.0 && std::isfinite(burn.parameter))) {
     throw PhysicsError(fmt::format("the burn parameter must be > 0 and finite, got {}",
                                    burn.parameter));

@@ -139,7 +139,7 @@ Thrust thrust_at(const Model& m, std::size_t seg, double t) {
   return {thrust, thrust / m.burn.c};
 }
 
-enum class Phase { kRail, kFree };
+enum class Phase { kRail, kFree, kFall };
 
 // On the rail: the motion along e = (cos E, sin E) only, m du/dt = T - q S Cd - m g sin E with
 // q from w = u e - (W, 0) (section 5).
@@ -201,7 +201,19 @@ State body_rate(const Model& m, const Thrust& f, const State& y) {
           -f.mass_flow_kg_s};
 }
 
+// The ballistic fall after the apogee (section 5): the drag against the air-relative velocity,
+// the attitude not followed.
+State fall_rate(const Model& m, const State& y) {
+  const double wx = y[kVx] - m.in.wind.at(y[kZ]), wz = y[kVz];
+  const double speed = std::hypot(wx, wz);
+  const double rho = m.in.atmosphere->at(y[kZ]).density_kg_m3;
+  const double k = 0.5 * rho * speed * m.area_m2 * m.in.rocket.drag_coefficient / y[kMass];
+  return {y[kVx], y[kVz], -k * wx, -k * wz - m.in.gravity->at(y[kZ]), 0.0, 0.0, 0.0};
+}
+
 State rate(const Model& m, Phase p, std::size_t seg, double t, const State& y) {
+  if (p == Phase::kFall)
+    return fall_rate(m, y);
   const Thrust f = thrust_at(m, seg, t);
   if (p == Phase::kRail)
     return rail_rate(m, f, y);
@@ -536,8 +548,8 @@ PlaneReferenceResult fly_plane_reference(const PlaneReferenceInput& in,
   r.apogee_time_s = f.t;
   r.max_angle_of_attack_deg = max_alpha / kRadPerDeg;
   if (s.to_impact) {
-    if (rec.max_alpha_rad)
-      rec.max_alpha_rad = &max_descent_alpha;
+    rec.max_alpha_rad = nullptr;  // the fall does not follow the attitude
+    f.phase = Phase::kFall;
     run(m, f, Event::kImpact, s.step_s, rec);
     r.impact_range_m = f.y[kX];
     r.impact_time_s = f.t;

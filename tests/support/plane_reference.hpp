@@ -101,7 +101,7 @@ struct PlaneReferenceResult {
   double apogee_m = 0, downrange_at_apogee_m = 0, apogee_time_s = 0;
   double max_angle_of_attack_deg = 0;            //!< max |alpha| from the rail exit to the apogee
   double impact_range_m = 0, impact_time_s = 0;  //!< only with to_impact
-  double max_descent_angle_of_attack_deg = 0;    //!< max |alpha| from the apogee to the impact
+  double max_descent_angle_of_attack_deg = 0;    //!< 0: the ballistic fall has no attitude
   //! Steps across which alpha passed +-180 degrees (the flow from behind): the normal force
   //! -q S CN_alpha alpha of plane.md section 3 jumps there, and the step loses its order.
   int tail_first_crossings = 0;

@@ -5,6 +5,7 @@
 // the rocket on its rail. State (x, z, V_x, V_z, theta, omega, m): x downrange, z above the
 // launch site, theta the body axis from the horizontal, omega its rate.
 
+#include <cmath>
 #include <optional>
 #include <string>
 
@@ -27,8 +28,12 @@ inline constexpr Eigen::Index kPlaneMass = 6;    //!< m (kg)
 
 //! The launch rail: its elevation from the horizontal and its length.
 struct LaunchRail {
-  double elevation_rad = 0;  //!< E in (0, pi/2]
-  double length_m = 0;       //!< L >= 0; 0: the rocket leaves the pad free
+  double elevation_deg = 90;  //!< E in (0, 90]
+  double length_m = 0;        //!< L >= 0; 0: the rocket leaves the pad free
+  double elevation_rad() const { return elevation_deg * M_PI / 180.0; }
+  //! (cos E, sin E), exactly (0, 1) straight up (where cos(pi / 2) would lean it by 6e-17, and
+  //! a gravity turn leaves the vertical from any lean).
+  Eigen::Vector2d direction() const;
 };
 
 //! What makes a finned rocket turn into the wind (docs/theory/plane.md, section 3).
@@ -81,6 +86,10 @@ PlaneAir plane_air(const PlaneModel& p, const PlaneState& x);
 //! dx/dt in free flight: the rigid body (section 3) or the point mass (section 4).
 PlaneState plane_rate(const PlaneModel& p, const PlaneState& x, const PlaneAir& a,
                       const Propulsion& thrust);
+
+//! dx/dt of the ballistic fall after the apogee (section 5): the drag against the air-relative
+//! velocity w, the attitude not followed (theta and omega held).
+PlaneState fall_rate(const PlaneModel& p, const PlaneState& x, const PlaneAir& a);
 
 //! The force along the rail at rest or in motion: T - q_bar S Cd - m g(z) sin E (N).
 double rail_force_N(const PlaneModel& p, const PlaneState& x, const PlaneAir& a, double thrust_N);
