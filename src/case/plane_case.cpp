@@ -17,7 +17,7 @@ namespace {
 constexpr double kDegPerRad = 180.0 / M_PI;
 constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
 
-BurnProgram program_of(Strategy s) {
+BurnProgram family_program(Strategy s) {
   return s == Strategy::kConstantQ ? BurnProgram::kConstantQ : BurnProgram::kConstantFlow;
 }
 
@@ -114,7 +114,7 @@ FamilyFlight PlaneCaseSolver::fly_burn(const PlaneBurn& burn, const AdaptiveSett
 
 StrategyOptimum PlaneCaseSolver::family_optimum(Strategy strategy,
                                                 const SearchBounds& bounds) const {
-  const BurnProgram program = program_of(strategy);
+  const BurnProgram program = family_program(strategy);
   StrategyOptimum r = from_general(optimize_family(
       model_.flight, program, spec_, bounds, [&](double x, const AdaptiveSettings& s) {
         return fly_plane(model_, burn_of(strategy, x), s).trajectory;
