@@ -17,7 +17,7 @@ const char* structure_id(GoddardStructure s);
 std::string structure_of(const OptimalProgram& o);
 //! The method's own keys (the boost, the arcs, the phases, the conditions, the Newton
 //! iteration or the direct method's program), written into the `optimal` object beside the
-//! common fields of optimize_output.cpp.
+//! common fields of optimize_fields.cpp.
 nlohmann::ordered_json method_json(const OptimalProgram& o);
 //! The direct method as the check of another method (optimal.direct_check), or null.
 nlohmann::ordered_json direct_check_json(const OptimalProgram& o);
