@@ -1,3 +1,6 @@
+// One validated case (case_spec.hpp): its drag constant, whether it is the paper's model, and
+// the flight model it stands for.
+
 #include "apogee/case/case_spec.hpp"
 
 #include <cmath>

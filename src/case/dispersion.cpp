@@ -1,3 +1,6 @@
+// The Monte Carlo dispersion of a case (dispersion.hpp): distributions and their parsing, the
+// samples, their flights and statistics, and the robust burn of a percentile.
+
 #include "apogee/case/dispersion.hpp"
 
 #include <algorithm>

@@ -1,3 +1,6 @@
+// Flight loads and limits (flight_limits.hpp): the peaks of a flight's loads, the spec's limits,
+// the limits a flight breaks or reaches, and the optimum of a family within them.
+
 #include "apogee/case/flight_limits.hpp"
 
 #include <algorithm>

@@ -1,3 +1,7 @@
+// The optimum burns of a case under a general flight model (general_optimum.hpp): the
+// searches on constant flow and constant q, and the optimal program by the indirect, shooting
+// and direct methods.
+
 #include "apogee/case/general_optimum.hpp"
 
 #include <algorithm>

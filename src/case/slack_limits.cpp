@@ -1,3 +1,6 @@
+// Path limits that do not bind the optimal program (slack_limits.hpp): the case without them,
+// and the check that the unconstrained optimum keeps them with margin.
+
 #include "slack_limits.hpp"
 
 #include <cmath>

@@ -1,3 +1,6 @@
+// What the subcommands of the CLI share (common.hpp): the spec, format and strategy options,
+// loading the spec, and the log of the cases that failed.
+
 #include "common.hpp"
 
 #include <unistd.h>

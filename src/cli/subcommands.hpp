@@ -1,4 +1,6 @@
 #pragma once
+// The subcommands of the apogee CLI, one setup function each, as main() registers them.
+
 #include <functional>
 
 #include <CLI/CLI.hpp>

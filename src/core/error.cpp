@@ -1,3 +1,6 @@
+// Errors (error.hpp): user text cut for messages, and the SpecError message naming the file,
+// the JSON pointer, the value and the rule.
+
 #include "apogee/core/error.hpp"
 
 #include <string_view>

@@ -1,3 +1,5 @@
+// Numbers in messages (message_text.hpp): a value that may not be finite written as words.
+
 #include "apogee/core/message_text.hpp"
 
 #include <cmath>

@@ -1,3 +1,6 @@
+// One-dimensional searches (scalar_search.hpp): NLopt's bounded maximisation, its result codes
+// in words, and the bracketing root finders.
+
 #include "apogee/core/scalar_search.hpp"
 
 #include <algorithm>

@@ -1,3 +1,6 @@
+// exp and log of each element of a short array (vector_math.hpp): glibc's libmvec two at a time
+// where the build found it, else std::exp and std::log one by one.
+
 #include "apogee/core/vector_math.hpp"
 
 #include <cmath>

@@ -1,3 +1,6 @@
+// The atomic output (atomic_file.hpp): the temporary file, its removal on signals and errors,
+// the symlinks followed, and the rename that commits it.
+
 #include "apogee/io/atomic_file.hpp"
 
 #include <fcntl.h>

@@ -1,3 +1,6 @@
+// Reading an input whole (input_file.hpp): the UTF-8 check, the chunked read with its limit, and
+// the system's reasons in words.
+
 #include "apogee/io/input_file.hpp"
 
 #include <algorithm>

@@ -1,3 +1,6 @@
+// The JSON text of an output (json_writer.hpp): numbers in shortest round-trip form, and a
+// number that is not finite refused with where it is.
+
 #include "apogee/io/json_writer.hpp"
 
 #include <algorithm>

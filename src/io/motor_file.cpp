@@ -1,3 +1,6 @@
+// Reading a motor file (motor_file.hpp, docs/reference/motors.md): RASP .eng or two-column CSV
+// into a thrust curve, every broken rule named by file and line.
+
 #include "apogee/io/motor_file.hpp"
 
 #include <algorithm>

@@ -1,3 +1,5 @@
+// Running a sweep (sweep.hpp): a shard's cases computed on several threads, emitted in order.
+
 #include "apogee/io/sweep.hpp"
 
 #include <algorithm>

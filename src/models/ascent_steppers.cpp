@@ -1,3 +1,6 @@
+// The Boost.Odeint steppers of the equation of motion (ascent_steppers.hpp): dense output and
+// controlled Dormand-Prince 5(4) for the ascent and its adjoint.
+
 #include "apogee/models/ascent_steppers.hpp"
 
 namespace apogee {

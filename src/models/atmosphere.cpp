@@ -1,3 +1,5 @@
+// The constant and exponential atmospheres (atmosphere.hpp) and the ideal gas density.
+
 #include "apogee/models/atmosphere.hpp"
 
 #include <cmath>

@@ -1,3 +1,6 @@
+// Drag coefficients (drag.hpp): the paper's constant Cd and a Cd(Mach) table, its checks, its
+// value between rows and its kinks.
+
 #include "apogee/models/drag.hpp"
 
 #include <algorithm>

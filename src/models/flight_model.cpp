@@ -1,3 +1,6 @@
+// The general flight model (flight_model.hpp): drag constant and exhaust velocity at the local
+// conditions, its state at launch as the paper's model, and its description.
+
 #include "apogee/models/flight_model.hpp"
 
 #include <algorithm>

@@ -1,3 +1,5 @@
+// Gravity models (gravity.hpp): the paper's constant g and the inverse-square law.
+
 #include "apogee/models/gravity.hpp"
 
 #include <stdexcept>

@@ -1,3 +1,6 @@
+// The lift-off check (liftoff.hpp): thrust above the weight at launch, one message for every
+// burn, and the least mass flow that lifts off.
+
 #include "apogee/models/liftoff.hpp"
 
 #include <fmt/format.h>

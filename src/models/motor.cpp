@@ -1,3 +1,6 @@
+// A solid motor's thrust curve (motor.hpp): the curve's checks, thrust and impulse at a time,
+// its peak, the propellant left, and the motor's constant exhaust velocity as a thrust model.
+
 #include "apogee/models/motor.hpp"
 
 #include <algorithm>

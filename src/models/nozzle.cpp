@@ -1,3 +1,5 @@
+// The ideal nozzle's jet velocity (nozzle.hpp), with the checks of the chamber state.
+
 #include "apogee/models/nozzle.hpp"
 
 #include <cmath>

@@ -1,3 +1,6 @@
+// The paper's flight model (paper_model.hpp): its ideal delta-v, the cross-section and the drag
+// constant K = Cd rho S / 2.
+
 #include "apogee/models/paper_model.hpp"
 
 #include <cmath>

@@ -1,3 +1,6 @@
+// Thrust per unit mass flow (thrust.hpp): the constant jet and the nozzle of fixed design exit
+// pressure, whose thrust gains a pressure term as the ambient pressure falls.
+
 #include "apogee/models/thrust.hpp"
 
 #include <cmath>

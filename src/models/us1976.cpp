@@ -1,3 +1,6 @@
+// The U.S. Standard Atmosphere 1976 (us1976.hpp): the lower layers' bases, the upper table's
+// hydrostatic integration, and the air's state at a geometric altitude.
+
 #include "apogee/models/us1976.hpp"
 
 #include <algorithm>

@@ -1,3 +1,6 @@
+// The coast after burnout in closed form (coast.hpp, paper section 2.3): its height, time to
+// apogee and state against time, continuous at zero drag (k_r = 0).
+
 #include "apogee/paper/coast.hpp"
 
 #include <cmath>

@@ -1,3 +1,7 @@
+// The paper's approximate constant-flow burn (constant_flow.hpp, Eqs. 10-13): its corrected q,
+// velocity and altitude, burnout, the mass flow of a burnout velocity and the least mass flow
+// where the model is defined.
+
 #include "apogee/paper/constant_flow.hpp"
 
 #include <cmath>

@@ -1,3 +1,6 @@
+// The constant-q burn in closed form (constant_q.hpp, paper section 2.1): velocity, altitude and
+// burnout of the throttled burn.
+
 #include "apogee/paper/constant_q.hpp"
 
 #include <cmath>

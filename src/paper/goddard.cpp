@@ -1,3 +1,6 @@
+// Goddard's problem for the paper's model (goddard.hpp, docs/theory/goddard.md): the singular
+// surface and arc, the boost (an impulse or full thrust), the solution and its samples.
+
 #include "apogee/paper/goddard.hpp"
 
 #include <algorithm>

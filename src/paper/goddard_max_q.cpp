@@ -1,3 +1,6 @@
+// The optimal program of the paper's model under a dynamic-pressure limit, in closed form
+// (goddard_max_q.hpp, docs/theory/limits.md §3), and its samples.
+
 #include "apogee/paper/goddard_max_q.hpp"
 
 #include <cmath>

@@ -1,3 +1,5 @@
+// The paper's implicit scheme for Eq. 1a (implicit_scheme.hpp, section 2.4, Eq. 17).
+
 #include "apogee/paper/implicit_scheme.hpp"
 
 #include <cmath>

@@ -1,3 +1,6 @@
+// The optimum of each strategy for the paper's model (optimum.hpp, section 3): trajectories,
+// the bounded searches, the Eq. 19 roots and the error estimates of the implicit scheme.
+
 #include "apogee/paper/optimum.hpp"
 
 #include <algorithm>

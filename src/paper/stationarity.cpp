@@ -1,3 +1,6 @@
+// The stationarity condition of Eq. 19 with the corrected derivatives of Eqs. 20-28
+// (stationarity.hpp, docs/theory/derivation.md §7-§10), for constant q and constant flow.
+
 #include "apogee/paper/stationarity.hpp"
 
 #include <array>

@@ -1,3 +1,6 @@
+// Flights of a FlightModel by Boost.Odeint's adaptive Dormand-Prince 5(4)
+// (adaptive_flight.hpp): the burn to burnout, the coast to apogee, events on the dense output.
+
 #include "apogee/solvers/adaptive_flight.hpp"
 
 #include <algorithm>

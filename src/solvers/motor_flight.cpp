@@ -1,3 +1,6 @@
+// The flight on a solid motor's thrust curve (motor_flight.hpp): lift-off time, the largest time
+// scale that lifts off, and the flight row interval by row interval.
+
 #include "apogee/solvers/motor_flight.hpp"
 
 #include <algorithm>

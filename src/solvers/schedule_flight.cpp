@@ -1,3 +1,6 @@
+// The flight of a given mass-flow schedule (schedule_flight.hpp): the schedule's checks, its
+// rows fitted to the propellant the rocket has, and the flight open loop.
+
 #include "apogee/solvers/schedule_flight.hpp"
 
 #include <algorithm>

@@ -1,3 +1,7 @@
+// Shooting on the switching times of a structure found by the direct method
+// (switching_shooting.hpp): Newton's method on the apogee's stationarity, and a program's
+// structure read from its phases.
+
 #include "apogee/solvers/switching_shooting.hpp"
 
 #include <algorithm>

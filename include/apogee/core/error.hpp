@@ -1,4 +1,7 @@
 #pragma once
+// Errors and exit codes: the exceptions the library throws (a bad spec, a physics or numerics
+// failure, bad usage), the exit codes the CLI maps them to, and how a message quotes user text.
+
 #include <cstddef>
 #include <stdexcept>
 #include <string>

@@ -1,4 +1,5 @@
 #pragma once
+// Physical constants in SI units: the standard atmosphere's pressure, g_0, the gas constants, pi.
 
 namespace apogee::units {
 

@@ -1,4 +1,7 @@
 #pragma once
+// Writing an output atomically: a file replaced only once the whole of it is written (or
+// standard output, held back), never left partial on an error or a signal.
+
 #include <cstddef>
 #include <stdexcept>
 #include <string>

@@ -1,4 +1,7 @@
 #pragma once
+// Reading an input file or standard input whole, with a size limit, a UTF-8 check and messages
+// that name the file and the system's reason.
+
 #include <cstddef>
 #include <optional>
 #include <string>

@@ -1,4 +1,6 @@
 #pragma once
+// The atmosphere interface (the air's state against altitude above the launch site) and its two
+// simple models: the paper's constant air and an exponential atmosphere.
 
 #include <string>
 #include <vector>

@@ -1,4 +1,6 @@
 #pragma once
+// The ideal nozzle: a rocket engine's chamber state and the jet velocity of its isentropic,
+// fully expanded flow (paper section 3.3).
 
 namespace apogee {
 
