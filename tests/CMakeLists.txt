@@ -54,3 +54,9 @@ add_test(NAME package.strategy_names
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/package/test_strategy_names.py
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(package.strategy_names PROPERTIES LABELS package)
+# Every C++ file under src/ and include/ holds at most 700 lines and opens with a comment saying
+# the one concept it holds.
+add_test(NAME package.file_shape
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/package/test_file_shape.py
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(package.file_shape PROPERTIES LABELS package)
