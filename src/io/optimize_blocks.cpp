@@ -38,8 +38,16 @@ ordered_json with(ordered_json a, const ordered_json& b) {
   return a;
 }
 
-ordered_json not_applicable() {
-  return {{"applicable", false}, {"message", kNotApplicable}};
+// A block of a constant-q row's checks, `block(checks)`: null for another row or one that
+// did not fly, "not applicable" where the checks were not run.
+template <class Block>
+ordered_json constant_q_block(const Row& r, Block block) {
+  if (!r.simple || !r.trajectory || r.strategy != Strategy::kConstantQ)
+    return nullptr;
+  const ConstantQChecks* k = q_checks(r);
+  if (!k)
+    return {{"applicable", false}, {"message", kNotApplicable}};
+  return block(*k);
 }
 
 ordered_json root_json(const ScalarRoot& root) {
@@ -68,31 +76,25 @@ ordered_json loads_json(const FlightLoads& l) {
 }  // namespace
 
 ordered_json stationarity_root_json(const Row& r) {
-  if (!r.simple || !r.trajectory || r.strategy != Strategy::kConstantQ)
-    return nullptr;
-  const auto* k = q_checks(r);
-  if (!k)
-    return not_applicable();
-  ordered_json j = root_json(k->root);
-  if (k->root.found) {
-    j["q_m_s"] = k->root.x;
-    j = with(std::move(j), trajectory_json(*k->root_trajectory));
-    j["relative_gap_q"] = (r.simple->decision - k->root.x) / k->root.x;
-    j["apogee_gap_m"] = r.trajectory->apogee_m - k->root_trajectory->apogee_m;
-  }
-  return j;
+  return constant_q_block(r, [&r](const ConstantQChecks& k) {
+    ordered_json j = root_json(k.root);
+    if (k.root.found) {
+      j["q_m_s"] = k.root.x;
+      j = with(std::move(j), trajectory_json(*k.root_trajectory));
+      j["relative_gap_q"] = (r.simple->decision - k.root.x) / k.root.x;
+      j["apogee_gap_m"] = r.trajectory->apogee_m - k.root_trajectory->apogee_m;
+    }
+    return j;
+  });
 }
 
 ordered_json implicit_scheme_json(const Row& r) {
-  if (!r.simple || !r.trajectory || r.strategy != Strategy::kConstantQ)
-    return nullptr;
-  const auto* k = q_checks(r);
-  if (!k)
-    return not_applicable();
-  ordered_json j = trajectory_json(k->implicit);
-  j["apogee_error_estimate_m"] = k->implicit_error.error;
-  j["apogee_extrapolated_m"] = k->implicit_error.extrapolated;
-  return j;
+  return constant_q_block(r, [](const ConstantQChecks& k) {
+    ordered_json j = trajectory_json(k.implicit);
+    j["apogee_error_estimate_m"] = k.implicit_error.error;
+    j["apogee_extrapolated_m"] = k.implicit_error.extrapolated;
+    return j;
+  });
 }
 
 ordered_json approximate_json(const Row& r) {
