@@ -34,6 +34,11 @@ Cell trajectory_cell(const Row& r, Get get) {
   return r.trajectory ? Cell::of(get(*r.trajectory)) : Cell::absent();
 }
 
+// A quantity of the row's flight in the launch plane; absent where it flew straight up.
+Cell plane_cell(const Row& r, double PlaneFlight::*quantity) {
+  return r.trajectory && r.plane ? Cell::of(r.plane->*quantity) : Cell::absent();
+}
+
 // A peak load: null where unknown (an impulse's thrust and acceleration, the Mach number
 // without a speed of sound).
 template <class Get>
@@ -268,6 +273,48 @@ const Field<Row> kFields[] = {
          [](const Row& r) {
            return trajectory_cell(r, [](const Trajectory& t) { return t.apogee_time_s(); });
          }},
+    {.csv = "downrange_at_apogee_m",
+     .json = "downrange_at_apogee_m",
+     .unit = "m",
+     .doc = "from an inclined rail or in wind: the distance downrange (the way the rail leans) at the apogee (docs/theory/plane.md)",
+     .get = [](const Row& r) { return plane_cell(r, &PlaneFlight::downrange_at_apogee_m); },
+     .flags = kPlaneOnly},
+    {.csv = "rail_exit_velocity_m_s",
+     .json = "rail_exit_velocity_m_s",
+     .unit = "m/s",
+     .doc = "the speed at the rail's end (the rule of thumb for a stable flight: 30 m/s)",
+     .get = [](const Row& r) { return plane_cell(r, &PlaneFlight::rail_exit_velocity_m_s); },
+     .flags = kPlaneOnly},
+    {.csv = "rail_exit_time_s",
+     .json = "rail_exit_time_s",
+     .unit = "s",
+     .doc = "when the rocket leaves the rail (its lift-off without one)",
+     .get = [](const Row& r) { return plane_cell(r, &PlaneFlight::rail_exit_time_s); },
+     .flags = kPlaneOnly},
+    {.csv = "max_angle_of_attack_deg",
+     .json = "max_angle_of_attack_deg",
+     .unit = "deg",
+     .doc = "the largest angle between the body axis and the air-relative velocity from the rail's end to the apogee (over the integrator's steps)",
+     .get = [](const Row& r) { return plane_cell(r, &PlaneFlight::max_angle_of_attack_deg); },
+     .flags = kPlaneOnly},
+    {.csv = "flight_path_angle_at_burnout_deg",
+     .json = "flight_path_angle_at_burnout_deg",
+     .unit = "deg",
+     .doc = "the velocity's angle from the horizontal at burnout",
+     .get = [](const Row& r) { return plane_cell(r, &PlaneFlight::flight_path_angle_at_burnout_deg); },
+     .flags = kPlaneOnly},
+    {.csv = "impact_range_m",
+     .json = "impact_range_m",
+     .unit = "m",
+     .doc = "downrange where the ballistic fall after the apogee meets the ground (no recovery device)",
+     .get = [](const Row& r) { return plane_cell(r, &PlaneFlight::impact_range_m); },
+     .flags = kPlaneOnly},
+    {.csv = "impact_time_s",
+     .json = "impact_time_s",
+     .unit = "s",
+     .doc = "when it meets the ground",
+     .get = [](const Row& r) { return plane_cell(r, &PlaneFlight::impact_time_s); },
+     .flags = kPlaneOnly},
     {.csv = "apogee_error_estimate_m",
      .json = "apogee_error_estimate_m",
      .unit = "m",

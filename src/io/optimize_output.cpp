@@ -89,8 +89,18 @@ ordered_json failed_case_json(const Case& c, const std::string& error) {
   return j;
 }
 
+namespace {
+
+// The fields a run's CSV leaves out: the launch plane's unless its spec flies in the plane.
+unsigned left_out(const ModelSpec& models) {
+  return models.plane ? 0U : static_cast<unsigned>(kPlaneOnly);
+}
+
+}  // namespace
+
 std::string optimum_csv_header(const Spec& spec) {
-  return "case" + swept_csv_names(spec) + ",strategy" + fields_csv_header(optimize_fields()) + "\n";
+  return "case" + swept_csv_names(spec) + ",strategy" +
+         fields_csv_header(optimize_fields(), spec.flies_in_plane() ? 0U : kPlaneOnly) + "\n";
 }
 
 std::string optimum_csv_rows(const Case& c, const CaseResult& r) {
@@ -101,7 +111,7 @@ std::string optimum_csv_rows(const Case& c, const CaseResult& r) {
     out += prefix;
     out += ',';
     out += row.name;
-    append_fields_csv(out, optimize_fields(), row);
+    append_fields_csv(out, optimize_fields(), row, left_out(c.spec.models));
     out += '\n';
   }
   return out;
@@ -119,7 +129,7 @@ std::string failed_case_csv_rows(const Case& c, const StrategySet& selection,
     row.status = StrategyStatus::kFailed;
     row.error = error;
     out += csv_case_prefix(c) + "," + row.name;
-    append_fields_csv(out, optimize_fields(), row);
+    append_fields_csv(out, optimize_fields(), row, left_out(c.spec.models));
     out += '\n';
   }
   return out;

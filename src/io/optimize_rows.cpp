@@ -27,8 +27,10 @@ Row row_base(const StrategyOutcome& o, double optimal_apogee_m, double launch_al
 
 void simple_row(Row& r, const StrategyOptimum& s) {
   r.simple = &s;
-  if (!s.infeasible())
+  if (!s.infeasible()) {
     r.trajectory = &s.trajectory;
+    r.plane = s.plane ? &*s.plane : nullptr;
+  }
   r.loads = &s.loads;
   r.broken = &s.broken_limits;
   if (s.limited && !s.limited->active.empty())
@@ -53,6 +55,8 @@ Row motor_row(const Row& base, const MotorResult& m, bool best) {
   r.motor = &m;
   r.best = best;
   r.trajectory = best ? &m.best.trajectory : &m.as_is.trajectory;
+  const std::optional<PlaneFlight>& plane = best ? m.best.plane : m.as_is.plane;
+  r.plane = plane ? &*plane : nullptr;
   r.loads = best ? &m.best_loads : &m.as_is_loads;
   r.broken = best ? &m.best_broken_limits : &m.as_is_broken_limits;
   if (best) {

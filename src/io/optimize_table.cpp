@@ -1,6 +1,8 @@
 // `apogee optimize --format table`: the essentials of each case and strategy for people, read
 // from optimize's description (optimize_output.hpp) and rounded for reading.
 
+#include <span>
+
 #include <fmt/format.h>
 
 #include "apogee/io/optimize_output.hpp"
@@ -21,6 +23,13 @@ constexpr TableColumn kColumns[] = {
     {"flyable", "flyable", 1, 0},
     {"limits_active", "limit binds", 1, 0},
 };
+// After them, for a spec that flies in the launch plane (docs/theory/plane.md).
+constexpr TableColumn kPlaneColumns[] = {
+    {"downrange_at_apogee_m", "downrange m", 1, 0},
+    {"rail_exit_velocity_m_s", "rail exit m/s", 1, 1},
+    {"max_angle_of_attack_deg", "max AoA deg", 1, 1},
+    {"impact_range_m", "impact m", 1, 0},
+};
 
 std::vector<std::string> headings(const Spec& spec) {
   std::vector<std::string> h = {"case"};
@@ -30,6 +39,10 @@ std::vector<std::string> headings(const Spec& spec) {
   h.emplace_back("decision");
   for (const TableColumn& c : kColumns)
     h.emplace_back(c.heading);
+  if (spec.flies_in_plane()) {
+    for (const TableColumn& c : kPlaneColumns)
+      h.emplace_back(c.heading);
+  }
   h.emplace_back("note");
   return h;
 }
@@ -77,13 +90,15 @@ std::string note_text(const OptimizeRow& r) {
 }  // namespace
 
 OptimizeTable::OptimizeTable(const Spec& spec)
-    : swept_(spec.swept_paths()), table_(headings(spec)) {
+    : plane_(spec.flies_in_plane()), swept_(spec.swept_paths()), table_(headings(spec)) {
   const std::size_t first = swept_.size() + 3;  // case, swept, strategy, decision
   for (std::size_t c = 0; c <= swept_.size(); ++c)
     table_.set_numeric(c, true);
   table_.set_numeric(swept_.size(), !spec.sweeps_motors());  // the motor's file: text
   for (std::size_t c = 0; c + 2 < std::size(kColumns); ++c)
     table_.set_numeric(first + c, true);
+  for (std::size_t c = 0; plane_ && c < std::size(kPlaneColumns); ++c)
+    table_.set_numeric(first + std::size(kColumns) + c, true);
 }
 
 void OptimizeTable::add_row(const Case& c, const OptimizeRow& row) {
@@ -92,10 +107,15 @@ void OptimizeTable::add_row(const Case& c, const OptimizeRow& row) {
     cells.push_back(std::move(p));
   cells.push_back(strategy_text(row));
   cells.push_back(decision_text(row));
-  for (const TableColumn& col : kColumns) {
-    const Field<OptimizeRow>* f = field_named(optimize_fields(), col.field);
-    cells.push_back(cell_text(f->get(row), col.scale, col.decimals));
-  }
+  auto add_cells = [&](std::span<const TableColumn> columns) {
+    for (const TableColumn& col : columns) {
+      const Field<OptimizeRow>* f = field_named(optimize_fields(), col.field);
+      cells.push_back(cell_text(f->get(row), col.scale, col.decimals));
+    }
+  };
+  add_cells(kColumns);
+  if (plane_)
+    add_cells(kPlaneColumns);
   cells.push_back(note_text(row));
   table_.add(std::move(cells));
 }

@@ -107,6 +107,7 @@ Spec Spec::build(ordered_json doc, const std::string& source,
   spec.models_.atmosphere = shape.us1976        ? AtmosphereModel::kUs1976
                             : shape.exponential ? AtmosphereModel::kExponential
                                                 : AtmosphereModel::kConstant;
+  spec.models_.plane = shape.plane;
   spec.models_.gravity =
       shape.inverse_square ? GravityModel::kInverseSquare : GravityModel::kConstant;
   spec.models_.optimal_method = shape.optimal_method == "direct" ? OptimalMethod::kDirect

@@ -53,6 +53,9 @@ struct ModelSpec {
   std::string motor_file;  //!< the file read, as messages name it
   //! The motor's size from a .eng header (a CSV motor's are leaves: engine.motor_diameter_m, ...)
   std::optional<double> motor_diameter_m, motor_length_m;
+  //! The spec has a "launch" or "wind" section: its outputs carry the launch plane's fields
+  //! (every case, those flown straight up in calm air too).
+  bool plane = false;
   //! A wind table (wind.altitude_m with wind.speed_m_s lists); empty: wind.speed_m_s a number.
   std::vector<double> wind_altitude_m, wind_table_m_s;
 };

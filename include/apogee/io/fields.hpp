@@ -80,6 +80,9 @@ enum FieldFlag : unsigned {
   //! A JSON block whose object's keys are written into the enclosing object (a method's own
   //! fields beside the common ones), not under a key of its own.
   kMergeBlock = 2U,
+  //! A flight in the launch plane's (docs/theory/plane.md): its CSV column is written only by a
+  //! run whose spec has a "launch" or "wind" section, so that every other CSV stays as it was.
+  kPlaneOnly = 4U,
 };
 
 //! One field of an output over rows of type Row.
@@ -138,12 +141,13 @@ nlohmann::ordered_json fields_json(std::span<const Field<Row>, N> fields, const 
   return j;
 }
 
-//! The CSV header of the fields with a column, each after a comma.
+//! The CSV header of the fields with a column, each after a comma; fields with a flag of
+//! `without` left out.
 template <class Row, std::size_t N>
-std::string fields_csv_header(std::span<const Field<Row>, N> fields) {
+std::string fields_csv_header(std::span<const Field<Row>, N> fields, unsigned without = 0U) {
   std::string h;
   for (const Field<Row>& f : fields) {
-    if (f.csv) {
+    if (f.csv && (f.flags & without) == 0U) {
       h += ',';
       h += f.csv;
     }
@@ -151,11 +155,13 @@ std::string fields_csv_header(std::span<const Field<Row>, N> fields) {
   return h;
 }
 
-//! Appends the row's cells of the fields with a column, each after a comma.
+//! Appends the row's cells of the fields with a column, each after a comma; fields with a flag
+//! of `without` left out.
 template <class Row, std::size_t N>
-void append_fields_csv(std::string& out, std::span<const Field<Row>, N> fields, const Row& row) {
+void append_fields_csv(std::string& out, std::span<const Field<Row>, N> fields, const Row& row,
+                       unsigned without = 0U) {
   for (const Field<Row>& f : fields) {
-    if (f.csv) {
+    if (f.csv && (f.flags & without) == 0U) {
       out += ',';
       append_cell_csv(out, f.get(row));
     }

@@ -31,6 +31,7 @@ struct OptimizeRow {
   const MotorResult* motor = nullptr;
   bool best = false;                       //!< the motor at its best time scale
   const Trajectory* trajectory = nullptr;  //!< what the row flies (none when failed)
+  const PlaneFlight* plane = nullptr;      //!< its flight in the launch plane, if it flew one
   const FlightLoads* loads = nullptr;
   const std::vector<std::string>* broken = nullptr;
   std::vector<std::string> active;     //!< the limits that bind its burn
@@ -84,6 +85,7 @@ class OptimizeTable {
 
  private:
   void add_row(const Case& c, const OptimizeRow& row);
+  bool plane_;  //!< the launch plane's columns too (Spec::flies_in_plane)
   std::vector<std::string> swept_;
   TextTable table_;
 };

@@ -76,6 +76,9 @@ class Spec {
   const std::vector<std::pair<std::string, std::string>>& dispersion() const { return dispersion_; }
   //! True when the spec gives a motor (engine.thrust_curve): the thrust_curve strategy applies.
   bool has_motor() const { return models_.thrust_curve != nullptr; }
+  //! True when the spec has a "launch" or "wind" section (docs/theory/plane.md): its outputs
+  //! carry the launch plane's fields.
+  bool flies_in_plane() const { return models_.plane; }
   //! True when engine.thrust_curve is a list of motors, swept (after the numeric leaves).
   bool sweeps_motors() const { return motors_.size() > 1; }
 
