@@ -8,9 +8,25 @@ include(GoogleTest)
 # references; `package` the install + find_package consumer build.
 set(APOGEE_SLOW_FILTER "*Slow.*:*.*Slow")
 
-# Every tests/test_*.cpp is a unit-test source of one executable.
-file(GLOB APOGEE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+# The unit tests mirror the layers (docs/dev/testing.md): tests/LAYER/test_UNIT.cpp tests
+# src/LAYER/UNIT.cpp; all are sources of one executable. A test_*.cpp anywhere else under tests/
+# stops the configuration, where a glob of the folders would quietly leave it unbuilt (the
+# command-line tests, tests/cli/test_*.sh, are CTest tests of their own below).
+set(APOGEE_TEST_FOLDERS core models paper solvers case io cli)
+file(GLOB_RECURSE APOGEE_TEST_FOUND CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+set(APOGEE_TEST_SOURCES)
+foreach(source ${APOGEE_TEST_FOUND})
+  file(RELATIVE_PATH relative ${CMAKE_CURRENT_SOURCE_DIR} ${source})
+  get_filename_component(folder ${relative} DIRECTORY)
+  if(NOT folder IN_LIST APOGEE_TEST_FOLDERS)
+    message(FATAL_ERROR "tests/${relative}: a unit test belongs in tests/LAYER/ "
+                        "(LAYER one of: ${APOGEE_TEST_FOLDERS})")
+  endif()
+  list(APPEND APOGEE_TEST_SOURCES ${source})
+endforeach()
 add_executable(apogee_tests ${APOGEE_TEST_SOURCES})
+# Shared helpers: tests/support/*.hpp, included as "support/NAME.hpp".
+target_include_directories(apogee_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # Test files are compiled one by one (their helpers share names) where the libraries are unity
 # batches (CMAKE_UNITY_BUILD in the sanitizer builds).
 set_target_properties(apogee_tests PROPERTIES UNITY_BUILD OFF)

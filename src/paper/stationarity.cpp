@@ -50,7 +50,7 @@ double burnout_velocity_derivative(const PaperModel& model, double q, double L_r
   const double Kq2 = Kq * q;
   // q dL_r/dq = -L_r + 4 K q g v_j (m_o - m_r) / ((m_o g + K q^2)(m_r g + K q^2)).
   // (docs/theory/derivation.md §9.5: the outside derivation prints K q^2 here; one power of q,
-  // checked against finite differences in tests/test_stationarity.cpp.)
+  // checked against finite differences in tests/paper/test_stationarity.cpp.)
   const double q_dL_dq = -L_r + 4.0 * Kq * model.g * model.v_j * (model.m_o - model.m_r) /
                                     ((model.m_o * model.g + Kq2) * (model.m_r * model.g + Kq2));
   const HalfTanh ht = half_tanh(L_r);

@@ -7,7 +7,7 @@
 // (bench/: BM_ExpEach, BM_LogEach beside BM_ExpOneByOne, BM_LogOneByOne) exp takes 0.4 and log
 // 0.9 of the time of the scalar functions. glibc's libmvec page
 // (sourceware.org/glibc/wiki/libmvec) states its functions were tested against 4 ulp; its
-// manual's table of errors leaves them out. tests/test_vector_math.cpp holds them to 4 ulp of
+// manual's table of errors leaves them out. tests/core/test_vector_math.cpp holds them to 4 ulp of
 // std::exp and std::log (measured: 3 and 1 ulp) on exp's finite range below 709 and on log's
 // from the subnormals to the largest doubles, and to the scalar functions' results beyond
 // (inf, 0, NaN).

@@ -2,7 +2,7 @@
 // truth, and the domain of the approximation (Eq. 11a real at launch).
 #include <gtest/gtest.h>
 
-#include "paper_case.hpp"
+#include "support/paper_case.hpp"
 
 #include <algorithm>
 #include <cmath>

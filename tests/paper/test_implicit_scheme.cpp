@@ -2,7 +2,7 @@
 // closed-form constant-q burn, the drag-free rocket equation, and (by Richardson) itself.
 #include <gtest/gtest.h>
 
-#include "paper_case.hpp"
+#include "support/paper_case.hpp"
 
 #include <cmath>
 #include <iostream>

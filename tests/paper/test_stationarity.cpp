@@ -9,7 +9,7 @@
 // the paper's misprints (23b: 10-18 %, 24: factor q, 26b: 4 %, 21: factor 2).
 #include <gtest/gtest.h>
 
-#include "paper_case.hpp"
+#include "support/paper_case.hpp"
 
 #include <cmath>
 #include <functional>

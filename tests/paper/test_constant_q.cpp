@@ -3,7 +3,7 @@
 // independent RK4 integration).
 #include <gtest/gtest.h>
 
-#include "paper_case.hpp"
+#include "support/paper_case.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -17,7 +17,7 @@
 #include "apogee/io/spec.hpp"
 #include "apogee/paper/goddard.hpp"
 #include "apogee/solvers/switching_shooting.hpp"
-#include "paper_case.hpp"
+#include "support/paper_case.hpp"
 
 namespace apogee {
 namespace {

@@ -4,7 +4,7 @@
 // singular arc; and the hand-checked parts of the right-hand side itself.
 #include <gtest/gtest.h>
 
-#include "paper_case.hpp"
+#include "support/paper_case.hpp"
 
 #include <cmath>
 

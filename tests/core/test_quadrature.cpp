@@ -4,7 +4,7 @@
 // Gauss-Kronrod integral of the burns' velocity, and for an honest error estimate.
 #include <gtest/gtest.h>
 
-#include "paper_case.hpp"
+#include "support/paper_case.hpp"
 
 #include <cmath>
 

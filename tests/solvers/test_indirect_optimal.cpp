@@ -12,7 +12,7 @@
 #include "apogee/paper/goddard.hpp"
 #include "apogee/solvers/direct_optimal.hpp"
 #include "apogee/solvers/indirect_optimal.hpp"
-#include "paper_case.hpp"
+#include "support/paper_case.hpp"
 
 namespace apogee {
 namespace {
