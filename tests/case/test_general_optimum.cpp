@@ -1,6 +1,8 @@
-// The optimal program under general models (src/case/general_optimum.cpp, optimize_general_direct):
-// on configs/us1976.json it flies at least as high as both simple strategies, and on a spec
-// whose models reduce to the paper's it matches the semi-analytic optimum (solve_goddard).
+// The optima under general models (src/case/general_optimum.cpp): the simple strategies'
+// searches on the adaptive integrator (interior, above the paper's constant sea-level air, their
+// failures named by cause) and the optimal program (optimize_general_direct and the indirect
+// method): on configs/us1976.json it flies at least as high as both simple strategies, and on
+// a spec whose models reduce to the paper's it matches the semi-analytic optimum (solve_goddard).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,13 +10,18 @@
 #include <limits>
 #include <string>
 #include <utility>
+#include <vector>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "apogee/case/case_solver.hpp"
 #include "apogee/case/general_optimum.hpp"
+#include "apogee/core/error.hpp"
 #include "apogee/io/spec.hpp"
 #include "apogee/paper/goddard.hpp"
+#include "apogee/paper/optimum.hpp"
+#include "apogee/solvers/adaptive_flight.hpp"
 
 namespace apogee {
 namespace {
@@ -163,6 +170,95 @@ TEST(DirectGeneralSlow, TheDirectMethodStandsInForALowerExtremalAcrossKinks) {
   ASSERT_TRUE(r.optimal()->fallback_reason.has_value());
   EXPECT_NE(r.optimal()->fallback_reason->find("another extremal"), std::string::npos)
       << *r.optimal()->fallback_reason;
+}
+
+}  // namespace
+}  // namespace apogee
+
+namespace apogee {
+namespace {
+
+CaseSpec paper_case(double r) {
+  return Spec::paper_default({fmt::format("vehicle.mass_ratio={}", r)}).at(0).spec;
+}
+
+// optimize on exponential and on us1976 + inverse-square specs: finite apogee, interior optimum,
+// higher than with the paper's constant sea-level air.
+void expect_good_optimum(const CaseSpec& c, const CaseSpec& paper) {
+  const CaseResult g =
+      solve_case(c, {}, StrategySet::of({Strategy::kConstantQ, Strategy::kConstantMdot}));
+  const ConstantQOptimum pq = optimize_constant_q(paper.paper_model(), paper.solver);
+  const ConstantFlowOptimum pf = optimize_constant_flow(paper.paper_model(), paper.solver);
+  for (const StrategyOptimum* o : {g.constant_q(), g.constant_mdot()}) {
+    const ScalarOptimum& search = o->search.result;
+    EXPECT_TRUE(std::isfinite(o->trajectory.apogee_m));
+    EXPECT_FALSE(search.on_bound())
+        << search.x << " in [" << o->search.lo << ", " << o->search.hi << "]";
+    EXPECT_TRUE(search.converged()) << search.status;
+    EXPECT_LT(std::abs(o->apogee_error_estimate_m), 1.0);
+    EXPECT_FALSE(o->constant_q_checks || o->approximate);  // the paper's checks do not apply
+    // Interior: 5 % either side of the optimum flies lower.
+    auto program = o == g.constant_q() ? BurnProgram::kConstantQ : BurnProgram::kConstantFlow;
+    const FlightModel f = flight_model(c);
+    for (double k : {0.95, 1.05}) {
+      EXPECT_LT(fly_adaptive(f, program, k * o->decision, adaptive_settings(c)).apogee_m,
+                o->trajectory.apogee_m);
+    }
+  }
+  EXPECT_GT(g.constant_q()->trajectory.apogee_m, pq.trajectory.apogee_m);
+  EXPECT_GT(g.constant_mdot()->trajectory.apogee_m, pf.trajectory.apogee_m);
+}
+
+TEST(GeneralOptimum, ExponentialAtmosphere) {
+  const CaseSpec paper = paper_case(4);
+  const CaseSpec c = Spec::paper_default({"vehicle.mass_ratio=4", "atmosphere.model=exponential",
+                                          "atmosphere.scale_height_m=7200"})
+                         .at(0)
+                         .spec;
+  ASSERT_FALSE(c.is_paper_model());
+  expect_good_optimum(c, paper);
+}
+
+TEST(GeneralOptimum, Us1976WithInverseSquareGravitySlow) {
+  const Spec spec = Spec::from_file(std::string(APOGEE_SOURCE_DIR) + "/configs/us1976.json");
+  ASSERT_EQ(spec.case_count(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    expect_good_optimum(spec.at(i).spec, paper_case(4.0 + 2.0 * static_cast<double>(i)));
+  }
+}
+
+// The message of the strategy's failure on configs/us1976.json at r = 4 with `sets`.
+std::string failure_of(const std::vector<std::string>& sets, Strategy which) {
+  std::vector<std::string> all = {"vehicle.mass_ratio=4"};
+  all.insert(all.end(), sets.begin(), sets.end());
+  const Spec s = Spec::from_file(std::string(APOGEE_SOURCE_DIR) + "/configs/us1976.json", all);
+  try {
+    const CaseResult r = solve_case(s.at(0).spec, {}, StrategySet::of({which}));
+    const StrategyOutcome* o = r[which];
+    if (o && o->status() == StrategyStatus::kFailed)
+      return o->error();
+  } catch (const PhysicsError& e) {
+    return e.what();
+  }
+  return "no failure";
+}
+
+TEST(GeneralOptimum, FailuresNameTheirCause) {
+  // Without drag, constant q (T = m g + K q^2) holds the thrust at the weight: the cause is the
+  // missing drag, not "a thrust at lift-off equal to the weight". A nozzle designed for 1e-12
+  // atm gives a negative thrust at the launch pressure: said so, in every strategy, not as
+  // search bounds "[-4.4e7, -8.9e11]" or a Goddard problem's negative v_j.
+  const std::string no_drag = failure_of({"vehicle.drag_coefficient=0"}, Strategy::kConstantQ);
+  EXPECT_NE(no_drag.find("constant q needs drag"), std::string::npos) << no_drag;
+  EXPECT_EQ(no_drag.find("equal to the weight"), std::string::npos) << no_drag;
+  for (Strategy which : {Strategy::kConstantQ, Strategy::kConstantMdot, Strategy::kOptimal}) {
+    const std::string nozzle = failure_of({"engine.exit_pressure_atm=1e-12"}, which);
+    EXPECT_NE(nozzle.find("the thrust per unit mass flow at the launch pressure 101325 Pa is "
+                          "-32020008682"),
+              std::string::npos)
+        << nozzle;
+    EXPECT_NE(nozzle.find("raise engine.exit_pressure_atm"), std::string::npos) << nozzle;
+  }
 }
 
 }  // namespace
