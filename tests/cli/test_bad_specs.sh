@@ -3,11 +3,16 @@
 #
 #   bash test_bad_specs.sh /path/to/apogee /path/to/source_root
 #
-# An entry is NAME.expect (one line: a fragment that must appear on stderr) beside its input
-# NAME.json (or NAME.<ext>), and optionally NAME.args (extra CLI arguments, one per line). For
-# each entry `apogee optimize INPUT ARGS...` must exit 2, print nothing on stdout, and print the
-# fragment (grep -F) on stderr. Also: a missing file, a directory, an endless or too large file,
-# an I/O error, a symlink loop, a too long name and a path through a file given as the spec.
+# An entry is NAME.expect (one line: a fragment of the message) beside its input NAME.json (or
+# NAME.<ext>), and optionally NAME.args (extra CLI arguments, one per line). For each entry
+# `apogee optimize INPUT ARGS...` must exit 2, print nothing on stdout, and begin stderr with
+# `apogee: error: INPUT: FRAGMENT` (the fragment at the head of the message, after the file it
+# names; a fragment that begins with a JSON pointer so pins the pointer exactly, as in
+# SOURCE: /pointer: [value V: ]rule, docs/reference/errors.md), or, for a fragment that begins
+# with the option it comes from (`--set PATH=V: `, `--unset PATH: `), with
+# `apogee: error: FRAGMENT`. Also: a missing file, a directory, an endless or too large file,
+# an I/O error, a symlink loop, a too long name and a path through a file given as the spec
+# (their fragments anywhere on stderr).
 set -u
 
 apogee=${1:?usage: test_bad_specs.sh APOGEE SOURCE_ROOT}
@@ -30,10 +35,11 @@ passed=0
 failed=0
 failures=()
 
-# check NAME EXPECTED_FRAGMENT ARGS...: runs `apogee optimize ARGS...` and checks the outcome.
+# check NAME EXPECTED_FRAGMENT HEAD ARGS...: runs `apogee optimize ARGS...` and checks the
+# outcome; HEAD not empty: the first line of stderr must begin with it.
 check() {
-  local name=$1 fragment=$2
-  shift 2
+  local name=$1 fragment=$2 head=$3
+  shift 3
   local out="$work/stdout" err="$work/stderr" rc problems=()
   timeout 60 "$apogee" optimize "$@" >"$out" 2>"$err" </dev/null
   rc=$?
@@ -41,6 +47,9 @@ check() {
   [[ -s "$out" ]] && problems+=("stdout not empty ($(wc -c <"$out") bytes)")
   grep -qF -- "$fragment" "$err" || problems+=("stderr lacks the fragment")
   grep -q '^apogee: error: ' "$err" || problems+=("stderr lacks 'apogee: error: '")
+  if [[ -n "$head" && "$(head -n 1 "$err")" != "$head"* ]]; then
+    problems+=("stderr does not begin with: $head")
+  fi
   if [[ ${#problems[@]} -eq 0 ]]; then
     passed=$((passed + 1))
     echo "ok   $name"
@@ -81,7 +90,11 @@ for expect in "$corpus"/*.expect; do
   if [[ -f "$corpus/$name.args" ]]; then
     mapfile -t args <"$corpus/$name.args"
   fi
-  check "$name" "$fragment" "$input" "${args[@]}"
+  case "$fragment" in
+    --set\ * | --unset\ *) head="apogee: error: $fragment" ;;
+    *) head="apogee: error: $input: $fragment" ;;
+  esac
+  check "$name" "$fragment" "$head" "$input" "${args[@]}"
   count=$((count + 1))
 done
 
@@ -92,34 +105,34 @@ if [[ $count -lt 45 ]]; then
 fi
 
 # Cases that cannot live in the corpus.
-check missing_file "$work/no-such-spec.json: no such file" "$work/no-such-spec.json"
+check missing_file "$work/no-such-spec.json: no such file" "" "$work/no-such-spec.json"
 mkdir -p "$work/a-directory.json"
-check directory "$work/a-directory.json: is a directory" "$work/a-directory.json"
+check directory "$work/a-directory.json: is a directory" "" "$work/a-directory.json"
 # Root reads a mode-000 file; a write-only sysctl (mode 0200) refuses even root (as CI runs).
 if [[ $(id -u) -ne 0 ]]; then
   cp "$root/configs/paper.json" "$work/unreadable.json"
   chmod 000 "$work/unreadable.json"
-  check unreadable_file "$work/unreadable.json: cannot be read: permission denied" \
+  check unreadable_file "$work/unreadable.json: cannot be read: permission denied" "" \
     "$work/unreadable.json"
 else
-  check unreadable_file "/proc/sys/vm/compact_memory: cannot be read: permission denied" \
+  check unreadable_file "/proc/sys/vm/compact_memory: cannot be read: permission denied" "" \
     /proc/sys/vm/compact_memory
 fi
 # Each reason a file cannot be read is reported as it is, the file named (docs/dev/testing.md,
 # "Hardening").
-check endless_file "/dev/zero: larger than 16 MiB (16777216 bytes), the limit for a spec file" \
+check endless_file "/dev/zero: larger than 16 MiB (16777216 bytes), the limit for a spec file" "" \
   /dev/zero
 truncate -s 17M "$work/too-large.json"
-check too_large_file "$work/too-large.json: larger than 16 MiB" "$work/too-large.json"
+check too_large_file "$work/too-large.json: larger than 16 MiB" "" "$work/too-large.json"
 # The process's own memory at offset 0 is unmapped: reading it is an I/O error on Linux.
-check io_error "/proc/self/mem: cannot be read: input/output error" /proc/self/mem
+check io_error "/proc/self/mem: cannot be read: input/output error" "" /proc/self/mem
 ln -s "$work/loop-b.json" "$work/loop-a.json"
 ln -s "$work/loop-a.json" "$work/loop-b.json"
-check symlink_loop "$work/loop-a.json: cannot be read: too many levels of symbolic links" \
+check symlink_loop "$work/loop-a.json: cannot be read: too many levels of symbolic links" "" \
   "$work/loop-a.json"
 long_name=$(printf 'x%.0s' {1..300})
-check name_too_long "cannot be read: file name too long" "$work/$long_name.json"
-check not_a_directory "$work/too-large.json/spec.json: cannot be read: not a directory" \
+check name_too_long "cannot be read: file name too long" "" "$work/$long_name.json"
+check not_a_directory "$work/too-large.json/spec.json: cannot be read: not a directory" "" \
   "$work/too-large.json/spec.json"
 
 echo "$passed passed, $failed failed"

@@ -92,6 +92,9 @@ Spec accepted(const Json& doc, const Sets& sets = {}) {
 }
 
 // ---- one table row per rule ---------------------------------------------------------------------
+// A case that tests/bad_specs/ holds as a file (the same leaf, rule and kind of value) is kept
+// there only: tests/cli/test_bad_specs.sh asserts exit 2, the file named and the pointer and the
+// rule at the head of the message. The table holds the rest: other leaves and values of a rule.
 
 struct BadSpec {
   const char* name;
@@ -116,32 +119,15 @@ TEST_P(BadSpecRule, IsRejectedWithPointerAndReason) {
 
 const BadSpec kBadSpecs[] = {
     // Masses and the mass ratio.
-    {"DryMassZero", [](Json& j) { j["vehicle"]["dry_mass_kg"] = 0; }, "/vehicle/dry_mass_kg",
-     "value 0: dry_mass_kg must be > 0"},
-    {"DryMassNegative", [](Json& j) { j["vehicle"]["dry_mass_kg"] = -200; }, "/vehicle/dry_mass_kg",
-     "must be > 0"},
     {"DryMassNegativeZero", [](Json& j) { j["vehicle"]["dry_mass_kg"] = -0.0; },
      "/vehicle/dry_mass_kg", "must be > 0"},
-    {"MassRatioOne", [](Json& j) { j["vehicle"]["mass_ratio"] = 1; }, "/vehicle/mass_ratio",
-     "value 1: mass_ratio must be > 1"},
     {"MassRatioBelowOne", [](Json& j) { j["vehicle"]["mass_ratio"] = 0.5; }, "/vehicle/mass_ratio",
      "must be > 1"},
-    {"MassRatioListElement",
-     [](Json& j) {
-       j["vehicle"]["mass_ratio"] = {4, 6, 1};
-     },
-     "/vehicle/mass_ratio/2", "must be > 1"},
     {"MassRatioRangeStartsAtOne",
      [](Json& j) {
        j["vehicle"]["mass_ratio"] = {{"from", 1}, {"to", 3}, {"step", 1}};
      },
      "/vehicle/mass_ratio", "must be > 1"},
-    {"PropellantMassZero",
-     [](Json& j) {
-       j["vehicle"].erase("mass_ratio");
-       j["vehicle"]["propellant_mass_kg"] = 0;
-     },
-     "/vehicle/propellant_mass_kg", "propellant_mass_kg must be > 0"},
     {"PropellantMassNegative",
      [](Json& j) {
        j["vehicle"].erase("mass_ratio");
@@ -149,16 +135,6 @@ const BadSpec kBadSpecs[] = {
      },
      "/vehicle/propellant_mass_kg", "must be > 0"},
     // Both members of an alternative pair.
-    {"MassRatioAndPropellantMass", [](Json& j) { j["vehicle"]["propellant_mass_kg"] = 600; },
-     "/vehicle", "give exactly one of \"mass_ratio\" and \"propellant_mass_kg\", not both"},
-    {"ChamberPressureAtmAndPa", [](Json& j) { j["engine"]["chamber_pressure_Pa"] = 1.0e7; },
-     "/engine", "give exactly one of \"chamber_pressure_atm\" and \"chamber_pressure_Pa\""},
-    {"AmbientPressureAtmAndPa", [](Json& j) { j["atmosphere"]["pressure_Pa"] = 101325; },
-     "/atmosphere", "give exactly one of \"pressure_atm\" and \"pressure_Pa\", not both"},
-    {"DensityAndTemperature", [](Json& j) { j["atmosphere"]["density_kg_m3"] = 1.2; },
-     "/atmosphere", "give exactly one of \"density_kg_m3\" and \"temperature_K\", not both"},
-    {"JetVelocityAndChamberTemperature", [](Json& j) { j["engine"]["jet_velocity_m_s"] = 1200; },
-     "/engine/chamber_temperature_K", "applies only to a jet velocity computed from the chamber"},
     {"JetVelocityAndChamberPressure",
      [](Json& j) {
        j["engine"] = {{"jet_velocity_m_s", 1200}, {"chamber_pressure_Pa", 1e7}};
@@ -171,32 +147,20 @@ const BadSpec kBadSpecs[] = {
     {"DensityAndAirGasConstant", [](Json& j) { j["atmosphere"]["gas_constant_J_kgK"] = 287; },
      "/atmosphere/gas_constant_J_kgK", "applies only to a density computed", direct_base},
     // Engine and atmosphere.
-    {"GammaOne", [](Json& j) { j["engine"]["gamma"] = 1; }, "/engine/gamma",
-     "value 1: gamma must be > 1"},
     {"GammaBelowOne", [](Json& j) { j["engine"]["gamma"] = 0.9; }, "/engine/gamma", "must be > 1"},
-    {"ChamberTemperatureZero", [](Json& j) { j["engine"]["chamber_temperature_K"] = 0; },
-     "/engine/chamber_temperature_K", "chamber_temperature_K must be > 0"},
-    {"AirTemperatureNegative", [](Json& j) { j["atmosphere"]["temperature_K"] = -10; },
-     "/atmosphere/temperature_K", "temperature_K must be > 0"},
     {"EngineGasConstantZero", [](Json& j) { j["engine"]["gas_constant_J_kgK"] = 0; },
      "/engine/gas_constant_J_kgK", "must be > 0"},
     {"AirGasConstantNegative", [](Json& j) { j["atmosphere"]["gas_constant_J_kgK"] = -1; },
      "/atmosphere/gas_constant_J_kgK", "must be > 0"},
-    {"AmbientPressureZero", [](Json& j) { j["atmosphere"]["pressure_atm"] = 0; },
-     "/atmosphere/pressure_atm", "pressure_atm must be > 0"},
     {"AmbientPressurePaNegative",
      [](Json& j) {
        j["atmosphere"].erase("pressure_atm");
        j["atmosphere"]["pressure_Pa"] = -101325;
      },
      "/atmosphere/pressure_Pa", "must be > 0"},
-    {"DensityZero", [](Json& j) { j["atmosphere"]["density_kg_m3"] = 0; },
-     "/atmosphere/density_kg_m3", "must be > 0", direct_base},
     {"JetVelocityZero", [](Json& j) { j["engine"]["jet_velocity_m_s"] = 0; },
      "/engine/jet_velocity_m_s", "must be > 0", direct_base},
     {"ChamberPressureEqualsAmbient", [](Json& j) { j["engine"]["chamber_pressure_atm"] = 1; },
-     "/engine/chamber_pressure_atm", "must exceed the ambient pressure"},
-    {"ChamberPressureBelowAmbient", [](Json& j) { j["engine"]["chamber_pressure_atm"] = 0.5; },
      "/engine/chamber_pressure_atm", "must exceed the ambient pressure"},
     {"ChamberPressurePaBelowAmbientPa",
      [](Json& j) {
@@ -206,37 +170,19 @@ const BadSpec kBadSpecs[] = {
        j["atmosphere"]["pressure_Pa"] = 101325;
      },
      "/engine/chamber_pressure_Pa", "must exceed the ambient pressure"},
-    {"ChamberPressureBelowAmbientInOneCaseOfChamberSweep",
-     [](Json& j) {
-       j["engine"]["chamber_pressure_atm"] = {100, 50, 0.5, 80};
-     },
-     "/engine/chamber_pressure_atm", "must exceed the ambient pressure"},
-    {"ChamberPressureBelowAmbientInOneCaseOfAmbientSweep",
-     [](Json& j) {
-       j["atmosphere"]["pressure_atm"] = {{"from", 1}, {"to", 200}, {"step", 1}};
-     },
-     "/engine/chamber_pressure_atm", "must exceed the ambient pressure"},
     {"ChamberPressureBelowAmbientDensityGiven",
      [](Json& j) {
        j["atmosphere"] = {{"density_kg_m3", 1.2}, {"pressure_atm", 200}};
      },
      "/engine/chamber_pressure_atm", "must exceed the ambient pressure"},
     // Vehicle shape.
-    {"DragCoefficientNegative", [](Json& j) { j["vehicle"]["drag_coefficient"] = -0.1; },
-     "/vehicle/drag_coefficient", "drag_coefficient must be >= 0"},
-    {"DiameterZero", [](Json& j) { j["vehicle"]["diameter_m"] = 0; }, "/vehicle/diameter_m",
-     "diameter_m must be > 0"},
     {"DiameterNegative", [](Json& j) { j["vehicle"]["diameter_m"] = -0.3; }, "/vehicle/diameter_m",
      "must be > 0"},
     {"GravityZero", [](Json& j) { j["gravity_m_s2"] = 0; }, "/gravity_m_s2",
      "gravity_m_s2 must be > 0"},
     // Solver settings.
-    {"IntervalsOne", [](Json& j) { j["solver"]["intervals"] = 1; }, "/solver/intervals",
-     "intervals must be a whole number from 2"},
     {"IntervalsZero", [](Json& j) { j["solver"]["intervals"] = 0; }, "/solver/intervals",
      "whole number"},
-    {"IntervalsFraction", [](Json& j) { j["solver"]["intervals"] = 100.5; }, "/solver/intervals",
-     "value 100.5: intervals must be a whole number"},
     {"IntervalsHuge", [](Json& j) { j["solver"]["intervals"] = 1e9; }, "/solver/intervals",
      "from 2 to 100000000"},
     {"IntervalsRangeWithFraction",
@@ -244,39 +190,17 @@ const BadSpec kBadSpecs[] = {
        j["solver"]["intervals"] = {{"from", 2}, {"to", 3}, {"step", 0.5}};
      },
      "/solver/intervals", "whole number"},
-    {"SimpsonPanelsRetired", [](Json& j) { j["solver"]["simpson_panels"] = 64; },
-     "/solver/simpson_panels", "no longer a setting: h_r and the Eq. 20b integrals use 20-node"},
     {"PhiRZero", [](Json& j) { j["solver"]["phi_r"] = 0; }, "/solver/phi_r", "must be in (0, 1]"},
-    {"PhiRAboveOne", [](Json& j) { j["solver"]["phi_r"] = 1.5; }, "/solver/phi_r",
-     "must be in (0, 1]"},
     {"CaNegative", [](Json& j) { j["solver"]["c_a"] = -0.25; }, "/solver/c_a", "c_a must be >= 0"},
-    {"CaNotBelowPhiR",
-     [](Json& j) {
-       j["solver"]["phi_r"] = 0.5;
-       j["solver"]["c_a"] = 0.5;
-     },
-     "/solver/c_a", "c_a must be below phi_r"},
-    {"XtolTooLarge", [](Json& j) { j["solver"]["xtol_rel"] = 0.1; }, "/solver/xtol_rel",
-     "must be in [1e-15, 1e-2]"},
     {"XtolTooSmall", [](Json& j) { j["solver"]["xtol_rel"] = 1e-20; }, "/solver/xtol_rel",
      "must be in [1e-15, 1e-2]"},
     // Unknown keys, with the closest valid name.
-    {"MisspeltMassRatio",
-     [](Json& j) {
-       j["vehicle"].erase("mass_ratio");
-       j["vehicle"]["mass_ratoi"] = 4;
-     },
-     "/vehicle/mass_ratoi", "unknown key; did you mean \"mass_ratio\"?"},
     {"UnitSuffixForgotten", [](Json& j) { j["vehicle"]["dry_mass"] = 200; }, "/vehicle/dry_mass",
      "did you mean \"dry_mass_kg\"?"},
     {"WrongUnitSuffix", [](Json& j) { j["engine"]["chamber_pressure_bar"] = 100; },
      "/engine/chamber_pressure_bar", "did you mean \"chamber_pressure_Pa\"?"},
-    {"MisspeltSection", [](Json& j) { j["vehicel"] = Json::object(); }, "/vehicel",
-     "unknown key; did you mean \"vehicle\"?"},
     {"SectionInWrongCase", [](Json& j) { j["Engine"] = Json::object(); }, "/Engine",
      "did you mean \"engine\"?"},
-    {"MisspeltSolverKey", [](Json& j) { j["solver"]["interval"] = 50; }, "/solver/interval",
-     "did you mean \"intervals\"?"},
     {"MisspeltTopLevelLeaf", [](Json& j) { j["gravity"] = 9.8; }, "/gravity",
      "did you mean \"gravity_m_s2\"?"},
     {"UnknownKeyFarFromAll", [](Json& j) { j["vehicle"]["zzz"] = 1; }, "/vehicle/zzz",
@@ -286,45 +210,21 @@ const BadSpec kBadSpecs[] = {
     {"LeafInWrongSection", [](Json& j) { j["vehicle"]["gamma"] = 1.4; }, "/vehicle/gamma",
      "unknown key"},
     // Wrong types.
-    {"StringForNumber", [](Json& j) { j["vehicle"]["mass_ratio"] = "4"; }, "/vehicle/mass_ratio",
-     "value \"4\": expected a number, got a string"},
-    {"BooleanForNumber", [](Json& j) { j["vehicle"]["dry_mass_kg"] = true; },
-     "/vehicle/dry_mass_kg", "expected a number, got a boolean"},
-    {"NullForNumber", [](Json& j) { j["engine"]["gamma"] = nullptr; }, "/engine/gamma",
-     "expected a number, got null"},
-    {"StringInList",
-     [](Json& j) {
-       j["vehicle"]["mass_ratio"] = {4, "6"};
-     },
-     "/vehicle/mass_ratio/1", "expected a number, got a string"},
     {"NestedList", [](Json& j) { j["vehicle"]["mass_ratio"] = Json::array({Json::array({4})}); },
      "/vehicle/mass_ratio/0", "expected a number, got a list"},
     {"StringForTopLevelNumber", [](Json& j) { j["gravity_m_s2"] = "9.8"; }, "/gravity_m_s2",
      "expected a number, got a string"},
-    {"SectionIsList",
-     [](Json& j) {
-       j["vehicle"] = Json::array({1, 2});
-     },
-     "/vehicle", "a section must be an object, got a list"},
     {"SectionIsNumber", [](Json& j) { j["solver"] = 100; }, "/solver",
      "a section must be an object, got a number"},
-    {"DescriptionIsNumber", [](Json& j) { j["description"] = 3; }, "/description",
-     "expected a string"},
     // Missing keys and sections.
     {"MissingVehicle", [](Json& j) { j.erase("vehicle"); }, "",
      "missing required section \"vehicle\""},
-    {"MissingEngine", [](Json& j) { j.erase("engine"); }, "",
-     "missing required section \"engine\""},
     {"MissingAtmosphere", [](Json& j) { j.erase("atmosphere"); }, "",
      "missing required section \"atmosphere\""},
-    {"MissingDryMass", [](Json& j) { j["vehicle"].erase("dry_mass_kg"); }, "/vehicle",
-     "missing required key \"dry_mass_kg\""},
     {"MissingDiameter", [](Json& j) { j["vehicle"].erase("diameter_m"); }, "/vehicle",
      "missing required key \"diameter_m\""},
     {"MissingDragCoefficient", [](Json& j) { j["vehicle"].erase("drag_coefficient"); }, "/vehicle",
      "missing required key \"drag_coefficient\""},
-    {"MissingMassRatioAndPropellant", [](Json& j) { j["vehicle"].erase("mass_ratio"); }, "/vehicle",
-     "give \"mass_ratio\" or \"propellant_mass_kg\""},
     {"MissingChamberTemperature", [](Json& j) { j["engine"].erase("chamber_temperature_K"); },
      "/engine", "give \"jet_velocity_m_s\", \"isp_s\", a \"thrust_curve\" or the chamber state"},
     {"MissingChamberPressure", [](Json& j) { j["engine"].erase("chamber_pressure_atm"); },
@@ -333,31 +233,12 @@ const BadSpec kBadSpecs[] = {
      "missing required key"},
     {"MissingAirTemperatureAndDensity", [](Json& j) { j["atmosphere"].erase("temperature_K"); },
      "/atmosphere", "give \"density_kg_m3\" or \"temperature_K\""},
-    {"MissingAmbientPressure", [](Json& j) { j["atmosphere"].erase("pressure_atm"); },
-     "/atmosphere", "give \"pressure_atm\" or \"pressure_Pa\""},
     {"DensityWithoutPressureForChamber",
      [](Json& j) {
        j["atmosphere"] = {{"density_kg_m3", 1.2}};
      },
      "/atmosphere", "the ideal expansion of the jet needs the ambient pressure"},
     // Lists and ranges.
-    {"EmptyList", [](Json& j) { j["vehicle"]["mass_ratio"] = Json::array(); },
-     "/vehicle/mass_ratio", "a list of values must not be empty"},
-    {"RangeStepZero",
-     [](Json& j) {
-       j["vehicle"]["mass_ratio"] = {{"from", 2}, {"to", 10}, {"step", 0}};
-     },
-     "/vehicle/mass_ratio/step", "a range step must be > 0"},
-    {"RangeStepNegative",
-     [](Json& j) {
-       j["vehicle"]["mass_ratio"] = {{"from", 2}, {"to", 10}, {"step", -1}};
-     },
-     "/vehicle/mass_ratio/step", "value -1: a range step must be > 0"},
-    {"RangeToBelowFrom",
-     [](Json& j) {
-       j["vehicle"]["mass_ratio"] = {{"from", 10}, {"to", 2}, {"step", 1}};
-     },
-     "/vehicle/mass_ratio/to", "a range needs to >= from"},
     {"RangeTooLong",
      [](Json& j) {
        j["vehicle"]["mass_ratio"] = {{"from", 2}, {"to", 1e6}, {"step", 1e-3}};
@@ -368,21 +249,11 @@ const BadSpec kBadSpecs[] = {
        j["vehicle"]["drag_coefficient"] = {{"from", -1e308}, {"to", 1e308}, {"step", 1e-300}};
      },
      "/vehicle/drag_coefficient", "a leaf may have at most"},
-    {"RangeUnknownKey",
-     [](Json& j) {
-       j["vehicle"]["mass_ratio"] = {{"from", 2}, {"to", 10}, {"stpe", 1}};
-     },
-     "/vehicle/mass_ratio/stpe", "unknown key in a range; did you mean \"step\"?"},
     {"RangeUnknownKeyFar",
      [](Json& j) {
        j["vehicle"]["mass_ratio"] = {{"from", 2}, {"to", 10}, {"count", 5}};
      },
      "/vehicle/mass_ratio/count", "unknown key in a range"},
-    {"RangeMissingStep",
-     [](Json& j) {
-       j["vehicle"]["mass_ratio"] = {{"from", 2}, {"to", 10}};
-     },
-     "/vehicle/mass_ratio", "\"step\" is missing"},
     {"RangeStringBound",
      [](Json& j) {
        j["vehicle"]["mass_ratio"] = {{"from", "2"}, {"to", 10}, {"step", 1}};
