@@ -21,7 +21,8 @@ inline constexpr const char* kSizeSchema = "apogee.size";
 int schema_version(const std::string& schema);
 
 //! The bookkeeping fields of a schema's output (meta.bookkeeping, what `compare` ignores): the
-//! meta block's own, and those its description flags. Empty for an unknown schema.
+//! meta block's own, and those its description flags (optimize's, and simulate's whose
+//! `optimal` is optimize's); the meta block's own only for any other schema.
 std::vector<std::string> bookkeeping_fields(const std::string& schema);
 
 //! The `meta` block: schema, tool version, spec source, sweep, solvers, assumptions, the
