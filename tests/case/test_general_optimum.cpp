@@ -52,7 +52,10 @@ TEST(DirectGeneralSlow, Us1976OptimumBeatsTheSimpleStrategies) {
 TEST(DirectGeneralSlow, ReducesToThePaperOptimum) {
   // An exponential atmosphere of scale height 1e12 m (the paper's constant g): over a flight of
   // tens of km rho changes by < 1e-7, so the general optimum (direct method) is the paper's
-  // (solve_goddard of the sea-level model) within 0.1 %.
+  // (solve_goddard of the sea-level model) within the direct method's discretisation gap at its
+  // 12 segments: measured 4.3e-6 (r = 4) and 1.7e-5 (r = 8) of the apogee, between the paper
+  // model's gaps at 8 and 16 segments (2.5e-5 and 1.2e-6 at r = 4, 1.0e-4 and 5.1e-6 at r = 8:
+  // DirectOptimal.ConvergesToTheSemiAnalyticOptimumSlow). Allowed 5e-5, 3x the larger.
   for (const char* r : {"vehicle.mass_ratio=4", "vehicle.mass_ratio=8"}) {
     const CaseSpec paper = Spec::paper_default({r}).at(0).spec;
     const CaseSpec c =
@@ -63,7 +66,7 @@ TEST(DirectGeneralSlow, ReducesToThePaperOptimum) {
     const GoddardResult exact = solve_goddard(paper.paper_model(), paper.max_thrust_N());
     const GeneralDirectOptimum o = optimize_general_direct(flight_model(c), c);
     EXPECT_NEAR(o.result.flight.apogee_m, exact.trajectory.apogee_m,
-                1e-3 * exact.trajectory.apogee_m)
+                5e-5 * exact.trajectory.apogee_m)
         << r;
   }
 }

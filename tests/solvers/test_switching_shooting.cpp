@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -108,10 +109,20 @@ TEST(Shooting, BoundedArcExitInUs1976AgreesWithTheNecessaryConditions) {
   std::printf("indirect %.6f m, shooting %.6f m (direct %.6f m); arc exit %.6f s vs %.6f s\n", h,
               r.program.flight.apogee_m, direct.flight.apogee_m, *ind.arc_exit_time,
               r.program.phases[1].t_end);
-  // Measured 1.4 mm (7e-9; 1.6-4.9 mm while the Newton step was being tuned): both integrate at
-  // rtol 1e-10, and the apogee the shooting maximises scatters by millimetres with the steps
-  // and event locations of a flight.
-  EXPECT_NEAR(r.program.flight.apogee_m, h, 5e-8 * h);
+  // The two programs are one: flown again at tolerances / 100 they agree to 36 um (measured
+  // 1.8e-10 of the apogee; allowed 1e-9). At the settings (rtol 1e-10) the apogees differ by
+  // their flights' integration errors: measured 1.4 mm (7.2e-9), the errors (the apogee minus
+  // that at tolerances / 100) 2.1 mm and 3.5 mm: allowed 3e-8, their sum.
+  IndirectSettings fine = settings;
+  fine.check = false;
+  fine.max_steps = ShootingSettings{}.max_steps;
+  fine.rtol /= 100.0;
+  fine.atol /= 100.0;
+  const std::optional<ProgramStructure> indirect_structure = structure_of(ind);
+  ASSERT_TRUE(indirect_structure.has_value());
+  EXPECT_NEAR(fly_structure(problem, fine, r.structure).flight.apogee_m,
+              fly_structure(problem, fine, *indirect_structure).flight.apogee_m, 1e-9 * h);
+  EXPECT_NEAR(r.program.flight.apogee_m, h, 3e-8 * h);
   EXPECT_GT(r.program.flight.apogee_m, direct.flight.apogee_m);
   // The apogee is flat in the exit to second order, so the few millimetres of its scatter
   // (above) move the stationary exit by up to hundredths of a second: measured 2 to 23 ms.
