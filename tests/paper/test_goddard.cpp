@@ -72,12 +72,15 @@ TEST(GoddardSurface, ArcThrustKeepsTheStateOnTheSurface) {
     const double T = goddard_arc_thrust(model, v);
     const double vdot = (T - model.K * v * v - m * model.g) / m;
     const double mdot = -T / c;
-    // d/dt S(v, m) = g dm/dt - K v (2 + 3 v/c) dv/dt = 0 on the arc.
+    // d/dt S(v, m) = g dm/dt - K v (2 + 3 v/c) dv/dt = 0 on the arc. Rounding only: the terms
+    // of dS are of the order of g T / c and cancel (measured 7e-15 of it), v-dot is the same
+    // formula rearranged (4.5e-16 of g) and the speed on the surface a TOMS 748 root to
+    // 2^-49 = 1.8e-15 of it (core/roots.hpp; measured exact).
     const double dS = model.g * mdot - model.K * v * (2.0 + 3.0 * v / c) * vdot;
     EXPECT_NEAR(dS / (model.g * T / c), 0.0, 1e-13) << v;
-    EXPECT_NEAR(vdot, goddard_arc_acceleration(model, v), 1e-13 * model.g) << v;
+    EXPECT_NEAR(vdot, goddard_arc_acceleration(model, v), 1e-14 * model.g) << v;
     EXPECT_LT(vdot, 0.0);
-    EXPECT_NEAR(goddard_surface_velocity(model, m), v, 1e-12 * v);
+    EXPECT_NEAR(goddard_surface_velocity(model, m), v, 1e-14 * v);
   }
 }
 
@@ -90,12 +93,13 @@ TEST(Goddard, ArcStaysOnSurface) {
       if (s.phase != GoddardPhase::kArc) {
         continue;
       }
-      EXPECT_LT(std::abs(goddard_surface_residual(model, s.v, s.m)) / (s.m * model.g), 1e-12)
+      // The samples are the arc's closed forms: rounding (measured 1.8e-16 of m g).
+      EXPECT_LT(std::abs(goddard_surface_residual(model, s.v, s.m)) / (s.m * model.g), 1e-14)
           << s.t;
     }
-    // The impulse lands on the surface: v_0 = c ln(m_o / m_1).
+    // The impulse lands on the surface: v_0 = c ln(m_o / m_1), to rounding (measured 1.4e-15).
     EXPECT_NEAR(res.boost_end.v, kVj * std::log(model.m_o / res.boost_end.m),
-                1e-11 * res.boost_end.v);
+                1e-13 * res.boost_end.v);
   }
 }
 
@@ -114,22 +118,25 @@ TEST(Goddard, PropellantUsedIsExact) {
     ASSERT_TRUE(res.has_arc);
     const double m1 = res.boost_end.m;
     const double arc_end_mass = goddard_surface_mass(model, res.burnout.v_r);
+    // The arc ends on the surface at m_r, and the masses add up: rounding (measured exact).
     EXPECT_NEAR(arc_end_mass, model.m_r, 1e-12 * model.m_r);
     EXPECT_NEAR(res.impulse_mass + (m1 - arc_end_mass), model.propellant_mass(),
                 1e-12 * model.propellant_mass());
-    // Independent check of T_s and of dt/dv: integral of T_s/c dt over the arc, in v.
+    // Independent check of T_s and of dt/dv: integral of T_s/c dt over the arc, in v. The
+    // quadratures below are asked for 1e-13 (integral): allowed 1e-12 of the integral, measured
+    // up to 4e-16.
     const auto flow_dv = [&](double v) {
       return goddard_arc_thrust(model, v) / kVj / -goddard_arc_acceleration(model, v);
     };
     const double burnt = integral(flow_dv, res.burnout.v_r, res.boost_end.v);
-    EXPECT_NEAR(burnt, m1 - model.m_r, 1e-10 * model.propellant_mass());
+    EXPECT_NEAR(burnt, m1 - model.m_r, 1e-12 * model.propellant_mass());
     // The closed-form t(v) and h(v) against quadrature of dt/dv and v dt/dv.
     const auto dt_dv = [&](double v) { return 1.0 / -goddard_arc_acceleration(model, v); };
     const double t_r = integral(dt_dv, res.burnout.v_r, res.boost_end.v);
     const double h_r =
         integral([&](double v) { return v * dt_dv(v); }, res.burnout.v_r, res.boost_end.v);
-    EXPECT_NEAR(res.burnout.t_r, t_r, 1e-10 * t_r);
-    EXPECT_NEAR(res.burnout.h_r, h_r, 1e-10 * h_r);
+    EXPECT_NEAR(res.burnout.t_r, t_r, 1e-12 * t_r);
+    EXPECT_NEAR(res.burnout.h_r, h_r, 1e-12 * h_r);
   }
 }
 
@@ -147,9 +154,12 @@ TEST(Goddard, ArcSatisfiesTheEquationOfMotion) {
     const double dm_dt = (arc.mass_at_velocity(v_p) - arc.mass_at_velocity(v_m)) / (2 * dt);
     const double dh_dt = (arc.altitude_at_velocity(v_p) - arc.altitude_at_velocity(v_m)) / (2 * dt);
     const double T = goddard_arc_thrust(model, v);
-    EXPECT_NEAR(m * dv_dt, T - model.K * v * v - m * model.g, 1e-6 * T) << t;
-    EXPECT_NEAR(-dm_dt * kVj, T, 1e-6 * T) << t;  // the mass flow is the thrust's
-    EXPECT_NEAR(dh_dt, v, 1e-6 * v) << t;
+    // Central differences at dt = 1 ms: their truncation (dt^2 / 6 of the third derivative) and
+    // rounding (a TOMS 748 root's 1.8e-15 of v over 2 dt) come to a few 1e-11 of the terms
+    // (measured up to 4.4e-11): allowed 1e-9.
+    EXPECT_NEAR(m * dv_dt, T - model.K * v * v - m * model.g, 1e-9 * T) << t;
+    EXPECT_NEAR(-dm_dt * kVj, T, 1e-9 * T) << t;  // the mass flow is the thrust's
+    EXPECT_NEAR(dh_dt, v, 1e-9 * v) << t;
   }
 }
 
@@ -225,7 +235,9 @@ TEST(Goddard, BeatsBestImpulsePlusConstantThrust) {
         "the optimum {:.1f} m\n",
         r, outer.x, best_T, outer.f, outer.f / h_opt, h_opt);
     EXPECT_LT(outer.f, h_opt);
-    EXPECT_GT(outer.f, 0.9 * h_opt);  // the family is rich enough to come close
+    // The family is rich enough to come close: measured 0.980 of the optimum (r = 4), 0.947
+    // (r = 8).
+    EXPECT_GT(outer.f, 0.9 * h_opt);
   }
 }
 
@@ -235,11 +247,14 @@ TEST(Goddard, PerturbedBoostLowersTheApogee) {
     const GoddardResult res = solve_goddard(model);
     const double h_opt = res.trajectory.apogee_m;
     const double v0 = res.boost_end.v;
-    EXPECT_NEAR(perturbed_boost_apogee(model, v0), h_opt, 1e-9 * h_opt);
-    // The RK4 flight of the open-loop arc thrust T_s(v_s(m)) reproduces the closed form.
+    // Unperturbed, the same closed forms by another path: rounding (measured 5.9e-16).
+    EXPECT_NEAR(perturbed_boost_apogee(model, v0), h_opt, 1e-12 * h_opt);
+    // The RK4 flight of the open-loop arc thrust T_s(v_s(m)) reproduces the closed form: at
+    // 20000 steps in the mass its truncation is below the rounding of the steps' sum (measured
+    // 4.6e-15).
     EXPECT_NEAR(fly_thrust_law(model, res.boost_end.m, v0,
                                [&](double m, double) { return arc_thrust_at_mass(model, m); }),
-                h_opt, 1e-8 * h_opt);
+                h_opt, 1e-12 * h_opt);
     for (double delta : {-0.02, -0.005, 0.005, 0.02}) {
       EXPECT_LT(perturbed_boost_apogee(model, v0 * (1.0 + delta)), h_opt)
           << fmt::format("r {} delta {}", r, delta);
@@ -284,6 +299,8 @@ TEST(Goddard, TinyDragTendsToTheImpulse) {
     const PaperModel model = paper_model(4.0, K);
     const GoddardResult res = solve_goddard(model);
     const double h_imp = Coast(model.k_r(), kG, model.ideal_delta_v()).height();
+    // At or above the pure impulse; below K* the optimum is that impulse (measured equal), so
+    // the slack is rounding.
     EXPECT_GE(res.trajectory.apogee_m, h_imp * (1 - 1e-14));
     EXPECT_LT(res.trajectory.apogee_m, h_ideal);
     const double gap = std::abs(res.trajectory.apogee_m / h_ideal - 1.0);
@@ -292,7 +309,9 @@ TEST(Goddard, TinyDragTendsToTheImpulse) {
     }
     previous_gap = gap;
   }
-  EXPECT_LT(previous_gap, 1e-5);
+  // K = 1e-9 is a pure impulse: its coast loses 1 - ln(1 + x) / x < x / 2 = 1.80e-6 of the
+  // drag-free height, x = k_r v_i^2 / g (Eq. 16; measured 1.80e-6).
+  EXPECT_LT(previous_gap, 2e-6);
   // Below the threshold K* the optimum is a pure impulse; the apogee is continuous across K*.
   const PaperModel tiny = paper_model(4.0, 1e-9);
   EXPECT_EQ(solve_goddard(tiny).structure, GoddardStructure::kImpulse);
@@ -302,8 +321,11 @@ TEST(Goddard, TinyDragTendsToTheImpulse) {
   const GoddardResult above = solve_goddard(paper_model(4.0, K_star * (1 + 1e-7)));
   EXPECT_EQ(below.structure, GoddardStructure::kImpulse);
   EXPECT_EQ(above.structure, GoddardStructure::kImpulseArc);
+  // K differs by 2e-7 of K* between the two; the impulse's apogee moves by d ln h / d ln K =
+  // x / ((1 + x) ln(1 + x)) - 1 = -0.16 of that at K* (x = 1 / (1 + v_i / c)): 3.1e-8, measured
+  // 3.1e-8. A jump at K* would be the arc's gain.
   EXPECT_NEAR(below.trajectory.apogee_m, above.trajectory.apogee_m,
-              1e-5 * below.trajectory.apogee_m);
+              1e-7 * below.trajectory.apogee_m);
 }
 
 TEST(Goddard, BoundedThrust) {
@@ -318,9 +340,12 @@ TEST(Goddard, BoundedThrust) {
     EXPECT_GT(h, previous) << factor;
     EXPECT_LT(h, h_unbounded) << factor;
     previous = h;
-    // The boost ends on the surface, where the arc thrust is within the bound.
+    // The boost ends on the surface, where the arc thrust is within the bound: its speed is
+    // the surface's root at m_1 (TOMS 748, 1.8e-15 of v; the residual's slope in v is at most
+    // 3 m g / v), so the residual is below 5.4e-15 of m g and rounding (measured 3.4e-16). The
+    // mass is the full flow's over the boost: rounding (measured exact).
     EXPECT_LT(std::abs(goddard_surface_residual(model, res.boost_end.v, res.boost_end.m)),
-              1e-12 * res.boost_end.m * kG);
+              2e-14 * res.boost_end.m * kG);
     EXPECT_LE(res.arc_thrust_start, T_max);
     EXPECT_NEAR(res.boost_end.m, model.m_o - T_max / kVj * res.boost_end.t, 1e-9);
     // Full thrust throughout and arc-thrust perturbations do worse.
@@ -338,13 +363,16 @@ TEST(Goddard, BoundedThrust) {
     EXPECT_EQ(samples.front().phase, GoddardPhase::kBoost);
     EXPECT_DOUBLE_EQ(samples.back().h, h);
   }
-  EXPECT_NEAR(previous, h_unbounded, 2e-3 * h_unbounded);
+  // The bounded optimum approaches the unbounded one as 1 / T_max: 6.6e-4 below it at 100
+  // launch weights, 6.5e-5 at 1000 (measured).
+  EXPECT_NEAR(previous, h_unbounded, 1e-4 * h_unbounded);
   // Full thrust throughout when the surface is never met: tiny drag.
   const PaperModel tiny = paper_model(4.0, 1e-9);
   const GoddardResult full = solve_goddard(tiny, 10.0 * tiny.m_o * kG);
   EXPECT_EQ(full.structure, GoddardStructure::kFullThrust);
   EXPECT_FALSE(full.has_arc);
-  EXPECT_NEAR(full.burnout.t_r, tiny.propellant_mass() * kVj / (10.0 * tiny.m_o * kG), 1e-12);
+  EXPECT_NEAR(full.burnout.t_r, tiny.propellant_mass() * kVj / (10.0 * tiny.m_o * kG),
+              1e-12);  // the same formula: rounding (measured exact)
   EXPECT_THROW(solve_goddard(model, 0.9 * model.m_o * kG), PhysicsError);
 }
 
@@ -363,7 +391,8 @@ TEST(Goddard, SampledProgramIsConsistent) {
       burnt += 0.5 * (s[i].mass_flow + s[i - 1].mass_flow) * (s[i].t - s[i - 1].t);
     }
   }
-  EXPECT_NEAR(burnt, model.propellant_mass(), 1e-4 * model.propellant_mass());
+  // The trapezoid rule over the 101 samples (second order): measured 7.1e-6 of the propellant.
+  EXPECT_NEAR(burnt, model.propellant_mass(), 2e-5 * model.propellant_mass());
   EXPECT_DOUBLE_EQ(s.back().h, res.trajectory.apogee_m);
   EXPECT_DOUBLE_EQ(s.back().t, res.trajectory.apogee_time_s());
   EXPECT_EQ(s.back().v, 0.0);

@@ -48,10 +48,13 @@ TEST(DirectFlight, CoastMatchesTheClosedForm) {
   const std::vector<DirectSegment> prog{{1e-7, (model.m_o - model.m_r) / 1e-7}};
   const DirectFlight f = fly_program(p, prog);
   const Coast coast(model.k_r(), model.g, f.burnout_velocity_m_s);
-  EXPECT_NEAR(f.burnout_velocity_m_s, model.v_j * std::log(4.0), 1e-4);  // drag, g over 1e-7 s
+  // The burn loses to drag and g over its 1e-7 s: measured 2.1e-5 m/s (below the drag at
+  // burnout over the whole burn, K v^2 / m_r x 1e-7 s = 1.3e-4 m/s).
+  EXPECT_NEAR(f.burnout_velocity_m_s, model.v_j * std::log(4.0), 1e-4);
+  // The coast's RK4 in v (coast_steps): measured 6.0e-10 of the height, 1.9e-14 of the time.
   EXPECT_NEAR(f.apogee_m - f.burnout_altitude_m, coast.height(), 1e-9 * coast.height());
-  EXPECT_NEAR(f.coast_time_s, coast.time_to_apogee(), 1e-9 * coast.time_to_apogee());
-  EXPECT_NEAR(f.propellant_kg, model.m_o - model.m_r, 1e-9);
+  EXPECT_NEAR(f.coast_time_s, coast.time_to_apogee(), 1e-12 * coast.time_to_apogee());
+  EXPECT_NEAR(f.propellant_kg, model.m_o - model.m_r, 1e-9);  // rounding (measured exact)
 }
 
 TEST(DirectFlight, ConstantFlowMatchesTheImplicitScheme) {
@@ -63,7 +66,9 @@ TEST(DirectFlight, ConstantFlowMatchesTheImplicitScheme) {
   const double h400 = constant_flow_implicit_trajectory(model, mdot, 400).apogee_m;
   const double h800 = constant_flow_implicit_trajectory(model, mdot, 800).apogee_m;
   const double extrapolated = (4.0 * h800 - h400) / 3.0;
-  EXPECT_NEAR(f.apogee_m, extrapolated, 2e-3);
+  // RK4 at the default steps and the second-order scheme extrapolated from N = 400 and 800
+  // agree to 2.0e-7 m (measured, 4.5e-12 of the apogee).
+  EXPECT_NEAR(f.apogee_m, extrapolated, 1e-6);
   EXPECT_NEAR(f.burn_time_s, t_b, 1e-12 * t_b);
 }
 
@@ -76,12 +81,16 @@ TEST(DirectFlight, WarmStartTendsToTheSemiAnalyticOptimum) {
   for (int n : {8, 32, 128}) {
     const std::vector<DirectSegment> prog = goddard_warm_start(model, opt, n);
     const DirectFlight f = fly_program(p, prog);
-    EXPECT_NEAR(f.propellant_kg, model.m_o - model.m_r, 1e-9 * model.m_o);
+    // The segments' masses add up to the propellant: rounding of up to 128 terms (measured
+    // 3.8e-16 of m_o).
+    EXPECT_NEAR(f.propellant_kg, model.m_o - model.m_r, 1e-13 * model.m_o);
     const double gap = std::abs(opt.trajectory.apogee_m - f.apogee_m);
     EXPECT_LT(gap, prev_gap) << n;
     prev_gap = gap;
   }
-  EXPECT_LT(prev_gap, 2.0);
+  // The gap tends to what the impulse, flown as a segment of 1e-4 t_r (goddard_warm_start),
+  // loses to drag and g: measured 1.008 m at N = 32, 1.004 m at 128.
+  EXPECT_LT(prev_gap, 1.2);
   EXPECT_THROW(goddard_warm_start(model, opt, 0), std::invalid_argument);
 }
 
@@ -103,8 +112,8 @@ TEST(DirectOptimal, ConvergesToTheSemiAnalyticOptimumSlow) {
       std::cout << fmt::format("r {} N {:2d}: apogee {:.6f} m, gap {:.3e} m, order {:.2f}\n", r, n,
                                res.flight.apogee_m, gap,
                                prev_gap > 0 ? std::log2(prev_gap / gap) : 0.0);
-      EXPECT_LT(err, 1e-4) << n;
-      EXPECT_NEAR(res.flight.propellant_kg, model.m_o - model.m_r, 1e-9 * model.m_o);
+      EXPECT_LT(err, 1e-4) << n;  // measured up to 3.7e-5 m
+      EXPECT_NEAR(res.flight.propellant_kg, model.m_o - model.m_r, 1e-13 * model.m_o);
       EXPECT_GE(res.flight.apogee_m, res.warm_start_apogee_m);
       EXPECT_GT(res.flight.apogee_m, prev_apogee) << n;  // rises with N
       EXPECT_GT(gap, -err - 1e-6) << n;                  // never above the true optimum
@@ -128,8 +137,8 @@ TEST(DirectOptimal, BoundedThrustMatchesTheSemiAnalyticOptimumSlow) {
     EXPECT_LE(s.mass_flow_kg_s * model.v_j, t_max * (1.0 + 1e-9));
   }
   const double gap = exact.trajectory.apogee_m - res.flight.apogee_m;
-  EXPECT_GT(gap, -1e-4);
-  EXPECT_LT(gap, 0.5);  // N = 16: 0.15 m
+  EXPECT_GT(gap, -1e-4);  // the integration error allowed above (measured up to 3.7e-5 m)
+  EXPECT_LT(gap, 0.5);    // the discretisation gap at N = 16: measured 0.152 m
 }
 
 TEST(DirectOptimal, RejectsInvalidProblems) {
@@ -160,19 +169,22 @@ TEST(DirectOptimal, CopsGoddardBenchmarkSlow) {
     const DirectResult r = solve_direct(p, s);
     EXPECT_TRUE(r.converged()) << r.status;
     EXPECT_NEAR(r.flight.apogee_m, 1.01283, 1e-5) << n;
-    EXPECT_LT(std::abs(integration_error(p, r, s)), 1e-10);
-    EXPECT_NEAR(r.flight.propellant_kg, 0.4, 1e-12);
+    EXPECT_LT(std::abs(integration_error(p, r, s)), 1e-10);  // measured 6.8e-12
+    EXPECT_NEAR(r.flight.propellant_kg, 0.4, 1e-12);         // rounding (measured 1.1e-16)
     EXPECT_GT(r.flight.apogee_m, r.warm_start_apogee_m);
     for (const DirectSegment& seg : r.program) {
       EXPECT_LE(seg.mass_flow_kg_s * 0.5, 3.5 * (1.0 + 1e-9));
     }
-    // The program starts at full thrust (bang), as the singular-arc structure says.
-    EXPECT_NEAR(r.program.front().mass_flow_kg_s * 0.5, 3.5, 1e-6);
+    // The program starts at full thrust (bang), as the singular-arc structure says: on the
+    // bound, to rounding (measured 4.4e-15; allowed as the bound's check above).
+    EXPECT_NEAR(r.program.front().mass_flow_kg_s * 0.5, 3.5, 3.5e-9);
     std::cout << fmt::format("COPS Goddard N {:2d}: h_f {:.9f}, burn time {:.6f}, {}\n", n,
                              r.flight.apogee_m, r.flight.burn_time_s, r.status);
     h16 = r.flight.apogee_m;
   }
-  EXPECT_NEAR(h16, 1.0128369, 5e-7);  // this implementation's converged value
+  // This implementation's converged value, printed to 7 decimals (half a unit: 5e-8); measured
+  // 1.5e-8 from it.
+  EXPECT_NEAR(h16, 1.0128369, 1e-7);
 }
 
 // Perturbing the direct optimum of the benchmark (altitude-dependent drag and gravity) lowers
