@@ -72,8 +72,8 @@ constexpr double kRootBracketGrowth = 1.0 + 1e-6;
 // times the starts' error on the paper's cases (1 % for q, a few % for the mass flow), so that
 // LD_LBFGS's first step, which runs to a bound, lands near the optimum; a bracket that holds no
 // optimum grows. Measured (wide search -> near bracket), evaluations summed over the paper's
-// vehicle at r = 1.5 ... 12 and over the 90 specs of tests/paper/test_optimum.cpp's spread: constant
-// q, search and Eq. 19 root, 200 -> 187 and 935 -> 870; constant flow, 180 -> 157 and
+// vehicle at r = 1.5 ... 12 and over the 90 specs of tests/paper/test_optimum.cpp's spread:
+// constant q, search and Eq. 19 root, 200 -> 187 and 935 -> 870; constant flow, 180 -> 157 and
 // 779 -> 724, and 140 and 688 from constant_flow_search_start's quadratic fit in ln r (the
 // linear fit before it was 17 % off at r = 2 and 7 % at r = 8). The optima agree to 3e-12.
 constexpr double kSearchStartSpread = 1.2;

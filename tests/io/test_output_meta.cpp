@@ -28,13 +28,30 @@ const Names kMeta = {"meta.tool_version", "meta.spec", "meta.solver", "meta.reso
 // counts, the direct method run as a check, the optimal methods' iterations and residuals.
 Names optimize_names() {
   Names n = kMeta;
-  for (const char* f :
-       {"search.status", "search_status", "search.nlopt_code", "search_nlopt_code",
-        "search.evaluations", "search_evaluations", "direct_check", "root_evaluations",
-        "evaluations", "nlopt_code", "optimizer", "newton.iterations", "newton.flights",
-        "newton.status", "surface_residual_max", "mach_hold_residual_max", "legendre_clebsch_min",
-        "arc_switching_max", "full_thrust_switching_min", "coast_switching_max", "hamiltonian_max",
-        "apogee_costate", "stationarity_root.relative_gap_q", "stationarity_root.apogee_gap_m"})
+  for (const char* f : {"search.status",
+                        "search_status",
+                        "search.nlopt_code",
+                        "search_nlopt_code",
+                        "search.evaluations",
+                        "search_evaluations",
+                        "direct_check",
+                        "root_evaluations",
+                        "evaluations",
+                        "nlopt_code",
+                        "optimizer",
+                        "newton.iterations",
+                        "newton.flights",
+                        "newton.status",
+                        "surface_residual_max",
+                        "mach_hold_residual_max",
+                        "legendre_clebsch_min",
+                        "arc_switching_max",
+                        "full_thrust_switching_min",
+                        "coast_switching_max",
+                        "hamiltonian_max",
+                        "apogee_costate",
+                        "stationarity_root.relative_gap_q",
+                        "stationarity_root.apogee_gap_m"})
     n.emplace_back(f);
   return n;
 }

@@ -16,7 +16,8 @@
 // flight (fly_adaptive), the direct method (fly_program), the Goddard full-thrust boost. The
 // paper's closed forms (constant q, Eqs. 5-9; coast, Eqs. 14-16; the singular arc) and the implicit
 // scheme (Eq. 17) are exact or faster specialisations of the same equation;
-// tests/models/test_equation_of_motion.cpp checks each of them against ascent_ode integrated by odeint.
+// tests/models/test_equation_of_motion.cpp checks each of them against ascent_ode integrated by
+// odeint.
 
 #include <cmath>
 
