@@ -22,7 +22,7 @@
 #include "apogee/models/thrust.hpp"
 #include "apogee/solvers/adaptive_flight.hpp"
 #include "apogee/solvers/motor_flight.hpp"
-#include "plane_reference.hpp"
+#include "support/plane_reference.hpp"
 
 namespace apogee::testing_support {
 namespace {
