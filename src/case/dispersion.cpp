@@ -348,6 +348,10 @@ SampleFlight fly_sample(const CaseOrError& c, const StrategyDispersion& d, doubl
     f.ok = true;
     f.apogee_m = flight.trajectory.apogee_m;
     f.loads = flight.loads;
+    if (flight.plane) {
+      f.downrange_at_apogee_m = flight.plane->downrange_at_apogee_m;
+      f.impact_range_m = flight.plane->impact_range_m;
+    }
   } catch (const PhysicsError& e) {
     f.error = e.what();
   }
@@ -457,6 +461,10 @@ DispersionResult run_dispersion(const CaseSpec& nominal, const SampleCase& sampl
         s.flights, [](const SampleFlight& f) { return f.loads.dynamic_pressure_Pa.value; });
     s.max_acceleration = statistics_over(
         s.flights, [](const SampleFlight& f) { return f.loads.acceleration_m_s2.value; });
+    s.downrange_at_apogee = statistics_over(
+        s.flights, [](const SampleFlight& f) { return f.downrange_at_apogee_m; });
+    s.impact_range =
+        statistics_over(s.flights, [](const SampleFlight& f) { return f.impact_range_m; });
   }
   return r;
 }

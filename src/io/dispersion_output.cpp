@@ -141,12 +141,20 @@ static_assert(kPercentiles.size() == 7, "one field a percentile");
 struct Quantity {
   const char* name;  // its key, with its unit
   const std::optional<Statistics> StrategyDispersion::*stats;
+  bool plane = false;  // the launch plane's: written only where it has statistics
 };
 constexpr Quantity kQuantities[] = {
     {"apogee_m", &StrategyDispersion::apogee},
     {"max_dynamic_pressure_Pa", &StrategyDispersion::max_dynamic_pressure},
     {"max_acceleration_m_s2", &StrategyDispersion::max_acceleration},
+    {"downrange_at_apogee_m", &StrategyDispersion::downrange_at_apogee, true},
+    {"impact_range_m", &StrategyDispersion::impact_range, true},
 };
+
+// Whether the strategy's output has a row of `q` (the launch plane's only where flown there).
+bool written(const StrategyDispersion& d, const Quantity& q) {
+  return !q.plane || (d.*q.stats).has_value();
+}
 
 // ---- a sample's flight -----------------------------------------------------------------------
 
@@ -224,6 +232,8 @@ ordered_json dispersion_json(const Spec& spec, const DispersionRun& run,
     ordered_json j = fields_json(std::span(kStrategyFields), d, "");
     if (!failed(d)) {
       for (const Quantity& q : kQuantities) {
+        if (!written(d, q))
+          continue;
         const auto& stats = d.*q.stats;
         j[q.name] =
             stats ? fields_json(std::span(kStatisticsFields), *stats, "") : ordered_json(nullptr);
@@ -259,6 +269,8 @@ std::string dispersion_csv(const DispersionResult& r) {
       continue;
     }
     for (const Quantity& q : kQuantities) {
+      if (!written(d, q))
+        continue;
       out += head;
       out += ',';
       out += q.name;

@@ -45,7 +45,7 @@ TEST(PlaneModel, StraightUpTheRailIsExactlyVertical) {
   const LaunchRail rail{90.0, 1.0};
   EXPECT_EQ(rail.direction()[0], 0.0);
   EXPECT_EQ(rail.direction()[1], 1.0);
-  EXPECT_NEAR(LaunchRail{30.0, 1.0}.direction()[0], std::sqrt(3.0) / 2.0, 1e-15);
+  EXPECT_NEAR((LaunchRail{30.0, 1.0}.direction()[0]), std::sqrt(3.0) / 2.0, 1e-15);
   EXPECT_DOUBLE_EQ(cylinder_gyration_m2(0.4, 3.0), 0.01 + 0.75);
 }
 

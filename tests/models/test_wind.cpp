@@ -1,6 +1,10 @@
 // The wind of the launch plane (models/wind.hpp): a constant, a table linear between its rows
 // and held beyond them, and the table's rules.
 
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include "apogee/models/wind.hpp"

@@ -4,6 +4,7 @@
 // burn that maximises a percentile of the apogee instead of its nominal value.
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -71,6 +72,8 @@ struct SampleFlight {
   bool ok = false;
   double apogee_m = 0;
   FlightLoads loads;
+  //! A flight in the launch plane's landing point (docs/theory/plane.md); NaN straight up.
+  double downrange_at_apogee_m = std::nan(""), impact_range_m = std::nan("");
   std::string error;  //!< why the sample failed (a value that breaks a rule, a failed flight)
 };
 
@@ -91,6 +94,8 @@ struct StrategyDispersion {
   std::size_t failed = 0;
   std::string first_failure;  //!< "sample I: message"
   std::optional<Statistics> apogee, max_dynamic_pressure, max_acceleration;
+  //! Of the flights in the launch plane only (a range safety review's): empty straight up.
+  std::optional<Statistics> downrange_at_apogee, impact_range;
 };
 
 //! The case of a sample: the nominal case with the leaves of `values` replaced (in the CLI,
