@@ -145,9 +145,9 @@ void derive_launch(const CaseInputs& in, CaseSpec& s) {
   p.static_margin_cal = in.static_margin_cal.value();
   p.pitch_damping_m2 = in.pitch_damping_m2.value();
   p.pitch_inertia_kg_m2 = in.pitch_inertia_kg_m2.value();
-  p.propellant_gyration_m2 =
-      cylinder_gyration_m2(in.motor_diameter_m ? *in.motor_diameter_m : s.models.motor_diameter_m.value(),
-                           in.motor_length_m ? *in.motor_length_m : s.models.motor_length_m.value());
+  p.propellant_gyration_m2 = cylinder_gyration_m2(
+      in.motor_diameter_m ? *in.motor_diameter_m : s.models.motor_diameter_m.value(),
+      in.motor_length_m ? *in.motor_length_m : s.models.motor_length_m.value());
   l.stability = p;
 }
 

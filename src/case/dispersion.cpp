@@ -461,8 +461,8 @@ DispersionResult run_dispersion(const CaseSpec& nominal, const SampleCase& sampl
         s.flights, [](const SampleFlight& f) { return f.loads.dynamic_pressure_Pa.value; });
     s.max_acceleration = statistics_over(
         s.flights, [](const SampleFlight& f) { return f.loads.acceleration_m_s2.value; });
-    s.downrange_at_apogee = statistics_over(
-        s.flights, [](const SampleFlight& f) { return f.downrange_at_apogee_m; });
+    s.downrange_at_apogee =
+        statistics_over(s.flights, [](const SampleFlight& f) { return f.downrange_at_apogee_m; });
     s.impact_range =
         statistics_over(s.flights, [](const SampleFlight& f) { return f.impact_range_m; });
   }

@@ -22,7 +22,6 @@ BurnProgram program_of(Strategy s) {
   return s == Strategy::kConstantQ ? BurnProgram::kConstantQ : BurnProgram::kConstantFlow;
 }
 
-
 // A tolerance as written in the docs: "1e-6", not fmt's "1e-06".
 std::string tolerance_text(double x) {
   std::string t = fmt::format("{}", x);

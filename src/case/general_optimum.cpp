@@ -131,9 +131,8 @@ GeneralStrategyOptimum optimize_family(const FlightModel& model, BurnProgram pro
   GeneralStrategyOptimum r;
   r.lo = lo;
   r.hi = hi;
-  r.search = maximize_flight_apogee(
-      [&](double x) { return fly(x, settings).apogee_m; }, lo, hi,
-      std::clamp(x0, lo, hi), spec.solver.search);
+  r.search = maximize_flight_apogee([&](double x) { return fly(x, settings).apogee_m; }, lo, hi,
+                                    std::clamp(x0, lo, hi), spec.solver.search);
   try {
     r.trajectory = fly(r.search.x, settings);
   } catch (const PhysicsError& e) {
@@ -141,8 +140,7 @@ GeneralStrategyOptimum optimize_family(const FlightModel& model, BurnProgram pro
       throw_if_no_drag_to_climb(model, r.search.x, hi);
     throw;
   }
-  r.apogee_error_estimate_m =
-      r.trajectory.apogee_m - fly(r.search.x, refined(settings)).apogee_m;
+  r.apogee_error_estimate_m = r.trajectory.apogee_m - fly(r.search.x, refined(settings)).apogee_m;
   return r;
 }
 

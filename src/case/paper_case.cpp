@@ -241,7 +241,8 @@ FamilyFlight PaperCaseSolver::fly(Strategy strategy, double decision) const {
               implicit_loads(ConstantQBurn(model_, decision), flight_model(spec_)), std::nullopt};
     case Strategy::kConstantMdot:
       return {constant_flow_implicit_trajectory(model_, decision, s.intervals),
-              implicit_loads(ConstantFlowProgram(model_, decision), flight_model(spec_)), std::nullopt};
+              implicit_loads(ConstantFlowProgram(model_, decision), flight_model(spec_)),
+              std::nullopt};
     case Strategy::kThrustCurve:
       return fly_motor_case(spec_, decision);
     case Strategy::kOptimal:

@@ -144,7 +144,8 @@ StrategyOutcome PlaneCaseSolver::optimal(const SearchBounds& /*bounds: none*/) c
       "in calm air); the motor, constant flow and constant q are (docs/theory/plane.md)");
 }
 
-StrategyOutcome PlaneCaseSolver::thrust_curve(const SearchBounds& /*bounds: the motor's own*/) const {
+StrategyOutcome PlaneCaseSolver::thrust_curve(
+    const SearchBounds& /*bounds: the motor's own*/) const {
   const MotorFlyer fly = [&](double s, const AdaptiveSettings& settings, FlightLoads* loads) {
     const PlaneBurn burn = burn_of(Strategy::kThrustCurve, s);
     MotorFlight m;
@@ -166,8 +167,9 @@ FamilyFlight PlaneCaseSolver::fly(Strategy strategy, double decision) const {
   return fly_burn(burn_of(strategy, decision), adaptive_settings(spec_));
 }
 
-Simulation PlaneCaseSolver::simulate(Strategy strategy, std::optional<double> decision,
-                                     int /*coast_points: the integrator's steps are the rows*/) const {
+Simulation PlaneCaseSolver::simulate(
+    Strategy strategy, std::optional<double> decision,
+    int /*coast_points: the integrator's steps are the rows*/) const {
   if (strategy == Strategy::kOptimal)
     optimal(SearchBounds{});  // throws why
   Simulation sim;
@@ -199,8 +201,9 @@ std::vector<std::string> PlaneCaseSolver::models() const {
 SolverDescription PlaneCaseSolver::describe() const {
   SolverDescription d;
   d.methods = {
-      {"search", "NLopt LN_BOBYQA on ln(x), bounded, objective: the apogee of the flight in the "
-                 "launch plane"},
+      {"search",
+       "NLopt LN_BOBYQA on ln(x), bounded, objective: the apogee of the flight in the "
+       "launch plane"},
       {"integrator",
        fmt::format("Boost.Odeint runge_kutta_dopri5, controlled, steps ending on the rows of a "
                    "thrust curve, rtol {} atol {}",
@@ -212,16 +215,20 @@ SolverDescription PlaneCaseSolver::describe() const {
   if (spec_.motor)
     d.methods.emplace_back(strategy_id(Strategy::kThrustCurve), kMotorMethodText);
   d.assumptions = general_model_assumptions(model_.flight, spec_);
-  d.assumptions.front() = model_.stability
-      ? "flight in the launch plane (docs/theory/plane.md): a rigid body pitching in the plane, "
-        "thrust and the whole drag along the body axis, the normal force -q_bar S CN_alpha alpha "
-        "at the centre of pressure, pitch damping; held on the rail until the force along it is "
-        "positive, along the rail only, then free; after the apogee the ballistic fall to the "
-        "ground"
-      : "flight in the launch plane (docs/theory/plane.md): a point mass whose thrust and drag "
-        "lie along its velocity (a gravity turn, calm air); held on the rail until the force "
-        "along it is positive, along the rail only, then free; after the apogee the ballistic "
-        "fall to the ground";
+  d.assumptions.front() =
+      model_.stability
+          ? "flight in the launch plane (docs/theory/plane.md): a rigid body pitching in the "
+            "plane, "
+            "thrust and the whole drag along the body axis, the normal force -q_bar S CN_alpha "
+            "alpha "
+            "at the centre of pressure, pitch damping; held on the rail until the force along it "
+            "is "
+            "positive, along the rail only, then free; after the apogee the ballistic fall to the "
+            "ground"
+          : "flight in the launch plane (docs/theory/plane.md): a point mass whose thrust and drag "
+            "lie along its velocity (a gravity turn, calm air); held on the rail until the force "
+            "along it is positive, along the rail only, then free; after the apogee the ballistic "
+            "fall to the ground";
   d.assumptions.back() =
       "the paper's closed-form, approximate and implicit solvers and the Eq. 19 roots are not "
       "applicable; left out: roll, yaw and cross wind, the Magnus force, the Earth's rotation "

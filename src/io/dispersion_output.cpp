@@ -139,8 +139,8 @@ const StatisticsFields kStatisticsFields[] = {
 static_assert(kPercentiles.size() == 7, "one field a percentile");
 
 struct Quantity {
-  const char* name;  // its key, with its unit
-  const std::optional<Statistics> StrategyDispersion::*stats;
+  const char* name = nullptr;  // its key, with its unit
+  const std::optional<Statistics> StrategyDispersion::*stats = nullptr;
   bool plane = false;  // the launch plane's: written only where it has statistics
 };
 constexpr Quantity kQuantities[] = {

@@ -70,10 +70,10 @@ struct Shape {
   bool has_density = false;      //!< atmosphere.density_kg_m3 given
   bool has_temperature = false;  //!< atmosphere.temperature_K given
   bool paper = false;            //!< every model the paper's
-  bool plane = false;       //!< a "launch" or "wind" section: the flight in the launch plane
-  bool wind_table = false;  //!< wind.speed_m_s is a table of rows by altitude
-  bool windy = false;       //!< wind.speed_m_s given, not the number 0
-  bool stability = false;   //!< any of the vehicle's stability keys given
+  bool plane = false;            //!< a "launch" or "wind" section: the flight in the launch plane
+  bool wind_table = false;       //!< wind.speed_m_s is a table of rows by altitude
+  bool windy = false;            //!< wind.speed_m_s given, not the number 0
+  bool stability = false;        //!< any of the vehicle's stability keys given
 };
 
 // ---- --unset and --set (spec_overrides.cpp) ----

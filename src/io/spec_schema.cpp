@@ -140,12 +140,8 @@ constexpr bool numbers_are_the_case_inputs() {
 }
 static_assert(numbers_are_the_case_inputs());
 
-constexpr SectionDef kSections[] = {{"vehicle", true},
-                                    {"engine", true},
-                                    {"atmosphere", true},
-                                    {"gravity", false},
-                                    {"solver", false},
-                                    {"launch", false},
+constexpr SectionDef kSections[] = {{"vehicle", true},  {"engine", true},  {"atmosphere", true},
+                                    {"gravity", false}, {"solver", false}, {"launch", false},
                                     {"wind", false}};
 // Top-level keys that are no leaves and no sections.
 constexpr const char* kTopLevelText[] = {"description"};

@@ -49,7 +49,8 @@ double Wind::speed(double z_m) const {
     return speed_m_s_.front();  // held below the table (and a constant)
   if (z_m >= altitude_m_.back())
     return speed_m_s_.back();  // held above it
-  const auto hi = std::upper_bound(altitude_m_.begin(), altitude_m_.end(), z_m) - altitude_m_.begin();
+  const auto hi =
+      std::upper_bound(altitude_m_.begin(), altitude_m_.end(), z_m) - altitude_m_.begin();
   const auto lo = hi - 1;
   const double w = (z_m - altitude_m_[lo]) / (altitude_m_[hi] - altitude_m_[lo]);
   return speed_m_s_[lo] + w * (speed_m_s_[hi] - speed_m_s_[lo]);

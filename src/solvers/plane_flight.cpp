@@ -129,8 +129,8 @@ void PlaneRun::check(Phase phase, double t, const PlaneState& x) {
   const Atmosphere& air = *p_.flight.atmosphere;
   if (x[kHeight] > air.max_altitude_m() || x[kHeight] < air.min_altitude_m()) {
     air.at(x[kHeight]);  // throws the model's own message
-    throw PhysicsError(fmt::format("the {} left the atmosphere model at z = {} m",
-                                   phase_name(phase), x[kHeight]));
+    throw PhysicsError(
+        fmt::format("the {} left the atmosphere model at z = {} m", phase_name(phase), x[kHeight]));
   }
   if (++steps_ > s_.max_steps) {
     throw PhysicsError(fmt::format("the flight needs more than {} steps of the adaptive integrator",
@@ -206,11 +206,11 @@ PlaneState PlaneRun::liftoff(double& t) {
   const double weight_along = f.m_o * a.gravity_m_s2 * sin_e;
   if (burn_.law == PlaneBurn::Law::kMotor) {
     const Motor& m = *burn_.motor;
-    t = motor_liftoff_time(m, burn_.parameter, f.m_o,
-                           a.gravity_m_s2 * sin_e, a.drag_N);
+    t = motor_liftoff_time(m, burn_.parameter, f.m_o, a.gravity_m_s2 * sin_e, a.drag_N);
     for (std::size_t i = 0; i < m.curve.times().size() && motor_time(i) < t; ++i) {
       PlaneState pad = x;
-      pad[kPlaneMass] = f.m_o - (m.propellant_mass_kg - m.propellant_left_kg(motor_time(i), burn_.parameter));
+      pad[kPlaneMass] =
+          f.m_o - (m.propellant_mass_kg - m.propellant_left_kg(motor_time(i), burn_.parameter));
       if (samples_)
         samples_->push_back({"pad", motor_time(i), pad, propulsion(motor_time(i), pad, a), a});
     }
@@ -219,9 +219,9 @@ PlaneState PlaneRun::liftoff(double& t) {
   }
   t = 0.0;
   check_liftoff(propulsion(0.0, x, a).thrust_N - a.drag_N, weight_along,
-                fmt::format("{} {}", burn_.law == PlaneBurn::Law::kConstantFlow
-                                         ? "constant mass flow (kg/s)"
-                                         : "constant q (m/s)",
+                fmt::format("{} {}",
+                            burn_.law == PlaneBurn::Law::kConstantFlow ? "constant mass flow (kg/s)"
+                                                                       : "constant q (m/s)",
                             burn_.parameter));
   return x;
 }
@@ -282,15 +282,17 @@ void PlaneRun::coast_and_fall(PlaneState& x, double& t) {
   const double g = p_.flight.gravity->at(x[kHeight]);
   dt_ = std::max(dt_, 1e-6);
   if (x[kVz] > 0.0) {
-    advance(Phase::kCoast, x, t, kNoEnd, [](const PlaneState& y) { return y[kVz]; },
-            coast_max_step(x[kVz], g));
+    advance(
+        Phase::kCoast, x, t, kNoEnd, [](const PlaneState& y) { return y[kVz]; },
+        coast_max_step(x[kVz], g));
   }
   traj.apogee_m = x[kHeight];
   traj.coast_time_s = t - traj.burn_time_s;
   traj.coast_altitude_m = traj.apogee_m - traj.burnout_altitude_m;
   out_.downrange_at_apogee_m = x[kDownrange];
-  advance(Phase::kDescent, x, t, kNoEnd, [](const PlaneState& y) { return y[kHeight]; },
-          0.1 * std::sqrt(2.0 * std::max(x[kHeight], 1e-3) / g));
+  advance(
+      Phase::kDescent, x, t, kNoEnd, [](const PlaneState& y) { return y[kHeight]; },
+      0.1 * std::sqrt(2.0 * std::max(x[kHeight], 1e-3) / g));
   out_.impact_range_m = x[kDownrange];
   out_.impact_time_s = t;
 }
@@ -324,8 +326,8 @@ PlaneFlight fly_plane(const PlaneModel& p, const PlaneBurn& burn, const Adaptive
         "give launch.rail_length_m > 0 or the stability keys (docs/theory/plane.md)");
   }
   if (!(burn.parameter > 0.0 && std::isfinite(burn.parameter))) {
-    throw PhysicsError(fmt::format("the burn parameter must be > 0 and finite, got {}",
-                                   burn.parameter));
+    throw PhysicsError(
+        fmt::format("the burn parameter must be > 0 and finite, got {}", burn.parameter));
   }
   return PlaneRun(p, burn, s, samples).fly();
 }

@@ -373,7 +373,8 @@ TEST(Compare, IgnoreMatchesARunOfComponentsAnywhere) {
   EXPECT_TRUE(key_matches("optimal.limits.unconstrained.loads.max_mach", "loads"));
   EXPECT_TRUE(key_matches("x.search.status", "search.status"));
   EXPECT_TRUE(key_matches("constant_q.limits.unconstrained.loads.max_mach", "unconstrained.loads"));
-  EXPECT_FALSE(key_matches("constant_q.limits.unconstrained.loads", "limits.loads"));  // not consecutive
+  EXPECT_FALSE(
+      key_matches("constant_q.limits.unconstrained.loads", "limits.loads"));  // not consecutive
   EXPECT_FALSE(key_matches("constant_q.loads_max", "loads"));  // whole components only
   EXPECT_FALSE(key_matches("constant_q.reloads", "loads"));
   // Array indices: ignored unless the pattern gives them.
@@ -428,7 +429,7 @@ TEST(CompareEstimates, AnErrorEstimateWidensItsFieldsTolerance) {
   // max(atol + rtol |a|, 3 x 0.4 m) = 1.2 m.
   const std::string e = with_estimate("35447.3888", "0.4");
   EXPECT_TRUE(compare_texts(e, with_estimate("35447.4888", "0.4")).match());
-  EXPECT_TRUE(compare_texts(e, with_estimate("35448.5887", "0.4")).match());  // 1.1999 m
+  EXPECT_TRUE(compare_texts(e, with_estimate("35448.5887", "0.4")).match());     // 1.1999 m
   const CompareResult r = compare_texts(e, with_estimate("35448.5889", "0.4"));  // 1.2001 m
   ASSERT_EQ(r.differences.size(), 1u);
   EXPECT_EQ(r.differences[0].key, "constant_q.apogee_m");
@@ -442,14 +443,15 @@ TEST(CompareEstimates, AnErrorEstimateWidensItsFieldsTolerance) {
   EXPECT_TRUE(compare_texts(with_estimate("35447.3888", "0.4"), with_estimate("35448.1888", "0.04"),
                             loose_estimates)
                   .match());
-  EXPECT_FALSE(compare_texts(with_estimate("35447.3888", "0.04"),
-                             with_estimate("35448.1888", "0.04"))
-                   .match());
+  EXPECT_FALSE(
+      compare_texts(with_estimate("35447.3888", "0.04"), with_estimate("35448.1888", "0.04"))
+          .match());
   // A negative estimate counts by its size; a zero one widens nothing.
-  EXPECT_TRUE(compare_texts(with_estimate("35447.3888", "-0.4"), with_estimate("35447.4888", "-0.4"))
-                  .match());
-  EXPECT_FALSE(compare_texts(with_estimate("35447.3888", "0"), with_estimate("35447.3889", "0"))
-                   .match());
+  EXPECT_TRUE(
+      compare_texts(with_estimate("35447.3888", "-0.4"), with_estimate("35447.4888", "-0.4"))
+          .match());
+  EXPECT_FALSE(
+      compare_texts(with_estimate("35447.3888", "0"), with_estimate("35447.3889", "0")).match());
   // Off: every number at its own tolerance.
   CompareOptions off = all_fields();
   off.use_error_estimates = false;
@@ -609,7 +611,8 @@ TEST(CompareKinds, DispersionAndSizeOutputsAreReadPerStrategy) {
   EXPECT_EQ(format_difference(r.differences[0]),
             "strategy constant_q  apogee_m.mean  expected 35493.5  actual 35493.6  rel 2.8e-06");
   // A strategy missing is a missing record.
-  const CompareResult gone = compare_texts(dispersion, replace(dispersion, "optimal,failed,,,,,,,the optimal program failed\n", ""));
+  const CompareResult gone = compare_texts(
+      dispersion, replace(dispersion, "optimal,failed,,,,,,,the optimal program failed\n", ""));
   ASSERT_EQ(gone.differences.size(), 1u);
   EXPECT_EQ(format_difference(gone.differences[0]),
             "strategy optimal  (strategy)  expected (present)  actual (missing)  rel -");
@@ -675,13 +678,15 @@ TEST(CompareBadInput, NumberBeyondDoubleIsMalformedJson) {
 
 TEST(CompareBadInput, DuplicateKeyNamesTheFileLineAndKey) {
   // nlohmann keeps the last of two equal keys: the first value would never be compared.
-  const std::string json = replace(kJson, "\"evaluations\": 19}", "\"evaluations\": 19},\n \"apogee_m\": 1");
+  const std::string json =
+      replace(kJson, "\"evaluations\": 19}", "\"evaluations\": 19},\n \"apogee_m\": 1");
   EXPECT_EQ(parse_error(json, "dup.json"),
             "dup.json: line 7: duplicate key /cases/0/constant_q/apogee_m (each key may appear "
             "once in an object)");
   const std::string jsonl = replace(kJsonl, "{\"case\":1,", "{\"case\":1,\"case\":1,");
   EXPECT_NE(parse_error(jsonl, "dup.jsonl").find("line 3: duplicate key /case"), std::string::npos);
-  const std::string meta = replace(kJson, "\"tool_version\": \"0.1.0\"", "\"tool\": 1, \"tool\": 2");
+  const std::string meta =
+      replace(kJson, "\"tool_version\": \"0.1.0\"", "\"tool\": 1, \"tool\": 2");
   EXPECT_NE(parse_error(meta).find("line 2: duplicate key /meta/tool"), std::string::npos);
 }
 
@@ -707,7 +712,8 @@ TEST(CompareBadInput, UnrecognisedFormat) {
     EXPECT_NE(parse_error(text).find("unrecognised format"), std::string::npos) << text;
   }
   EXPECT_NE(parse_error("{\"meta\": {}, \"cases\": 3}").find("/cases"), std::string::npos);
-  EXPECT_NE(parse_error("{\"meta\": {}, \"strategies\": [1]}").find("/strategies/0: not a strategy object"),
+  EXPECT_NE(parse_error("{\"meta\": {}, \"strategies\": [1]}")
+                .find("/strategies/0: not a strategy object"),
             std::string::npos);
 }
 

@@ -38,7 +38,8 @@ TEST(StrictJson, RepeatNamedByPointerAndLine) {
   EXPECT_EQ(e.pointer(), "/a");
   EXPECT_EQ(e.key(), "a");
   EXPECT_EQ(e.line(), 3U);
-  e = duplicate_in("{\"cases\": [\n{\"case\": 0},\n{\"case\": 1, \"x\": {\"y\": 1,\n\n \"y\": 2}}]}");
+  e = duplicate_in(
+      "{\"cases\": [\n{\"case\": 0},\n{\"case\": 1, \"x\": {\"y\": 1,\n\n \"y\": 2}}]}");
   EXPECT_EQ(e.pointer(), "/cases/1/x/y");
   EXPECT_EQ(e.line(), 5U);
   // Pointer tokens escaped per RFC 6901.
@@ -49,7 +50,7 @@ TEST(StrictJson, RepeatNamedByPointerAndLine) {
 TEST(StrictJson, CallerRulesSeeEveryEventFirst) {
   int objects = 0;
   const ordered_json::parser_callback_t count = [&](int, ordered_json::parse_event_t event,
-                                                     ordered_json&) {
+                                                    ordered_json&) {
     if (event == ordered_json::parse_event_t::object_start && ++objects > 2)
       throw std::runtime_error("too many objects");
     return true;

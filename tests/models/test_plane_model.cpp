@@ -99,12 +99,10 @@ TEST(PlaneModel, PitchDampingAndTheInertiaRate) {
   const PlaneState r = plane_rate(p, x, a, Propulsion{800.0, mdot});
   const double half_rho_w_s = 0.5 * 1.2 * speed * p.flight.area_m2;
   const double inertia = 5.0 + 1.0 * 0.05, inertia_rate = -mdot * 0.05;
-  EXPECT_NEAR(r[kPitchRate], (-half_rho_w_s * 3.0 * omega - inertia_rate * omega) / inertia,
-              1e-12);
+  EXPECT_NEAR(r[kPitchRate], (-half_rho_w_s * 3.0 * omega - inertia_rate * omega) / inertia, 1e-12);
   const double force_n = -half_rho_w_s * 10.0 * (-0.2) * omega;
   const double drag = 0.5 * 1.2 * speed * speed * p.flight.area_m2 * 0.5;
-  EXPECT_NEAR(r[kVx], ((800.0 - drag) * std::cos(theta) - force_n * std::sin(theta)) / 11.0,
-              1e-10);
+  EXPECT_NEAR(r[kVx], ((800.0 - drag) * std::cos(theta) - force_n * std::sin(theta)) / 11.0, 1e-10);
   EXPECT_EQ(r[kPitch], omega);
 }
 

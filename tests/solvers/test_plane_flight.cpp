@@ -51,13 +51,12 @@ double relative(double a, double b) {
 TEST(PlaneFlight, StraightUpIsTheVerticalMotorFlight) {
   for (const auto& sets : {std::vector<std::string>{}, kFinned}) {
     const CaseSpec c = m1670_case(sets);
-    const MotorFlight vertical =
-        fly_motor(flight_model(c), *c.motor, 1.0, adaptive_settings(c));
+    const MotorFlight vertical = fly_motor(flight_model(c), *c.motor, 1.0, adaptive_settings(c));
     const PlaneFlight plane = fly_motor_plane(c);
     EXPECT_LT(relative(plane.trajectory.apogee_m, vertical.trajectory.apogee_m), 1e-9);
-    EXPECT_LT(relative(plane.trajectory.burnout_velocity_m_s,
-                       vertical.trajectory.burnout_velocity_m_s),
-              1e-9);
+    EXPECT_LT(
+        relative(plane.trajectory.burnout_velocity_m_s, vertical.trajectory.burnout_velocity_m_s),
+        1e-9);
     EXPECT_NEAR(plane.liftoff_time_s, vertical.liftoff_time_s, 1e-12);
     EXPECT_LT(std::abs(plane.downrange_at_apogee_m), 1e-9 * plane.trajectory.apogee_m);
     EXPECT_NEAR(plane.flight_path_angle_at_burnout_deg, 90.0, 1e-9);
@@ -70,8 +69,8 @@ TEST(PlaneFlight, StraightUpIsTheVerticalConstantFlowFlight) {
   const double mdot = 2.0 * f.m_o * f.gravity->at(0.0) / f.launch_exhaust_velocity();
   const Trajectory vertical =
       fly_adaptive(f, BurnProgram::kConstantFlow, mdot, adaptive_settings(c));
-  const PlaneFlight plane =
-      fly_plane(plane_model(c), {PlaneBurn::Law::kConstantFlow, mdot, nullptr}, adaptive_settings(c));
+  const PlaneFlight plane = fly_plane(
+      plane_model(c), {PlaneBurn::Law::kConstantFlow, mdot, nullptr}, adaptive_settings(c));
   EXPECT_LT(relative(plane.trajectory.apogee_m, vertical.apogee_m), 1e-9);
   EXPECT_LT(relative(plane.trajectory.burn_time_s, vertical.burn_time_s), 1e-9);
 }
@@ -79,9 +78,8 @@ TEST(PlaneFlight, StraightUpIsTheVerticalConstantFlowFlight) {
 TEST(PlaneFlight, ApogeeFallsAsTheElevationDrops) {
   double last = 0.0;
   for (const char* e : {"90", "85", "80", "70"}) {
-    const PlaneFlight f = fly_motor_plane(
-        m1670_case(with(kFinned, {std::string("launch.elevation_deg=") + e,
-                                  "launch.rail_length_m=3"})));
+    const PlaneFlight f = fly_motor_plane(m1670_case(
+        with(kFinned, {std::string("launch.elevation_deg=") + e, "launch.rail_length_m=3"})));
     if (last > 0.0)
       EXPECT_LT(f.trajectory.apogee_m, last) << e << " deg";
     last = f.trajectory.apogee_m;
@@ -124,11 +122,11 @@ TEST(PlaneFlight, AStiffRocketWithItsLiftAtOnePointApproachesThePointMassInCalmA
   const double x_cp = 1.85 * 0.098;
   double last_gap = 1e300;
   for (double cn : {10.0, 160.0, 2560.0}) {
-    const PlaneFlight f = fly_motor_plane(m1670_case(
-        with(launch, {fmt::format("vehicle.normal_force_slope_per_rad={}", cn),
-                      "vehicle.static_margin_cal=1.85",
-                      fmt::format("vehicle.pitch_damping_m2={}", cn * x_cp * x_cp),
-                      "vehicle.pitch_inertia_kg_m2=7.5975"})));
+    const PlaneFlight f = fly_motor_plane(
+        m1670_case(with(launch, {fmt::format("vehicle.normal_force_slope_per_rad={}", cn),
+                                 "vehicle.static_margin_cal=1.85",
+                                 fmt::format("vehicle.pitch_damping_m2={}", cn * x_cp * x_cp),
+                                 "vehicle.pitch_inertia_kg_m2=7.5975"})));
     const double gap = std::abs(f.downrange_at_apogee_m - point.downrange_at_apogee_m) +
                        std::abs(f.trajectory.apogee_m - point.trajectory.apogee_m);
     EXPECT_LT(gap, last_gap) << "CN_alpha " << cn;

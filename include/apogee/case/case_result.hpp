@@ -57,7 +57,7 @@ struct StrategyOptimum {
   SearchSummary search;
   std::optional<ConstantQChecks> constant_q_checks;
   std::optional<ApproximateFlowCheck> approximate;
-  FlightLoads loads;  //!< of the flight at `decision`
+  FlightLoads loads;                 //!< of the flight at `decision`
   std::optional<PlaneFlight> plane;  //!< a flight in the launch plane: its own answers
   //! With limits in the spec: the unconstrained optimum and the limit that binds (then
   //! decision and trajectory are the limited optimum's, flown by the adaptive integrator; the

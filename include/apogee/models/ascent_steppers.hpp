@@ -51,8 +51,7 @@ AdjointControlledDopri5 make_adjoint_controlled(double atol, double rtol);
 using PlaneDopri5 =
     boost::numeric::odeint::runge_kutta_dopri5<PlaneState, double, PlaneState, double,
                                                boost::numeric::odeint::vector_space_algebra>;
-using PlaneControlledDopri5 =
-    boost::numeric::odeint::result_of::make_controlled<PlaneDopri5>::type;
+using PlaneControlledDopri5 = boost::numeric::odeint::result_of::make_controlled<PlaneDopri5>::type;
 PlaneControlledDopri5 make_plane_controlled(double atol, double rtol);
 
 }  // namespace apogee

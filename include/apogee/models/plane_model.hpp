@@ -18,13 +18,13 @@
 namespace apogee {
 
 using PlaneState = Eigen::Matrix<double, 7, 1>;
-inline constexpr Eigen::Index kDownrange = 0;    //!< x (m)
-inline constexpr Eigen::Index kHeight = 1;       //!< z above the launch site (m)
-inline constexpr Eigen::Index kVx = 2;           //!< V_x (m/s)
-inline constexpr Eigen::Index kVz = 3;           //!< V_z (m/s)
-inline constexpr Eigen::Index kPitch = 4;        //!< theta (rad)
-inline constexpr Eigen::Index kPitchRate = 5;    //!< omega (rad/s)
-inline constexpr Eigen::Index kPlaneMass = 6;    //!< m (kg)
+inline constexpr Eigen::Index kDownrange = 0;  //!< x (m)
+inline constexpr Eigen::Index kHeight = 1;     //!< z above the launch site (m)
+inline constexpr Eigen::Index kVx = 2;         //!< V_x (m/s)
+inline constexpr Eigen::Index kVz = 3;         //!< V_z (m/s)
+inline constexpr Eigen::Index kPitch = 4;      //!< theta (rad)
+inline constexpr Eigen::Index kPitchRate = 5;  //!< omega (rad/s)
+inline constexpr Eigen::Index kPlaneMass = 6;  //!< m (kg)
 
 //! The launch rail: its elevation from the horizontal and its length.
 struct LaunchRail {
@@ -39,9 +39,9 @@ struct LaunchRail {
 //! What makes a finned rocket turn into the wind (docs/theory/plane.md, section 3).
 struct PitchStability {
   double normal_force_slope_per_rad = 0;  //!< CN_alpha > 0
-  double static_margin_cal = 0;           //!< the centre of pressure behind the centre of mass, in diameters
-  double pitch_damping_m2 = 0;            //!< K_d = sum of CN_alpha,i l_i^2 >= 0
-  double pitch_inertia_kg_m2 = 0;         //!< I_dry: the rocket with its empty motor, > 0
+  double static_margin_cal = 0;  //!< the centre of pressure behind the centre of mass, in diameters
+  double pitch_damping_m2 = 0;   //!< K_d = sum of CN_alpha,i l_i^2 >= 0
+  double pitch_inertia_kg_m2 = 0;  //!< I_dry: the rocket with its empty motor, > 0
   //! k^2 of the propellant about the centre of mass: a solid cylinder of the motor's diameter d
   //! and length L, d^2 / 16 + L^2 / 12 (m^2).
   double propellant_gyration_m2 = 0;
@@ -68,9 +68,9 @@ struct PlaneAir {
   double speed_m_s = 0;           //!< |w|
   double alpha_rad = 0;           //!< atan2(w . n, w . e); 0 for the point mass
   double density_kg_m3 = 0;
-  double dynamic_pressure_Pa = 0;  //!< rho |w|^2 / 2
-  double mach = 0;                 //!< |w| / a (NaN without a speed of sound)
-  double drag_N = 0;               //!< q_bar S Cd(M), axial
+  double dynamic_pressure_Pa = 0;   //!< rho |w|^2 / 2
+  double mach = 0;                  //!< |w| / a (NaN without a speed of sound)
+  double drag_N = 0;                //!< q_bar S Cd(M), axial
   double exhaust_velocity_m_s = 0;  //!< c(p_a(z))
   double gravity_m_s2 = 0;          //!< g(z)
   double drag_constant_kg_m = 0;    //!< K = Cd rho S / 2, for the constant-q law

@@ -18,8 +18,8 @@ namespace apogee {
 
 //! One flight on a motor.
 struct MotorFlight {
-  Trajectory trajectory;      //!< burn_time_s: the end of the (scaled) curve
-  double liftoff_time_s = 0;  //!< when the thrust first exceeds the weight
+  Trajectory trajectory;             //!< burn_time_s: the end of the (scaled) curve
+  double liftoff_time_s = 0;         //!< when the thrust first exceeds the weight
   std::optional<PlaneFlight> plane;  //!< a flight in the launch plane: its own answers
 };
 
