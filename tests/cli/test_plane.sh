@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The flight from an inclined rail in wind from the command line (docs/theory/plane.md): its
 # keys' rules (exit 2 naming the key), the launch plane's columns only where the spec has a
-# launch or wind section, the optimal program failing alone, and the landing point's statistics
-# in dispersion.
+# launch or wind section, the optimal program failing alone, the landing point's statistics
+# in dispersion, and sizing in the plane.
 #   bash test_plane.sh /path/to/apogee /path/to/source_root
 set -u
 APOGEE=$(realpath "${1:?usage: test_plane.sh APOGEE SOURCE_ROOT}")
@@ -110,6 +110,25 @@ PY
   --set vehicle.mass_ratio=4 --strategy constant-q -o "$WORK/vdisp.json" || fail "vertical dispersion"
 python3 -c 'import json,sys; s=json.load(open(sys.argv[1]))["strategies"][0]; assert "impact_range_m" not in s, s' \
   "$WORK/vdisp.json" || fail "a vertical dispersion has the landing point's statistics"
+
+# Sizing in the plane: the ballast that flies the motor to 4500 m at 85 degrees in 5 m/s of
+# wind; the apogee optimize flies at the value it reports is the target.
+"$APOGEE" size "$M1670" "${ROCKET[@]}" "${RAIL[@]}" "${FINS[@]}" --set wind.speed_m_s=5 \
+  --strategy thrust-curve --target-apogee-m 4500 --format json -o "$WORK/size.json" \
+  || fail "sizing in the plane"
+mass=$(python3 -c 'import json,sys; print(repr(json.load(open(sys.argv[1]))["strategies"][0]["value"]))' \
+  "$WORK/size.json")
+"$APOGEE" optimize "$M1670" --set vehicle.dry_mass_kg="$mass" --set vehicle.diameter_m=0.098 \
+  "${RAIL[@]}" "${FINS[@]}" --set wind.speed_m_s=5 --strategy thrust-curve --format json \
+  -o "$WORK/sized.json" || fail "the sized rocket"
+python3 - "$WORK/size.json" "$WORK/sized.json" <<'PY' || fail "the sized rocket reaches the target"
+import json, sys
+s = json.load(open(sys.argv[1]))["strategies"][0]
+flown = json.load(open(sys.argv[2]))["cases"][0]["thrust_curve"]
+assert s["status"] == "ok" and 8 < s["value"] < 20, s
+assert abs(flown["apogee_m"] - 4500) <= s["apogee_tolerance_m"], (flown["apogee_m"], s)
+assert flown["impact_range_m"] > 0, flown
+PY
 
 [ "$failures" -eq 0 ] || { echo "$failures failure(s)"; exit 1; }
 echo "ok"
