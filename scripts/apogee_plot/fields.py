@@ -9,6 +9,10 @@ sample's `sample` and `values` (the varied leaves; CSV: the leaves' paths as col
 
 SERIES = ("t_s", "mass_kg", "thrust_N", "v_m_s", "h_m", "a_m_s2", "mach", "dynamic_pressure_Pa",
           "phase")
+# The extra series columns of a flight from an inclined rail or in wind (docs/theory/plane.md,
+# section 7), which `apogee fields simulate` does not list: a series' extras are named by the
+# flight that has them.
+PLANE_SERIES = ("x_m", "angle_of_attack_deg")
 SUMMARY = ("solution", "burnout_altitude_m", "coast_altitude_m", "apogee_m")
 CURVE = ("phi_percent", "apogee_m", "approximate_apogee_m")
 STATISTICS = ("count", "mean", "sd", "p1", "p5", "p10", "p50", "p90", "p95", "p99")

@@ -1,5 +1,7 @@
 """simulate: flights against time. Altitude, velocity, sensed acceleration in g, Mach number,
-dynamic pressure and thrust, one panel each; burnout, max-q and apogee marked on every curve;
+dynamic pressure and thrust, one panel each (a flight in the launch plane adds its angle of
+attack and its trajectory, altitude against the distance downrange); burnout, max-q and apogee
+marked on every curve;
 the spec's limits as dashed lines; several flights (strategies, cases, files) overlaid, named by
 strategy, motor and time scale, and by their swept values (a colour per case and a line style per
 strategy when both vary)."""
@@ -10,7 +12,7 @@ from typing import Optional
 
 import matplotlib.pyplot as plt
 
-from . import names, style
+from . import fields, names, style
 from .overlay import arrange
 from .spec import STANDARD_GRAVITY_M_S2
 
@@ -32,6 +34,7 @@ QUANTITIES = {
     "q": Quantity("dynamic_pressure_Pa", "Dynamic pressure q (kPa)", 1e-3,
                   "vehicle.max_dynamic_pressure_Pa"),
     "thrust": Quantity("thrust_N", "Thrust T (kN)", 1e-3, "engine.max_thrust_to_weight"),
+    "aoa": Quantity(fields.PLANE_SERIES[1], "Angle of attack (deg)", 1.0),
 }
 PANELS = ("h", "v", "a", "mach", "q", "thrust")
 EVENTS = {"burnout": ("o", 8), "max-q": ("s", 5), "apogee": ("^", 6)}  # marker, size: a big o
@@ -202,5 +205,31 @@ def figure(outputs, panels=PANELS, columns=2, title=None, burn_only=False, model
     return fig
 
 
+def in_plane(outputs):
+    """True when a flight left an inclined rail or flew in wind (its series has x_m)."""
+    drawn, _ = arrange(outputs)
+    return any(fields.PLANE_SERIES[0] in d.item.series for d in drawn)
+
+
+def draw_trajectory(ax, drawn):
+    """The flights in the launch plane: altitude against the distance downrange."""
+    for d in drawn:
+        s = d.item.series
+        if fields.PLANE_SERIES[0] in s:
+            x = [v * 1e-3 for v in s[fields.PLANE_SERIES[0]]]
+            ax.plot(x, [h * 1e-3 for h in s["h_m"]], color=d.colour, linestyle=d.linestyle)
+    ax.set_xlabel("Downrange x (km)")
+    ax.set_ylabel("Altitude h (km)")
+    ax.set_aspect("equal", adjustable="datalim")
+
+
 def draw(outputs, options):
-    return figure(outputs, title=options.title)
+    if not in_plane(outputs):
+        return figure(outputs, title=options.title)
+    # A flight in the launch plane (docs/theory/plane.md): its trajectory and angle of attack too.
+    fig = figure(outputs, panels=PANELS + ("aoa",), title=options.title)
+    ax = fig.axes[len(PANELS) + 1]  # the grid's last cell, left empty by figure()
+    ax.set_visible(True)
+    draw_trajectory(ax, arrange(outputs)[0])
+    fig.tight_layout()
+    return fig

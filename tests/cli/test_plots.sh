@@ -64,6 +64,11 @@ motor=$root/configs/motor_m1670.json
 "$apogee" simulate "$motor" --strategy thrust-curve --format json -o motor1.json || bad "simulate motor"
 "$apogee" simulate "$motor" --strategy thrust-curve --time-scale 2 --format json -o motor2.json || bad "simulate motor x2"
 "$apogee" simulate "$motor" --strategy constant-mdot --format json -o motor_mdot.json || bad "simulate motor mdot"
+"$apogee" simulate "$motor" --set vehicle.dry_mass_kg=8 --set vehicle.diameter_m=0.098 \
+  --set launch.elevation_deg=85 --set launch.rail_length_m=2 --set wind.speed_m_s=5 \
+  --set vehicle.normal_force_slope_per_rad=10 --set vehicle.static_margin_cal=1.85 \
+  --set vehicle.pitch_damping_m2=5.1 --set vehicle.pitch_inertia_kg_m2=7.6 \
+  --strategy thrust-curve -o plane.csv || bad "simulate from an inclined rail in wind"
 "$apogee" optimize --set vehicle.mass_ratio=4 --set vehicle.drag_coefficient=0.3,0,0.6,0.9 --quiet \
   --format csv -o failed.csv 2>/dev/null; [ $? = 4 ] || bad "optimize with a failed point: exit 4 expected"
 "$apogee" optimize --set vehicle.mass_ratio=4 --set vehicle.drag_coefficient=0.3,0,0.6,0.9 --quiet \
@@ -219,7 +224,7 @@ for kind, read in fields.READ.items():
         "|".join(line.split("|")[1:3]) for line in open(f"fields_{kind}.md") if line.startswith("|"))))
     wrong += [f"{kind}: {name}" for name in read if name not in listed]
 wrong += [f"simulate panel: {q.column}" for q in simulate.QUANTITIES.values()
-          if q.column not in fields.SERIES]
+          if q.column not in fields.SERIES + fields.PLANE_SERIES]
 wrong += [f"dispersion: {key}" for key, _ in dispersion.PERCENTILES if key not in fields.STATISTICS]
 print("not listed by apogee fields: " + ", ".join(wrong) if wrong else "ok")
 PY
@@ -307,6 +312,14 @@ figures=(fig1_constant_q_burn fig2_constant_q_phi fig3_constant_mdot_burn fig4_c
 titles=("Fig. 1 Constant q: burn at each case's optimum" "Fig. 2 Constant q" "Fig. 3 Constant mass flow"
         "Fig. 4 Constant mass flow" "Optimal thrust program against constant q"
         "Optimum apogee against mass ratio" "The paper's case at mass ratio r = 6")
+draws "simulate from an inclined rail in wind: the angle of attack and the trajectory in the plane" \
+  plane.svg "Altitude h (km)
+Thrust T (kN)
+7*Time t (s)
+Angle of attack (deg)
+Downrange x (km)
+burnout
+apogee" -- plane.csv
 wait
 if ls .plot-* figs/.plot-* >/dev/null 2>&1; then bad "a temporary picture was left behind"; else ok "no temporary file left"; fi
 for i in "${!figures[@]}"; do
