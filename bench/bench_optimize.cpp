@@ -5,14 +5,19 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <string>
+#include <vector>
 
 #include "apogee/case/dispersion.hpp"
+#include "apogee/case/general_optimum.hpp"
 #include "apogee/core/vector_math.hpp"
 #include "apogee/io/report.hpp"
 #include "apogee/io/spec.hpp"
 #include "apogee/io/sweep.hpp"
 #include "apogee/paper/constant_flow.hpp"
 #include "apogee/paper/implicit_scheme.hpp"
+#include "apogee/solvers/motor_flight.hpp"
+#include "apogee/solvers/plane_flight.hpp"
 
 namespace {
 
@@ -214,6 +219,62 @@ void BM_Dispersion(benchmark::State& state) {
 BENCHMARK(BM_Dispersion)
     ->ArgNames({"optimal", "threads"})
     ->ArgsProduct({{0, 1}, {1, 2}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// One flight of the M1670 rocket of docs/theory/plane.md (8 kg without the motor, 98 mm):
+// arg 0 straight up by the vertical integrator (fly_motor, to the apogee), arg 1 from an 85
+// degree, 2 m rail in 5 m/s of wind as a rigid body in the launch plane (fly_plane, to the
+// apogee and the fall to the ground).
+apogee::Spec plane_rocket(bool in_plane) {
+  std::vector<std::string> sets = {"vehicle.dry_mass_kg=8", "vehicle.diameter_m=0.098"};
+  if (in_plane) {
+    sets.insert(sets.end(), {"launch.elevation_deg=85", "launch.rail_length_m=2",
+                             "wind.speed_m_s=5", "vehicle.normal_force_slope_per_rad=10",
+                             "vehicle.static_margin_cal=1.85", "vehicle.pitch_damping_m2=5.1",
+                             "vehicle.pitch_inertia_kg_m2=7.6"});
+  }
+  return apogee::Spec::from_file(APOGEE_SOURCE_DIR "/configs/motor_m1670.json", sets);
+}
+
+void BM_MotorFlight(benchmark::State& state) {
+  const bool in_plane = state.range(0) != 0;
+  const apogee::CaseSpec c = plane_rocket(in_plane).at(0).spec;
+  const apogee::AdaptiveSettings settings = apogee::adaptive_settings(c);
+  const apogee::FlightModel vertical = apogee::flight_model(c);
+  const apogee::PlaneModel plane = apogee::plane_model(c);
+  const apogee::PlaneBurn burn{apogee::PlaneBurn::Law::kMotor, 1.0, &*c.motor};
+  for (auto _ : state) {
+    if (in_plane)
+      benchmark::DoNotOptimize(apogee::fly_plane(plane, burn, settings));
+    else
+      benchmark::DoNotOptimize(apogee::fly_motor(vertical, *c.motor, 1.0, settings));
+  }
+}
+BENCHMARK(BM_MotorFlight)->ArgName("plane")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+// The landing point's dispersion of that rocket in the plane: 10,000 samples of a normal wind
+// (0 +- 3 m/s) and elevation (85 +- 1 degrees), the motor as it is, on arg 0 threads.
+void BM_DispersionLanding(benchmark::State& state) {
+  const apogee::Spec spec = plane_rocket(true);
+  apogee::DispersionSettings settings;
+  settings.vary = {{"wind.speed_m_s", apogee::parse_distribution("normal:0:3")},
+                   {"launch.elevation_deg", apogee::parse_distribution("normal:85:1")}};
+  settings.samples = 10000;
+  settings.threads = static_cast<int>(state.range(0));
+  settings.selection = apogee::StrategySet::of({apogee::Strategy::kThrustCurve});
+  const apogee::SampleCase sample = [&spec](const apogee::CaseParameters& v) {
+    return spec.sample(v, "bench").spec;
+  };
+  const apogee::CaseSpec nominal = spec.at(0).spec;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(apogee::run_dispersion(nominal, sample, settings));
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * settings.samples);
+}
+BENCHMARK(BM_DispersionLanding)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
