@@ -229,10 +229,10 @@ BENCHMARK(BM_Dispersion)
 apogee::Spec plane_rocket(bool in_plane) {
   std::vector<std::string> sets = {"vehicle.dry_mass_kg=8", "vehicle.diameter_m=0.098"};
   if (in_plane) {
-    sets.insert(sets.end(), {"launch.elevation_deg=85", "launch.rail_length_m=2",
-                             "wind.speed_m_s=5", "vehicle.normal_force_slope_per_rad=10",
-                             "vehicle.static_margin_cal=1.85", "vehicle.pitch_damping_m2=5.1",
-                             "vehicle.pitch_inertia_kg_m2=7.6"});
+    sets.insert(sets.end(),
+                {"launch.elevation_deg=85", "launch.rail_length_m=2", "wind.speed_m_s=5",
+                 "vehicle.normal_force_slope_per_rad=10", "vehicle.static_margin_cal=1.85",
+                 "vehicle.pitch_damping_m2=5.1", "vehicle.pitch_inertia_kg_m2=7.6"});
   }
   return apogee::Spec::from_file(APOGEE_SOURCE_DIR "/configs/motor_m1670.json", sets);
 }
