@@ -137,7 +137,9 @@ void apply_limits(StrategyOptimum& s, const FamilyFlyer& fly_at, BurnProgram pro
   auto fly = [&](double x) { return fly_at(x, settings); };
   if (!limits.any()) {
     try {
-      s.loads = fly(s.decision).loads;
+      FamilyFlight f = fly(s.decision);
+      s.loads = f.loads;
+      s.plane = std::move(f.plane);
     } catch (const PhysicsError&) {
       // Without limits the loads are a report only: a flight the adaptive integrator cannot
       // fly (extreme specs the closed forms still solve) leaves them unknown (null).
@@ -148,6 +150,7 @@ void apply_limits(StrategyOptimum& s, const FamilyFlyer& fly_at, BurnProgram pro
   s.limited = limited_optimum(fly, s.decision, s.search.lo, true, limits,
                               cq ? "constant q" : "constant-flow");
   s.loads = s.limited->flight.loads;
+  s.plane = s.limited->flight.plane;  // at the decision reported (an infeasible one shows none)
   s.broken_limits = broken_limits(s.loads, limits);
   if (s.limited->active.empty() || !s.limited->infeasible.empty())
     return;

@@ -122,8 +122,7 @@ StrategyOptimum PlaneCaseSolver::family_optimum(Strategy strategy,
   const FamilyFlyer fly = [&](double x, const AdaptiveSettings& s) {
     return fly_burn(burn_of(strategy, x), s);
   };
-  apply_limits(r, fly, program, spec_);
-  r.plane = fly_burn(burn_of(strategy, r.decision), adaptive_settings(spec_)).plane;
+  apply_limits(r, fly, program, spec_);  // the plane's answers too, at r.decision
   return r;
 }
 

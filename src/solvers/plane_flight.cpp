@@ -207,14 +207,16 @@ PlaneState PlaneRun::liftoff(double& t) {
   if (burn_.law == PlaneBurn::Law::kMotor) {
     const Motor& m = *burn_.motor;
     t = motor_liftoff_time(m, burn_.parameter, f.m_o, a.gravity_m_s2 * sin_e, a.drag_N);
+    auto mass_at = [&](double when) {
+      return f.m_o - (m.propellant_mass_kg - m.propellant_left_kg(when, burn_.parameter));
+    };
     for (std::size_t i = 0; i < m.curve.times().size() && motor_time(i) < t; ++i) {
       PlaneState pad = x;
-      pad[kPlaneMass] =
-          f.m_o - (m.propellant_mass_kg - m.propellant_left_kg(motor_time(i), burn_.parameter));
+      pad[kPlaneMass] = mass_at(motor_time(i));
       if (samples_)
         samples_->push_back({"pad", motor_time(i), pad, propulsion(motor_time(i), pad, a), a});
     }
-    x[kPlaneMass] = f.m_o - (m.propellant_mass_kg - m.propellant_left_kg(t, burn_.parameter));
+    x[kPlaneMass] = mass_at(t);
     return x;
   }
   t = 0.0;

@@ -125,8 +125,9 @@ TimeSeries series_of(const FlightModel& model, const std::vector<FlightSample>& 
 FamilyFlight fly_family(const FlightModel& model, BurnProgram program, double x,
                         const AdaptiveSettings& settings);
 
-//! Fills s.loads and, when the spec has limits, s.limited, and moves s.decision and
-//! s.trajectory to the optimum within them (the search's lower bound is the mildest burn).
+//! Fills s.loads (and s.plane, for a flight in the launch plane) and, when the spec has limits,
+//! s.limited, and moves s.decision and s.trajectory to the optimum within them (the search's lower
+//! bound is the mildest burn).
 void apply_limits(StrategyOptimum& s, const FlightModel& model, BurnProgram program,
                   const CaseSpec& spec);
 //! A one-parameter burn at x flown at the settings, with its loads.
