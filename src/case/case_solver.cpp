@@ -139,7 +139,7 @@ void apply_limits(StrategyOptimum& s, const FamilyFlyer& fly_at, BurnProgram pro
     try {
       FamilyFlight f = fly(s.decision);
       s.loads = f.loads;
-      s.plane = std::move(f.plane);
+      s.plane = f.plane;
     } catch (const PhysicsError&) {
       // Without limits the loads are a report only: a flight the adaptive integrator cannot
       // fly (extreme specs the closed forms still solve) leaves them unknown (null).
