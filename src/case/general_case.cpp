@@ -393,67 +393,12 @@ Simulation GeneralCaseSolver::simulate(
 }
 
 Curve GeneralCaseSolver::curve(Strategy strategy, const std::vector<double>& phis) const {
-  if (strategy != Strategy::kConstantQ) {
-    return constant_flow_curve(phis);
-  }
-  const AdaptiveSettings settings = adaptive_settings(spec_);
-  Curve c;
-  c.optimum = optimize_general(model_, BurnProgram::kConstantQ, spec_).search.x;  // Eq. 30
-  for (double phi : phis) {
-    const double q = decision_at_phi(c.optimum, phi);
-    CurvePoint p{phi, q, std::nullopt, std::nullopt, std::nullopt};
-    try {
-      const Trajectory t = fly_adaptive(model_, BurnProgram::kConstantQ, q, settings);
-      p.burnout_velocity_m_s = t.burnout_velocity_m_s;
-      p.apogee_m = t.apogee_m;
-    } catch (const PhysicsError&) {
-      // no flight at this q: left empty
-    }
-    c.points.push_back(p);
-  }
-  return c;
-}
-
-// Eq. 31 on the adaptive trajectories: the flow whose burnout velocity is (1 + phi) v_r,opt.
-// v_r need not be monotonic in the flow in variable air: the flow is taken on the branch
-// through the optimum, by stepping from the optimum's flow (factor 1.05) towards the bound
-// until v_r crosses the target, then the root in that step.
-Curve GeneralCaseSolver::constant_flow_curve(const std::vector<double>& phis) const {
-  const AdaptiveSettings settings = adaptive_settings(spec_);
-  const GeneralStrategyOptimum best = optimize_general(model_, BurnProgram::kConstantFlow, spec_);
-  Curve c;
-  c.optimum = best.trajectory.burnout_velocity_m_s;
-  auto v_r = [&](double mdot) {
-    return fly_adaptive(model_, BurnProgram::kConstantFlow, mdot, settings).burnout_velocity_m_s;
+  const BurnProgram program = program_of(strategy);
+  const FamilyTrajectory fly = [&](double x, const AdaptiveSettings& settings) {
+    return fly_adaptive(model_, program, x, settings);
   };
-  const double x_opt = best.search.x;
-  for (double phi : phis) {
-    const double v = c.optimum * (1.0 + phi / 100.0);
-    std::optional<double> mdot;
-    if (phi == 0.0) {
-      mdot = x_opt;
-    }
-    const bool up = phi > 0.0;
-    for (double x = x_opt; !mdot && (up ? x < best.hi : x > best.lo);) {
-      const double x_next = up ? std::min(x * 1.05, best.hi) : std::max(x / 1.05, best.lo);
-      try {
-        mdot = bracketed_root([&](double m) { return v_r(m) - v; }, std::min(x, x_next),
-                              std::max(x, x_next));
-      } catch (const PhysicsError&) {
-        break;  // below the lift-off flow
-      }
-      x = x_next;
-    }
-    CurvePoint p{phi, std::nullopt, std::nullopt, std::nullopt, std::nullopt};
-    if (mdot) {
-      const Trajectory t = fly_adaptive(model_, BurnProgram::kConstantFlow, *mdot, settings);
-      p.decision = *mdot;
-      p.burnout_velocity_m_s = t.burnout_velocity_m_s;
-      p.apogee_m = t.apogee_m;
-    }
-    c.points.push_back(p);
-  }
-  return c;
+  return family_curve(program, optimize_general(model_, program, spec_), fly,
+                      adaptive_settings(spec_), phis);
 }
 
 SolverDescription GeneralCaseSolver::describe() const {

@@ -53,7 +53,6 @@ class GeneralCaseSolver final : public CaseSolver {
  private:
   OptimalProgram optimal_program() const;
   StrategyOptimum simple_optimum(BurnProgram program, const SearchBounds& bounds) const;
-  Curve constant_flow_curve(const std::vector<double>& phis) const;
 
   FlightModel model_;
 };
@@ -148,6 +147,14 @@ void check_model(const PaperModel& model);
 
 //! q at the offset phi (percent) from q_opt (Eq. 30). @throw UsageError unless q > 0.
 double decision_at_phi(double optimum, double phi_percent);
+
+//! Apogee against phi (percent) of a one-parameter family on the flights of `fly`, from its
+//! optimum `best`: constant q at (1 + phi) q_opt (Eq. 30), constant flow at the flow whose
+//! burnout velocity is (1 + phi) v_r,opt (Eq. 31, on the branch through the optimum). A point no
+//! flight reaches is left empty. @throw UsageError for phi <= -100 (constant q).
+Curve family_curve(BurnProgram program, const GeneralStrategyOptimum& best,
+                   const FamilyTrajectory& fly, const AdaptiveSettings& settings,
+                   const std::vector<double>& phis);
 
 //! The root of f in [lo, hi] by TOMS 748, or nothing when f(lo) < 0 < f(hi) does not hold.
 std::optional<double> bracketed_root(const std::function<double(double)>& f, double lo, double hi);

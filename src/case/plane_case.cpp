@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <string_view>
 
 #include <fmt/format.h>
 
@@ -185,10 +186,13 @@ Simulation PlaneCaseSolver::simulate(
   return sim;
 }
 
-Curve PlaneCaseSolver::curve(Strategy /*strategy*/, const std::vector<double>& /*phis*/) const {
-  throw UsageError(
-      "apogee curve is not built for a flight from an inclined rail or in wind yet; `optimize` "
-      "and `simulate` fly it");
+Curve PlaneCaseSolver::curve(Strategy strategy, const std::vector<double>& phis) const {
+  const BurnProgram program = family_program(strategy);
+  const FamilyTrajectory fly = [&](double x, const AdaptiveSettings& s) {
+    return fly_plane(model_, burn_of(strategy, x), s).trajectory;
+  };
+  return family_curve(program, optimize_family(model_.flight, program, spec_, {}, fly), fly,
+                      adaptive_settings(spec_), phis);
 }
 
 std::vector<std::string> PlaneCaseSolver::models() const {
@@ -228,6 +232,21 @@ SolverDescription PlaneCaseSolver::describe() const {
             "lie along its velocity (a gravity turn, calm air); held on the rail until the force "
             "along it is positive, along the rail only, then free; after the apogee the ballistic "
             "fall to the ground";
+  // The vertical flight's words for the constant-q law and the integrator, in the plane's.
+  auto replace = [&](std::string_view start, std::string text) {
+    for (std::string& a : d.assumptions) {
+      if (a.starts_with(start))
+        a = std::move(text);
+    }
+  };
+  replace("constant q as a throttle law",
+          "constant q as a throttle law: thrust = m g(z) + K(z, |w|) q^2 along the body axis, "
+          "mass flow = thrust / c(z)");
+  replace("trajectories from Boost.Odeint",
+          "trajectories from Boost.Odeint's controlled Dormand-Prince 5(4), tolerances "
+          "solver.rtol and solver.atol_m, steps ending on the rows of a thrust curve; the rail's "
+          "end, burnout (m = m_r), the apogee (V_z = 0) and the impact (z = 0) located by TOMS "
+          "748 on the Dormand-Prince step from the last accepted state");
   d.assumptions.back() =
       "the paper's closed-form, approximate and implicit solvers and the Eq. 19 roots are not "
       "applicable; left out: roll, yaw and cross wind, the Magnus force, the Earth's rotation "

@@ -3,6 +3,11 @@
 
 #include "apogee/io/dispersion_output.hpp"
 
+#include <algorithm>
+#include <optional>
+#include <string>
+#include <vector>
+
 #include <fmt/format.h>
 
 #include "apogee/core/units.hpp"
@@ -285,27 +290,61 @@ std::string dispersion_csv(const DispersionResult& r) {
   return out;
 }
 
+namespace {
+
+// The table's cells of a quantity's statistics: mean, sd, p5, p50 (with `median`) and p95, in
+// metres; "-" without statistics.
+void append_statistics(std::vector<std::string>& row, const std::optional<Statistics>& x,
+                       bool median) {
+  const std::size_t p5 = 1, p50 = 3, p95 = 5;  // indices in kPercentiles
+  static_assert(kPercentiles[p5] == 5 && kPercentiles[p50] == 50 && kPercentiles[p95] == 95);
+  auto cell = [&](double v) { return x ? cell_text(Cell::of(v), 1, 0) : std::string("-"); };
+  const Statistics s = x.value_or(Statistics{});
+  row.push_back(cell(s.mean));
+  row.push_back(cell(s.sd));
+  row.push_back(cell(s.percentiles[p5]));
+  if (median)
+    row.push_back(cell(s.percentiles[p50]));
+  row.push_back(cell(s.percentiles[p95]));
+}
+
+}  // namespace
+
+// A flight in the launch plane's table adds the landing point: the impact range's mean, sd and
+// its 5th and 95th percentiles (the range safety's question), where a strategy has them.
 std::string dispersion_table(const DispersionResult& r) {
-  TextTable t({"strategy", "decision", "nominal apogee m", "mean m", "sd m", "p5 m", "p50 m",
-               "p95 m", "failed", "note"});
-  for (std::size_t c = 1; c < 9; ++c)
+  const bool plane = std::any_of(r.strategies.begin(), r.strategies.end(),
+                                 [](const StrategyDispersion& d) { return d.impact_range; });
+  std::vector<std::string> headings = {
+      "strategy", "decision", "nominal apogee m", "mean m", "sd m", "p5 m", "p50 m", "p95 m"};
+  if (plane)
+    headings.insert(headings.end(),
+                    {"impact mean m", "impact sd m", "impact p5 m", "impact p95 m"});
+  headings.insert(headings.end(), {"failed", "note"});
+  const std::size_t stats_end = headings.size() - 1;  // the numeric columns end before "note"
+  TextTable t(headings);
+  for (std::size_t c = 1; c < stats_end; ++c)
     t.set_numeric(c, true);
   for (const StrategyDispersion& d : r.strategies) {
     const StrategyInfo& s = info(d.strategy);
     if (failed(d)) {
-      t.add({s.title, "-", "-", "-", "-", "-", "-", "-", "-",
-             "failed: " + d.nominal_error.substr(0, 100)});
+      std::vector<std::string> row(headings.size(), "-");
+      row.front() = s.title;
+      row.back() = "failed: " + d.nominal_error.substr(0, 100);
+      t.add(std::move(row));
       continue;
     }
     const std::string decision =
         d.schedule ? "schedule"
                    : fmt::format("{:.4g} {}", d.decision, s.decision_unit ? s.decision_unit : "");
-    const auto& a = d.apogee;
-    auto stat = [&](double x) { return a ? cell_text(Cell::of(x), 1, 0) : std::string("-"); };
-    t.add({s.title, decision, cell_text(Cell::of(d.nominal_apogee_m), 1, 0), stat(a ? a->mean : 0),
-           stat(a ? a->sd : 0), stat(a ? a->percentiles[1] : 0), stat(a ? a->percentiles[3] : 0),
-           stat(a ? a->percentiles[5] : 0), fmt::format("{} of {}", d.failed, d.flights.size()),
-           d.first_failure.empty() ? "-" : d.first_failure.substr(0, 100)});
+    std::vector<std::string> row = {s.title, decision,
+                                    cell_text(Cell::of(d.nominal_apogee_m), 1, 0)};
+    append_statistics(row, d.apogee, true);
+    if (plane)
+      append_statistics(row, d.impact_range, false);
+    row.push_back(fmt::format("{} of {}", d.failed, d.flights.size()));
+    row.push_back(d.first_failure.empty() ? "-" : d.first_failure.substr(0, 100));
+    t.add(std::move(row));
   }
   return t.text();
 }

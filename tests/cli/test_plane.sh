@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The flight from an inclined rail in wind from the command line (docs/theory/plane.md): its
 # keys' rules (exit 2 naming the key), the launch plane's columns only where the spec has a
-# launch or wind section, the optimal program failing alone, the landing point's statistics
-# in dispersion, and sizing in the plane.
+# launch or wind section, the optimal program failing alone, the apogee curve, the landing
+# point's statistics in dispersion, and sizing in the plane.
 #   bash test_plane.sh /path/to/apogee /path/to/source_root
 set -u
 APOGEE=$(realpath "${1:?usage: test_plane.sh APOGEE SOURCE_ROOT}")
@@ -90,10 +90,45 @@ rc=$?
 [ "$rc" -eq 4 ] || fail "the optimal program in the plane: exit $rc, expected 4"
 python3 - "$WORK/all.json" <<'PY' || fail "the optimal program fails alone"
 import json, sys
-c = json.load(open(sys.argv[1]))["cases"][0]
+d = json.load(open(sys.argv[1]))
+c = d["cases"][0]
 assert c["optimal"]["status"] == "failed" and "inclined rail" in c["optimal"]["error"], c["optimal"]
+# The assumptions say how the plane is flown, not the vertical flight's dense output.
+said = " ".join(d["meta"]["assumptions"])
+assert "dense output" not in said and "impact (z = 0)" in said and "K(z, |w|)" in said, said
 assert c["constant_mdot"]["status"] == "ok" and c["thrust_curve"]["status"] == "ok", c
 PY
+
+# The apogee curve in the plane (Eqs. 30-31 on the plane's flights): constant flow at the flow
+# whose burnout speed is (1 + phi) v_r,opt, constant q at (1 + phi) q_opt; phi = 0 is the
+# optimum optimize reports, and every other point flies lower.
+for s in constant-mdot constant-q; do
+  "$APOGEE" curve "$M1670" "${ROCKET[@]}" "${RAIL[@]}" "${FINS[@]}" --set wind.speed_m_s=5 \
+    --strategy "$s" --phi -20:20:5 --format json -o "$WORK/curve-$s.json" \
+    || fail "apogee curve $s in the plane"
+  "$APOGEE" optimize "$M1670" "${ROCKET[@]}" "${RAIL[@]}" "${FINS[@]}" --set wind.speed_m_s=5 \
+    --strategy "$s" --format json -o "$WORK/curve-opt-$s.json" || fail "optimize $s in the plane"
+  python3 - "$WORK/curve-$s.json" "$WORK/curve-opt-$s.json" "$s" <<'PY' || fail "the plane's curve of $s"
+import json, sys
+c = json.load(open(sys.argv[1]))["cases"][0]
+key = sys.argv[3].replace("-", "_")
+best = json.load(open(sys.argv[2]))["cases"][0][key]
+points = {p["phi_percent"]: p for p in c["points"]}
+assert len(points) == 9, c
+top = points[0]["apogee_m"]
+assert abs(top - best["apogee_m"]) <= 1e-9 * top, (top, best["apogee_m"])
+for phi, p in points.items():
+    if key == "constant_mdot":  # Eq. 31: the root of v_r(mdot) = (1 + phi) v_r,opt
+        target = (1 + phi / 100) * c["optimum_burnout_velocity_m_s"]
+        assert abs(p["burnout_velocity_m_s"] - target) <= 1e-6 * target, (phi, p, target)
+    else:  # Eq. 30
+        q_opt = c["optimum_q_m_s"]
+        assert abs(q_opt - best["q_m_s"]) <= 1e-12 * q_opt, (q_opt, best["q_m_s"])
+        assert abs(p["q_m_s"] - (1 + phi / 100) * q_opt) <= 1e-12 * q_opt, p
+    if phi:
+        assert p["apogee_m"] < top, (phi, p["apogee_m"], top)
+PY
+done
 
 # The landing point's statistics in dispersion.
 "$APOGEE" dispersion "$M1670" "${ROCKET[@]}" "${RAIL[@]}" "${FINS[@]}" --set wind.speed_m_s=0 \
@@ -106,10 +141,28 @@ for q in ("apogee_m", "downrange_at_apogee_m", "impact_range_m"):
     assert s[q]["count"] == 40, (q, s[q])
 assert s["impact_range_m"]["sd"] > 10, s["impact_range_m"]
 PY
+# The table shows the impact range's statistics, the same numbers as the JSON's (to the metre).
+"$APOGEE" dispersion "$M1670" "${ROCKET[@]}" "${RAIL[@]}" "${FINS[@]}" --set wind.speed_m_s=0 \
+  --vary wind.speed_m_s=normal:0:3 --samples 40 --strategy thrust-curve --format table \
+  -o "$WORK/disp.txt" || fail "a dispersion table of the landing point"
+python3 - "$WORK/disp.json" "$WORK/disp.txt" <<'PY' || fail "the landing point in the table"
+import json, sys
+s = json.load(open(sys.argv[1]))["strategies"][0]["impact_range_m"]
+head, row = open(sys.argv[2]).read().splitlines()[:2]
+names = [h.strip() for h in head.split("  ") if h.strip()]
+cells = row.split()
+shown = dict(zip(names[-6:-2], cells[-8:-4]))  # before "0 of 40" and the note "-"
+for name, value in (("impact mean m", s["mean"]), ("impact sd m", s["sd"]),
+                    ("impact p5 m", s["p5"]), ("impact p95 m", s["p95"])):
+    assert abs(float(shown[name]) - value) <= 0.5, (name, shown, value)
+PY
 "$APOGEE" dispersion --vary vehicle.drag_coefficient=normal:0.9:0.05 --samples 5 \
   --set vehicle.mass_ratio=4 --strategy constant-q -o "$WORK/vdisp.json" || fail "vertical dispersion"
 python3 -c 'import json,sys; s=json.load(open(sys.argv[1]))["strategies"][0]; assert "impact_range_m" not in s, s' \
   "$WORK/vdisp.json" || fail "a vertical dispersion has the landing point's statistics"
+"$APOGEE" dispersion --vary vehicle.drag_coefficient=normal:0.9:0.05 --samples 5 \
+  --set vehicle.mass_ratio=4 --strategy constant-q --format table | grep -q "impact" \
+  && fail "a vertical dispersion's table has the landing point's columns"
 
 # Sizing in the plane: the ballast that flies the motor to 4500 m at 85 degrees in 5 m/s of
 # wind; the apogee optimize flies at the value it reports is the target.
