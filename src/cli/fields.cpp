@@ -19,7 +19,9 @@ std::string markdown_of(const std::string& output) {
   if (output == "optimize")
     return fields_markdown(optimize_fields());
   if (output == "simulate")
-    return fields_markdown(series_fields());
+    return fields_markdown(series_fields()) +
+           "\nThen the columns of the model's flight, only those it has:\n\n" +
+           fields_markdown(series_extra_fields());
   if (output == "simulate-summary")
     return fields_markdown(summary_fields());
   if (output == "curve")

@@ -142,6 +142,48 @@ const Field<SummaryRow> kSummaryFields[] = {
      .get = [](const SummaryRow& r) { return Cell::of(r.trajectory->apogee_time_s()); }},
 };
 
+// The columns a model's flight adds after the common ones (TimeSeries::extras, written under
+// their own names in CSV and JSON): a flight has only those of its model.
+const Field<SeriesPoint> kSeriesExtraFields[] = {
+    {.csv = "v_closed_form_m_s",
+     .json = "v_closed_form_m_s",
+     .unit = "m/s",
+     .doc = "constant q, paper's model: the closed-form velocity (Eqs. 5-9) at the implicit "
+            "scheme's nodes"},
+    {.csv = "h_closed_form_m",
+     .json = "h_closed_form_m",
+     .unit = "m",
+     .doc = "constant q, paper's model: the closed-form altitude"},
+    {.csv = "v_approximate_m_s",
+     .json = "v_approximate_m_s",
+     .unit = "m/s",
+     .doc = "constant flow, paper's model: the approximate solution's velocity (Eqs. 10-13; "
+            "empty where it does not apply)"},
+    {.csv = "h_approximate_m",
+     .json = "h_approximate_m",
+     .unit = "m",
+     .doc = "constant flow, paper's model: the approximate solution's altitude"},
+    {.csv = "impulse_propellant_kg",
+     .json = "impulse_propellant_kg",
+     .unit = "kg",
+     .doc = "optimal: the propellant burnt in the impulse at t = 0"},
+    {.csv = "x_m",
+     .json = "x_m",
+     .unit = "m",
+     .doc = "launch plane: distance downrange, the way the rail leans (docs/theory/plane.md)"},
+    {.csv = "vx_m_s", .json = "vx_m_s", .unit = "m/s", .doc = "launch plane: velocity downrange"},
+    {.csv = "vz_m_s", .json = "vz_m_s", .unit = "m/s", .doc = "launch plane: vertical velocity"},
+    {.csv = "pitch_deg",
+     .json = "pitch_deg",
+     .unit = "deg",
+     .doc = "launch plane: the body axis above the horizontal (empty in the ballistic fall)"},
+    {.csv = "angle_of_attack_deg",
+     .json = "angle_of_attack_deg",
+     .unit = "deg",
+     .doc = "launch plane: the body axis to the air-relative velocity, signed (empty in the "
+            "fall)"},
+};
+
 constexpr const char* kStatusColumns = ",status,error";
 
 std::string prefix(const Case& c, Strategy strategy) {
@@ -152,6 +194,9 @@ std::string prefix(const Case& c, Strategy strategy) {
 
 std::span<const Field<SeriesPoint>> series_fields() {
   return kSeriesFields;
+}
+std::span<const Field<SeriesPoint>> series_extra_fields() {
+  return kSeriesExtraFields;
 }
 std::span<const Field<SummaryRow>> summary_fields() {
   return kSummaryFields;

@@ -20,6 +20,9 @@ struct SeriesPoint {
 };
 //! The description of a sample's columns (the series' extras follow them, by name).
 std::span<const Field<SeriesPoint>> series_fields();
+//! The description of every extra column a model's flight adds (TimeSeries::extras, by name;
+//! no getter: the writers take them from the series).
+std::span<const Field<SeriesPoint>> series_extra_fields();
 
 //! One solution's summary row of `simulate --summary`.
 struct SummaryRow {
