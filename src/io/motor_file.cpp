@@ -192,12 +192,15 @@ MotorFile read_csv(const std::vector<Line>& lines, const std::string& shown,
                     "a thrust curve CSV starts with the header \"time_s,thrust_N\"");
   }
   check_name_is_utf8(file_name, shown, "the file's name (a CSV motor's name)");
-  return {file_name,
-          "",
-          curve_of(read_rows(lines, 1, ',', shown, "time_s,thrust_N"), shown, lines.front().number),
-          std::nullopt,
-          std::nullopt,
-          std::nullopt};
+  // A CSV gives neither masses nor sizes.
+  return {.name = file_name,
+          .maker = "",
+          .curve = curve_of(read_rows(lines, 1, ',', shown, "time_s,thrust_N"), shown,
+                            lines.front().number),
+          .propellant_mass_kg = std::nullopt,
+          .total_mass_kg = std::nullopt,
+          .diameter_m = std::nullopt,
+          .length_m = std::nullopt};
 }
 
 // The UTF-8 byte-order mark that Excel and some editors write first: no content.

@@ -80,8 +80,9 @@ TEST(PlaneFlight, ApogeeFallsAsTheElevationDrops) {
   for (const char* e : {"90", "85", "80", "70"}) {
     const PlaneFlight f = fly_motor_plane(m1670_case(
         with(kFinned, {std::string("launch.elevation_deg=") + e, "launch.rail_length_m=3"})));
-    if (last > 0.0)
+    if (last > 0.0) {
       EXPECT_LT(f.trajectory.apogee_m, last) << e << " deg";
+    }
     last = f.trajectory.apogee_m;
     EXPECT_GT(f.impact_range_m, f.downrange_at_apogee_m - 1e-6) << e << " deg";
   }
