@@ -25,6 +25,11 @@ foreach(source ${APOGEE_TEST_FOUND})
   endif()
   list(APPEND APOGEE_TEST_SOURCES ${source})
 endforeach()
+# Under ThreadSanitizer (scripts/test --tsan) only the units that run threads are built: the
+# sweep's runner and the dispersion (their tests and tests/cli/test_sweeps.sh are what it runs).
+if(APOGEE_TSAN)
+  list(FILTER APOGEE_TEST_SOURCES INCLUDE REGEX "/tests/(case/test_dispersion|io/test_sweep)[.]cpp$")
+endif()
 add_executable(apogee_tests ${APOGEE_TEST_SOURCES})
 # Shared helpers: tests/support/*.hpp, included as "support/NAME.hpp", and their sources (the
 # reference integration of the flight in the launch plane).
