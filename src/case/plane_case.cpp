@@ -233,10 +233,10 @@ SolverDescription PlaneCaseSolver::describe() const {
             "along it is positive, along the rail only, then free; after the apogee the ballistic "
             "fall to the ground";
   // The vertical flight's words for the constant-q law and the integrator, in the plane's.
-  auto replace = [&](std::string_view start, std::string text) {
+  auto replace = [&](std::string_view start, const char* text) {
     for (std::string& a : d.assumptions) {
       if (a.starts_with(start))
-        a = std::move(text);
+        a = text;
     }
   };
   replace("constant q as a throttle law",
