@@ -188,6 +188,10 @@ void check_model(const PaperModel& m) {
   }
 }
 
+BurnProgram family_program(Strategy strategy) {
+  return strategy == Strategy::kConstantQ ? BurnProgram::kConstantQ : BurnProgram::kConstantFlow;
+}
+
 double decision_at_phi(double optimum, double phi_percent) {
   const double x = optimum * (1.0 + phi_percent / 100.0);
   if (!(x > 0.0)) {

@@ -18,10 +18,6 @@
 namespace apogee {
 namespace {
 
-BurnProgram program_of(Strategy s) {
-  return s == Strategy::kConstantQ ? BurnProgram::kConstantQ : BurnProgram::kConstantFlow;
-}
-
 // A tolerance as written in the docs: "1e-6", not fmt's "1e-06".
 std::string tolerance_text(double x) {
   std::string t = fmt::format("{}", x);
@@ -77,13 +73,25 @@ std::string direct_method_text(const DirectSettings& s) {
 
 }  // namespace
 
-// The assumptions of a case's models (meta.assumptions): only of the models it uses.
-std::vector<std::string> general_model_assumptions(const FlightModel& model, const CaseSpec& spec) {
+const FlightWords kVerticalFlightWords = {
+    .motion =
+        "vertical ascent; m dv/dt = mdot c(p_a(h)) - K(h, v) v |v| - m g(h) with K = Cd(M) "
+        "rho(h) S / 2 (Eq. 1a with altitude-dependent air, gravity, exhaust velocity and Cd)",
+    .constant_q =
+        "constant q as a throttle law: thrust = m g(h) + K(h, v) q^2, mass flow = thrust / c(h)",
+    .integrator =
+        "trajectories from Boost.Odeint's controlled Dormand-Prince 5(4) with dense output, "
+        "tolerances solver.rtol and solver.atol_m; burnout (m = m_r) and apogee (v = 0) located "
+        "on the dense output by TOMS 748",
+    .last =
+        "the paper's closed-form, approximate and implicit solvers and the Eq. 19 roots are "
+        "not applicable; the coast ends at apogee; the fall is not modelled",
+};
+
+std::vector<std::string> general_model_assumptions(const FlightModel& model, const CaseSpec& spec,
+                                                   const FlightWords& words) {
   const ModelSpec& m = spec.models;
-  std::vector<std::string> a = {
-      "vertical ascent; m dv/dt = mdot c(p_a(h)) - K(h, v) v |v| - m g(h) with K = Cd(M) rho(h) "
-      "S / 2 (Eq. 1a with altitude-dependent air, gravity, exhaust velocity and Cd)",
-  };
+  std::vector<std::string> a = {words.motion};
   for (const auto& line : model.description())
     a.push_back(line);
   switch (m.atmosphere) {
@@ -113,18 +121,15 @@ std::vector<std::string> general_model_assumptions(const FlightModel& model, con
   if (!m.cd_mach.empty())
     a.emplace_back(
         "Cd(Mach): linear in Mach between the table's rows, held at the end values outside");
-  a.insert(
-      a.end(),
-      {
-          "constant q as a throttle law: thrust = m g(h) + K(h, v) q^2, mass flow = thrust / c(h)",
-          "derived values (jet_velocity_m_s, drag_constant_kg_m, air_density_kg_m3) are at launch",
-          "trajectories from Boost.Odeint's controlled Dormand-Prince 5(4) with dense output, "
-          "tolerances solver.rtol and solver.atol_m; burnout (m = m_r) and apogee (v = 0) located "
-          "on the dense output by TOMS 748",
-          "apogee_error_estimate_m: the apogee minus that of a run at tolerances / 100",
-          "the paper's closed-form, approximate and implicit solvers and the Eq. 19 roots are not "
-          "applicable; the coast ends at apogee; the fall is not modelled",
-      });
+  a.insert(a.end(), {
+                        words.constant_q,
+                        "derived values (jet_velocity_m_s, drag_constant_kg_m, air_density_kg_m3) "
+                        "are at launch",
+                        words.integrator,
+                        "apogee_error_estimate_m: the apogee minus that of a run at tolerances / "
+                        "100",
+                        words.last,
+                    });
   return a;
 }
 
@@ -380,7 +385,7 @@ Simulation GeneralCaseSolver::simulate(
     optimal_series(*sim.optimal, model_, spec_, sim);
     fill_derived_columns(model_, out);
   } else {
-    const BurnProgram program = program_of(strategy);
+    const BurnProgram program = family_program(strategy);
     const double x = decision ? *decision : optimum_decision(strategy);
     (strategy == Strategy::kConstantQ ? sim.q_m_s : sim.mass_flow_kg_s) = x;
     std::vector<FlightSample> samples;
@@ -393,7 +398,7 @@ Simulation GeneralCaseSolver::simulate(
 }
 
 Curve GeneralCaseSolver::curve(Strategy strategy, const std::vector<double>& phis) const {
-  const BurnProgram program = program_of(strategy);
+  const BurnProgram program = family_program(strategy);
   const FamilyTrajectory fly = [&](double x, const AdaptiveSettings& settings) {
     return fly_adaptive(model_, program, x, settings);
   };

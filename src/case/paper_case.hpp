@@ -57,8 +57,19 @@ class GeneralCaseSolver final : public CaseSolver {
   FlightModel model_;
 };
 
-//! The assumptions of a case's models (meta.assumptions): only of the models it uses.
-std::vector<std::string> general_model_assumptions(const FlightModel& model, const CaseSpec& spec);
+//! What a flight's method says of itself in meta.assumptions, around the lines of the models.
+struct FlightWords {
+  const char* motion;      //!< the first line: the equation of motion flown
+  const char* constant_q;  //!< how constant q is a throttle law in this flight
+  const char* integrator;  //!< how the trajectories are integrated and their events found
+  const char* last;        //!< what does not apply and what is left out
+};
+//! The vertical flight's words (the adaptive integrator on the one equation of motion).
+extern const FlightWords kVerticalFlightWords;
+//! The assumptions of a case's models (meta.assumptions): only of the models it uses, between
+//! the flight's own words.
+std::vector<std::string> general_model_assumptions(const FlightModel& model, const CaseSpec& spec,
+                                                   const FlightWords& words = kVerticalFlightWords);
 //! A strategy's optimum as optimize_general found it.
 StrategyOptimum from_general(const GeneralStrategyOptimum& g);
 
@@ -82,6 +93,8 @@ class PlaneCaseSolver final : public CaseSolver {
   PlaneBurn burn_of(Strategy strategy, double decision) const;
   FamilyFlight fly_burn(const PlaneBurn& burn, const AdaptiveSettings& settings,
                         TimeSeries* series = nullptr) const;
+  //! The trajectory of `strategy`'s burn at x, as its searches and curve fly it.
+  FamilyTrajectory family_trajectory(Strategy strategy) const;
   StrategyOptimum family_optimum(Strategy strategy, const SearchBounds& bounds) const;
   PlaneModel model_;
 };
@@ -144,6 +157,9 @@ inline constexpr const char* kMotorMethodText =
 //! @throw PhysicsError unless every constant of the model is finite and m_o > m_r, v_j > 0
 //! (extreme but legal specs can overflow, e.g. a diameter of 1e200 m).
 void check_model(const PaperModel& model);
+
+//! The burn program of a one-parameter strategy: constant q, else constant mass flow.
+BurnProgram family_program(Strategy strategy);
 
 //! q at the offset phi (percent) from q_opt (Eq. 30). @throw UsageError unless q > 0.
 double decision_at_phi(double optimum, double phi_percent);

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 #include <string>
-#include <string_view>
 
 #include <fmt/format.h>
 
@@ -17,10 +16,6 @@ namespace {
 
 constexpr double kDegPerRad = 180.0 / M_PI;
 constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
-
-BurnProgram family_program(Strategy s) {
-  return s == Strategy::kConstantQ ? BurnProgram::kConstantQ : BurnProgram::kConstantFlow;
-}
 
 // The series of a flight's samples: the state columns, the derived ones from the air around the
 // rocket, the plane's own as extras, and the kinks of the model and of a thrust curve.
@@ -113,13 +108,17 @@ FamilyFlight PlaneCaseSolver::fly_burn(const PlaneBurn& burn, const AdaptiveSett
   return f;
 }
 
+FamilyTrajectory PlaneCaseSolver::family_trajectory(Strategy strategy) const {
+  return [this, strategy](double x, const AdaptiveSettings& s) {
+    return fly_plane(model_, burn_of(strategy, x), s).trajectory;
+  };
+}
+
 StrategyOptimum PlaneCaseSolver::family_optimum(Strategy strategy,
                                                 const SearchBounds& bounds) const {
   const BurnProgram program = family_program(strategy);
-  StrategyOptimum r = from_general(optimize_family(
-      model_.flight, program, spec_, bounds, [&](double x, const AdaptiveSettings& s) {
-        return fly_plane(model_, burn_of(strategy, x), s).trajectory;
-      }));
+  StrategyOptimum r = from_general(
+      optimize_family(model_.flight, program, spec_, bounds, family_trajectory(strategy)));
   const FamilyFlyer fly = [&](double x, const AdaptiveSettings& s) {
     return fly_burn(burn_of(strategy, x), s);
   };
@@ -188,9 +187,7 @@ Simulation PlaneCaseSolver::simulate(
 
 Curve PlaneCaseSolver::curve(Strategy strategy, const std::vector<double>& phis) const {
   const BurnProgram program = family_program(strategy);
-  const FamilyTrajectory fly = [&](double x, const AdaptiveSettings& s) {
-    return fly_plane(model_, burn_of(strategy, x), s).trajectory;
-  };
+  const FamilyTrajectory fly = family_trajectory(strategy);
   return family_curve(program, optimize_family(model_.flight, program, spec_, {}, fly), fly,
                       adaptive_settings(spec_), phis);
 }
@@ -217,40 +214,33 @@ SolverDescription PlaneCaseSolver::describe() const {
   };
   if (spec_.motor)
     d.methods.emplace_back(strategy_id(Strategy::kThrustCurve), kMotorMethodText);
-  d.assumptions = general_model_assumptions(model_.flight, spec_);
-  d.assumptions.front() =
-      model_.stability
-          ? "flight in the launch plane (docs/theory/plane.md): a rigid body pitching in the "
-            "plane, "
-            "thrust and the whole drag along the body axis, the normal force -q_bar S CN_alpha "
-            "alpha "
-            "at the centre of pressure, pitch damping; held on the rail until the force along it "
-            "is "
-            "positive, along the rail only, then free; after the apogee the ballistic fall to the "
-            "ground"
-          : "flight in the launch plane (docs/theory/plane.md): a point mass whose thrust and drag "
-            "lie along its velocity (a gravity turn, calm air); held on the rail until the force "
-            "along it is positive, along the rail only, then free; after the apogee the ballistic "
-            "fall to the ground";
-  // The vertical flight's words for the constant-q law and the integrator, in the plane's.
-  auto replace = [&](std::string_view start, const char* text) {
-    for (std::string& a : d.assumptions) {
-      if (a.starts_with(start))
-        a = text;
-    }
-  };
-  replace("constant q as a throttle law",
-          "constant q as a throttle law: thrust = m g(z) + K(z, |w|) q^2 along the body axis, "
-          "mass flow = thrust / c(z)");
-  replace("trajectories from Boost.Odeint",
+  const FlightWords words = {
+      .motion =
+          model_.stability
+              ? "flight in the launch plane (docs/theory/plane.md): a rigid body pitching in the "
+                "plane, thrust and the whole drag along the body axis, the normal force -q_bar S "
+                "CN_alpha alpha at the centre of pressure, pitch damping; held on the rail until "
+                "the force along it is positive, along the rail only, then free; after the "
+                "apogee the ballistic fall to the ground"
+              : "flight in the launch plane (docs/theory/plane.md): a point mass whose thrust "
+                "and drag lie along its velocity (a gravity turn, calm air); held on the rail "
+                "until the force along it is positive, along the rail only, then free; after the "
+                "apogee the ballistic fall to the ground",
+      .constant_q =
+          "constant q as a throttle law: thrust = m g(z) + K(z, |w|) q^2 along the "
+          "body axis, mass flow = thrust / c(z)",
+      .integrator =
           "trajectories from Boost.Odeint's controlled Dormand-Prince 5(4), tolerances "
           "solver.rtol and solver.atol_m, steps ending on the rows of a thrust curve; the rail's "
           "end, burnout (m = m_r), the apogee (V_z = 0) and the impact (z = 0) located by TOMS "
-          "748 on the Dormand-Prince step from the last accepted state");
-  d.assumptions.back() =
-      "the paper's closed-form, approximate and implicit solvers and the Eq. 19 roots are not "
-      "applicable; left out: roll, yaw and cross wind, the Magnus force, the Earth's rotation "
-      "and curvature, a moving centre of mass, jet damping, recovery devices";
+          "748 on the Dormand-Prince step from the last accepted state",
+      .last =
+          "the paper's closed-form, approximate and implicit solvers and the Eq. 19 roots "
+          "are not applicable; left out: roll, yaw and cross wind, the Magnus force, the "
+          "Earth's rotation and curvature, a moving centre of mass, jet damping, recovery "
+          "devices",
+  };
+  d.assumptions = general_model_assumptions(model_.flight, spec_, words);
   d.models = models();
   return d;
 }

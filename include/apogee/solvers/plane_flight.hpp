@@ -46,9 +46,8 @@ struct PlaneFlight {
   double rail_exit_time_s = 0;        //!< the end of the rail (the lift-off without a rail)
   double rail_exit_velocity_m_s = 0;  //!< |V| there
   double downrange_at_apogee_m = 0;   //!< x at the apogee
-  double max_angle_of_attack_deg =
-      0;  //!< largest |alpha| over the accepted steps, rail exit to apogee
-  double max_angle_of_attack_time_s = 0;
+  //! largest |alpha| over the accepted steps, rail exit to apogee, and when
+  double max_angle_of_attack_deg = 0, max_angle_of_attack_time_s = 0;
   double flight_path_angle_at_burnout_deg = 0;  //!< atan2(V_z, V_x) at burnout
   double impact_range_m = 0;                    //!< x where the ballistic fall meets z = 0
   double impact_time_s = 0;
